@@ -1,0 +1,202 @@
+// cstate — command-line front end.
+//
+// Every subcommand prints its whole output at once at the end (no partial output), errors
+// go to stderr as one line "cstate: error: ..." with exit status 1 (bad input) or 2 (bad
+// usage). --help works on every subcommand.
+#include "cstate/kernel/error.hpp"
+#include "cstate/kernel/non_penetration.hpp"
+#include "cstate/kernel/pose.hpp"
+#include "cstate/kernel/read_polyhedron.hpp"
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include <iostream>
+#include <sstream>
+#include <string>
+
+namespace {
+
+using nlohmann::json;
+
+std::string one_line(std::string s) {
+  for (char& c : s)
+    if (c == '\n' || c == '\r') c = ' ';
+  while (!s.empty() && s.back() == ' ') s.pop_back();
+  return s;
+}
+
+json element_json(const cstate::Polyhedron& p) {
+  using cstate::to_string;
+  json vs = json::array(), es = json::array(), fs = json::array();
+  for (std::size_t i = 0; i < p.vertices().size(); ++i) {
+    const auto& v = p.vertices()[i];
+    json e = {{"id", "v" + std::to_string(i)},
+              {"point", {to_string(v.point.x), to_string(v.point.y), to_string(v.point.z)}},
+              {"kind", to_string(v.kind)},
+              {"input_index", v.input_index}};
+    json ee = json::array(), ff = json::array();
+    for (int k : v.edges) ee.push_back("e" + std::to_string(k));
+    for (int k : v.faces) ff.push_back("f" + std::to_string(k));
+    e["edges"] = ee;
+    e["faces"] = ff;
+    vs.push_back(e);
+  }
+  for (std::size_t i = 0; i < p.edges().size(); ++i) {
+    const auto& d = p.edges()[i];
+    es.push_back({{"id", "e" + std::to_string(i)},
+                  {"vertices", {"v" + std::to_string(d.vertices[0]), "v" + std::to_string(d.vertices[1])}},
+                  {"face_left", "f" + std::to_string(d.face_left)},
+                  {"face_right", "f" + std::to_string(d.face_right)},
+                  {"convex", d.convex}});
+  }
+  for (std::size_t i = 0; i < p.faces().size(); ++i) {
+    const auto& f = p.faces()[i];
+    json loops = json::array();
+    for (const auto& l : f.loops) {
+      json jl = json::array();
+      for (int v : l) jl.push_back("v" + std::to_string(v));
+      loops.push_back(jl);
+    }
+    json ee = json::array();
+    for (int k : f.edges) ee.push_back("e" + std::to_string(k));
+    fs.push_back({{"id", "f" + std::to_string(i)},
+                  {"normal", {to_string(f.normal.x), to_string(f.normal.y), to_string(f.normal.z)}},
+                  {"offset", to_string(f.offset)},
+                  {"loops", loops},
+                  {"edges", ee},
+                  {"input_faces", f.input_faces}});
+  }
+  return {{"vertex_list", vs}, {"edge_list", es}, {"face_list", fs}};
+}
+
+int run_inspect(const std::string& model, bool as_json, bool elements) {
+  const cstate::Polyhedron p = cstate::read_polyhedron(model);
+  const cstate::Body body(p);
+  std::size_t kinds[3] = {0, 0, 0}, holed = 0;
+  for (const auto& v : p.vertices()) ++kinds[static_cast<int>(v.kind)];
+  for (const auto& f : p.faces()) holed += f.loops.size() > 1 ? 1 : 0;
+  std::ostringstream out;
+  if (as_json) {
+    json j = {{"model", model},
+              {"vertices", p.vertices().size()},
+              {"edges", p.edges().size()},
+              {"faces", p.faces().size()},
+              {"convex_edges", p.convex_edge_count()},
+              {"concave_edges", p.concave_edge_count()},
+              {"convex_pieces", body.piece_count()},
+              {"convex_vertices", kinds[0]},
+              {"concave_vertices", kinds[1]},
+              {"saddle_vertices", kinds[2]},
+              {"faces_with_holes", holed},
+              {"input_vertices", p.input_points().size()},
+              {"input_triangles", p.triangles().size()},
+              {"volume", cstate::to_string(p.volume())},
+              {"is_convex", p.is_convex()}};
+    if (elements) j.update(element_json(p));
+    out << j.dump(elements ? 2 : -1) << "\n";
+  } else {
+    out << "model " << model << "\n"
+        << "  vertices " << p.vertices().size() << " (convex " << kinds[0] << ", concave " << kinds[1] << ", saddle "
+        << kinds[2] << ")\n"
+        << "  edges    " << p.edges().size() << " (convex " << p.convex_edge_count() << ", concave "
+        << p.concave_edge_count() << ")\n"
+        << "  faces    " << p.faces().size() << " (" << holed << " with holes)\n"
+        << "  convex pieces " << body.piece_count() << "\n"
+        << "  volume   " << cstate::to_string(p.volume()) << "\n";
+    if (elements) {
+      for (std::size_t i = 0; i < p.vertices().size(); ++i)
+        out << "  v" << i << " (" << cstate::to_string(p.vertices()[i].point) << ") "
+            << cstate::to_string(p.vertices()[i].kind) << "\n";
+      for (std::size_t i = 0; i < p.edges().size(); ++i) {
+        const auto& e = p.edges()[i];
+        out << "  e" << i << " v" << e.vertices[0] << "-v" << e.vertices[1] << " between f" << e.face_left << " and f"
+            << e.face_right << " " << (e.convex ? "convex" : "concave") << "\n";
+      }
+      for (std::size_t i = 0; i < p.faces().size(); ++i) {
+        const auto& f = p.faces()[i];
+        out << "  f" << i << " normal (" << cstate::to_string(f.normal) << ") offset " << cstate::to_string(f.offset)
+            << " loops";
+        for (const auto& l : f.loops) {
+          out << " [";
+          for (std::size_t k = 0; k < l.size(); ++k) out << (k ? " " : "") << "v" << l[k];
+          out << "]";
+        }
+        out << "\n";
+      }
+    }
+  }
+  std::cout << out.str();
+  return 0;
+}
+
+int run_penetrates(const std::string& a_path, const std::string& b_path, const std::string& pose_text, bool as_json) {
+  const cstate::Pose pose = cstate::parse_pose(pose_text);
+  const cstate::Polyhedron a = cstate::read_polyhedron(a_path);
+  const cstate::Polyhedron b = cstate::read_polyhedron(b_path);
+  const cstate::Body ba(a), bb(b);
+  const cstate::Relation r = cstate::relation(ba, bb, pose);
+  std::ostringstream out;
+  if (as_json)
+    out << json{{"relation", cstate::to_string(r)}}.dump() << "\n";
+  else
+    out << cstate::to_string(r) << "\n";
+  std::cout << out.str();
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"cstate — exact contact state graphs between two polyhedra (Xiao & Ji, divide and merge)", "cstate"};
+  app.require_subcommand(1);
+  app.set_help_all_flag("--help-all", "Show the help of every subcommand");
+
+  std::string model, a_path, b_path, pose_text;
+  bool as_json = false, elements = false;
+
+  auto* inspect = app.add_subcommand("inspect", "Validate a model (OFF/OBJ) and print its element counts");
+  inspect->add_option("MODEL", model, "Model file (.off or .obj)")->required();
+  inspect->add_flag("--json", as_json, "Print one JSON object");
+  inspect->add_flag("--elements", elements, "Also list every vertex, edge and face with its relations");
+
+  auto* pen = app.add_subcommand("penetrates", "Exact relation (separated/touching/penetrating) of A at a pose and B");
+  pen->add_option("A", a_path, "Moving model A")->required();
+  pen->add_option("B", b_path, "Fixed model B")->required();
+  pen->add_option("--pose", pose_text, "Pose of A: \"q=W,X,Y,Z t=X,Y,Z\" (exact numbers)")->required();
+  pen->add_flag("--json", as_json, "Print {\"relation\": ...}");
+
+  if (argc > 1 && argv[1][0] != '-') {
+    const std::string sub = argv[1];
+    bool known = false;
+    for (const auto* c : app.get_subcommands({})) known = known || c->get_name() == sub;
+    if (!known) {
+      std::string names;
+      for (const auto* c : app.get_subcommands({})) names += (names.empty() ? "" : ", ") + c->get_name();
+      std::cerr << "cstate: error: unknown subcommand '" << sub << "' (expected one of " << names << ")\n";
+      return 2;
+    }
+  }
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "cstate: error: " << one_line(e.what()) << " (see 'cstate --help')\n";
+    return 2;
+  }
+
+  try {
+    if (*inspect) return run_inspect(model, as_json, elements);
+    if (*pen) return run_penetrates(a_path, b_path, pose_text, as_json);
+  } catch (const cstate::Input_error& e) {
+    std::cerr << "cstate: error: " << one_line(e.what()) << "\n";
+    return 1;
+  } catch (const std::exception& e) {
+    std::cerr << "cstate: internal error: " << one_line(e.what()) << "\n";
+    return 1;
+  }
+  return 2;
+}

@@ -1,0 +1,69 @@
+// cstate/contact/detect.hpp — exact detection of the contact formation at a pose
+// (Xiao & Ji §2.1; DESIGN.md §6; the rules are tabulated in contact/README.md).
+#pragma once
+
+#include "cstate/contact/principal_contact.hpp"
+#include "cstate/kernel/non_penetration.hpp"
+#include "cstate/kernel/pose.hpp"
+
+#include <cstdint>
+#include <memory>
+
+namespace cstate {
+
+enum class Detect_status { separated, penetrating, contact };
+const char* to_string(Detect_status s);
+
+struct Detect_result {
+  Detect_status status = Detect_status::separated;
+  Contact_formation cf;  ///< the principal contacts (status == contact)
+};
+
+/// A body prepared for contact detection: the Body of non-penetration plus element boxes
+/// and per-face 2-D data. Build once per model.
+class Contact_body {
+ public:
+  explicit Contact_body(const Polyhedron& p);
+  ~Contact_body();
+  Contact_body(Contact_body&&) noexcept;
+  Contact_body& operator=(Contact_body&&) noexcept;
+
+  const Polyhedron& polyhedron() const;
+  const Body& body() const;
+  /// A point strictly inside each face (body frame): the centroid of its first triangle.
+  const std::vector<Vec3>& face_interiors() const;
+
+  struct Impl;
+  const Impl& impl() const { return *impl_; }
+
+ private:
+  std::unique_ptr<Impl> impl_;
+};
+
+struct Detect_stats {
+  std::uint64_t calls = 0;
+  std::uint64_t candidate_pairs = 0;   ///< element pairs that passed the box broad phase
+  std::uint64_t exact_tests = 0;       ///< pair tests the interval filter could not decide
+  std::uint64_t touching_pairs = 0;    ///< pairs whose relative interiors meet
+};
+
+/// The exact contact state of A at pose_of_a against B:
+///  * separated / penetrating as relation() decides (exact);
+///  * contact: the CF — the touching element pairs (relative interiors intersect), minus
+///    the non-principal ones (dominated by a touching pair of the same or bounding
+///    elements), with degenerate pairs involving a non-convex edge or vertex replaced by
+///    non-degenerate PCs with the incident faces (paper, footnote 2), principal rule again.
+/// Guarantee: exact; every decision is the sign of a rational expression. Cost: a box tree
+/// over B's elements, interval-filtered predicates, exact only near degeneracy.
+Detect_result detect(const Contact_body& a, const Contact_body& b, const Pose& pose_of_a,
+                     Detect_stats* stats = nullptr);
+
+namespace internal {
+/// Every touching element pair (before the principal and concave rules), for tests and
+/// analysis; `pose_of_a` must be non-penetrating.
+std::vector<Principal_contact> touching_pairs(const Contact_body& a, const Contact_body& b, const Pose& pose_of_a);
+/// The same algorithm with double arithmetic and no exact fallback (benchmarks only).
+Detect_result detect_double(const Contact_body& a, const Contact_body& b, const Pose& pose_of_a);
+}  // namespace internal
+
+}  // namespace cstate

@@ -1,0 +1,263 @@
+// The topological LCN / MCN relations of Xiao & Ji §2.2 (neighbours.hpp). Pure topology:
+// the boundary relation of the elements and their convexity; no coordinates are read.
+//
+// Reading of the paper's LCN CF definition ("for every PC in CF_j, it either belongs to CF_i
+// or is an LCN PC of a unique PC in CF_i, and no two PCs in CF_j are LCN PCs of the same PC
+// in CF_i"): CF_j is an LCN CF of CF_i iff 0 < |CF_j| ≤ |CF_i|, CF_j ≠ CF_i, and there is an
+// injective assignment of CF_j's PCs to PCs of CF_i in which every PC is assigned to itself
+// (when it belongs to CF_i) or to a PC of CF_i of which it is an LCN PC. The assignment
+// makes "unique" precise: each relaxed PC has its own parent, no parent is used twice, and a
+// kept PC uses up itself (so {f-f(f,g), e-f(e,g)} with e bounding f is not an LCN CF of
+// {f-f(f,g), X}: both would need f-f(f,g)). A PC of CF_i that no PC of CF_j is assigned to
+// is dropped. lcn_cfs enumerates exactly these CFs: per PC of CF_i keep / drop / replace by
+// one of its LCN PCs (any assignment is such a choice and every choice gives an
+// assignment), with the results deduplicated.
+#include "cstate/contact/neighbours.hpp"
+
+#include "cstate/kernel/error.hpp"
+#include "cstate/kernel/number.hpp"
+
+#include <algorithm>
+#include <functional>
+#include <set>
+#include <string>
+
+namespace cstate {
+namespace {
+
+/// Boundary elements of an element (face: its edges and vertices; edge: its two vertices).
+std::vector<Element_ref> boundary_of(const Polyhedron& p, const Element_ref& r) {
+  std::vector<Element_ref> out;
+  if (r.kind == Element_kind::face) {
+    const Face& f = p.face(r.index);
+    for (int e : f.edges) out.push_back({Element_kind::edge, e});
+    for (int v : f.vertices) out.push_back({Element_kind::vertex, v});
+  } else if (r.kind == Element_kind::edge) {
+    for (int v : p.edge(r.index).vertices) out.push_back({Element_kind::vertex, v});
+  }
+  return out;
+}
+
+/// Elements bounded by an element (vertex: its incident edges and faces; edge: its two faces).
+std::vector<Element_ref> bounded_by(const Polyhedron& p, const Element_ref& r) {
+  std::vector<Element_ref> out;
+  if (r.kind == Element_kind::vertex) {
+    const Vertex& v = p.vertex(r.index);
+    for (int e : v.edges) out.push_back({Element_kind::edge, e});
+    for (int f : v.faces) out.push_back({Element_kind::face, f});
+  } else if (r.kind == Element_kind::edge) {
+    const Edge& e = p.edge(r.index);
+    out.push_back({Element_kind::face, e.face_left});
+    if (e.face_right != e.face_left) out.push_back({Element_kind::face, e.face_right});
+  }
+  return out;
+}
+
+/// A convex edge or a convex vertex (faces are never elements of degenerate PCs).
+bool is_convex_element(const Polyhedron& p, const Element_ref& r) {
+  if (r.kind == Element_kind::edge) return p.edge(r.index).convex;
+  if (r.kind == Element_kind::vertex) return p.vertex(r.index).kind == Vertex_kind::convex;
+  return false;
+}
+
+/// The PCs an element pair can form: one type, or for edge–edge both e-e-cross and
+/// e-e-touch; degenerate types only between convex elements.
+void add_pcs_of_pair(const Polyhedron& a, const Polyhedron& b, const Element_ref& ra, const Element_ref& rb,
+                     std::vector<Principal_contact>& out) {
+  std::vector<Pc_type> types;
+  if (ra.kind == Element_kind::edge && rb.kind == Element_kind::edge) {
+    types = {Pc_type::e_e_cross, Pc_type::e_e_touch};
+  } else {
+    types = {pc_type_of(ra.kind, rb.kind)};
+  }
+  for (Pc_type t : types) {
+    if (is_degenerate(t) && !(is_convex_element(a, ra) && is_convex_element(b, rb))) continue;
+    out.push_back({t, ra.index, rb.index});
+  }
+}
+
+void canonicalize(std::vector<Principal_contact>& v) {
+  std::sort(v.begin(), v.end());
+  v.erase(std::unique(v.begin(), v.end()), v.end());
+}
+
+void check_pc(const Polyhedron& a, const Polyhedron& b, const Principal_contact& pc) {
+  a.check(pc.a_ref());
+  b.check(pc.b_ref());
+}
+
+bool same_pair(const Element_pair& p, const Element_ref& a, const Element_ref& b) { return p.a == a && p.b == b; }
+
+/// Kuhn's augmenting-path bipartite matching: can every left node be matched to a distinct
+/// right node along `allowed`?
+bool perfect_left_matching(const std::vector<std::vector<int>>& allowed, int right_count) {
+  std::vector<int> match_right(static_cast<std::size_t>(right_count), -1);
+  std::function<bool(int, std::vector<char>&)> augment = [&](int l, std::vector<char>& seen) {
+    for (int r : allowed[static_cast<std::size_t>(l)]) {
+      if (seen[static_cast<std::size_t>(r)]) continue;
+      seen[static_cast<std::size_t>(r)] = 1;
+      int& m = match_right[static_cast<std::size_t>(r)];
+      if (m < 0 || augment(m, seen)) {
+        m = l;
+        return true;
+      }
+    }
+    return false;
+  };
+  for (int l = 0; l < static_cast<int>(allowed.size()); ++l) {
+    std::vector<char> seen(static_cast<std::size_t>(right_count), 0);
+    if (!augment(l, seen)) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+std::vector<Principal_contact> lcn_pcs(const Polyhedron& a, const Polyhedron& b, const Principal_contact& pc) {
+  check_pc(a, b, pc);
+  std::vector<Principal_contact> out;
+  for (const auto& x : boundary_of(a, pc.a_ref())) add_pcs_of_pair(a, b, x, pc.b_ref(), out);
+  for (const auto& y : boundary_of(b, pc.b_ref())) add_pcs_of_pair(a, b, pc.a_ref(), y, out);
+  canonicalize(out);
+  return out;
+}
+
+// The converse of lcn_pcs: the candidates (one element replaced by an element it bounds) are
+// kept only when pc is among their LCN PCs, so q ∈ mcn_pcs(p) ⇔ p ∈ lcn_pcs(q) exactly
+// (a degenerate pc between non-convex elements, which lcn_pcs never produces, has no MCN PC).
+std::vector<Principal_contact> mcn_pcs(const Polyhedron& a, const Polyhedron& b, const Principal_contact& pc) {
+  check_pc(a, b, pc);
+  std::vector<Principal_contact> candidates;
+  for (const auto& x : bounded_by(a, pc.a_ref())) add_pcs_of_pair(a, b, x, pc.b_ref(), candidates);
+  for (const auto& y : bounded_by(b, pc.b_ref())) add_pcs_of_pair(a, b, pc.a_ref(), y, candidates);
+  canonicalize(candidates);
+  std::vector<Principal_contact> out;
+  for (const auto& q : candidates) {
+    const auto l = lcn_pcs(a, b, q);
+    if (std::binary_search(l.begin(), l.end(), pc)) out.push_back(q);
+  }
+  return out;
+}
+
+bool is_lcn_cf(const Polyhedron& a, const Polyhedron& b, const Contact_formation& lcn, const Contact_formation& cf) {
+  for (const auto& pc : lcn.pcs()) check_pc(a, b, pc);
+  for (const auto& pc : cf.pcs()) check_pc(a, b, pc);
+  if (lcn.empty() || lcn.size() > cf.size() || lcn == cf) return false;
+  std::vector<std::vector<Principal_contact>> relaxed;
+  relaxed.reserve(cf.size());
+  for (const auto& pc : cf.pcs()) relaxed.push_back(lcn_pcs(a, b, pc));
+  std::vector<std::vector<int>> allowed(lcn.size());
+  for (std::size_t i = 0; i < lcn.size(); ++i) {
+    const auto& p = lcn.pcs()[i];
+    for (std::size_t j = 0; j < cf.size(); ++j)
+      if (cf.pcs()[j] == p || std::binary_search(relaxed[j].begin(), relaxed[j].end(), p))
+        allowed[i].push_back(static_cast<int>(j));
+    if (allowed[i].empty()) return false;
+  }
+  return perfect_left_matching(allowed, static_cast<int>(cf.size()));
+}
+
+std::vector<Contact_formation> lcn_cfs(const Polyhedron& a, const Polyhedron& b, const Contact_formation& cf,
+                                       std::size_t limit) {
+  const std::size_t n = cf.size();
+  // Option k of PC i: 0 keep, 1 drop, 2 + j replace by its j-th LCN PC.
+  std::vector<std::vector<Principal_contact>> relaxed;
+  Integer count = 1;  // exact, cannot overflow
+  for (const auto& pc : cf.pcs()) {
+    relaxed.push_back(lcn_pcs(a, b, pc));
+    count *= static_cast<unsigned long>(2 + relaxed.back().size());
+  }
+  if (count > Integer(std::to_string(limit)))
+    throw Precondition_error("lcn_cfs: '" + to_string(cf) + "' has more than " + std::to_string(limit) +
+                             " keep/drop/relax choices (the product over its PCs of 2 + its LCN PC count)");
+  std::set<Contact_formation> found;
+  if (n == 0) return {};
+  std::vector<std::size_t> choice(n, 0);
+  for (;;) {
+    // next choice (odometer); the all-keep start is skipped by incrementing first
+    std::size_t i = 0;
+    while (i < n && ++choice[i] == 2 + relaxed[i].size()) choice[i++] = 0;
+    if (i == n) break;
+    std::vector<Principal_contact> pcs;
+    for (std::size_t k = 0; k < n; ++k) {
+      if (choice[k] == 0) pcs.push_back(cf.pcs()[k]);
+      else if (choice[k] >= 2) pcs.push_back(relaxed[k][choice[k] - 2]);
+    }
+    if (pcs.empty()) continue;
+    found.insert(Contact_formation(std::move(pcs)));
+  }
+  std::vector<Contact_formation> out;
+  for (const auto& c : found)
+    if (is_lcn_cf(a, b, c, cf)) out.push_back(c);
+  return out;
+}
+
+std::vector<Contact_formation> mcn_cfs(const Polyhedron& a, const Polyhedron& b, const Contact_formation& cf,
+                                       const std::vector<Element_pair>& candidates, std::size_t max_added,
+                                       std::size_t limit) {
+  for (const auto& c : candidates) {
+    a.check(c.a);
+    b.check(c.b);
+  }
+  auto is_candidate = [&](const Principal_contact& pc) {
+    return std::any_of(candidates.begin(), candidates.end(),
+                       [&](const Element_pair& p) { return same_pair(p, pc.a_ref(), pc.b_ref()); });
+  };
+  // Per PC of cf: option 0 keep, 1 + j replace by its j-th candidate MCN PC.
+  const std::size_t n = cf.size();
+  std::vector<std::vector<Principal_contact>> upgraded;
+  Integer count = 1;  // exact, cannot overflow
+  for (const auto& pc : cf.pcs()) {
+    std::vector<Principal_contact> u;
+    for (const auto& q : mcn_pcs(a, b, pc))
+      if (is_candidate(q)) u.push_back(q);
+    count *= static_cast<unsigned long>(1 + u.size());
+    upgraded.push_back(std::move(u));
+  }
+  // PCs that may be added: every valid type of every candidate pair, not already in cf.
+  std::vector<Principal_contact> addable;
+  for (const auto& c : candidates) add_pcs_of_pair(a, b, c.a, c.b, addable);
+  canonicalize(addable);
+  addable.erase(std::remove_if(addable.begin(), addable.end(), [&](const Principal_contact& p) { return cf.contains(p); }),
+                addable.end());
+  // Number of subsets of `addable` of size ≤ max_added.
+  Integer subsets = 0, binom = 1;
+  const std::size_t n_add = addable.size();
+  for (std::size_t k = 0; k <= std::min(max_added, n_add); ++k) {
+    if (k > 0) binom = binom * static_cast<unsigned long>(n_add - k + 1) / static_cast<unsigned long>(k);  // C(N, k)
+    subsets += binom;
+  }
+  count *= subsets;
+  if (count > Integer(std::to_string(limit)))
+    throw Precondition_error("mcn_cfs: '" + to_string(cf) + "' has more than " + std::to_string(limit) +
+                             " upgrade/add choices with the given candidates");
+
+  std::set<Contact_formation> found;
+  std::vector<std::size_t> choice(n, 0);
+  std::vector<std::size_t> added;  // increasing indices into `addable`
+  std::function<void(std::size_t)> visit_additions = [&](std::size_t from) {
+    std::vector<Principal_contact> pcs;
+    for (std::size_t k = 0; k < n; ++k) pcs.push_back(choice[k] == 0 ? cf.pcs()[k] : upgraded[k][choice[k] - 1]);
+    for (std::size_t i : added) pcs.push_back(addable[i]);
+    Contact_formation r(std::move(pcs));
+    if (r != cf) found.insert(std::move(r));
+    if (added.size() == max_added) return;
+    for (std::size_t i = from; i < addable.size(); ++i) {
+      added.push_back(i);
+      visit_additions(i + 1);
+      added.pop_back();
+    }
+  };
+  for (;;) {
+    visit_additions(0);
+    std::size_t i = 0;
+    while (i < n && ++choice[i] == 1 + upgraded[i].size()) choice[i++] = 0;
+    if (i == n) break;
+  }
+  std::vector<Contact_formation> out;
+  for (const auto& r : found)
+    if (is_lcn_cf(a, b, cf, r)) out.push_back(r);
+  return out;
+}
+
+}  // namespace cstate

@@ -1,0 +1,21 @@
+#include "cstate/kernel/vec3.hpp"
+
+namespace cstate {
+
+Vec3 primitive_direction(const Vec3& v) {
+  if (v.is_zero()) return v;
+  // Common denominator, then divide by the gcd of the numerators.
+  Integer l = 1;
+  for (int i = 0; i < 3; ++i) mpz_lcm(l.get_mpz_t(), l.get_mpz_t(), v[i].get_den_mpz_t());
+  Integer c[3];
+  Integer g = 0;
+  for (int i = 0; i < 3; ++i) {
+    c[i] = v[i].get_num() * (l / v[i].get_den());
+    mpz_gcd(g.get_mpz_t(), g.get_mpz_t(), c[i].get_mpz_t());
+  }
+  return {Rational(c[0] / g), Rational(c[1] / g), Rational(c[2] / g)};
+}
+
+std::string to_string(const Vec3& v) { return to_string(v.x) + "," + to_string(v.y) + "," + to_string(v.z); }
+
+}  // namespace cstate

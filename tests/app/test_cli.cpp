@@ -1,0 +1,108 @@
+// The command-line contract: --help everywhere, JSON keys, one-line errors on stderr with
+// exit status 1 (bad input) or 2 (bad usage), nothing on stdout when failing.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <sys/wait.h>
+#include <unistd.h>
+
+namespace {
+
+struct Result {
+  int status;
+  std::string out, err;
+};
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::string models() { return std::string(CSTATE_SOURCE_DIR) + "/datasets/models/"; }
+
+Result run(const std::string& args) {
+  const std::string base = std::string(::testing::TempDir()) + "cli_" + std::to_string(::getpid());
+  const std::string cmd = std::string(CSTATE_EXE) + " " + args + " >" + base + ".out 2>" + base + ".err";
+  int raw = std::system(cmd.c_str());
+  Result r{WIFEXITED(raw) ? WEXITSTATUS(raw) : 128 + WTERMSIG(raw), slurp(base + ".out"), slurp(base + ".err")};
+  std::remove((base + ".out").c_str());
+  std::remove((base + ".err").c_str());
+  return r;
+}
+
+void expect_one_line_error(const Result& r, int status, const std::string& needle) {
+  EXPECT_EQ(r.status, status) << r.err;
+  EXPECT_TRUE(r.out.empty()) << "stdout must stay empty on error: " << r.out;
+  ASSERT_FALSE(r.err.empty());
+  EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << "one line expected: " << r.err;
+  EXPECT_NE(r.err.find(needle), std::string::npos) << r.err;
+}
+
+}  // namespace
+
+TEST(Cli, HelpOnEverySubcommand) {
+  for (const char* sub : {"", "inspect ", "penetrates "}) {
+    Result r = run(std::string(sub) + "--help");
+    EXPECT_EQ(r.status, 0) << sub;
+    EXPECT_NE(r.out.find("Usage"), std::string::npos) << r.out;
+  }
+}
+
+TEST(Cli, InspectJsonKeys) {
+  // The L-block (datasets/README.md): 12 vertices, 18 edges, 8 faces, 1 concave edge.
+  Result r = run("inspect " + models() + "l_block.off --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["vertices"], 12);
+  EXPECT_EQ(j["edges"], 18);
+  EXPECT_EQ(j["faces"], 8);
+  EXPECT_EQ(j["convex_edges"], 17);
+  EXPECT_EQ(j["concave_edges"], 1);
+  EXPECT_GE(j["convex_pieces"].get<int>(), 2);  // non-convex: at least two pieces
+  EXPECT_EQ(j["volume"], "3");
+}
+
+TEST(Cli, InspectElementsListsIds) {
+  Result r = run("inspect " + models() + "cube.off --json --elements");
+  ASSERT_EQ(r.status, 0) << r.err;
+  auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["face_list"].size(), 6u);
+  EXPECT_EQ(j["edge_list"][0]["id"], "e0");
+  EXPECT_EQ(j["vertex_list"][0]["kind"], "convex");
+}
+
+TEST(Cli, PenetratesJson) {
+  // The cube is [0,1]^3 (datasets/README.md). Against itself: identity penetrates; shifted by
+  // exactly 1 along x the two cubes share the face x = 1: touching; by 1 + 1/10^9: separated.
+  const std::string c = models() + "cube.off";
+  auto rel = [&](const std::string& pose) {
+    Result r = run("penetrates " + c + " " + c + " --pose \"" + pose + "\" --json");
+    EXPECT_EQ(r.status, 0) << r.err;
+    return nlohmann::json::parse(r.out)["relation"].get<std::string>();
+  };
+  EXPECT_EQ(rel("q=1,0,0,0 t=0,0,0"), "penetrating");
+  EXPECT_EQ(rel("q=1,0,0,0 t=1,0,0"), "touching");
+  EXPECT_EQ(rel("q=1,0,0,0 t=1.000000001,0,0"), "separated");
+  EXPECT_EQ(rel("q=1,0,0,0 t=0.999999999,0,0"), "penetrating");
+}
+
+TEST(Cli, ErrorsAreOneLineWithStatus) {
+  const std::string c = models() + "cube.off";
+  expect_one_line_error(run("inspect /nonexistent/model.off"), 1, "cannot open '/nonexistent/model.off'");
+  expect_one_line_error(run("inspect " + std::string(CSTATE_SOURCE_DIR) + "/tests/kernel/malformed/open.off"), 1,
+                        "the mesh is not closed");
+  expect_one_line_error(run("penetrates " + c + " " + c + " --pose \"q=0,0,0,0 t=0,0,0\""), 1, "not a rotation");
+  expect_one_line_error(run("penetrates " + c + " " + c + " --pose \"q=1,0,0 t=0,0,0\""), 1, "needs 4");
+  expect_one_line_error(run("penetrates " + c + " " + c), 2, "--pose");
+  expect_one_line_error(run("inspect"), 2, "MODEL");
+  expect_one_line_error(run("frobnicate"), 2, "frobnicate");
+  expect_one_line_error(run(""), 2, "subcommand");
+}

@@ -1,0 +1,6 @@
+# Google Benchmark targets (only with -DCSTATE_BUILD_BENCHMARKS=ON; not part of ctest).
+find_package(benchmark REQUIRED)
+
+add_executable(cstate_bench_kernel bench_kernel.cpp)
+target_link_libraries(cstate_bench_kernel PRIVATE cstate::kernel benchmark::benchmark cstate_warnings)
+target_compile_definitions(cstate_bench_kernel PRIVATE CSTATE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

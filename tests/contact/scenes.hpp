@@ -1,0 +1,68 @@
+// Exact contact scenes for the contact tests. Element ids of the extrude()-built models
+// (tests/kernel/test_models.hpp), for a profile of n points p_0..p_{n-1} (CCW):
+//   v_i = (p_i, z0), v_{n+i} = (p_i, z1); f0 bottom cap, f1 top cap, f_{2+i} the wall from
+//   p_i to p_{i+1}; edges sorted by (lower, higher) vertex id.
+// For a box (extrude of (x0,y0),(x1,y0),(x1,y1),(x0,y1)):
+//   f0 z=z0 (−z), f1 z=z1 (+z), f2 y=y0 (−y), f3 x=x1 (+x), f4 y=y1 (+y), f5 x=x0 (−x);
+//   e0 v0-v1, e1 v0-v3, e2 v0-v4, e3 v1-v2, e4 v1-v5, e5 v2-v3, e6 v2-v6, e7 v3-v7,
+//   e8 v4-v5, e9 v4-v7, e10 v5-v6, e11 v6-v7.
+#pragma once
+
+#include "../kernel/test_models.hpp"
+
+namespace cstate::test {
+
+/// The cube [−2,2]³ with the open octant (0,2]³ removed: a concave corner at the origin.
+/// Faces: f0 z=−2, f1 x=−2, f2 y=−2, f3 z=2 (L), f4 x=2 (L), f5 y=2 (L), and the notch
+/// faces f6 z=0 (+z), f7 x=0 (+x), f8 y=0 (+y). v7 = (0,0,0) is concave (three concave
+/// edges). 14 vertices, 21 edges.
+inline Mesh corner_notch() {
+  Mesh m;
+  m.points = {{-2, -2, -2}, {2, -2, -2}, {2, 2, -2}, {-2, 2, -2}, {-2, -2, 2}, {2, -2, 2}, {-2, 2, 2},
+              {0, 0, 0},    {2, 0, 0},   {0, 2, 0},   {0, 0, 2},   {2, 2, 0},   {2, 0, 2},   {0, 2, 2}};
+  m.faces = {{0, 3, 2, 1},         {0, 4, 6, 3},       {0, 1, 5, 4}, {4, 5, 12, 10, 13, 6},
+             {1, 2, 11, 8, 12, 5}, {3, 6, 13, 9, 11, 2}, {7, 8, 11, 9}, {7, 9, 13, 10},
+             {7, 10, 12, 8}};
+  return m;
+}
+
+/// A block [−6,6] × [−2,2] × [0,4] with a V-groove along z whose floor edge is the line
+/// x = y = 0: profile (−6,−2),(6,−2),(6,2),(2s,2),(0,0),(−2s,2),(−6,2) for half-width
+/// factor s (s = 2: sides of slope 1/2, a 127° groove; s = 1: slope 1, a 90° groove).
+/// f5 is the groove side from (2s,2) to (0,0), f6 the side from (0,0) to (−2s,2); the
+/// groove edge is v4-v11 (concave).
+inline Mesh v_groove(int s) {
+  return extrude({{-6, -2}, {6, -2}, {6, 2}, {2 * s, 2}, {0, 0}, {-2 * s, 2}, {-6, 2}}, 0, 4);
+}
+
+/// A square prism with the diamond profile (0,0),(1,1),(0,2),(−1,1) over z in [z0, z1]:
+/// its lowest edge v0-v4 (e2) runs along z through x = y = 0, with faces of slope ±1.
+inline Mesh diamond_prism(Rational z0, Rational z1) { return extrude({{0, 0}, {1, 1}, {0, 2}, {-1, 1}}, z0, z1); }
+
+/// A U-shaped block: profile (0,0),(3,0),(3,2),(2,2),(2,1),(1,1),(1,2),(0,2) over z in
+/// [0,3]: a slot 1 wide (x in [1,2]) and 1 deep (y in [1,2]). Slot walls: f5 x=2 (−x),
+/// f6 floor y=1 (+y), f7 x=1 (+x).
+inline Mesh u_slot() { return extrude({{0, 0}, {3, 0}, {3, 2}, {2, 2}, {2, 1}, {1, 1}, {1, 2}, {0, 2}}, 0, 3); }
+
+/// A tetrahedron with vertices v0..v3 = the given points (any orientation; faces are
+/// oriented outward by the sign of the volume).
+inline Mesh tetrahedron(const Vec3& p0, const Vec3& p1, const Vec3& p2, const Vec3& p3) {
+  Mesh m;
+  m.points = {p0, p1, p2, p3};
+  if (sgn(det(p1 - p0, p2 - p0, p3 - p0)) > 0)
+    m.faces = {{0, 2, 1}, {0, 1, 3}, {1, 2, 3}, {0, 3, 2}};
+  else
+    m.faces = {{0, 1, 2}, {0, 3, 1}, {1, 3, 2}, {0, 2, 3}};
+  return m;
+}
+
+/// A square pyramid with apex v0 = (0,0,0) and base (±1, 4, ±1): a sharp convex vertex
+/// pointing along −y.
+inline Mesh spike() {
+  Mesh m;
+  m.points = {{0, 0, 0}, {-1, 4, -1}, {1, 4, -1}, {1, 4, 1}, {-1, 4, 1}};
+  m.faces = {{0, 1, 2}, {0, 2, 3}, {0, 3, 4}, {0, 4, 1}, {1, 4, 3, 2}};
+  return m;
+}
+
+}  // namespace cstate::test

@@ -1,0 +1,233 @@
+// Exact contact detection on hand-built scenes. Element ids are listed in scenes.hpp; each
+// expected CF is derived in the comment above its check.
+#include "cstate/contact/detect.hpp"
+#include "cstate/contact/validity.hpp"
+#include "cstate/kernel/error.hpp"
+#include "scenes.hpp"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+using namespace cstate;
+namespace T = cstate::test;
+
+namespace {
+
+Rational frac(long n, long d) { return Rational(n) / d; }
+
+struct Scene {
+  const char* name;
+  T::Mesh a, b;
+  Pose pose;
+  const char* cf;  // expected CF text, or "separated" / "penetrating"
+};
+
+Detect_result run(const T::Mesh& a, const T::Mesh& b, const Pose& pose) {
+  Contact_body A(T::make(a, "A")), B(T::make(b, "B"));
+  return detect(A, B, pose);
+}
+
+std::string describe(const Detect_result& r) {
+  if (r.status != Detect_status::contact) return to_string(r.status);
+  return to_string(r.cf);
+}
+
+Pose rot(int w, int x, int y, int z, Vec3 t = Vec3()) { return Pose(Quaternion(w, x, y, z), std::move(t)); }
+
+const T::Mesh unit = T::box(0, 0, 0, 1, 1, 1);
+const T::Mesh table = T::box(-10, -10, -1, 10, 10, 0);
+const T::Mesh diamond_xy = T::extrude({{1, 0}, {0, 1}, {-1, 0}, {0, -1}}, -5, 5);
+
+std::vector<Scene> scenes() {
+  return {
+      // Block on a table: A's bottom f0 (z = 0, −z) lies on the table top f1 (z = 0, +z);
+      // its edges and vertices also touch f1 but are boundary elements of f0: dominated.
+      {"block on table", unit, table, Pose(), "f-f(f0,f1)"},
+      // Tilted on an edge: q = (2,1,0,0) turns about +x by θ with cos θ = 3/5, sin θ = 4/5.
+      // e0 = v0-v1 lies on the x-axis (fixed); v3 (0,1,0) → (0,3/5,4/5), v4 (0,0,1) →
+      // (0,−4/5,3/5): every other vertex is above z = 0. Only e0 touches the table top.
+      {"block tilted on an edge", unit, table, rot(2, 1, 0, 0), "e-f(e0,f1)"},
+      // On a vertex: q = (6,3,2,−1) (|q|² = 50) maps v1 (1,0,0) to (4/5, 0, −3/5), the unique
+      // lowest vertex (next lowest v5 at z = −3/25); t = (0,0,3/5) puts it at (4/5,0,0).
+      {"block on a vertex", unit, table, rot(6, 3, 2, -1, Vec3(0, 0, frac(3, 5))), "v-f(v1,f1)"},
+      // In a corner: the unit cube at the origin of the notched cube: bottom f0 on the notch
+      // floor f6 (z = 0), wall f2 (y = 0) on f8, wall f5 (x = 0) on f7.
+      {"block in a corner", unit, T::corner_notch(), Pose(), "f-f(f0,f6) + f-f(f2,f8) + f-f(f5,f7)"},
+      // Edge in a 127° V-groove: the diamond's lowest edge e2 (x = y = 0, z in [1,3]) lies along
+      // the concave groove edge v4-v11; its faces (slope 1) stay above the groove sides (slope
+      // 1/2). The e-e-touch pair has a concave edge of B: by the concave rule it is the two
+      // e-f PCs with the groove faces f5 and f6.
+      {"edge in a V-groove", T::diamond_prism(1, 3), T::v_groove(2), Pose(), "e-f(e2,f5) + e-f(e2,f6)"},
+      // Flush in a 90° groove: the diamond's lower faces f2 (normal (1,−1,0)) and f5 (normal
+      // (−1,−1,0)) lie on the groove sides f5 (normal (−1,1,0)) and f6 (normal (1,1,0)); the
+      // edge-in-groove pair is dominated by these f-f contacts (principal rule first).
+      {"flush in a 90-degree groove", T::diamond_prism(1, 3), T::v_groove(1), Pose(), "f-f(f2,f5) + f-f(f5,f6)"},
+      // Peg in a hole: the peg [1,2]² × [0,3] in the plate's hole [1,2]² × [0,1]; its walls
+      // y=1 (f2), x=2 (f3), y=2 (f4), x=1 (f5) lie on the hole walls f3 (y=1), f5 (x=2),
+      // f7 (y=2), f9 (x=1) (inner wall k is face 3 + 2k).
+      {"peg in a hole", T::box(1, 1, 0, 2, 2, 3), T::plate_with_hole(), Pose(),
+       "f-f(f2,f3) + f-f(f3,f5) + f-f(f4,f7) + f-f(f5,f9)"},
+      // Lid over the hole: a box [1,2]² × [1,2] whose bottom covers the hole opening exactly;
+      // its open bottom face does not meet the plate's top face (the hole), but its bottom
+      // edges lie along the four hole rim edges e20 (12-13), e21 (12-15), e22 (13-14), e23 (14-15).
+      {"lid over the hole", T::box(1, 1, 1, 2, 2, 2), T::plate_with_hole(), Pose(),
+       "e-e-touch(e0,e20) + e-e-touch(e1,e21) + e-e-touch(e3,e22) + e-e-touch(e5,e23)"},
+      // Tight fit in a slot: [1,2] × [1,3] × [1,2] in the slot x in [1,2] above the floor y = 1.
+      {"tight fit in a slot", T::box(1, 1, 1, 2, 3, 2), T::u_slot(), Pose(), "f-f(f2,f6) + f-f(f3,f5) + f-f(f5,f7)"},
+      // 1/10^9 too wide: penetrates the wall x = 1.
+      {"too wide for the slot", T::box(1 - frac(1, 1000000000), 1, 1, 2, 3, 2), T::u_slot(), Pose(), "penetrating"},
+      // Coincident vertices: the unit cube moved by (1,1,1) meets the other only at (1,1,1):
+      // A's v0 = B's v6.
+      {"vertex on vertex", unit, unit, Pose::translation_by(Vec3(1, 1, 1)), "v-v(v0,v6)"},
+      // The same turned about the diagonal (1,1,1) through A's v0 (q = (2,1,1,1)): A's corner
+      // cone keeps its angle with (1,1,1), so it stays in x + y + z > 3 away from the apex.
+      {"vertex on vertex, turned", unit, unit, rot(2, 1, 1, 1, Vec3(1, 1, 1)), "v-v(v0,v6)"},
+      // Collinear edges: moved by (1,1,0), A's edge e2 (v0-v4) runs along B's edge e6 (v2-v6)
+      // at x = y = 1; the faces x = 1 (and y = 1) meet only along that line (zero area).
+      {"edge along edge", unit, unit, Pose::translation_by(Vec3(1, 1, 0)), "e-e-touch(e2,e6)"},
+      // Turned about z by θ (cos 3/5, sin 4/5, q = (2,0,0,1)): A's wedge spans 53°..143°
+      // around the common line, B's 180°..270°: still only the edges touch.
+      {"edge along edge, turned", unit, unit, rot(2, 0, 0, 1, Vec3(1, 1, 0)), "e-e-touch(e2,e6)"},
+      // Vertex on an edge: q = (1,1,−1,0) puts every other vertex of A in z − y > 0 (from v0),
+      // and t = (1,0,1) puts v0 at the middle of B's top-front edge e8 (v4 (0,0,1) - v5 (2,0,1)),
+      // where B lies in z − y ≤ 1: a separating plane touching B along e8.
+      {"vertex on an edge", unit, T::box(0, 0, 0, 2, 2, 1), rot(1, 1, -1, 0, Vec3(1, 0, 1)), "v-e(v0,e8)"},
+      // Crossing edges: diamond prisms (profile (1,0),(0,1),(−1,0),(0,−1)); B's top ridge e4
+      // (v1-v5, x = 0, y = 1, along z); A turned by q = (1,0,1,0) ((x,y,z) → (z,y,−x)) and
+      // moved by (0,2,0): its bottom ridge e7 (v3-v7) runs along x at y = 1, z = 0.
+      {"crossing edges", diamond_xy, diamond_xy, rot(1, 0, 1, 0, Vec3(0, 2, 0)), "e-e-cross(e7,e4)"},
+      // Concave rule, convex vertex on a concave edge: the spike's apex v0 at (0,0,2) on the
+      // groove edge; its cone (±1,4,±1) stays above the sides y = |x|/2: v-f with f5 and f6.
+      {"vertex in a V-groove", T::spike(), T::v_groove(2), Pose::translation_by(Vec3(0, 0, 2)),
+       "v-f(v0,f5) + v-f(v0,f6)"},
+      // Concave rule, convex vertex at a concave vertex: a tetrahedron with apex v0 at the
+      // notch corner v7 = (0,0,0) and the other vertices inside the open octant: v-f with the
+      // three faces of v7 (f6, f7, f8).
+      {"vertex in a concave corner", T::tetrahedron(Vec3(0, 0, 0), Vec3(1, 1, 4), Vec3(4, 1, 1), Vec3(1, 4, 1)),
+       T::corner_notch(), Pose(), "v-f(v0,f6) + v-f(v0,f7) + v-f(v0,f8)"},
+      // Concave rule, nothing qualifies: the tetrahedron's edge e0 = (0,0,2)-(2,2,0) passes
+      // through the L-block's saddle vertex v9 = (1,1,1) and no face plane at v9 contains it
+      // (it leaves through the notch on one side and above the top on the other): kept as e-v.
+      {"edge through a saddle vertex",
+       T::tetrahedron(Vec3(0, 0, 2), Vec3(2, 2, 0), Vec3(2, 2, 2), Vec3(2, 3, 3)), T::l_block(), Pose(), "e-v(e0,v9)"},
+      // Separated by 1/10^9 above the table.
+      {"just above the table", unit, table, Pose::translation_by(Vec3(0, 0, frac(1, 1000000000))), "separated"},
+  };
+}
+
+Pose random_motion(std::mt19937_64& rng) {
+  std::uniform_int_distribution<int> d(-9, 9), n(-40, 40), den(1, 7);
+  for (;;) {
+    int w = d(rng), x = d(rng), y = d(rng), z = d(rng);
+    if (w || x || y || z)
+      return Pose(Quaternion(w, x, y, z), Vec3(frac(n(rng), den(rng)), frac(n(rng), den(rng)), frac(n(rng), den(rng))));
+  }
+}
+
+T::Mesh moved(const T::Mesh& m, const Pose& g) {
+  T::Mesh out = m;
+  for (auto& p : out.points) p = g.apply(p);
+  return out;
+}
+
+}  // namespace
+
+TEST(Detect, HandDerivedScenes) {
+  for (const auto& s : scenes()) {
+    EXPECT_EQ(describe(run(s.a, s.b, s.pose)), s.cf) << s.name;
+  }
+}
+
+TEST(Detect, EveryPcTypeInTwoScenes) {
+  // Tally the PC types the scenes produce (plus the mirrored scenes): each of the ten
+  // types must appear in at least two scenes.
+  std::map<Pc_type, std::set<std::string>> seen;
+  for (const auto& s : scenes()) {
+    auto r = run(s.a, s.b, s.pose);
+    auto m = run(s.b, s.a, s.pose.inverse());
+    for (const auto& pc : r.cf.pcs()) seen[pc.type].insert(s.name);
+    for (const auto& pc : m.cf.pcs()) seen[pc.type].insert(std::string(s.name) + " (mirrored)");
+  }
+  for (Pc_type t : all_pc_types) EXPECT_GE(seen[t].size(), 2u) << to_string(t);
+}
+
+TEST(Detect, SwappingRolesMirrorsTheCf) {
+  // detect(B, A, pose⁻¹) must be the mirror of detect(A, B, pose): every PC's type mirrored
+  // (f-e ↔ e-f, v-f ↔ f-v, v-e ↔ e-v) and its elements swapped.
+  for (const auto& s : scenes()) {
+    auto r = run(s.a, s.b, s.pose);
+    auto m = run(s.b, s.a, s.pose.inverse());
+    EXPECT_EQ(r.status, m.status) << s.name;
+    EXPECT_EQ(mirrored(r.cf), m.cf) << s.name << ": " << to_string(r.cf) << " vs " << to_string(m.cf);
+  }
+}
+
+TEST(Detect, InvariantUnderRandomRigidMotionsOfTheScene) {
+  // Moving the whole scene by g (B's points mapped by g, A's pose composed with g) changes
+  // no incidence: the CF is the same. 30 motions per scene, over 500 in all.
+  std::mt19937_64 rng(20261213);
+  std::size_t checked = 0;
+  for (const auto& s : scenes()) {
+    Contact_body A(T::make(s.a, "A"));
+    const std::string expected = describe(detect(A, Contact_body(T::make(s.b, "B")), s.pose));
+    for (int k = 0; k < 30; ++k) {
+      const Pose g = random_motion(rng);
+      Contact_body B(T::make(moved(s.b, g), "gB"));
+      EXPECT_EQ(describe(detect(A, B, g.compose(s.pose))), expected) << s.name << " under " << to_string(g);
+      ++checked;
+    }
+  }
+  EXPECT_GE(checked, 500u);
+}
+
+TEST(Detect, StatsCountTheFilter) {
+  // An axis-aligned scene with integer coordinates: the interval filter decides every
+  // incidence (all coordinates are exact doubles), so no exact test runs.
+  Contact_body A(T::make(unit)), B(T::make(table));
+  Detect_stats st;
+  detect(A, B, Pose(), &st);
+  EXPECT_EQ(st.calls, 1u);
+  EXPECT_GT(st.candidate_pairs, 0u);
+  EXPECT_GT(st.touching_pairs, 0u);
+  EXPECT_EQ(st.exact_tests, 0u);
+  // A turned scene has rational coordinates the filter cannot settle at the contact.
+  Detect_stats st2;
+  detect(A, B, rot(6, 3, 2, -1, Vec3(0, 0, frac(3, 5))), &st2);
+  EXPECT_GT(st2.exact_tests, 0u);
+}
+
+TEST(Validity, SatisfiesAndIsValid) {
+  Contact_body A(T::make(unit, "A")), B(T::make(table, "B"));
+  const Pose on_edge = rot(2, 1, 0, 0);
+  EXPECT_TRUE(satisfies(A, B, parse_contact_formation("e-f(e0,f1)"), on_edge));
+  EXPECT_FALSE(satisfies(A, B, parse_contact_formation("f-f(f0,f1)"), on_edge));
+  // e0 on the table: valid. f0 on the table is not (turned away); v0 on the table is valid
+  // in the closed sense (v0 is an end of e0) though not principal.
+  EXPECT_TRUE(is_valid(A, B, parse_principal_contact("e-f(e0,f1)"), on_edge));
+  EXPECT_FALSE(is_valid(A, B, parse_principal_contact("f-f(f0,f1)"), on_edge));
+  EXPECT_TRUE(is_valid(A, B, parse_principal_contact("v-f(v0,f1)"), on_edge));
+  EXPECT_FALSE(is_valid(A, B, parse_principal_contact("v-f(v3,f1)"), on_edge));
+  // Lifted by 1/10^9: nothing holds.
+  const Pose lifted = rot(2, 1, 0, 0, Vec3(0, 0, frac(1, 1000000000)));
+  EXPECT_FALSE(is_valid(A, B, parse_principal_contact("e-f(e0,f1)"), lifted));
+  EXPECT_FALSE(satisfies(A, B, parse_contact_formation("e-f(e0,f1)"), lifted));
+  // Penetrating: no CF holds.
+  EXPECT_FALSE(satisfies(A, B, parse_contact_formation("f-f(f0,f1)"), Pose::translation_by(Vec3(0, 0, frac(-1, 2)))));
+}
+
+TEST(Validity, BadInputNamesTheProblem) {
+  Contact_body A(T::make(unit, "box.off")), B(T::make(table, "table.off"));
+  try {
+    satisfies(A, B, parse_contact_formation("e-f(e99,f1)"), Pose());
+    FAIL();
+  } catch (const Input_error& e) {
+    EXPECT_STREQ(e.what(), "model 'box.off' has no element e99 (it has 12 edges)");
+  }
+  try {
+    is_valid(A, B, parse_principal_contact("v-f(v0,f6)"), Pose());
+    FAIL();
+  } catch (const Input_error& e) {
+    EXPECT_STREQ(e.what(), "model 'table.off' has no element f6 (it has 6 faces)");
+  }
+}

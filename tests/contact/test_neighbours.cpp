@@ -1,0 +1,348 @@
+// Tests of contact/neighbours.hpp against the paper's topological definitions (Xiao & Ji
+// §2.2): LCN PCs (one contacting element replaced by one of its boundary elements), LCN CFs,
+// MCN PCs and CFs.
+//
+// Element ids of test::box(...) (an extrude of the square (x0,y0),(x1,y0),(x1,y1),(x0,y1)),
+// from the id rules of polyhedron.hpp:
+//   v0..v3 the bottom corners (x0,y0),(x1,y0),(x1,y1),(x0,y1) at z0, v4..v7 the same at z1;
+//   f0 bottom (normal −z), f1 top (+z), f2 y = y0, f3 x = x1, f4 y = y1, f5 x = x0;
+//   edges sorted by (lower, higher) vertex id: e0 (0,1), e1 (0,3), e2 (0,4), e3 (1,2),
+//   e4 (1,5), e5 (2,3), e6 (2,6), e7 (3,7), e8 (4,5), e9 (4,7), e10 (5,6), e11 (6,7).
+// So f0 has edges {e0,e1,e3,e5} and vertices {v0..v3}; f1 has edges {e8,e9,e10,e11} and
+// vertices {v4..v7}. Every element of a box is convex.
+#include "cstate/contact/neighbours.hpp"
+#include "cstate/kernel/error.hpp"
+#include "constraint_scenes.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <set>
+
+namespace cstate {
+namespace {
+
+using test::box;
+using test::ct::edge_between;
+using test::ct::face_with;
+using test::make;
+using test::ct::vertex_at;
+
+using Pcs = std::vector<Principal_contact>;
+
+Principal_contact pc(Pc_type t, int a, int b) { return {t, a, b}; }
+Pcs sorted(Pcs v) {
+  std::sort(v.begin(), v.end());
+  return v;
+}
+Contact_formation cf_of(Pcs v) { return Contact_formation(std::move(v)); }
+
+struct Boxes : ::testing::Test {
+  Polyhedron a = make(box(0, 0, 0, 1, 1, 1), "A");
+  Polyhedron b = make(box(-2, -2, -1, 3, 3, 0), "B");
+};
+
+TEST_F(Boxes, IdConventionsUsedBelow) {
+  ASSERT_EQ(a.faces().size(), 6u);
+  ASSERT_EQ(a.edges().size(), 12u);
+  EXPECT_EQ(a.face(0).normal, Vec3(0, 0, -1));
+  EXPECT_EQ(b.face(1).normal, Vec3(0, 0, 1));
+  EXPECT_EQ(a.face(0).edges, (std::vector<int>{0, 1, 3, 5}));
+  EXPECT_EQ(a.face(0).vertices, (std::vector<int>{0, 1, 2, 3}));
+  EXPECT_EQ(b.face(1).edges, (std::vector<int>{8, 9, 10, 11}));
+  EXPECT_EQ(b.face(1).vertices, (std::vector<int>{4, 5, 6, 7}));
+  EXPECT_EQ(a.edge(0).vertices, (std::array<int, 2>{0, 1}));
+  EXPECT_EQ(a.edge(1).vertices, (std::array<int, 2>{0, 3}));
+}
+
+// f-f(f0, f1): A's face → its 4 edges (e-f) or its 4 vertices (v-f); B's face → its 4 edges
+// (f-e) or 4 vertices (f-v): 16.
+TEST_F(Boxes, LcnPcsOfFaceFace) {
+  Pcs expected;
+  for (int e : {0, 1, 3, 5}) expected.push_back(pc(Pc_type::e_f, e, 1));
+  for (int v : {0, 1, 2, 3}) expected.push_back(pc(Pc_type::v_f, v, 1));
+  for (int e : {8, 9, 10, 11}) expected.push_back(pc(Pc_type::f_e, 0, e));
+  for (int v : {4, 5, 6, 7}) expected.push_back(pc(Pc_type::f_v, 0, v));
+  const Pcs got = lcn_pcs(a, b, pc(Pc_type::f_f, 0, 1));
+  EXPECT_EQ(got.size(), 16u);
+  EXPECT_EQ(got, sorted(expected));
+}
+
+// e-f(e0, f1): e0's two vertices → v-f ×2; f1's 4 edges → e-e-cross ×4 and, all edges
+// convex, e-e-touch ×4; f1's 4 vertices (convex, e0 convex) → e-v ×4: 14.
+TEST_F(Boxes, LcnPcsOfEdgeFace) {
+  Pcs expected{pc(Pc_type::v_f, 0, 1), pc(Pc_type::v_f, 1, 1)};
+  for (int e : {8, 9, 10, 11}) {
+    expected.push_back(pc(Pc_type::e_e_cross, 0, e));
+    expected.push_back(pc(Pc_type::e_e_touch, 0, e));
+  }
+  for (int v : {4, 5, 6, 7}) expected.push_back(pc(Pc_type::e_v, 0, v));
+  const Pcs got = lcn_pcs(a, b, pc(Pc_type::e_f, 0, 1));
+  EXPECT_EQ(got.size(), 14u);
+  EXPECT_EQ(got, sorted(expected));
+}
+
+// Down the chain: v-f(v0,f1) → v-e ×4 + v-v ×4 = 8; e-e-cross(e0,e8) → v-e(v0|v1, e8) and
+// e-v(e0, v4|v5) = 4 (e-e-touch the same 4); v-e(v0,e8) → v-v(v0, v4|v5) = 2; v-v: none.
+TEST_F(Boxes, LcnPcsDownTheChain) {
+  EXPECT_EQ(lcn_pcs(a, b, pc(Pc_type::v_f, 0, 1)).size(), 8u);
+  const Pcs ee{pc(Pc_type::e_v, 0, 4), pc(Pc_type::e_v, 0, 5), pc(Pc_type::v_e, 0, 8), pc(Pc_type::v_e, 1, 8)};
+  EXPECT_EQ(lcn_pcs(a, b, pc(Pc_type::e_e_cross, 0, 8)), sorted(ee));
+  EXPECT_EQ(lcn_pcs(a, b, pc(Pc_type::e_e_touch, 0, 8)), sorted(ee));
+  EXPECT_EQ(lcn_pcs(a, b, pc(Pc_type::v_e, 0, 8)), (Pcs{pc(Pc_type::v_v, 0, 4), pc(Pc_type::v_v, 0, 5)}));
+  EXPECT_TRUE(lcn_pcs(a, b, pc(Pc_type::v_v, 0, 4)).empty());
+}
+
+// MCN PCs, hand-counted: v-f(v0,f1): v0 bounds 3 edges (e-f) and 3 faces (f-f), f1 bounds
+// nothing → 6. e-f(e0,f1): e0 bounds f0 and f2 → f-f ×2. v-v(v0,v4): A side 3 e-v + 3 f-v,
+// B side 3 v-e + 3 v-f → 12. f-f: none.
+TEST_F(Boxes, McnPcsHandCounts) {
+  const Pcs vf{pc(Pc_type::f_f, 0, 1), pc(Pc_type::f_f, 2, 1), pc(Pc_type::f_f, 5, 1),
+               pc(Pc_type::e_f, 0, 1), pc(Pc_type::e_f, 1, 1), pc(Pc_type::e_f, 2, 1)};
+  EXPECT_EQ(mcn_pcs(a, b, pc(Pc_type::v_f, 0, 1)), sorted(vf));
+  EXPECT_EQ(mcn_pcs(a, b, pc(Pc_type::e_f, 0, 1)), (Pcs{pc(Pc_type::f_f, 0, 1), pc(Pc_type::f_f, 2, 1)}));
+  EXPECT_EQ(mcn_pcs(a, b, pc(Pc_type::v_v, 0, 4)).size(), 12u);
+  EXPECT_TRUE(mcn_pcs(a, b, pc(Pc_type::f_f, 0, 1)).empty());
+}
+
+// B = the L prism (constraint_scenes.hpp); its floor y = 0 is bounded by the concave edge x = y = 0 along
+// z (between floor and wall) and three convex edges; the floor's two vertices on the concave
+// edge are saddles (one concave and two convex incident edges), the other two convex.
+// e-f(e0 of the box, floor): v-f ×2, e-e-cross ×4, e-e-touch ×3 (not with the concave edge),
+// e-v ×2 (only the convex vertices) = 11. v-f(v0, floor): v-e ×3 + v-v ×2 = 5.
+TEST(Neighbours, DegenerateLcnPcsNeedConvexElements) {
+  const Polyhedron a = make(box(0, 0, 0, 1, 1, 1), "A"), b = make(test::ct::l_prism(), "L");
+  const int floor = face_with(b, Vec3(0, 1, 0), 0);
+  const int concave = edge_between(b, Vec3(0, 0, -1), Vec3(0, 0, 2));
+  ASSERT_FALSE(b.edge(concave).convex);
+  ASSERT_EQ(b.face(floor).edges.size(), 4u);
+  const Pcs ef = lcn_pcs(a, b, pc(Pc_type::e_f, 0, floor));
+  EXPECT_EQ(ef.size(), 11u);
+  EXPECT_EQ(std::count_if(ef.begin(), ef.end(), [](auto& p) { return p.type == Pc_type::e_e_touch; }), 3);
+  EXPECT_EQ(std::count_if(ef.begin(), ef.end(), [](auto& p) { return p.type == Pc_type::e_v; }), 2);
+  EXPECT_EQ(std::find(ef.begin(), ef.end(), pc(Pc_type::e_e_touch, 0, concave)), ef.end());
+  EXPECT_NE(std::find(ef.begin(), ef.end(), pc(Pc_type::e_e_cross, 0, concave)), ef.end());
+  EXPECT_EQ(lcn_pcs(a, b, pc(Pc_type::v_f, 0, floor)).size(), 5u);
+  // The saddle vertex at (0,0,−1) is no partner of a degenerate PC.
+  const int saddle = vertex_at(b, Vec3(0, 0, -1));
+  EXPECT_EQ(b.vertex(saddle).kind, Vertex_kind::saddle);
+  // v-e(v0, concave edge) would relax to v-v with the edge's endpoints, both saddles: none.
+  EXPECT_TRUE(lcn_pcs(a, b, pc(Pc_type::v_e, 0, concave)).empty());
+}
+
+/// Every type-consistent PC between a and b (all element pairs; edge–edge both types).
+Pcs all_pcs(const Polyhedron& a, const Polyhedron& b) {
+  auto count = [](const Polyhedron& p, Element_kind k) {
+    return static_cast<int>(k == Element_kind::vertex ? p.vertices().size()
+                                                      : k == Element_kind::edge ? p.edges().size() : p.faces().size());
+  };
+  Pcs out;
+  for (Pc_type t : all_pc_types)
+    for (int i = 0; i < count(a, a_kind(t)); ++i)
+      for (int j = 0; j < count(b, b_kind(t)); ++j) out.push_back(pc(t, i, j));
+  return out;
+}
+
+// q ∈ mcn_pcs(p) ⇔ p ∈ lcn_pcs(q), over every PC between a box and the L prism (both orders);
+// and lcn_pcs commutes with mirroring.
+TEST(Neighbours, McnIsTheConverseOfLcnAndMirroringCommutes) {
+  const Polyhedron box_p = make(box(0, 0, 0, 1, 1, 1), "A"), l = make(test::ct::l_prism(), "L");
+  for (const auto& [a, b] : {std::pair<const Polyhedron*, const Polyhedron*>{&box_p, &l}, {&l, &box_p}}) {
+    std::set<std::pair<Principal_contact, Principal_contact>> lcn_rel, mcn_rel;  // (more, less) constrained
+    for (const auto& p : all_pcs(*a, *b)) {
+      for (const auto& q : lcn_pcs(*a, *b, p)) lcn_rel.insert({p, q});
+      for (const auto& q : mcn_pcs(*a, *b, p)) mcn_rel.insert({q, p});
+      Pcs mirrored_lcn;
+      for (const auto& q : lcn_pcs(*a, *b, p)) mirrored_lcn.push_back({mirrored(q.type), q.b, q.a});
+      EXPECT_EQ(lcn_pcs(*b, *a, {mirrored(p.type), p.b, p.a}), sorted(mirrored_lcn)) << to_string(p);
+    }
+    EXPECT_EQ(lcn_rel, mcn_rel);
+    EXPECT_GT(lcn_rel.size(), 1000u);
+  }
+}
+
+// The three f-f of the box in the corner block (constraint_scenes.hpp): A's faces x = 0, y = 0, z = 0
+// against B's inner faces x = 0, y = 0, z = 0. Every face has 4 edges and 4 vertices, so each
+// PC has 16 LCN PCs (LcnPcsOfFaceFace) and 18 choices: keep, drop, or one of the 16.
+// The 48 LCN PCs are pairwise different and differ from the f-f: an e-f or v-f carries its
+// PC's B face and an f-e or f-v its PC's A face, and these are distinct across the three PCs.
+// So different choices give different sets (each PC contributes at most one, from its own
+// pool) and no set has a PC of CF_i relaxed twice: every choice but the unchanged one and the
+// all-drop one is an LCN CF, 18³ − 2 = 5830: by size, 3 PCs: 17³ − 1 = 4912; 2 PCs:
+// 3·17² = 867; 1 PC: 3·17 = 51.
+TEST(Neighbours, LcnCfsOfThreeFaceFacesInACorner) {
+  const Polyhedron a = make(box(0, 0, 0, 1, 1, 1), "A"), b = make(test::ct::corner_block(), "corner");
+  Pcs pcs;
+  for (int k = 0; k < 3; ++k) {
+    Vec3 n;
+    n[k] = 1;
+    const int fa = face_with(a, -n, 0), fb = face_with(b, n, 0);
+    ASSERT_EQ(b.face(fb).edges.size(), 4u);
+    ASSERT_EQ(b.face(fb).vertices.size(), 4u);
+    pcs.push_back(pc(Pc_type::f_f, fa, fb));
+  }
+  const Contact_formation cf = cf_of(pcs);
+  const auto lcns = lcn_cfs(a, b, cf);
+  EXPECT_EQ(lcns.size(), 5830u);
+  std::size_t by_size[4] = {0, 0, 0, 0};
+  for (const auto& c : lcns) {
+    ++by_size[c.size()];
+    ASSERT_TRUE(is_lcn_cf(a, b, c, cf)) << to_string(c);
+  }
+  EXPECT_EQ(by_size[3], 4912u);
+  EXPECT_EQ(by_size[2], 867u);
+  EXPECT_EQ(by_size[1], 51u);
+  EXPECT_TRUE(std::is_sorted(lcns.begin(), lcns.end()));
+  EXPECT_EQ(std::adjacent_find(lcns.begin(), lcns.end()), lcns.end());
+  // The count is the product 18³ = 5832: a smaller limit is refused.
+  EXPECT_THROW(lcn_cfs(a, b, cf, 5831), Precondition_error);
+  EXPECT_EQ(lcn_cfs(a, b, cf, 5832).size(), 5830u);
+  // Mirrored symmetry: the LCN CFs of the mirrored CF are the mirrored LCN CFs.
+  std::vector<Contact_formation> mirrored_lcns;
+  for (const auto& c : lcns) mirrored_lcns.push_back(mirrored(c));
+  std::sort(mirrored_lcns.begin(), mirrored_lcns.end());
+  EXPECT_EQ(lcn_cfs(b, a, mirrored(cf)), mirrored_lcns);
+}
+
+// Two e-f of edges sharing a vertex (topologically; on a box both edges on one plane would
+// mean f-f, but the relation is pure topology): CF_i = {e-f(e0,f1), e-f(e1,f1)}, e0 = (v0,v1),
+// e1 = (v0,v3). Each PC has 14 LCN PCs (LcnPcsOfEdgeFace), 16 choices: 16² − 2 = 254 choice
+// pairs. The only LCN PC the two share is v-f(v0,f1); the pairs (v-f(v0), v-f(v0)),
+// (v-f(v0), drop), (drop, v-f(v0)) all give {v-f(v0,f1)}, and no other two pairs give the same
+// set: 254 − 2 = 252. {v-f(v0,f1)} is an LCN CF (assigned to one parent, the other dropped).
+TEST_F(Boxes, LcnCfsDeduplicateSharedRelaxations) {
+  const Contact_formation cf = cf_of({pc(Pc_type::e_f, 0, 1), pc(Pc_type::e_f, 1, 1)});
+  const auto lcns = lcn_cfs(a, b, cf);
+  EXPECT_EQ(lcns.size(), 252u);
+  const Contact_formation v0 = cf_of({pc(Pc_type::v_f, 0, 1)});
+  EXPECT_TRUE(std::binary_search(lcns.begin(), lcns.end(), v0));
+  EXPECT_TRUE(is_lcn_cf(a, b, v0, cf));
+  // v-f(v1) only relaxes e0, v-f(v0) either: assign v0 → e1 — an LCN CF.
+  EXPECT_TRUE(is_lcn_cf(a, b, cf_of({pc(Pc_type::v_f, 1, 1), pc(Pc_type::v_f, 0, 1)}), cf));
+  // v-f(v1) and e-e-cross(e0,e8) both relax only e0: not an LCN CF.
+  const Contact_formation twice = cf_of({pc(Pc_type::v_f, 1, 1), pc(Pc_type::e_e_cross, 0, 8)});
+  EXPECT_FALSE(is_lcn_cf(a, b, twice, cf));
+  EXPECT_FALSE(std::binary_search(lcns.begin(), lcns.end(), twice));
+  for (const auto& c : lcns) ASSERT_TRUE(is_lcn_cf(a, b, c, cf));
+}
+
+TEST_F(Boxes, IsLcnCfNegativeCases) {
+  const Principal_contact ff = pc(Pc_type::f_f, 0, 1);
+  const Contact_formation cf = cf_of({ff});
+  // Positive controls.
+  EXPECT_TRUE(is_lcn_cf(a, b, cf_of({pc(Pc_type::e_f, 0, 1)}), cf));
+  EXPECT_TRUE(is_lcn_cf(a, b, cf_of({pc(Pc_type::f_v, 0, 4)}), cf));
+  // More PCs than CF_i (both are LCN PCs of ff).
+  EXPECT_FALSE(is_lcn_cf(a, b, cf_of({pc(Pc_type::e_f, 0, 1), pc(Pc_type::v_f, 2, 1)}), cf));
+  // Equal, empty.
+  EXPECT_FALSE(is_lcn_cf(a, b, cf, cf));
+  EXPECT_FALSE(is_lcn_cf(a, b, Contact_formation(), cf));
+  // Unrelated: v4 is a top vertex of A, not a boundary element of f0.
+  EXPECT_FALSE(is_lcn_cf(a, b, cf_of({pc(Pc_type::v_f, 4, 1)}), cf));
+  // Two steps down (both elements changed) is not an LCN PC.
+  EXPECT_FALSE(is_lcn_cf(a, b, cf_of({pc(Pc_type::v_e, 0, 8)}), cf));
+  // More constrained is not less constrained.
+  EXPECT_FALSE(is_lcn_cf(a, b, cf, cf_of({pc(Pc_type::e_f, 0, 1)})));
+  // Two PCs both LCNs of the same PC of CF_i, with the other PC of CF_i unrelated to both.
+  const Contact_formation cf2 = cf_of({ff, pc(Pc_type::f_f, 1, 0)});
+  EXPECT_FALSE(is_lcn_cf(a, b, cf_of({pc(Pc_type::e_f, 0, 1), pc(Pc_type::v_f, 0, 1)}), cf2));
+  EXPECT_TRUE(is_lcn_cf(a, b, cf_of({pc(Pc_type::e_f, 0, 1), pc(Pc_type::f_v, 1, 0)}), cf2));
+  // A kept PC uses itself up: {ff, e-f(e0,f1)} from {ff, X}: e-f(e0,f1) relaxes only ff.
+  const Contact_formation cf3 = cf_of({ff, pc(Pc_type::v_v, 7, 7)});
+  EXPECT_FALSE(is_lcn_cf(a, b, cf_of({ff, pc(Pc_type::e_f, 0, 1)}), cf3));
+  // The literal definition also lets a PC of CF_j that belongs to CF_i serve as the LCN PC of
+  // another PC of CF_i: CF_i = {ff, e-f(e0,f1)}, CF_j = {e-f(e0,f1), e-e-cross(e0,e8)}:
+  // e-f(e0,f1) relaxes ff, e-e-cross(e0,e8) relaxes e-f(e0,f1) (and not ff: two elements
+  // changed) — every PC has its own parent. lcn_cfs produces it (ff → e-f, e-f → e-e-cross).
+  const Contact_formation cf4 = cf_of({ff, pc(Pc_type::e_f, 0, 1)});
+  const Contact_formation chain = cf_of({pc(Pc_type::e_f, 0, 1), pc(Pc_type::e_e_cross, 0, 8)});
+  EXPECT_TRUE(is_lcn_cf(a, b, chain, cf4));
+  const auto l4 = lcn_cfs(a, b, cf4);
+  EXPECT_TRUE(std::binary_search(l4.begin(), l4.end(), chain));
+  // Unknown elements are input errors.
+  EXPECT_THROW(is_lcn_cf(a, b, cf_of({pc(Pc_type::v_f, 99, 1)}), cf), Input_error);
+  EXPECT_THROW(lcn_pcs(a, b, pc(Pc_type::f_f, 0, 99)), Input_error);
+}
+
+// lcn_cfs enumerates exactly the CFs that is_lcn_cf accepts: checked against a brute force
+// over every CF of at most 2 PCs drawn from the PCs of CF_i and their LCN PCs.
+TEST_F(Boxes, LcnCfsEqualsTheDefinitionByBruteForce) {
+  for (const Contact_formation& cf : {cf_of({pc(Pc_type::f_f, 0, 1), pc(Pc_type::e_f, 0, 1)}),
+                                      cf_of({pc(Pc_type::e_f, 0, 1), pc(Pc_type::e_f, 1, 1)}),
+                                      cf_of({pc(Pc_type::e_e_cross, 0, 8), pc(Pc_type::v_f, 2, 1)})}) {
+    Pcs pool(cf.pcs());
+    for (const auto& p : cf.pcs())
+      for (const auto& q : lcn_pcs(a, b, p)) pool.push_back(q);
+    std::sort(pool.begin(), pool.end());
+    pool.erase(std::unique(pool.begin(), pool.end()), pool.end());
+    std::vector<Contact_formation> brute;
+    for (std::size_t i = 0; i < pool.size(); ++i) {
+      if (is_lcn_cf(a, b, cf_of({pool[i]}), cf)) brute.push_back(cf_of({pool[i]}));
+      for (std::size_t j = i + 1; j < pool.size(); ++j)
+        if (is_lcn_cf(a, b, cf_of({pool[i], pool[j]}), cf)) brute.push_back(cf_of({pool[i], pool[j]}));
+    }
+    std::sort(brute.begin(), brute.end());
+    EXPECT_EQ(lcn_cfs(a, b, cf), brute) << to_string(cf);
+  }
+}
+
+// MCN CFs of {v-f(v0,f1)} with candidates (e0,f1) and (f0,f1) (v0 bounds both), one addition
+// allowed. Per PC: keep, → e-f(e0,f1), → f-f(f0,f1); additions: none, e-f(e0,f1), f-f(f0,f1).
+// Distinct results ≠ CF_i: {v-f, e-f}, {v-f, f-f}, {e-f}, {f-f}, {e-f, f-f}; each has CF_i as
+// an LCN CF (v-f(v0,f1) belongs to it or relaxes its e-f or f-f): 5.
+TEST_F(Boxes, McnCfs) {
+  const Principal_contact vf = pc(Pc_type::v_f, 0, 1), ef = pc(Pc_type::e_f, 0, 1), ff = pc(Pc_type::f_f, 0, 1);
+  const Contact_formation cf = cf_of({vf});
+  const std::vector<Element_pair> cand{{{Element_kind::edge, 0}, {Element_kind::face, 1}},
+                                       {{Element_kind::face, 0}, {Element_kind::face, 1}}};
+  std::vector<Contact_formation> expected{cf_of({vf, ef}), cf_of({vf, ff}), cf_of({ef}), cf_of({ff}), cf_of({ef, ff})};
+  std::sort(expected.begin(), expected.end());
+  const auto got = mcn_cfs(a, b, cf, cand);
+  EXPECT_EQ(got, expected);
+  for (const auto& r : got) EXPECT_TRUE(is_lcn_cf(a, b, cf, r)) << to_string(r);
+  // Without additions: {e-f}, {f-f}.
+  EXPECT_EQ(mcn_cfs(a, b, cf, cand, 0), (std::vector<Contact_formation>{cf_of({ff}), cf_of({ef})}));
+
+  // {v-f(v0,f1), v-f(v1,f1)} with the candidate (e0,f1), e0 = (v0,v1), no additions: each PC
+  // keep or → e-f(e0,f1): {v-f(v0), e-f}, {e-f, v-f(v1)}, {e-f}. The last has fewer PCs than
+  // CF_i, so CF_i is not its LCN CF: 2 results.
+  const Contact_formation two = cf_of({vf, pc(Pc_type::v_f, 1, 1)});
+  const auto got2 = mcn_cfs(a, b, two, {cand[0]}, 0);
+  EXPECT_EQ(got2, (std::vector<Contact_formation>{cf_of({ef, vf}), cf_of({ef, pc(Pc_type::v_f, 1, 1)})}));
+  for (const auto& r : got2) EXPECT_TRUE(is_lcn_cf(a, b, two, r));
+  EXPECT_THROW(mcn_cfs(a, b, two, {cand[0]}, 0, 3), Precondition_error);  // 2·2 choices > 3
+  EXPECT_THROW(mcn_cfs(a, b, cf, {{{Element_kind::edge, 99}, {Element_kind::face, 1}}}), Input_error);
+}
+
+// Consistency on the corner: every MCN CF of an LCN CF hypothesis, with the corner's element
+// pairs as candidates, has that LCN CF as an LCN CF; and the corner CF itself is found as an
+// MCN CF of each of its one-step relaxations.
+TEST(Neighbours, McnCfsConsistency) {
+  const Polyhedron a = make(box(0, 0, 0, 1, 1, 1), "A"), b = make(test::ct::corner_block(), "corner");
+  Pcs pcs;
+  std::vector<Element_pair> cand;
+  for (int k = 0; k < 3; ++k) {
+    Vec3 n;
+    n[k] = 1;
+    const int fa = face_with(a, -n, 0), fb = face_with(b, n, 0);
+    pcs.push_back(pc(Pc_type::f_f, fa, fb));
+    cand.push_back({{Element_kind::face, fa}, {Element_kind::face, fb}});
+  }
+  const Contact_formation corner = cf_of(pcs);
+  const auto lcns = lcn_cfs(a, b, corner);
+  std::size_t checked = 0;
+  for (std::size_t i = 0; i < lcns.size(); i += 97) {  // a spread-out sample
+    const auto mcns = mcn_cfs(a, b, lcns[i], cand, 1);
+    for (const auto& r : mcns) ASSERT_TRUE(is_lcn_cf(a, b, lcns[i], r));
+    // With one addition allowed, the corner CF is found again from every LCN CF that lost at
+    // most one PC: each remaining PC upgrades back to its f-f, the dropped f-f is added.
+    if (is_lcn_cf(a, b, lcns[i], corner) && lcns[i].size() + 1 >= corner.size()) {
+      EXPECT_TRUE(std::binary_search(mcns.begin(), mcns.end(), corner)) << to_string(lcns[i]);
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 10u);
+}
+
+}  // namespace
+}  // namespace cstate

@@ -1,0 +1,69 @@
+// PC / CF model: names, canonical order, text and JSON forms, and bad input messages.
+#include "cstate/contact/principal_contact.hpp"
+#include "cstate/kernel/error.hpp"
+#include "../kernel/test_models.hpp"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+using namespace cstate;
+
+TEST(PcType, TenNamesRoundTrip) {
+  const char* names[] = {"f-f", "f-e", "e-f", "f-v", "v-f", "e-e-cross", "e-v", "v-e", "v-v", "e-e-touch"};
+  int k = 0;
+  for (Pc_type t : all_pc_types) {
+    EXPECT_STREQ(to_string(t), names[k++]);
+    EXPECT_EQ(parse_pc_type(to_string(t)), t);
+  }
+  EXPECT_EQ(mirrored(Pc_type::f_e), Pc_type::e_f);
+  EXPECT_EQ(mirrored(Pc_type::v_f), Pc_type::f_v);
+  EXPECT_EQ(mirrored(Pc_type::e_e_touch), Pc_type::e_e_touch);
+  EXPECT_TRUE(is_degenerate(Pc_type::v_v));
+  EXPECT_FALSE(is_degenerate(Pc_type::e_e_cross));
+}
+
+TEST(ContactFormation, CanonicalTextAndJson) {
+  // Listed out of order with extra spaces: canonical order is by type (f-f first), then A's
+  // element, then B's.
+  auto cf = parse_contact_formation("  v-f(v3,f1) +f-f(f0,f5)+ e-f(e3,f2) ");
+  EXPECT_EQ(to_string(cf), "f-f(f0,f5) + e-f(e3,f2) + v-f(v3,f1)");
+  EXPECT_EQ(parse_contact_formation(to_string(cf)), cf);
+  auto j = to_json(cf);
+  ASSERT_EQ(j.size(), 3u);
+  EXPECT_EQ(j[2]["type"], "v-f");
+  EXPECT_EQ(j[2]["a"], "v3");
+  EXPECT_EQ(j[2]["b"], "f1");
+  EXPECT_EQ(to_string(parse_contact_formation("none")), "none");
+  EXPECT_EQ(to_string(mirrored(cf)), "f-f(f5,f0) + f-e(f2,e3) + f-v(f1,v3)");
+}
+
+TEST(ContactFormation, BadTextNamesThePart) {
+  struct Case {
+    const char* text;
+    const char* message;
+  } cases[] = {
+      {"", "empty contact formation"},
+      {"v-f(v3)", "'v-f(v3)' is not a principal contact"},
+      {"v-f v3,f1", "is not a principal contact"},
+      {"x-y(v3,f1)", "'x-y' is not a PC type"},
+      {"v-f(e3,f1)", "a v-f contact relates a vertex of A and a face of B"},
+      {"v-f(v3,f1) + ", "has an empty part"},
+      {"v-f(v3,f1) + v-f(v3,f1)", "lists a principal contact twice"},
+      {"v-f(v03,f1)", "'v03' is not an element id"},
+  };
+  for (const auto& c : cases) {
+    try {
+      parse_contact_formation(c.text);
+      ADD_FAILURE() << "accepted: " << c.text;
+    } catch (const Input_error& e) {
+      EXPECT_NE(std::string(e.what()).find(c.message), std::string::npos) << c.text << " -> " << e.what();
+    }
+  }
+  Polyhedron box = test::make(test::box(0, 0, 0, 1, 1, 1), "box.off");
+  try {
+    parse_contact_formation("v-f(v8,f1)", &box, &box);
+    FAIL();
+  } catch (const Input_error& e) {
+    EXPECT_STREQ(e.what(), "model 'box.off' has no element v8 (it has 8 vertices)");
+  }
+}

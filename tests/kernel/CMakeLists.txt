@@ -1,0 +1,5 @@
+cstate_add_test(test_kernel_numbers test_number.cpp test_pose.cpp LIBS cstate::kernel)
+cstate_add_test(test_kernel_polyhedron test_polyhedron.cpp test_read_polyhedron.cpp LIBS cstate::kernel)
+cstate_add_test(test_kernel_malformed test_malformed.cpp LIBS cstate::kernel)
+cstate_add_test(test_kernel_non_penetration test_non_penetration.cpp LIBS cstate::kernel)
+cstate_add_test(test_kernel_non_penetration_property test_non_penetration_property.cpp LIBS cstate::kernel)

@@ -1,0 +1,112 @@
+// The malformed-model corpus: every file in tests/kernel/malformed/ listed in EXPECTED.tsv
+// is rejected with Input_error whose one-line message contains the expected text; and a
+// parser fuzz: random token-level mutations of a valid model either load or are rejected
+// with Input_error — never another exception, never a crash.
+#include "cstate/kernel/error.hpp"
+#include "cstate/kernel/read_polyhedron.hpp"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <random>
+#include <sstream>
+
+namespace {
+
+const std::string dir = std::string(CSTATE_SOURCE_DIR) + "/tests/kernel/malformed/";
+
+struct Expected {
+  std::string file, message, note;
+};
+
+std::vector<Expected> corpus() {
+  std::ifstream in(dir + "EXPECTED.tsv");
+  std::vector<Expected> out;
+  for (std::string line; std::getline(in, line);) {
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream ls(line);
+    Expected e;
+    std::getline(ls, e.file, '\t');
+    std::getline(ls, e.message, '\t');
+    std::getline(ls, e.note, '\t');
+    out.push_back(e);
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST(MalformedCorpus, HasAtLeastFifteenCases) { EXPECT_GE(corpus().size(), 15u); }
+
+TEST(MalformedCorpus, EachRejectedWithItsMessage) {
+  for (const auto& e : corpus()) {
+    try {
+      cstate::read_polyhedron(dir + e.file);
+      ADD_FAILURE() << e.file << " (" << e.note << ") was accepted";
+    } catch (const cstate::Input_error& err) {
+      const std::string what = err.what();
+      EXPECT_NE(what.find(e.message), std::string::npos) << e.file << ": got \"" << what << "\"";
+      EXPECT_EQ(what.find('\n'), std::string::npos) << "message must be one line: " << what;
+      // The message names the file it is about.
+      EXPECT_NE(what.find(e.file), std::string::npos) << what;
+    }
+  }
+}
+
+TEST(ReadPolyhedron, FileLevelErrors) {
+  auto message = [](const std::string& path) {
+    try {
+      cstate::read_polyhedron(path);
+    } catch (const cstate::Input_error& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  EXPECT_NE(message(dir + "does_not_exist.off").find("cannot open"), std::string::npos);
+  EXPECT_NE(message(dir + "EXPECTED.tsv").find("unknown model format"), std::string::npos);
+  EXPECT_NE(message(dir).find("unknown model format"), std::string::npos);
+}
+
+TEST(ReadPolyhedron, FuzzedOffIsAcceptedOrRejectedCleanly) {
+  const std::string box =
+      "OFF\n8 6 0\n0 0 0\n2 0 0\n2 2 0\n0 2 0\n0 0 1\n2 0 1\n2 2 1\n0 2 1\n"
+      "4 0 3 2 1\n4 4 5 6 7\n4 0 1 5 4\n4 1 2 6 5\n4 2 3 7 6\n4 3 0 4 7\n";
+  std::vector<std::string> tokens;
+  {
+    std::istringstream in(box);
+    for (std::string t; in >> t;) tokens.push_back(t);
+  }
+  const char* junk[] = {"-1", "9", "1/0", "nan", "0.5", "1e3", "#", "x", "", "4", "3", "OFF", "99999999999", "-0", "1/3"};
+  std::mt19937_64 rng(2024);
+  int accepted = 0, rejected = 0;
+  for (int round = 0; round < 3000; ++round) {
+    std::vector<std::string> t = tokens;
+    const int edits = 1 + static_cast<int>(rng() % 3);
+    for (int k = 0; k < edits; ++k) {
+      std::size_t i = rng() % t.size();
+      switch (rng() % 3) {
+        case 0: t.erase(t.begin() + static_cast<std::ptrdiff_t>(i)); break;
+        case 1: t[i] = junk[rng() % std::size(junk)]; break;
+        default: t.insert(t.begin() + static_cast<std::ptrdiff_t>(i), junk[rng() % std::size(junk)]); break;
+      }
+    }
+    // Keep the line structure of the original: header, counts, 8 vertices, 6 faces.
+    std::string text;
+    std::size_t pos = 0;
+    const int per_line[] = {1, 3, 3, 3, 3, 3, 3, 3, 3, 3, 5, 5, 5, 5, 5, 5};
+    for (int n : per_line) {
+      for (int j = 0; j < n && pos < t.size(); ++j) text += t[pos++] + " ";
+      text += "\n";
+    }
+    while (pos < t.size()) text += t[pos++] + " ";
+    try {
+      cstate::parse_off(text, "fuzz.off");
+      ++accepted;
+    } catch (const cstate::Input_error& e) {
+      ++rejected;
+      EXPECT_EQ(std::string(e.what()).rfind("fuzz.off", 0), 0u) << e.what();
+    }
+  }
+  EXPECT_GT(rejected, 2000);  // nearly every mutation breaks the model
+  RecordProperty("accepted", accepted);
+}

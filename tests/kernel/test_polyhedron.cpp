@@ -1,0 +1,194 @@
+// Polyhedron elements, ids, merging and classification on hand-counted models.
+#include "cstate/kernel/error.hpp"
+#include "cstate/kernel/polyhedron.hpp"
+#include "cstate/kernel/pose.hpp"
+#include "test_models.hpp"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+using cstate::Element_kind;
+using cstate::Element_ref;
+using cstate::Input_error;
+using cstate::Polyhedron;
+using cstate::Rational;
+using cstate::Vec3;
+using cstate::Vertex_kind;
+namespace T = cstate::test;
+
+TEST(Polyhedron, BoxCountsAndIds) {
+  // Box [0,2]x[0,2]x[0,1] from extrude(): points 0-3 bottom (CCW), 4-7 top; faces: 0 bottom,
+  // 1 top, 2..5 walls. 8 vertices, 12 edges, 6 faces, all edges convex, volume 2*2*1 = 4.
+  Polyhedron p = T::make(T::box(0, 0, 0, 2, 2, 1));
+  EXPECT_EQ(p.vertices().size(), 8u);
+  EXPECT_EQ(p.edges().size(), 12u);
+  EXPECT_EQ(p.faces().size(), 6u);
+  EXPECT_EQ(p.convex_edge_count(), 12u);
+  EXPECT_TRUE(p.is_convex());
+  EXPECT_EQ(p.volume(), Rational(4));
+  // Face ids follow the input order; normals outward, coprime integers; offsets n·x.
+  EXPECT_EQ(p.face(0).normal, Vec3(0, 0, -1));
+  EXPECT_EQ(p.face(0).offset, Rational(0));
+  EXPECT_EQ(p.face(1).normal, Vec3(0, 0, 1));
+  EXPECT_EQ(p.face(1).offset, Rational(1));
+  EXPECT_EQ(p.face(2).normal, Vec3(0, -1, 0));  // wall through points 0 (0,0) and 1 (2,0)
+  EXPECT_EQ(p.face(3).normal, Vec3(1, 0, 0));
+  EXPECT_EQ(p.face(3).offset, Rational(2));
+  // Edges sorted by (v0, v1): e0 = v0-v1, e1 = v0-v3, e2 = v0-v4, e3 = v1-v2, ...
+  EXPECT_EQ(p.edge(0).vertices, (std::array<int, 2>{0, 1}));
+  EXPECT_EQ(p.edge(1).vertices, (std::array<int, 2>{0, 3}));
+  EXPECT_EQ(p.edge(2).vertices, (std::array<int, 2>{0, 4}));
+  EXPECT_EQ(p.edge(11).vertices, (std::array<int, 2>{6, 7}));
+  // e0 = v0 -> v1 is traversed forward by the front wall f2 {0,1,5,4} and backward by the
+  // bottom f0 {3,2,1,0}: left f2, right f0. (n_left × n_right)·d = ((0,-1,0)×(0,0,-1))·(2,0,0)
+  // = (1,0,0)·(2,0,0) = 2 > 0: convex.
+  EXPECT_EQ(p.edge(0).face_left, 2);
+  EXPECT_EQ(p.edge(0).face_right, 0);
+  EXPECT_TRUE(p.edge(0).convex);
+  // Boundary relations: the top face has vertices 4..7 and the 4 top edges.
+  EXPECT_EQ(p.face(1).vertices, (std::vector<int>{4, 5, 6, 7}));
+  EXPECT_EQ(p.face(1).loops.size(), 1u);
+  EXPECT_EQ(p.face(1).loops[0], (std::vector<int>{4, 5, 6, 7}));  // CCW about +z, from the smallest id
+  EXPECT_EQ(p.face(1).edges.size(), 4u);
+  EXPECT_EQ(p.vertex(0).edges, (std::vector<int>{0, 1, 2}));
+  EXPECT_EQ(p.vertex(0).faces, (std::vector<int>{0, 2, 5}));
+  for (const auto& v : p.vertices()) EXPECT_EQ(v.kind, Vertex_kind::convex);
+}
+
+TEST(Polyhedron, CoplanarTrianglesMergeAndInteriorVerticesVanish) {
+  // Unit cube with its top split into 4 triangles around a centre point (1/2,1/2,1) and
+  // every other face split into 2 triangles: 12 + 2 = 14 triangles, 9 points. After merging:
+  // the cube again (8 vertices, 12 edges, 6 faces); the centre point is interior to f1.
+  std::vector<Vec3> pts = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0, 0, 1},
+                           {1, 0, 1}, {1, 1, 1}, {0, 1, 1}, {Rational(1, 2), Rational(1, 2), 1}};
+  std::vector<std::vector<int>> f = {{0, 3, 2}, {0, 2, 1}, {4, 5, 8}, {5, 6, 8}, {6, 7, 8}, {7, 4, 8}, {0, 1, 5},
+                                     {0, 5, 4}, {1, 2, 6}, {1, 6, 5}, {2, 3, 7}, {2, 7, 6}, {3, 0, 4}, {3, 4, 7}};
+  Polyhedron p(pts, f, "split-cube");
+  EXPECT_EQ(p.vertices().size(), 8u);
+  EXPECT_EQ(p.edges().size(), 12u);
+  EXPECT_EQ(p.faces().size(), 6u);
+  // Face ids by smallest input face: f0 = {0,1} bottom, f1 = {2,3,4,5} top, f2 = {6,7}, ...
+  EXPECT_EQ(p.face(1).input_faces, (std::vector<int>{2, 3, 4, 5}));
+  EXPECT_EQ(p.face(1).normal, Vec3(0, 0, 1));
+  EXPECT_EQ(p.input_face_to_face()[13], 5);
+  EXPECT_EQ(p.triangles().size(), 14u);
+  for (const auto& v : p.vertices()) EXPECT_NE(v.point, Vec3(Rational(1, 2), Rational(1, 2), 1));
+}
+
+TEST(Polyhedron, CollinearEdgesMerge) {
+  // Box [0,2]x[0,2]x[0,1] with the midpoint m = (1,0,0) of the bottom-front edge listed in
+  // both adjacent faces: m has exactly two collinear boundary segments, so it is no vertex
+  // and the edge v0-v1 is one edge whose input chain is 0, 8, 1.
+  std::vector<Vec3> pts = {{0, 0, 0}, {2, 0, 0}, {2, 2, 0}, {0, 2, 0}, {0, 0, 1},
+                           {2, 0, 1}, {2, 2, 1}, {0, 2, 1}, {1, 0, 0}};
+  std::vector<std::vector<int>> f = {{0, 3, 2, 1, 8}, {4, 5, 6, 7}, {0, 8, 1, 5, 4},
+                                     {1, 2, 6, 5},    {2, 3, 7, 6}, {3, 0, 4, 7}};
+  Polyhedron p(pts, f, "box-with-midpoint");
+  EXPECT_EQ(p.vertices().size(), 8u);
+  EXPECT_EQ(p.edges().size(), 12u);
+  EXPECT_EQ(p.edge(0).vertices, (std::array<int, 2>{0, 1}));
+  EXPECT_EQ(p.edge(0).input_chain, (std::vector<int>{0, 8, 1}));
+  EXPECT_EQ(p.face(0).loops[0].size(), 4u);        // corners only
+  EXPECT_EQ(p.face(0).input_loops[0].size(), 5u);  // with the midpoint
+}
+
+TEST(Polyhedron, LBlockConcaveEdgeAndSaddleVertices) {
+  // L profile (0,0),(2,0),(2,1),(1,1),(1,2),(0,2) over z in [0,1]: 12 vertices, 8 faces
+  // (2 caps + 6 walls), 18 edges (6 bottom, 6 top, 6 vertical). The only reflex corner of the
+  // profile is (1,1): its vertical edge v3-v9 is concave, the other 17 convex. Its two ends
+  // (1,1,0) = v3 and (1,1,1) = v9 meet one concave and two convex edges: saddle. Volume 3.
+  Polyhedron p = T::make(T::l_block());
+  EXPECT_EQ(p.vertices().size(), 12u);
+  EXPECT_EQ(p.faces().size(), 8u);
+  EXPECT_EQ(p.edges().size(), 18u);
+  EXPECT_EQ(p.concave_edge_count(), 1u);
+  EXPECT_EQ(p.convex_edge_count(), 17u);
+  EXPECT_EQ(p.volume(), Rational(3));
+  int concave = -1;
+  for (std::size_t e = 0; e < p.edges().size(); ++e)
+    if (!p.edge(static_cast<int>(e)).convex) concave = static_cast<int>(e);
+  ASSERT_GE(concave, 0);
+  EXPECT_EQ(p.edge(concave).vertices, (std::array<int, 2>{3, 9}));
+  for (int v = 0; v < 12; ++v)
+    EXPECT_EQ(p.vertex(v).kind, (v == 3 || v == 9) ? Vertex_kind::saddle : Vertex_kind::convex) << v;
+}
+
+TEST(Polyhedron, FaceWithHole) {
+  // Plate [0,3]² × [0,1] with hole [1,2]²: 16 vertices, 10 faces (top, bottom, 4 outer and 4
+  // inner walls), 24 edges (8 top, 8 bottom, 8 vertical); the 4 inner vertical edges are
+  // concave. Euler with holes: V − E + F − (hole loops) = 16 − 24 + 10 − 2 = 0 = 2 − 2·genus
+  // for genus 1. Volume 9 − 1 = 8. Top face: outer loop CCW about +z, one hole loop (CW).
+  Polyhedron p = T::make(T::plate_with_hole());
+  EXPECT_EQ(p.vertices().size(), 16u);
+  EXPECT_EQ(p.faces().size(), 10u);
+  EXPECT_EQ(p.edges().size(), 24u);
+  EXPECT_EQ(p.concave_edge_count(), 4u);
+  EXPECT_EQ(p.volume(), Rational(8));
+  const auto& top = p.face(0);  // the first input face is a top trapezoid
+  EXPECT_EQ(top.normal, Vec3(0, 0, 1));
+  ASSERT_EQ(top.loops.size(), 2u);
+  EXPECT_EQ(top.loops[0].size(), 4u);
+  EXPECT_EQ(top.loops[1].size(), 4u);
+  EXPECT_EQ(top.input_faces.size(), 4u);
+  EXPECT_EQ(top.edges.size(), 8u);
+  // Hole corners (1,1,1) etc. are the top ends of concave edges and two convex top edges.
+  for (const auto& v : p.vertices()) {
+    bool inner = v.point.x >= 1 && v.point.x <= 2 && v.point.y >= 1 && v.point.y <= 2;
+    EXPECT_EQ(v.kind, inner ? Vertex_kind::saddle : Vertex_kind::convex);
+  }
+}
+
+TEST(Polyhedron, InvariantUnderRandomRigidMotions) {
+  // Moving the model by a rational rigid motion changes coordinates, never the structure:
+  // same ids, same convexity, same loops, same volume; normals rotate with the model.
+  std::mt19937_64 rng(5);
+  T::Mesh base = T::plate_with_hole();
+  Polyhedron p0 = T::make(base);
+  for (int k = 0; k < 20; ++k) {
+    std::uniform_int_distribution<int> d(-5, 5);
+    cstate::Quaternion q(1 + (k % 3), d(rng), d(rng), d(rng));
+    cstate::Pose g(q, Vec3(Rational(d(rng)) / 3, Rational(d(rng)) / 7, d(rng)));
+    T::Mesh moved = base;
+    for (auto& pt : moved.points) pt = g.apply(pt);
+    Polyhedron p = T::make(moved);
+    ASSERT_EQ(p.edges().size(), p0.edges().size());
+    for (std::size_t e = 0; e < p.edges().size(); ++e) {
+      EXPECT_EQ(p.edges()[e].vertices, p0.edges()[e].vertices);
+      EXPECT_EQ(p.edges()[e].convex, p0.edges()[e].convex);
+      EXPECT_EQ(p.edges()[e].face_left, p0.edges()[e].face_left);
+    }
+    for (std::size_t f = 0; f < p.faces().size(); ++f) {
+      EXPECT_EQ(p.faces()[f].loops, p0.faces()[f].loops);
+      EXPECT_TRUE(cstate::parallel(p.faces()[f].normal, g.apply_to_vector(p0.faces()[f].normal)));
+      EXPECT_GT(cstate::dot(p.faces()[f].normal, g.apply_to_vector(p0.faces()[f].normal)), 0);
+    }
+    EXPECT_EQ(p.volume(), p0.volume());
+  }
+}
+
+TEST(ElementRef, ParseAndCheck) {
+  EXPECT_EQ(cstate::parse_element_ref("v3"), (Element_ref{Element_kind::vertex, 3}));
+  EXPECT_EQ(cstate::parse_element_ref("e12"), (Element_ref{Element_kind::edge, 12}));
+  EXPECT_EQ(cstate::parse_element_ref("f0"), (Element_ref{Element_kind::face, 0}));
+  EXPECT_EQ(cstate::to_string(Element_ref{Element_kind::edge, 7}), "e7");
+  for (const char* bad : {"", "v", "x3", "v-1", "v03", "e1.5", "F2", "v 1", "f12345678901"})
+    EXPECT_THROW(cstate::parse_element_ref(bad), Input_error) << bad;
+  Polyhedron p = T::make(T::box(0, 0, 0, 1, 1, 1), "box");
+  EXPECT_TRUE(p.has({Element_kind::edge, 11}));
+  EXPECT_FALSE(p.has({Element_kind::edge, 12}));
+  try {
+    p.check({Element_kind::edge, 99});
+    FAIL();
+  } catch (const Input_error& e) {
+    EXPECT_STREQ(e.what(), "model 'box' has no element e99 (it has 12 edges)");
+  }
+}
+
+TEST(Polyhedron, RejectsZeroThicknessFold) {
+  // Two coplanar triangles with opposite orientation glued along all edges: closed and
+  // consistently oriented but zero volume and folded onto itself.
+  std::vector<Vec3> pts = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}};
+  std::vector<std::vector<int>> f = {{0, 1, 2}, {0, 2, 1}, {1, 3, 2}, {1, 2, 3}};
+  EXPECT_THROW(Polyhedron(pts, f, "fold"), Input_error);
+}
