@@ -38,3 +38,7 @@ if(CSTATE_BUILD_TESTS)
   find_package(GTest REQUIRED)
   add_subdirectory(tests)
 endif()
+
+if(CSTATE_BUILD_BENCHMARKS)
+  add_subdirectory(tests/bench)
+endif()

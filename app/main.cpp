@@ -3,6 +3,10 @@
 // Every subcommand prints its whole output at once at the end (no partial output), errors
 // go to stderr as one line "cstate: error: ..." with exit status 1 (bad input) or 2 (bad
 // usage). --help works on every subcommand.
+#include "cstate/contact/constraints.hpp"
+#include "cstate/contact/detect.hpp"
+#include "cstate/contact/neighbours.hpp"
+#include "cstate/contact/validity.hpp"
 #include "cstate/kernel/error.hpp"
 #include "cstate/kernel/non_penetration.hpp"
 #include "cstate/kernel/pose.hpp"
@@ -145,6 +149,88 @@ int run_penetrates(const std::string& a_path, const std::string& b_path, const s
   return 0;
 }
 
+int run_detect(const std::string& a_path, const std::string& b_path, const std::string& pose_text, bool as_json) {
+  const cstate::Pose pose = cstate::parse_pose(pose_text);
+  const cstate::Contact_body a(cstate::read_polyhedron(a_path)), b(cstate::read_polyhedron(b_path));
+  const cstate::Detect_result r = cstate::detect(a, b, pose);
+  std::ostringstream out;
+  if (as_json) {
+    json j = {{"status", cstate::to_string(r.status)}};
+    if (r.status == cstate::Detect_status::contact) {
+      j["cf"] = cstate::to_json(r.cf);
+      j["text"] = cstate::to_string(r.cf);
+      j["dof"] = cstate::dof(a.polyhedron(), b.polyhedron(), r.cf, pose);
+    }
+    out << j.dump() << "\n";
+  } else {
+    out << (r.status == cstate::Detect_status::contact ? cstate::to_string(r.cf) : cstate::to_string(r.status)) << "\n";
+  }
+  std::cout << out.str();
+  return 0;
+}
+
+int run_lcn(const std::string& a_path, const std::string& b_path, const std::string& cf_text, bool as_json,
+            std::size_t limit) {
+  const cstate::Polyhedron a = cstate::read_polyhedron(a_path), b = cstate::read_polyhedron(b_path);
+  const cstate::Contact_formation cf = cstate::parse_contact_formation(cf_text, &a, &b);
+  if (cf.empty()) throw cstate::Input_error("the empty CF 'none' has no LCN CFs (give at least one principal contact)");
+  std::vector<cstate::Contact_formation> lcn;
+  try {
+    lcn = cstate::lcn_cfs(a, b, cf, limit);
+  } catch (const cstate::Precondition_error& e) {
+    throw cstate::Input_error(std::string(e.what()) + " (raise --limit to enumerate them)");
+  }
+  std::ostringstream out;
+  if (as_json) {
+    json arr = json::array();
+    for (const auto& c : lcn) arr.push_back({{"cf", cstate::to_json(c)}, {"text", cstate::to_string(c)}});
+    out << json{{"cf", cstate::to_string(cf)}, {"count", lcn.size()}, {"lcn", arr}}.dump() << "\n";
+  } else {
+    for (const auto& c : lcn) out << cstate::to_string(c) << "\n";
+  }
+  std::cout << out.str();
+  return 0;
+}
+
+int run_dof(const std::string& a_path, const std::string& b_path, const std::string& cf_text,
+            const std::string& pose_text, bool as_json) {
+  const cstate::Pose pose = cstate::parse_pose(pose_text);
+  const cstate::Contact_body a(cstate::read_polyhedron(a_path)), b(cstate::read_polyhedron(b_path));
+  const cstate::Contact_formation cf = cstate::parse_contact_formation(cf_text, &a.polyhedron(), &b.polyhedron());
+  const cstate::Detect_result r = cstate::detect(a, b, pose);
+  const std::string at = "at pose '" + cstate::to_string(pose) + "'";
+  if (r.status == cstate::Detect_status::penetrating)
+    throw cstate::Input_error(at + " A penetrates B (their interiors intersect), so the CF '" + cstate::to_string(cf) +
+                              "' cannot hold");
+  if (r.status == cstate::Detect_status::separated)
+    throw cstate::Input_error(at + " A and B are separated, so the CF '" + cstate::to_string(cf) + "' does not hold");
+  if (r.cf != cf)
+    throw cstate::Input_error("the CF '" + cstate::to_string(cf) + "' does not hold " + at + " (detected: '" +
+                              cstate::to_string(r.cf) + "')");
+  const int d = cstate::dof(a.polyhedron(), b.polyhedron(), cf, pose);
+  const cstate::Keeping_axes axes = cstate::keeping_axes(a.polyhedron(), b.polyhedron(), cf, pose);
+  std::ostringstream out;
+  if (as_json) {
+    json j = {{"cf", cstate::to_string(cf)}, {"dof", d}};
+    if (axes.any) {
+      j["keeping_axes"] = "any";
+    } else {
+      json ax = json::array();
+      for (const auto& v : axes.directions) ax.push_back({cstate::to_string(v.x), cstate::to_string(v.y), cstate::to_string(v.z)});
+      j["keeping_axes"] = ax;
+    }
+    out << j.dump() << "\n";
+  } else {
+    out << "dof " << d << "\nkeeping axes ";
+    if (axes.any) out << "any";
+    if (!axes.any && axes.directions.empty()) out << "none";
+    for (std::size_t i = 0; i < axes.directions.size(); ++i) out << (i ? " " : "") << "(" << cstate::to_string(axes.directions[i]) << ")";
+    out << "\n";
+  }
+  std::cout << out.str();
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -152,8 +238,9 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.set_help_all_flag("--help-all", "Show the help of every subcommand");
 
-  std::string model, a_path, b_path, pose_text;
+  std::string model, a_path, b_path, pose_text, cf_text;
   bool as_json = false, elements = false;
+  std::size_t limit = 100000;
 
   auto* inspect = app.add_subcommand("inspect", "Validate a model (OFF/OBJ) and print its element counts");
   inspect->add_option("MODEL", model, "Model file (.off or .obj)")->required();
@@ -165,6 +252,26 @@ int main(int argc, char** argv) {
   pen->add_option("B", b_path, "Fixed model B")->required();
   pen->add_option("--pose", pose_text, "Pose of A: \"q=W,X,Y,Z t=X,Y,Z\" (exact numbers)")->required();
   pen->add_flag("--json", as_json, "Print {\"relation\": ...}");
+
+  auto* det = app.add_subcommand("detect", "Exact contact formation (principal contacts) of A at a pose against B");
+  det->add_option("A", a_path, "Moving model A")->required();
+  det->add_option("B", b_path, "Fixed model B")->required();
+  det->add_option("--pose", pose_text, "Pose of A: \"q=W,X,Y,Z t=X,Y,Z\" (exact numbers)")->required();
+  det->add_flag("--json", as_json, "Print {\"status\", \"cf\", \"text\", \"dof\"}");
+
+  auto* lcn = app.add_subcommand("lcn", "The less-constrained-neighbour CFs of a CF (topology, Xiao & Ji 2.2)");
+  lcn->add_option("A", a_path, "Model A")->required();
+  lcn->add_option("B", b_path, "Model B")->required();
+  lcn->add_option("--cf", cf_text, "CF text, e.g. \"f-f(f0,f5) + e-f(e3,f2)\"")->required();
+  lcn->add_option("--limit", limit, "Refuse to enumerate more than this many CFs")->capture_default_str();
+  lcn->add_flag("--json", as_json, "Print {\"lcn\": [{\"cf\", \"text\"}, ...]}");
+
+  auto* dofc = app.add_subcommand("dof", "DOF and rotation axes of a CF at a pose where it holds");
+  dofc->add_option("A", a_path, "Moving model A")->required();
+  dofc->add_option("B", b_path, "Fixed model B")->required();
+  dofc->add_option("--cf", cf_text, "CF text; it must hold at the pose")->required();
+  dofc->add_option("--pose", pose_text, "Pose of A")->required();
+  dofc->add_flag("--json", as_json, "Print {\"dof\", \"keeping_axes\"}");
 
   if (argc > 1 && argv[1][0] != '-') {
     const std::string sub = argv[1];
@@ -191,6 +298,9 @@ int main(int argc, char** argv) {
   try {
     if (*inspect) return run_inspect(model, as_json, elements);
     if (*pen) return run_penetrates(a_path, b_path, pose_text, as_json);
+    if (*det) return run_detect(a_path, b_path, pose_text, as_json);
+    if (*lcn) return run_lcn(a_path, b_path, cf_text, as_json, limit);
+    if (*dofc) return run_dof(a_path, b_path, cf_text, pose_text, as_json);
   } catch (const cstate::Input_error& e) {
     std::cerr << "cstate: error: " << one_line(e.what()) << "\n";
     return 1;

@@ -14,7 +14,3 @@ endfunction()
 add_subdirectory(kernel)
 add_subdirectory(contact)
 add_subdirectory(app)
-
-if(CSTATE_BUILD_BENCHMARKS)
-  add_subdirectory(bench)
-endif()

@@ -47,73 +47,55 @@ int projection_axis(double nx, double ny, double nz) {
   return ay >= az ? 1 : 2;
 }
 
-const P3<Rational>& Exact_world::vertex(int i) const {
-  auto& slot = v_[static_cast<std::size_t>(i)];
-  if (!slot) {
-    const Vec3 w = pose_->apply(p_->vertex(i).point);
-    slot = P3<Rational>{w.x, w.y, w.z};
-  }
-  return *slot;
+namespace {
+
+Integer lcm_of_denominators(const std::vector<Vec3>& pts, Integer l) {
+  for (const auto& p : pts)
+    for (int k = 0; k < 3; ++k) mpz_lcm(l.get_mpz_t(), l.get_mpz_t(), p[k].get_den_mpz_t());
+  return l;
 }
 
-const Face_geom<Rational>& Exact_world::face(int i) const {
-  auto& slot = f_[static_cast<std::size_t>(i)];
-  if (!slot) {
-    const auto& m = pose_->matrix().m;
-    const Vec3& n = p_->face(i).normal;
-    P3<Rational> wn;  // M n: a positive multiple of R n
-    Rational c[3];
-    for (int r = 0; r < 3; ++r) c[r] = m[static_cast<std::size_t>(r)][0] * n.x + m[static_cast<std::size_t>(r)][1] * n.y +
-                                       m[static_cast<std::size_t>(r)][2] * n.z;
-    wn = {c[0], c[1], c[2]};
-    const Vec3 wi = pose_->apply((*interiors_)[static_cast<std::size_t>(i)]);
-    slot = make_face_geom<Rational>(*p_, i, *this, wn, P3<Rational>{wi.x, wi.y, wi.z});
-  }
-  return *slot;
+P3<Integer> scaled(const Vec3& p, const Integer& L) {
+  auto c = [&](const Rational& r) -> Integer { return r.get_num() * (L / r.get_den()); };
+  return {c(p.x), c(p.y), c(p.z)};
 }
 
-template <class T>
-World<T> moved_world(const Polyhedron& p, const std::vector<Vec3>& interiors, const Pose& pose) {
-  const auto& m = pose.matrix().m;
-  T M[3][3];
-  for (int r = 0; r < 3; ++r)
-    for (int c = 0; c < 3; ++c)
-      M[r][c] = from_rational<T>(Rational(m[static_cast<std::size_t>(r)][static_cast<std::size_t>(c)]));
-  const T den = from_rational<T>(Rational(pose.matrix().den));
-  const P3<T> t = from_vec<T>(pose.translation());
-  auto rot = [&](const P3<T>& x) {
-    return P3<T>{M[0][0] * x.x + M[0][1] * x.y + M[0][2] * x.z, M[1][0] * x.x + M[1][1] * x.y + M[1][2] * x.z,
-                 M[2][0] * x.x + M[2][1] * x.y + M[2][2] * x.z};
-  };
-  auto place = [&](const Vec3& x) {
-    P3<T> r = rot(from_vec<T>(x));
-    return P3<T>{r.x / den + t.x, r.y / den + t.y, r.z / den + t.z};
-  };
-  std::vector<P3<T>> v, n, in;
-  for (const auto& vx : p.vertices()) v.push_back(place(vx.point));
-  for (std::size_t f = 0; f < p.faces().size(); ++f) {
-    n.push_back(rot(from_vec<T>(p.faces()[f].normal)));
-    in.push_back(place(interiors[f]));
-  }
-  return World<T>(p, std::move(v), n, in);
+}  // namespace
+
+Body_integers body_integers(const Polyhedron& p, const std::vector<Vec3>& interiors) {
+  Body_integers bi;
+  std::vector<Vec3> pts;
+  for (const auto& v : p.vertices()) pts.push_back(v.point);
+  bi.L = lcm_of_denominators(interiors, lcm_of_denominators(pts, Integer(1)));
+  for (const auto& x : pts) bi.vertices.push_back(scaled(x, bi.L));
+  for (const auto& x : interiors) bi.interiors.push_back(scaled(x, bi.L));
+  for (const auto& f : p.faces()) bi.normals.push_back(scaled(f.normal, Integer(1)));
+  return bi;
 }
 
-template <class T>
-World<T> fixed_world(const Polyhedron& p, const std::vector<Vec3>& interiors) {
-  std::vector<P3<T>> v, n, in;
-  for (const auto& vx : p.vertices()) v.push_back(from_vec<T>(vx.point));
-  for (std::size_t f = 0; f < p.faces().size(); ++f) {
-    n.push_back(from_vec<T>(p.faces()[f].normal));
-    in.push_back(from_vec<T>(interiors[f]));
+Query_frame query_frame(const Body_integers& a, const Body_integers& b, const Pose& pose) {
+  const Rotation_matrix& R = pose.matrix();
+  const Vec3& t = pose.translation();
+  Integer Lt = 1;
+  for (int k = 0; k < 3; ++k) mpz_lcm(Lt.get_mpz_t(), Lt.get_mpz_t(), t[k].get_den_mpz_t());
+  Query_frame q;
+  for (std::size_t r = 0; r < 3; ++r)
+    for (std::size_t c = 0; c < 3; ++c) {
+      q.a.Mn[r][c] = R.m[r][c];
+      q.a.Mi[r][c] = Lt * R.m[r][c];
+      q.b.Mn[r][c] = q.b.Mi[r][c] = Integer(r == c ? 1 : 0);
+    }
+  const Integer dla = R.den * a.L;
+  for (std::size_t r = 0; r < 3; ++r) {
+    const Rational& tr = t[static_cast<int>(r)];
+    q.a.Ti[r] = dla * tr.get_num() * (Lt / tr.get_den());
+    q.b.Ti[r] = 0;
   }
-  return World<T>(p, std::move(v), n, in);
+  q.a.s = b.L;
+  q.b.s = dla * Lt;
+  q.D = q.b.s * b.L;
+  return q;
 }
-
-template World<Interval> moved_world<Interval>(const Polyhedron&, const std::vector<Vec3>&, const Pose&);
-template World<double> moved_world<double>(const Polyhedron&, const std::vector<Vec3>&, const Pose&);
-template World<Interval> fixed_world<Interval>(const Polyhedron&, const std::vector<Vec3>&);
-template World<double> fixed_world<double>(const Polyhedron&, const std::vector<Vec3>&);
-template World<Rational> fixed_world<Rational>(const Polyhedron&, const std::vector<Vec3>&);
 
 }  // namespace internal
 
@@ -140,16 +122,18 @@ double hi_of(const Interval& x) { return x.sup(); }
 double lo_of(double x) { return x; }
 double hi_of(double x) { return x; }
 
-// Boxes of every element (vertices, then edges, then faces) of a world geometry.
+// Boxes of every element (vertices, then edges, then faces) of a world whose coordinates
+// are scaled by D (real coordinate = value / D).
 template <class T>
-std::vector<Box> element_boxes(const Polyhedron& p, const World<T>& w) {
-  std::vector<Box> out;
+void element_boxes(const Polyhedron& p, const World<T>& w, const T& D, std::vector<Box>& out) {
+  out.clear();
   auto of_vertex = [&](int v) {
     Box b;
     const P3<T>& q = w.vertex(v);
     for (int k = 0; k < 3; ++k) {
-      b.lo[k] = lo_of(q[k]);
-      b.hi[k] = hi_of(q[k]);
+      const T x = q[k] / D;
+      b.lo[k] = lo_of(x);
+      b.hi[k] = hi_of(x);
     }
     return b;
   };
@@ -160,16 +144,13 @@ std::vector<Box> element_boxes(const Polyhedron& p, const World<T>& w) {
     }
     return a;
   };
-  std::vector<Box> vb;
-  for (std::size_t v = 0; v < p.vertices().size(); ++v) vb.push_back(of_vertex(static_cast<int>(v)));
-  out = vb;
-  for (const auto& e : p.edges()) out.push_back(join(vb[ix(e.vertices[0])], vb[ix(e.vertices[1])]));
+  for (std::size_t v = 0; v < p.vertices().size(); ++v) out.push_back(of_vertex(static_cast<int>(v)));
+  for (const auto& e : p.edges()) out.push_back(join(out[ix(e.vertices[0])], out[ix(e.vertices[1])]));
   for (const auto& f : p.faces()) {
-    Box b = vb[ix(f.loops[0][0])];
-    for (int v : f.loops[0]) b = join(b, vb[ix(v)]);
+    Box b = out[ix(f.loops[0][0])];
+    for (int v : f.loops[0]) b = join(b, out[ix(v)]);
     out.push_back(b);
   }
-  return out;
 }
 
 struct Elem {
@@ -313,39 +294,39 @@ std::optional<Pc_type> touch(const Polyhedron& pa, const WA& wa, Elem ea, const 
   return std::nullopt;
 }
 
-// Elements that have `r` in their boundary (cofaces), for the principal rule.
-std::vector<Element_ref> cofaces(const Polyhedron& p, const Element_ref& r) {
-  std::vector<Element_ref> out;
+// Calls f(r') for r itself and every element that has r in its boundary (its cofaces).
+template <class F>
+bool any_self_or_coface(const Polyhedron& p, const Element_ref& r, F&& f) {
+  if (f(r)) return true;
   if (r.kind == Element_kind::vertex) {
-    for (int e : p.vertex(r.index).edges) out.push_back({Element_kind::edge, e});
-    for (int f : p.vertex(r.index).faces) out.push_back({Element_kind::face, f});
+    for (int e : p.vertex(r.index).edges)
+      if (f(Element_ref{Element_kind::edge, e})) return true;
+    for (int g : p.vertex(r.index).faces)
+      if (f(Element_ref{Element_kind::face, g})) return true;
   } else if (r.kind == Element_kind::edge) {
-    out.push_back({Element_kind::face, p.edge(r.index).face_left});
-    out.push_back({Element_kind::face, p.edge(r.index).face_right});
+    if (f(Element_ref{Element_kind::face, p.edge(r.index).face_left})) return true;
+    if (f(Element_ref{Element_kind::face, p.edge(r.index).face_right})) return true;
   }
-  return out;
+  return false;
 }
 
 // Principal rule: drop a pair when another pair of the set consists of the same or
 // bounding elements on each side (at least one strictly bounding).
 std::vector<Principal_contact> principal(const Polyhedron& pa, const Polyhedron& pb,
                                          const std::vector<Principal_contact>& pairs) {
-  std::set<std::pair<Element_ref, Element_ref>> present;
-  for (const auto& pc : pairs) present.insert({pc.a_ref(), pc.b_ref()});
+  using Key = std::pair<Element_ref, Element_ref>;
+  std::vector<Key> present;
+  present.reserve(pairs.size());
+  for (const auto& pc : pairs) present.emplace_back(pc.a_ref(), pc.b_ref());
+  std::sort(present.begin(), present.end());
   std::vector<Principal_contact> out;
   for (const auto& pc : pairs) {
-    std::vector<Element_ref> as = cofaces(pa, pc.a_ref()), bs = cofaces(pb, pc.b_ref());
-    as.push_back(pc.a_ref());
-    bs.push_back(pc.b_ref());
-    bool dominated = false;
-    for (const auto& a : as) {
-      for (const auto& b : bs)
-        if (!(a == pc.a_ref() && b == pc.b_ref()) && present.count({a, b})) {
-          dominated = true;
-          break;
-        }
-      if (dominated) break;
-    }
+    const Element_ref ra = pc.a_ref(), rb = pc.b_ref();
+    const bool dominated = any_self_or_coface(pa, ra, [&](const Element_ref& a) {
+      return any_self_or_coface(pb, rb, [&](const Element_ref& b) {
+        return !(a == ra && b == rb) && std::binary_search(present.begin(), present.end(), Key(a, b));
+      });
+    });
     if (!dominated) out.push_back(pc);
   }
   return out;
@@ -365,7 +346,7 @@ std::vector<int> incident_faces(const Polyhedron& p, const Element_ref& r) {
 // Whether element r of a body (world accessor w) lies in the plane of face g.
 template <class T, class W>
 bool lies_in_plane(const Polyhedron& p, const W& w, const Element_ref& r, const internal::Face_geom<T>& g) {
-  auto on = [&](int v) { return internal::sign_of(internal::dot(g.n, w.vertex(v)) - g.d) == 0; };
+  auto on = [&](int v) { return internal::sign_of(T(internal::dot(g.n, w.vertex(v)) - g.d)) == 0; };
   if (r.kind == Element_kind::vertex) return on(r.index);
   return on(p.edge(r.index).vertices[0]) && on(p.edge(r.index).vertices[1]);
 }
@@ -375,8 +356,9 @@ bool lies_in_plane(const Polyhedron& p, const W& w, const Element_ref& r, const 
 // incident to the non-convex one whose plane contains the other element. Both non-convex:
 // both expansions. Nothing qualifies: the pair is kept as it is.
 template <class T, class WA, class WB>
-std::vector<Principal_contact> concave_rule(const Polyhedron& pa, const WA& wa, const Polyhedron& pb, const WB& wb,
-                                            const std::vector<Principal_contact>& pcs) {
+std::vector<Principal_contact> concave_rule(const Polyhedron& pa, const WA& world_a, const Polyhedron& pb,
+                                            const WB& world_b, const std::vector<Principal_contact>& pcs) {
+  // world_a() / world_b() give the worlds; called only when a pair needs them.
   std::vector<Principal_contact> out;
   for (const auto& pc : pcs) {
     if (!is_degenerate(pc.type)) {
@@ -392,10 +374,10 @@ std::vector<Principal_contact> concave_rule(const Polyhedron& pa, const WA& wa, 
     std::vector<Principal_contact> repl;
     if (!cb)
       for (int f : incident_faces(pb, rb))
-        if (lies_in_plane<T>(pa, wa, ra, wb.face(f))) repl.push_back({pc_type_of(ra.kind, Element_kind::face), ra.index, f});
+        if (lies_in_plane<T>(pa, world_a(), ra, world_b().face(f))) repl.push_back({pc_type_of(ra.kind, Element_kind::face), ra.index, f});
     if (!ca)
       for (int f : incident_faces(pa, ra))
-        if (lies_in_plane<T>(pb, wb, rb, wa.face(f))) repl.push_back({pc_type_of(Element_kind::face, rb.kind), f, rb.index});
+        if (lies_in_plane<T>(pb, world_b(), rb, world_a().face(f))) repl.push_back({pc_type_of(Element_kind::face, rb.kind), f, rb.index});
     if (repl.empty()) repl.push_back(pc);
     out.insert(out.end(), repl.begin(), repl.end());
   }
@@ -409,23 +391,33 @@ std::vector<Principal_contact> concave_rule(const Polyhedron& pa, const WA& wa, 
 struct Contact_body::Impl {
   Body body;
   std::vector<Vec3> interiors;
-  World<Interval> world_interval;
-  World<double> world_double;
-  World<Rational> world_exact;
+  internal::Body_integers integers;
+  internal::Body_coords<Interval> intervals;
+  internal::Body_coords<double> doubles;
   std::vector<Elem> elems;
-  Box_tree tree;
+  Box_tree tree;  // element boxes in the body frame
 
   explicit Impl(const Polyhedron& p) : body(p) {
     const Polyhedron& q = body.polyhedron();
     interiors = internal::face_interior_points(q);
+    integers = internal::body_integers(q, interiors);
+    doubles = internal::convert<double>(integers);
+    elems = element_list(q);
+    internal::Placement identity;
+    for (std::size_t r = 0; r < 3; ++r) {
+      for (std::size_t c = 0; c < 3; ++c) identity.Mi[r][c] = identity.Mn[r][c] = Integer(r == c ? 1 : 0);
+      identity.Ti[r] = 0;
+    }
+    identity.s = 1;
+    std::vector<Box> boxes;
     {
       CGAL::Protect_FPU_rounding<true> guard;
-      world_interval = internal::fixed_world<Interval>(q, interiors);
+      intervals = internal::convert<Interval>(integers);
+      World<Interval> w;
+      internal::place_world(q, intervals, internal::convert<Interval>(identity), w);
+      element_boxes(q, w, internal::from_integer<Interval>(integers.L), boxes);
     }
-    world_double = internal::fixed_world<double>(q, interiors);
-    world_exact = internal::fixed_world<Rational>(q, interiors);
-    elems = element_list(q);
-    tree = Box_tree(element_boxes(q, world_interval));
+    tree = Box_tree(std::move(boxes));
   }
 };
 
@@ -436,6 +428,7 @@ Contact_body& Contact_body::operator=(Contact_body&&) noexcept = default;
 const Polyhedron& Contact_body::polyhedron() const { return impl_->body.polyhedron(); }
 const Body& Contact_body::body() const { return impl_->body; }
 const std::vector<Vec3>& Contact_body::face_interiors() const { return impl_->interiors; }
+const internal::Body_integers& Contact_body::integers() const { return impl_->integers; }
 
 const char* to_string(Detect_status s) {
   switch (s) {
@@ -448,36 +441,110 @@ const char* to_string(Detect_status s) {
 
 namespace {
 
-// Touching pairs, filtered: interval first, exact when a sign is uncertain.
-std::vector<Principal_contact> touching_filtered(const Contact_body::Impl& A, const Contact_body::Impl& B,
-                                                 const Pose& pose, internal::Exact_world& ea, Detect_stats* st) {
-  const Polyhedron& pa = A.body.polyhedron();
-  const Polyhedron& pb = B.body.polyhedron();
-  World<Interval> wa;
+// Per-thread scratch reused across calls (no allocation in steady state).
+struct Scratch {
+  World<Interval> wa, wb;
+  World<double> da, db;
   std::vector<Box> boxes;
+};
+Scratch& scratch() {
+  static thread_local Scratch s;
+  return s;
+}
+
+// The exact worlds of one query (integers over the common denominator), built on first
+// use: most queries never leave the interval filter.
+class Exact_pair {
+ public:
+  Exact_pair(const Contact_body& A, const Contact_body& B, const Pose& pose) : A_(A), B_(B), pose_(pose) {}
+  Exact_pair(const Exact_pair&) = delete;
+  const internal::Exact_world& a() const { return get().a; }
+  const internal::Exact_world& b() const { return get().b; }
+
+ private:
+  struct Worlds {
+    internal::Query_frame frame;
+    internal::Exact_world a, b;
+    Worlds(const Contact_body& A, const Contact_body& B, const Pose& pose)
+        : frame(internal::query_frame(A.integers(), B.integers(), pose)),
+          a(A.polyhedron(), A.integers(), frame.a),
+          b(B.polyhedron(), B.integers(), frame.b) {}
+  };
+  const Worlds& get() const {
+    if (!w_) w_ = std::make_unique<Worlds>(A_, B_, pose_);
+    return *w_;
+  }
+  const Contact_body& A_;
+  const Contact_body& B_;
+  const Pose& pose_;
+  mutable std::unique_ptr<Worlds> w_;
+};
+
+// The interval placements of a query, computed from the pose without building the integer
+// frame: the same formulas as internal::query_frame, evaluated in intervals.
+std::pair<internal::Placement_t<Interval>, internal::Placement_t<Interval>> interval_frame(
+    const internal::Body_integers& a, const internal::Body_integers& b, const Pose& pose, Interval& D) {
+  using internal::from_integer;
+  const Rotation_matrix& R = pose.matrix();
+  const Vec3& t = pose.translation();
+  Integer Lt = 1;
+  for (int k = 0; k < 3; ++k)
+    if (t[k].get_den() != 1) mpz_lcm(Lt.get_mpz_t(), Lt.get_mpz_t(), t[k].get_den_mpz_t());
+  const Interval lt = from_integer<Interval>(Lt), den = from_integer<Interval>(R.den);
+  const Interval la = from_integer<Interval>(a.L), lb = from_integer<Interval>(b.L);
+  internal::Placement_t<Interval> pa, pb;
+  for (std::size_t r = 0; r < 3; ++r) {
+    for (std::size_t c = 0; c < 3; ++c) {
+      pa.Mn[r][c] = from_integer<Interval>(R.m[r][c]);
+      pa.Mi[r][c] = lt * pa.Mn[r][c];
+      pb.Mn[r][c] = pb.Mi[r][c] = Interval(r == c ? 1 : 0);
+    }
+    const Rational& tr = t[static_cast<int>(r)];
+    const Interval tt = from_integer<Interval>(Integer(tr.get_num() * (Lt / tr.get_den())));
+    pa.Ti[r] = den * la * tt;
+    pb.Ti[r] = Interval(0);
+  }
+  pa.s = lb;
+  pb.s = den * la * lt;
+  D = pb.s * lb;
+  return {pa, pb};
+}
+
+// Touching pairs, filtered: interval first, exact when a sign is uncertain.
+std::vector<Principal_contact> touching_filtered(const Contact_body& A, const Contact_body& B, const Pose& ex_pose,
+                                                 const Exact_pair& ex, Detect_stats* st) {
+  const Polyhedron& pa = A.polyhedron();
+  const Polyhedron& pb = B.polyhedron();
+  Scratch& sc = scratch();
   {
     CGAL::Protect_FPU_rounding<true> guard;
-    wa = internal::moved_world<Interval>(pa, A.interiors, pose);
-    boxes = element_boxes(pa, wa);
+    Interval D;
+    const auto [fa, fb] = interval_frame(A.integers(), B.integers(), ex_pose, D);
+    internal::place_world(pa, A.impl().intervals, fa, sc.wa);
+    internal::place_world(pb, B.impl().intervals, fb, sc.wb);
+    element_boxes(pa, sc.wa, D, sc.boxes);
   }
   std::vector<Principal_contact> out;
   std::uint64_t candidates = 0, exact = 0;
-  for (std::size_t i = 0; i < A.elems.size(); ++i) {
-    const Elem e = A.elems[i];
-    B.tree.query(boxes[i], [&](int j) {
-      const Elem f = B.elems[ix(j)];
+  const auto& elems_a = A.impl().elems;
+  const auto& elems_b = B.impl().elems;
+  for (std::size_t i = 0; i < elems_a.size(); ++i) {
+    const Elem e = elems_a[i];
+    B.impl().tree.query(sc.boxes[i], [&](int j) {
+      const Elem f = elems_b[ix(j)];
       ++candidates;
       std::optional<Pc_type> t;
       bool decided = false;
       try {
         CGAL::Protect_FPU_rounding<true> guard;
-        t = touch<Interval>(pa, wa, e, pb, B.world_interval, f);
+        t = touch<Interval>(pa, sc.wa, e, pb, sc.wb, f);
         decided = true;
       } catch (const CGAL::Uncertain_conversion_exception&) {
       }
       if (!decided) {
         ++exact;
-        t = touch<Rational>(pa, ea, e, pb, B.world_exact, f);
+        if (st) ++st->exact_by_kinds[3 * static_cast<int>(e.kind) + static_cast<int>(f.kind)];
+        t = touch<Integer>(pa, ex.a(), e, pb, ex.b(), f);
       }
       if (t) out.push_back({*t, e.index, f.index});
     });
@@ -504,10 +571,12 @@ Detect_result detect(const Contact_body& a, const Contact_body& b, const Pose& p
   }
   const Polyhedron& pa = a.polyhedron();
   const Polyhedron& pb = b.polyhedron();
-  internal::Exact_world ea(pa, a.impl().interiors, pose_of_a);
-  auto pairs = touching_filtered(a.impl(), b.impl(), pose_of_a, ea, stats);
+  const Exact_pair ex(a, b, pose_of_a);
+  auto pairs = touching_filtered(a, b, pose_of_a, ex, stats);
   auto p1 = principal(pa, pb, pairs);
-  auto p2 = concave_rule<Rational>(pa, ea, pb, b.impl().world_exact, p1);
+  auto p2 = concave_rule<Integer>(
+      pa, [&]() -> const internal::Exact_world& { return ex.a(); }, pb,
+      [&]() -> const internal::Exact_world& { return ex.b(); }, p1);
   auto p3 = principal(pa, pb, p2);
   if (p3.empty())
     throw std::logic_error("detect: the bodies touch but no element pair touches (please report this pose: " +
@@ -520,8 +589,8 @@ Detect_result detect(const Contact_body& a, const Contact_body& b, const Pose& p
 namespace internal {
 
 std::vector<Principal_contact> touching_pairs(const Contact_body& a, const Contact_body& b, const Pose& pose_of_a) {
-  Exact_world ea(a.polyhedron(), a.impl().interiors, pose_of_a);
-  return touching_filtered(a.impl(), b.impl(), pose_of_a, ea, nullptr);
+  const Exact_pair ex(a, b, pose_of_a);
+  return touching_filtered(a, b, pose_of_a, ex, nullptr);
 }
 
 Detect_result detect_double(const Contact_body& a, const Contact_body& b, const Pose& pose_of_a) {
@@ -534,18 +603,24 @@ Detect_result detect_double(const Contact_body& a, const Contact_body& b, const 
   }
   const Polyhedron& pa = a.polyhedron();
   const Polyhedron& pb = b.polyhedron();
-  const World<double> wa = moved_world<double>(pa, a.impl().interiors, pose_of_a);
-  const std::vector<Box> boxes = element_boxes(pa, wa);
+  Scratch& sc = scratch();
+  const Query_frame frame = query_frame(a.integers(), b.integers(), pose_of_a);
+  place_world(pa, a.impl().doubles, convert<double>(frame.a), sc.da);
+  place_world(pb, b.impl().doubles, convert<double>(frame.b), sc.db);
+  element_boxes(pa, sc.da, from_integer<double>(frame.D), sc.boxes);
   std::vector<Principal_contact> pairs;
   for (std::size_t i = 0; i < a.impl().elems.size(); ++i) {
     const Elem e = a.impl().elems[i];
-    b.impl().tree.query(boxes[i], [&](int j) {
+    b.impl().tree.query(sc.boxes[i], [&](int j) {
       const Elem f = b.impl().elems[ix(j)];
-      if (auto t = touch<double>(pa, wa, e, pb, b.impl().world_double, f)) pairs.push_back({*t, e.index, f.index});
+      if (auto t = touch<double>(pa, sc.da, e, pb, sc.db, f)) pairs.push_back({*t, e.index, f.index});
     });
   }
   std::sort(pairs.begin(), pairs.end());
-  auto p3 = principal(pa, pb, concave_rule<double>(pa, wa, pb, b.impl().world_double, principal(pa, pb, pairs)));
+  auto p3 = principal(pa, pb,
+                      concave_rule<double>(
+                          pa, [&]() -> const World<double>& { return sc.da; }, pb,
+                          [&]() -> const World<double>& { return sc.db; }, principal(pa, pb, pairs)));
   res.status = Detect_status::contact;
   res.cf = Contact_formation(std::move(p3));
   return res;

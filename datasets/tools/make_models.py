@@ -187,10 +187,14 @@ def write_off(path, comment, points, faces):
             out.write(f"{len(f)} " + " ".join(str(v) for v in f) + "\n")
 
 
+def comb(name, teeth):
+    length = 2 * teeth - 1
+    return (name, f"comb: bar [0,{length}]x[0,1]x[0,1] with {teeth} teeth [2i,2i+1]x[0,1]x[1,3], i=0..{teeth - 1}",
+            (list(range(length + 1)), [0, 1], [0, 1, 3]), lambda i, j, k: k == 0 or i % 2 == 0, 4 * teeth + 2)
+
+
 def models():
     # name, comment, grid, filled predicate, expected merged face count
-    comb_teeth = 250
-    comb_len = 2 * comb_teeth - 1
     return [
         ("box", "box [0,2]x[0,2]x[0,1] (2 x 2 x 1); fits the slot of slot.off exactly",
          ([0, 2], [0, 2], [0, 1]), lambda i, j, k: True, 6),
@@ -203,9 +207,8 @@ def models():
          ([0, 1, 3, 4], [0, 2], [0, 1, 2]), lambda i, j, k: not (i == 1 and k == 1), 10),
         ("plate_with_hole", "plate [0,3]x[0,3]x[0,1] with the square hole [1,2]x[1,2] through it along z (genus 1)",
          ([0, 1, 2, 3], [0, 1, 2, 3], [0, 1]), lambda i, j, k: not (i == 1 and j == 1), 10),
-        ("comb", f"comb: bar [0,{comb_len}]x[0,1]x[0,1] with {comb_teeth} teeth [2i,2i+1]x[0,1]x[1,3], i=0..{comb_teeth - 1}",
-         (list(range(comb_len + 1)), [0, 1], [0, 1, 3]), lambda i, j, k: k == 0 or i % 2 == 0,
-         4 * comb_teeth + 2),
+        comb("comb_25", 25),
+        comb("comb", 250),
     ]
 
 

@@ -49,7 +49,7 @@ void expect_one_line_error(const Result& r, int status, const std::string& needl
 }  // namespace
 
 TEST(Cli, HelpOnEverySubcommand) {
-  for (const char* sub : {"", "inspect ", "penetrates "}) {
+  for (const char* sub : {"", "inspect ", "penetrates ", "detect ", "lcn ", "dof "}) {
     Result r = run(std::string(sub) + "--help");
     EXPECT_EQ(r.status, 0) << sub;
     EXPECT_NE(r.out.find("Usage"), std::string::npos) << r.out;
@@ -105,4 +105,64 @@ TEST(Cli, ErrorsAreOneLineWithStatus) {
   expect_one_line_error(run("inspect"), 2, "MODEL");
   expect_one_line_error(run("frobnicate"), 2, "frobnicate");
   expect_one_line_error(run(""), 2, "subcommand");
+}
+
+TEST(Cli, DetectJson) {
+  // box.off [0,2]x[0,2]x[0,1] at t = (1,0,1) fills the slot of slot.off exactly
+  // (datasets/README.md): three f-f contacts (walls x = 1, x = 3, floor z = 1), and the box
+  // can only slide along the slot (y): DOF 1.
+  const std::string m = models();
+  Result r = run("detect " + m + "box.off " + m + "slot.off --pose \"q=1,0,0,0 t=1,0,1\" --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["status"], "contact");
+  EXPECT_EQ(j["cf"].size(), 3u);
+  for (const auto& pc : j["cf"]) EXPECT_EQ(pc["type"], "f-f");
+  EXPECT_EQ(j["dof"], 1);
+  // The text form printed without --json is accepted back by --cf.
+  Result t = run("detect " + m + "box.off " + m + "slot.off --pose \"q=1,0,0,0 t=1,0,1\"");
+  ASSERT_EQ(t.status, 0);
+  std::string text = t.out.substr(0, t.out.size() - 1);
+  EXPECT_EQ(text, j["text"]);
+  Result d = run("dof " + m + "box.off " + m + "slot.off --pose \"q=1,0,0,0 t=1,0,1\" --cf \"" + text + "\" --json");
+  ASSERT_EQ(d.status, 0) << d.err;
+  EXPECT_EQ(nlohmann::json::parse(d.out)["dof"], 1);
+  // Lifted by 1/10^9 and pushed 1/10^9 down: separated, penetrating.
+  Result s = run("detect " + m + "cube.off " + m + "box.off --pose \"q=1,0,0,0 t=0,0,1.000000001\" --json");
+  EXPECT_EQ(nlohmann::json::parse(s.out)["status"], "separated");
+  Result p = run("detect " + m + "cube.off " + m + "box.off --pose \"q=1,0,0,0 t=0,0,0.999999999\" --json");
+  EXPECT_EQ(nlohmann::json::parse(p.out)["status"], "penetrating");
+  EXPECT_FALSE(nlohmann::json::parse(p.out).contains("cf"));
+}
+
+TEST(Cli, LcnJson) {
+  // The cube on the box top by its bottom face: the LCN CFs of one f-f are its 16 LCN PCs
+  // (4 e-f, 4 v-f with the bottom's edges/vertices; 4 f-e, 4 f-v with the top's — the box
+  // top and the cube bottom each have 4 edges and 4 vertices), each alone.
+  const std::string m = models();
+  Result d = run("detect " + m + "cube.off " + m + "box.off --pose \"q=1,0,0,0 t=0,0,1\"");
+  ASSERT_EQ(d.status, 0) << d.err;
+  const std::string cf = d.out.substr(0, d.out.size() - 1);
+  Result r = run("lcn " + m + "cube.off " + m + "box.off --cf \"" + cf + "\" --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["lcn"].size(), 16u);
+  EXPECT_EQ(j["count"], 16);
+  for (const auto& c : j["lcn"]) {
+    EXPECT_EQ(c["cf"].size(), 1u);
+    EXPECT_FALSE(c["text"].get<std::string>().empty());
+  }
+}
+
+TEST(Cli, ContactErrors) {
+  const std::string m = models(), c = m + "cube.off", b = m + "box.off";
+  expect_one_line_error(run("lcn " + c + " " + b + " --cf \"v-f(v3)\""), 1, "is not a principal contact");
+  expect_one_line_error(run("lcn " + c + " " + b + " --cf \"e-f(e99,f1)\""), 1, "has no element e99 (it has 12 edges)");
+  expect_one_line_error(run("lcn " + c + " " + b + " --cf none"), 1, "has no LCN CFs");
+  expect_one_line_error(run("dof " + c + " " + b + " --cf \"f-f(f0,f1)\" --pose \"q=1,0,0,0 t=0,0,0.5\""), 1,
+                        "A penetrates B (their interiors intersect)");
+  expect_one_line_error(run("dof " + c + " " + b + " --cf \"f-f(f0,f1)\" --pose \"q=1,0,0,0 t=0,0,7\""), 1,
+                        "A and B are separated");
+  expect_one_line_error(run("detect " + c + " " + b + " --pose \"q=1,0,0,0 t=0,0,x\""), 1, "'x' is not an exact number");
+  expect_one_line_error(run("lcn " + c + " " + b), 2, "--cf");
 }

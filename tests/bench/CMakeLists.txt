@@ -4,3 +4,7 @@ find_package(benchmark REQUIRED)
 add_executable(cstate_bench_kernel bench_kernel.cpp)
 target_link_libraries(cstate_bench_kernel PRIVATE cstate::kernel benchmark::benchmark cstate_warnings)
 target_compile_definitions(cstate_bench_kernel PRIVATE CSTATE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_executable(cstate_bench_contact bench_contact.cpp)
+target_link_libraries(cstate_bench_contact PRIVATE cstate::contact benchmark::benchmark cstate_warnings)
+target_compile_definitions(cstate_bench_contact PRIVATE CSTATE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

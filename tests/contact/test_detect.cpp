@@ -182,18 +182,25 @@ TEST(Detect, InvariantUnderRandomRigidMotionsOfTheScene) {
 }
 
 TEST(Detect, StatsCountTheFilter) {
-  // An axis-aligned scene with integer coordinates: the interval filter decides every
-  // incidence (all coordinates are exact doubles), so no exact test runs.
+  // Both bodies are taken to integers over one common denominator per query; when those
+  // integers stay below 2^53 the interval filter computes exact zeros as point intervals
+  // and certifies every incidence (no exact test), as for the block on a vertex
+  // (|q|² = 50, t with denominator 5).
   Contact_body A(T::make(unit)), B(T::make(table));
   Detect_stats st;
-  detect(A, B, Pose(), &st);
+  EXPECT_EQ(to_string(detect(A, B, rot(6, 3, 2, -1, Vec3(0, 0, frac(3, 5))), &st).cf), "v-f(v1,f1)");
   EXPECT_EQ(st.calls, 1u);
   EXPECT_GT(st.candidate_pairs, 0u);
   EXPECT_GT(st.touching_pairs, 0u);
   EXPECT_EQ(st.exact_tests, 0u);
-  // A turned scene has rational coordinates the filter cannot settle at the contact.
+  // The same contact slid by 1/3^40 along x: the common denominator has a factor 3^40 >
+  // 2^53 (odd, so no double holds it exactly), the rounded intervals cannot certify the zero
+  // of v1's height, and the exact path decides.
   Detect_stats st2;
-  detect(A, B, rot(6, 3, 2, -1, Vec3(0, 0, frac(3, 5))), &st2);
+  mpz_class three40;
+  mpz_ui_pow_ui(three40.get_mpz_t(), 3, 40);
+  const Pose far = rot(6, 3, 2, -1, Vec3(Rational(1) / Rational(three40), 0, frac(3, 5)));
+  EXPECT_EQ(to_string(detect(A, B, far, &st2).cf), "v-f(v1,f1)");
   EXPECT_GT(st2.exact_tests, 0u);
 }
 

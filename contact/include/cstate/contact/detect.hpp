@@ -6,10 +6,15 @@
 #include "cstate/kernel/non_penetration.hpp"
 #include "cstate/kernel/pose.hpp"
 
+#include <array>
 #include <cstdint>
 #include <memory>
 
 namespace cstate {
+
+namespace internal {
+struct Body_integers;
+}
 
 enum class Detect_status { separated, penetrating, contact };
 const char* to_string(Detect_status s);
@@ -32,6 +37,8 @@ class Contact_body {
   const Body& body() const;
   /// A point strictly inside each face (body frame): the centroid of its first triangle.
   const std::vector<Vec3>& face_interiors() const;
+  /// The body's coordinates as integers over one denominator (internal/world.hpp).
+  const internal::Body_integers& integers() const;
 
   struct Impl;
   const Impl& impl() const { return *impl_; }
@@ -45,6 +52,9 @@ struct Detect_stats {
   std::uint64_t candidate_pairs = 0;   ///< element pairs that passed the box broad phase
   std::uint64_t exact_tests = 0;       ///< pair tests the interval filter could not decide
   std::uint64_t touching_pairs = 0;    ///< pairs whose relative interiors meet
+  /// exact_tests split by element kinds: index 3 · kind(A's element) + kind(B's element),
+  /// kinds vertex 0, edge 1, face 2.
+  std::uint64_t exact_by_kinds[9] = {0, 0, 0, 0, 0, 0, 0, 0, 0};
 };
 
 /// The exact contact state of A at pose_of_a against B:

@@ -2,7 +2,8 @@
 // scalar type T and evaluated three ways (CGAL's filtered-predicate pattern):
 //   T = CGAL::Interval_nt<false>  the filter: every sign is certain or the call throws
 //                                 CGAL::Uncertain_conversion_exception;
-//   T = Rational                  the exact answer;
+//   T = Integer                   the exact answer, on integer coordinates over a common
+//                                 denominator (see world.hpp; the code is division-free);
 //   T = double                    the benchmark-only double build (not exact).
 // Internal to contact/. Points are in the world (B) frame.
 #pragma once
@@ -14,6 +15,7 @@
 #include <CGAL/Uncertain.h>
 
 #include <algorithm>
+#include <optional>
 #include <vector>
 
 namespace cstate::internal {
@@ -21,8 +23,40 @@ namespace cstate::internal {
 using Interval = CGAL::Interval_nt<false>;
 
 inline int sign_of(const Rational& x) { return sgn(x); }
+inline int sign_of(const Integer& x) { return sgn(x); }
 inline int sign_of(double x) { return (x > 0) - (x < 0); }
 inline int sign_of(const Interval& x) { return static_cast<int>(CGAL::sign(x).make_certain()); }
+
+/// The sign when it is certain; for an interval that straddles 0 (and is not [0,0]),
+/// nothing. Lets a conjunction answer "false" from one certain part while another part is
+/// still uncertain (three-valued logic, as CGAL's Uncertain<bool> operator&).
+inline std::optional<int> try_sign(const Rational& x) { return sgn(x); }
+inline std::optional<int> try_sign(const Integer& x) { return sgn(x); }
+inline std::optional<int> try_sign(double x) { return sign_of(x); }
+inline std::optional<int> try_sign(const Interval& x) {
+  if (x.inf() > 0) return 1;
+  if (x.sup() < 0) return -1;
+  if (x.inf() == 0 && x.sup() == 0) return 0;
+  return std::nullopt;
+}
+/// The filter's "cannot decide": the caller re-runs the whole test exactly.
+[[noreturn]] inline void uncertain() { throw CGAL::Uncertain_conversion_exception("uncertain sign"); }
+
+/// true iff every value is zero; false as soon as one is certainly nonzero.
+template <class T, class... U>
+bool all_zero(const T& first, const U&... rest) {
+  bool unknown = false, nonzero = false;
+  auto look = [&](const T& x) {
+    const auto s = try_sign(x);
+    if (!s) unknown = true;
+    else if (*s != 0) nonzero = true;
+  };
+  look(first);
+  (look(rest), ...);
+  if (nonzero) return false;
+  if (unknown) uncertain();
+  return true;
+}
 
 template <class T>
 struct P3 {
@@ -42,7 +76,9 @@ P3<T> cross(const P3<T>& a, const P3<T>& b) {
   return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
 }
 template <class T>
-bool is_zero(const P3<T>& a) { return sign_of(a.x) == 0 && sign_of(a.y) == 0 && sign_of(a.z) == 0; }
+bool is_zero(const P3<T>& a) { return all_zero(a.x, a.y, a.z); }
+template <class T>
+T sub_dot(const P3<T>& n, const P3<T>& p, const T& d) { return dot(n, p) - d; }
 template <class T>
 bool equal(const P3<T>& a, const P3<T>& b) { return is_zero(a - b); }
 
@@ -51,95 +87,142 @@ struct P2 {
   T u, v;
 };
 
+/// A 2-D point in homogeneous form (u/w, v/w) with w > 0: lets a test build midpoints
+/// without division (so it runs on integers).
+template <class T>
+struct H2 {
+  T u, v, w;
+};
+template <class T>
+H2<T> lift(const P2<T>& p) { return {p.u, p.v, T(1)}; }
+
 /// Drops axis `drop` (whose normal component must be nonzero; checked by the caller).
 template <class T>
 P2<T> project(const P3<T>& p, int drop) { return {p[(drop + 1) % 3], p[(drop + 2) % 3]}; }
 
 template <class T>
 int orient2(const P2<T>& a, const P2<T>& b, const P2<T>& c) {
-  return sign_of((b.u - a.u) * (c.v - a.v) - (b.v - a.v) * (c.u - a.u));
+  return sign_of(T((b.u - a.u) * (c.v - a.v) - (b.v - a.v) * (c.u - a.u)));
+}
+/// Orientation of (a, b, q): sign of (b − a) × (q − a), computed as (b − a) × (Q − w a).
+template <class T>
+int orient2(const P2<T>& a, const P2<T>& b, const H2<T>& q) {
+  return sign_of(T((b.u - a.u) * (q.v - q.w * a.v) - (b.v - a.v) * (q.u - q.w * a.u)));
 }
 
 template <class T>
-bool less(const T& a, const T& b) { return sign_of(b - a) > 0; }
+bool less(const T& a, const T& b) { return sign_of(T(b - a)) > 0; }
 
-/// p on the closed segment [a, b] (p collinear and within the box of a, b).
+/// q on the closed segment [a, b].
 template <class T>
-bool on_closed_segment(const P2<T>& a, const P2<T>& b, const P2<T>& p) {
-  if (orient2(a, b, p) != 0) return false;
+bool on_closed_segment(const P2<T>& a, const P2<T>& b, const H2<T>& q) {
+  if (orient2(a, b, q) != 0) return false;
   const T du = b.u - a.u, dv = b.v - a.v;
-  const T s = (p.u - a.u) * du + (p.v - a.v) * dv;
-  return sign_of(s) >= 0 && sign_of(du * du + dv * dv - s) >= 0;
+  const T s = (q.u - q.w * a.u) * du + (q.v - q.w * a.v) * dv;  // w · (q − a)·(b − a)
+  return sign_of(s) >= 0 && sign_of(T(q.w * (du * du + dv * dv) - s)) >= 0;
 }
 
 enum class Where { outside, boundary, inside };
 
-/// Location of p in the region bounded by closed loops (winding number ≠ 0 is inside;
-/// orientation of the loops does not matter).
+/// Location of q in the region bounded by closed loops (winding number ≠ 0 is inside;
+/// the orientation of the loops does not matter).
 template <class T>
-Where locate(const std::vector<std::vector<P2<T>>>& loops, const P2<T>& p) {
+Where locate(const std::vector<std::vector<P2<T>>>& loops, const H2<T>& q) {
   int winding = 0;
   for (const auto& loop : loops) {
     const std::size_t n = loop.size();
     for (std::size_t i = 0; i < n; ++i) {
       const P2<T>& a = loop[i];
       const P2<T>& b = loop[(i + 1) % n];
-      if (on_closed_segment(a, b, p)) return Where::boundary;
-      const bool a_below = sign_of(p.v - a.v) >= 0;  // a.v <= p.v
-      const bool b_below = sign_of(p.v - b.v) >= 0;
-      if (a_below && !b_below && orient2(a, b, p) > 0) ++winding;
-      if (!a_below && b_below && orient2(a, b, p) < 0) --winding;
+      if (on_closed_segment(a, b, q)) return Where::boundary;
+      const bool a_below = sign_of(T(q.v - q.w * a.v)) >= 0;  // a.v <= q.v
+      const bool b_below = sign_of(T(q.v - q.w * b.v)) >= 0;
+      if (a_below && !b_below && orient2(a, b, q) > 0) ++winding;
+      if (!a_below && b_below && orient2(a, b, q) < 0) --winding;
     }
   }
   return winding != 0 ? Where::inside : Where::outside;
 }
+template <class T>
+Where locate(const std::vector<std::vector<P2<T>>>& loops, const P2<T>& p) { return locate(loops, lift(p)); }
+
+/// A parameter num/den along a segment, den > 0.
+template <class T>
+struct Param {
+  T num, den;
+};
+template <class T>
+bool param_less(const Param<T>& a, const Param<T>& b) { return less(T(a.num * b.den), T(b.num * a.den)); }
 
 /// The parameters s in (0, 1) at which the segment p + s (q − p) meets the loops' edges
 /// (crossings, touching vertices, ends of collinear overlaps), sorted, duplicates removed.
 template <class T>
-std::vector<T> boundary_hits(const std::vector<std::vector<P2<T>>>& loops, const P2<T>& p, const P2<T>& q) {
-  std::vector<T> ts;
+void boundary_hits(const std::vector<std::vector<P2<T>>>& loops, const P2<T>& p, const P2<T>& q,
+                   std::vector<Param<T>>& ts) {
+  ts.clear();
   const P2<T> d{q.u - p.u, q.v - p.v};
   const T dd = d.u * d.u + d.v * d.v;
-  auto param_of = [&](const P2<T>& c) -> T { return ((c.u - p.u) * d.u + (c.v - p.v) * d.v) / dd; };
-  auto add_if_inside = [&](const T& t) {
-    if (sign_of(t) > 0 && sign_of(t - T(1)) < 0) ts.push_back(t);
+  auto add_if_inside = [&](T num, T den) {
+    if (sign_of(den) < 0) {
+      num = -num;
+      den = -den;
+    }
+    if (sign_of(num) > 0 && less(num, den)) ts.push_back({std::move(num), std::move(den)});
   };
+  auto add_point = [&](const P2<T>& c) { add_if_inside(T((c.u - p.u) * d.u + (c.v - p.v) * d.v), dd); };
   for (const auto& loop : loops) {
     const std::size_t n = loop.size();
     for (std::size_t i = 0; i < n; ++i) {
       const P2<T>& c = loop[i];
       const P2<T>& e = loop[(i + 1) % n];
       const int o1 = orient2(p, q, c), o2 = orient2(p, q, e);
-      if (o1 == 0) add_if_inside(param_of(c));
-      if (o2 == 0) add_if_inside(param_of(e));
+      if (o1 == 0) add_point(c);
+      if (o2 == 0) add_point(e);
       if (o1 * o2 < 0) {
         const int o3 = orient2(c, e, p), o4 = orient2(c, e, q);
         if (o3 * o4 < 0) {
           // p + s d on line c e: s = ((c − p) × (e − c)) / (d × (e − c)).
           const T ex = e.u - c.u, ey = e.v - c.v;
-          add_if_inside(((c.u - p.u) * ey - (c.v - p.v) * ex) / (d.u * ey - d.v * ex));
+          add_if_inside(T((c.u - p.u) * ey - (c.v - p.v) * ex), T(d.u * ey - d.v * ex));
         }
       }
     }
   }
-  std::sort(ts.begin(), ts.end(), [](const T& a, const T& b) { return less(a, b); });
-  std::vector<T> out;
-  for (const T& t : ts)
-    if (out.empty() || sign_of(t - out.back()) != 0) out.push_back(t);
-  return out;
+  std::sort(ts.begin(), ts.end(), [](const Param<T>& a, const Param<T>& b) { return param_less(a, b); });
+  std::size_t kept = 0;
+  for (std::size_t i = 0; i < ts.size(); ++i)
+    if (kept == 0 || param_less(ts[kept - 1], ts[i])) {
+      if (kept != i) ts[kept] = std::move(ts[i]);
+      ++kept;
+    }
+  ts.resize(kept);
+}
+
+/// A per-thread buffer for boundary_hits (no allocation in steady state).
+template <class T>
+std::vector<Param<T>>& hits_buffer() {
+  static thread_local std::vector<Param<T>> buffer;
+  return buffer;
+}
+
+/// The point of segment p → q halfway between parameters a and b, homogeneous:
+/// m = (a.num b.den + b.num a.den) / (2 a.den b.den).
+template <class T>
+H2<T> midpoint(const P2<T>& p, const P2<T>& q, const Param<T>& a, const Param<T>& b) {
+  const T w = T(2) * a.den * b.den, m = a.num * b.den + b.num * a.den;
+  return {w * p.u + m * (q.u - p.u), w * p.v + m * (q.v - p.v), w};
 }
 
 /// true iff the open segment (p, q) meets the open region (some point strictly inside).
 template <class T>
 bool open_segment_meets_open_region(const std::vector<std::vector<P2<T>>>& loops, const P2<T>& p, const P2<T>& q) {
-  std::vector<T> ts = boundary_hits(loops, p, q);
-  ts.insert(ts.begin(), T(0));
-  ts.push_back(T(1));
-  for (std::size_t i = 0; i + 1 < ts.size(); ++i) {
-    const T m = (ts[i] + ts[i + 1]) / T(2);
-    const P2<T> pt{p.u + m * (q.u - p.u), p.v + m * (q.v - p.v)};
-    if (locate(loops, pt) == Where::inside) return true;
+  std::vector<Param<T>>& ts = hits_buffer<T>();
+  boundary_hits(loops, p, q, ts);
+  const Param<T> zero{T(0), T(1)}, one{T(1), T(1)};
+  for (std::size_t i = 0; i <= ts.size(); ++i) {
+    const Param<T>& from = i == 0 ? zero : ts[i - 1];
+    const Param<T>& to = i == ts.size() ? one : ts[i];
+    if (locate(loops, midpoint(p, q, from, to)) == Where::inside) return true;
   }
   return false;
 }
@@ -149,9 +232,10 @@ template <class T>
 bool closed_segment_meets_closed_region(const std::vector<std::vector<P2<T>>>& loops, const P2<T>& p,
                                         const P2<T>& q) {
   if (locate(loops, p) != Where::outside || locate(loops, q) != Where::outside) return true;
-  if (!boundary_hits(loops, p, q).empty()) return true;
-  const P2<T> mid{(p.u + q.u) / T(2), (p.v + q.v) / T(2)};
-  return locate(loops, mid) != Where::outside;
+  std::vector<Param<T>>& ts = hits_buffer<T>();
+  boundary_hits(loops, p, q, ts);
+  if (!ts.empty()) return true;
+  return locate(loops, H2<T>{p.u + q.u, p.v + q.v, T(2)}) != Where::outside;
 }
 
 }  // namespace cstate::internal

@@ -7,7 +7,9 @@
 #include "cstate/kernel/polyhedron.hpp"
 #include "cstate/kernel/pose.hpp"
 
+#include <array>
 #include <optional>
+#include <type_traits>
 #include <vector>
 
 namespace cstate::internal {
@@ -21,88 +23,163 @@ struct Face_geom {
   P3<T> interior;                         // a point strictly inside the face
 };
 
+/// An integer as T: exact for Integer, and for double and intervals when it has at most
+/// 53 bits (enclosed otherwise).
 template <class T>
-T from_rational(const Rational& r);
-template <>
-inline Rational from_rational<Rational>(const Rational& r) { return r; }
-template <>
-inline double from_rational<double>(const Rational& r) { return r.get_d(); }
-template <>
-inline Interval from_rational<Interval>(const Rational& r) { return Interval(CGAL::to_interval(r)); }
-
+T from_integer(const Integer& z) {
+  if constexpr (std::is_same_v<T, Integer>) {
+    return z;
+  } else {
+    if (mpz_sizeinbase(z.get_mpz_t(), 2) <= 53) return T(z.get_d());
+    if constexpr (std::is_same_v<T, double>) return z.get_d();
+    else return T(CGAL::to_interval(Rational(z)));
+  }
+}
 template <class T>
-P3<T> from_vec(const Vec3& v) { return {from_rational<T>(v.x), from_rational<T>(v.y), from_rational<T>(v.z)}; }
+P3<T> from_integers(const P3<Integer>& v) { return {from_integer<T>(v.x), from_integer<T>(v.y), from_integer<T>(v.z)}; }
 
-/// Body-frame interior points of the faces: the centroid of each face's first triangle
+/// Body-frame points of interior of the faces: the centroid of each face's first triangle
 /// (a point strictly inside the face).
 std::vector<Vec3> face_interior_points(const Polyhedron& p);
+
+/// A body's coordinates in scalar T (points, face-interior points, face normals).
+template <class T>
+struct Body_coords {
+  std::vector<P3<T>> vertices, interiors, normals;
+};
+
+/// A body's coordinates as integers: X = x · L with L the lcm of every denominator of the
+/// vertex and face-interior coordinates. Normals are the faces' coprime integer normals.
+struct Body_integers : Body_coords<Integer> {
+  Integer L = 1;
+};
+Body_integers body_integers(const Polyhedron& p, const std::vector<Vec3>& interiors);
+
+/// The same coordinates converted to T (exact when at most 53 bits, enclosed otherwise).
+template <class T>
+Body_coords<T> convert(const Body_coords<Integer>& b) {
+  Body_coords<T> out;
+  for (const auto& v : b.vertices) out.vertices.push_back(from_integers<T>(v));
+  for (const auto& v : b.interiors) out.interiors.push_back(from_integers<T>(v));
+  for (const auto& v : b.normals) out.normals.push_back(from_integers<T>(v));
+  return out;
+}
+
+/// A body placed in a query's common integer frame: world point · D = s · (Mi X + Ti) for
+/// body integers X, and world normal ∝ Mn · n. D is the common denominator of the query.
+template <class T>
+struct Placement_t {
+  std::array<std::array<T, 3>, 3> Mi, Mn;
+  std::array<T, 3> Ti;
+  T s;
+};
+using Placement = Placement_t<Integer>;
+
+template <class T>
+Placement_t<T> convert(const Placement& p) {
+  Placement_t<T> out;
+  for (std::size_t r = 0; r < 3; ++r) {
+    for (std::size_t c = 0; c < 3; ++c) {
+      out.Mi[r][c] = from_integer<T>(p.Mi[r][c]);
+      out.Mn[r][c] = from_integer<T>(p.Mn[r][c]);
+    }
+    out.Ti[r] = from_integer<T>(p.Ti[r]);
+  }
+  out.s = from_integer<T>(p.s);
+  return out;
+}
+
+/// The placements of A (moved by the pose) and B (fixed) in one common frame, and D:
+/// with den = |q|², L_t the lcm of t's denominators and T = t L_t,
+///   A: s = L_B, Mi = L_t M, Ti = den L_A T, Mn = M;   B: s = den L_A L_t, Mi = I, Ti = 0, Mn = I;
+///   D = den L_A L_t L_B.
+struct Query_frame {
+  Placement a, b;
+  Integer D;
+};
+Query_frame query_frame(const Body_integers& a, const Body_integers& b, const Pose& pose);
+
+template <class T>
+P3<T> place_point(const Placement_t<T>& pl, const P3<T>& x) {
+  auto c = [&](std::size_t r) -> T { return pl.s * (pl.Mi[r][0] * x.x + pl.Mi[r][1] * x.y + pl.Mi[r][2] * x.z + pl.Ti[r]); };
+  return {c(0), c(1), c(2)};
+}
+template <class T>
+P3<T> place_normal(const Placement_t<T>& pl, const P3<T>& n) {
+  auto c = [&](std::size_t r) -> T { return pl.Mn[r][0] * n.x + pl.Mn[r][1] * n.y + pl.Mn[r][2] * n.z; };
+  return {c(0), c(1), c(2)};
+}
 
 /// Chooses the projection axis from a double proposal: the component of largest magnitude
 /// of an (exactly nonzero) integer-scaled normal is nonzero exactly.
 int projection_axis(double nx, double ny, double nz);
 
-/// Face geometry from world vertices `w.vertex(i)`, a world normal and interior point.
+/// Fills g from world vertices `w.vertex(i)`, a world normal and interior point, reusing
+/// g's storage (no allocation once g has held this face before).
 template <class T, class W>
-Face_geom<T> make_face_geom(const Polyhedron& p, int f, const W& w, const P3<T>& n, const P3<T>& interior) {
+void fill_face_geom(Face_geom<T>& g, const Polyhedron& p, int f, const W& w, const P3<T>& n, const P3<T>& interior) {
   const Face& F = p.faces()[static_cast<std::size_t>(f)];
-  Face_geom<T> g;
   g.n = n;
   g.d = dot(n, w.vertex(F.loops[0][0]));
   g.drop = projection_axis(CGAL::to_double(n.x), CGAL::to_double(n.y), CGAL::to_double(n.z));
-  for (const auto& loop : F.loops) {
-    std::vector<P2<T>> l;
-    for (int v : loop) l.push_back(project(w.vertex(v), g.drop));
-    g.loops.push_back(std::move(l));
+  g.loops.resize(F.loops.size());
+  for (std::size_t k = 0; k < F.loops.size(); ++k) {
+    auto& l = g.loops[k];
+    l.clear();
+    for (int v : F.loops[k]) l.push_back(project(w.vertex(v), g.drop));
   }
   g.interior = interior;
-  return g;
 }
 
-/// World geometry of a body for scalar T, all elements computed up front.
+/// A body's elements in the query frame for scalar T, all computed up front; reused
+/// across queries (place_world fills it in place).
 template <class T>
-class World {
- public:
-  World() = default;
-  World(const Polyhedron& p, std::vector<P3<T>> world_vertices, const std::vector<P3<T>>& world_normals,
-        const std::vector<P3<T>>& world_interiors)
-      : v_(std::move(world_vertices)) {
-    const std::size_t nf = p.faces().size();
-    f_.reserve(nf);
-    for (std::size_t i = 0; i < nf; ++i)
-      f_.push_back(make_face_geom<T>(p, static_cast<int>(i), *this, world_normals[i], world_interiors[i]));
-  }
-  const P3<T>& vertex(int i) const { return v_[static_cast<std::size_t>(i)]; }
-  const Face_geom<T>& face(int i) const { return f_[static_cast<std::size_t>(i)]; }
-
- private:
-  std::vector<P3<T>> v_;
-  std::vector<Face_geom<T>> f_;
+struct World {
+  std::vector<P3<T>> v;
+  std::vector<Face_geom<T>> f;
+  const P3<T>& vertex(int i) const { return v[static_cast<std::size_t>(i)]; }
+  const Face_geom<T>& face(int i) const { return f[static_cast<std::size_t>(i)]; }
 };
 
-/// Exact world geometry of A at a pose, computed lazily per element and cached.
+/// out := the body placed by pl, in T (intervals: the caller holds
+/// CGAL::Protect_FPU_rounding<true>).
+template <class T>
+void place_world(const Polyhedron& p, const Body_coords<T>& bi, const Placement_t<T>& pl, World<T>& out) {
+  out.v.resize(bi.vertices.size());
+  for (std::size_t i = 0; i < bi.vertices.size(); ++i) out.v[i] = place_point<T>(pl, bi.vertices[i]);
+  out.f.resize(bi.normals.size());
+  for (std::size_t i = 0; i < bi.normals.size(); ++i)
+    fill_face_geom(out.f[i], p, static_cast<int>(i), out, place_normal<T>(pl, bi.normals[i]),
+                   place_point<T>(pl, bi.interiors[i]));
+}
+
+/// The exact (integer) elements of a body in the query frame, computed on first use.
 class Exact_world {
  public:
-  Exact_world(const Polyhedron& p, const std::vector<Vec3>& interiors, const Pose& pose)
-      : p_(&p), interiors_(&interiors), pose_(&pose), v_(p.vertices().size()), f_(p.faces().size()) {}
-  const P3<Rational>& vertex(int i) const;
-  const Face_geom<Rational>& face(int i) const;
+  Exact_world(const Polyhedron& p, const Body_integers& bi, const Placement& pl)
+      : p_(&p), bi_(&bi), pl_(pl), v_(bi.vertices.size()), f_(bi.normals.size()) {}
+  const P3<Integer>& vertex(int i) const {
+    auto& slot = v_[static_cast<std::size_t>(i)];
+    if (!slot) slot = place_point<Integer>(pl_, bi_->vertices[static_cast<std::size_t>(i)]);
+    return *slot;
+  }
+  const Face_geom<Integer>& face(int i) const {
+    auto& slot = f_[static_cast<std::size_t>(i)];
+    if (!slot) {
+      slot.emplace();
+      fill_face_geom(*slot, *p_, i, *this, place_normal<Integer>(pl_, bi_->normals[static_cast<std::size_t>(i)]),
+                     place_point<Integer>(pl_, bi_->interiors[static_cast<std::size_t>(i)]));
+    }
+    return *slot;
+  }
 
  private:
   const Polyhedron* p_;
-  const std::vector<Vec3>* interiors_;
-  const Pose* pose_;
-  mutable std::vector<std::optional<P3<Rational>>> v_;
-  mutable std::vector<std::optional<Face_geom<Rational>>> f_;
+  const Body_integers* bi_;
+  Placement pl_;
+  mutable std::vector<std::optional<P3<Integer>>> v_;
+  mutable std::vector<std::optional<Face_geom<Integer>>> f_;
 };
-
-/// Interval (T = Interval) or double world geometry of A at a pose, eager. For intervals
-/// the caller must hold CGAL::Protect_FPU_rounding<true>.
-template <class T>
-World<T> moved_world(const Polyhedron& p, const std::vector<Vec3>& interiors, const Pose& pose);
-
-/// The identity placement (for B).
-template <class T>
-World<T> fixed_world(const Polyhedron& p, const std::vector<Vec3>& interiors);
 
 // ---- element-pair tests, relative interiors (open) ----------------------------------
 // A-side and B-side accessors are World<T> or Exact_world; ea/eb index the polyhedra.
@@ -112,7 +189,7 @@ template <class T>
 int edge_edge(const P3<T>& a1, const P3<T>& a2, const P3<T>& b1, const P3<T>& b2) {
   const P3<T> da = a2 - a1, db = b2 - b1, w = b1 - a1;
   const P3<T> n = cross(da, db);
-  if (sign_of(dot(n, w)) != 0) return 0;  // not coplanar
+  if (sign_of(T(dot(n, w))) != 0) return 0;  // not coplanar
   if (is_zero(n)) {
     if (!is_zero(cross(w, da))) return 0;  // parallel lines apart
     const T L = dot(da, da), t1 = dot(w, da), t2 = dot(b2 - a1, da);
@@ -136,14 +213,14 @@ bool vertex_edge(const P3<T>& p, const P3<T>& a, const P3<T>& b) {
 /// Vertex p in the open face g.
 template <class T>
 bool vertex_face(const P3<T>& p, const Face_geom<T>& g) {
-  if (sign_of(dot(g.n, p) - g.d) != 0) return false;
+  if (sign_of(T(dot(g.n, p) - g.d)) != 0) return false;
   return locate(g.loops, project(p, g.drop)) == Where::inside;
 }
 
 /// Open edge (a, b) in the open face g: the edge lies in the plane and meets the open face.
 template <class T>
 bool edge_face(const P3<T>& a, const P3<T>& b, const Face_geom<T>& g) {
-  if (sign_of(dot(g.n, a) - g.d) != 0 || sign_of(dot(g.n, b) - g.d) != 0) return false;
+  if (!all_zero(T(dot(g.n, a) - g.d), T(dot(g.n, b) - g.d))) return false;
   return open_segment_meets_open_region(g.loops, project(a, g.drop), project(b, g.drop));
 }
 
@@ -166,8 +243,8 @@ template <class T, class WA, class WB>
 bool face_face(const Polyhedron& pa, int fa, const WA& wa, int fb, const WB& wb) {
   const Face_geom<T>& A = wa.face(fa);
   const Face_geom<T>& B = wb.face(fb);
-  if (!is_zero(cross(A.n, B.n)) || sign_of(dot(A.n, B.n)) >= 0) return false;
-  if (sign_of(dot(B.n, A.interior) - B.d) != 0) return false;
+  if (!is_zero(cross(A.n, B.n)) || sign_of(T(dot(A.n, B.n))) >= 0) return false;
+  if (sign_of(T(dot(B.n, A.interior) - B.d)) != 0) return false;
   const int drop = B.drop;  // A.n ∥ B.n: the same axis projects both bijectively
   const auto la = loops_projected<T>(pa, fa, wa, drop);
   const auto& lb = B.loops;
