@@ -7,7 +7,8 @@
 //    coordinates the filter cannot settle);
 //  * "tilted": a random rational rotation, then A's lowest vertex along a face normal of B
 //    moved exactly into that face plane (v-f, e-f, v-e, ... or penetration; only the poses
-//    that touch are kept).
+//    that touch are kept);
+//  * "generic": random rational poses around B (mostly separated or penetrating).
 // Counters: candidate pairs per call, exact tests per call, touching pairs per call.
 //
 // Run: ./dev bench   (or build-bench/tests/bench/cstate_bench_contact --benchmark_min_time=0.5)
@@ -95,27 +96,56 @@ std::vector<Pose> flat(const Contact_body& a, const Contact_body& b, std::uint64
   return out;
 }
 
+// Generic poses: a random rational rotation and a translation putting A's first vertex
+// anywhere in B's bounding box (mostly separated or penetrating: detect() returns after
+// the exact non-penetration test).
+std::vector<Pose> generic(const Contact_body& a, const Contact_body& b, std::uint64_t seed) {
+  std::mt19937_64 g(seed);
+  Vec3 lo = b.polyhedron().vertex(0).point, hi = lo;
+  for (const auto& v : b.polyhedron().vertices())
+    for (int k = 0; k < 3; ++k) {
+      lo[k] = std::min(lo[k], v.point[k]);
+      hi[k] = std::max(hi[k], v.point[k]);
+    }
+  std::vector<Pose> out;
+  while (out.size() < 256) {
+    Quaternion q = random_quaternion(g);
+    Vec3 t;
+    for (int k = 0; k < 3; ++k) t[k] = lo[k] - 1 + (hi[k] - lo[k] + 2) * frac(static_cast<long>(g() % 65), 64);
+    out.emplace_back(q, t - Pose(q, Vec3()).apply(a.polyhedron().vertex(0).point));
+  }
+  return out;
+}
+
+enum class Kind { flat, tilted, generic };
 struct Scenario {
   const char* a;
   const char* b;
-  bool tilted_poses;
+  Kind kind;
 };
-const Scenario scenarios[] = {{"cube", "box", false},        {"cube", "box", true},     {"comb_25", "comb_25", false},
-                              {"comb_25", "comb_25", true}, {"comb", "comb", false},   {"comb", "comb", true}};
+const Scenario scenarios[] = {{"cube", "box", Kind::flat},         {"cube", "box", Kind::tilted},
+                              {"cube", "box", Kind::generic},      {"comb_25", "comb_25", Kind::flat},
+                              {"comb_25", "comb_25", Kind::tilted}, {"comb_25", "comb_25", Kind::generic},
+                              {"comb", "comb", Kind::flat},         {"comb", "comb", Kind::tilted},
+                              {"comb", "comb", Kind::generic}};
 
 const std::vector<Pose>& poses(int i) {
   static std::map<int, std::vector<Pose>> cache;
   auto it = cache.find(i);
   if (it == cache.end()) {
     const Scenario& s = scenarios[i];
-    it = cache.emplace(i, s.tilted_poses ? tilted(body(s.a), body(s.b), 5) : flat(body(s.a), body(s.b), 9)).first;
+    const auto& a = body(s.a);
+    const auto& b = body(s.b);
+    it = cache.emplace(i, s.kind == Kind::tilted ? tilted(a, b, 5) : s.kind == Kind::flat ? flat(a, b, 9) : generic(a, b, 3))
+             .first;
   }
   return it->second;
 }
 
 std::string label(int i, const char* kind) {
   const Scenario& s = scenarios[i];
-  return std::string(s.a) + "/" + s.b + (s.tilted_poses ? " tilted " : " flat ") + kind;
+  return std::string(s.a) + "/" + s.b + (s.kind == Kind::tilted ? " tilted " : s.kind == Kind::flat ? " flat " : " generic ") +
+         kind;
 }
 
 void bm_detect(benchmark::State& state) {
@@ -162,6 +192,6 @@ void bm_detect_double(benchmark::State& state) {
 
 }  // namespace
 
-BENCHMARK(bm_detect)->DenseRange(0, 5)->Unit(benchmark::kMicrosecond);
-BENCHMARK(bm_detect_double)->DenseRange(0, 5)->Unit(benchmark::kMicrosecond);
+BENCHMARK(bm_detect)->DenseRange(0, 8)->Unit(benchmark::kMicrosecond);
+BENCHMARK(bm_detect_double)->DenseRange(0, 8)->Unit(benchmark::kMicrosecond);
 BENCHMARK_MAIN();
