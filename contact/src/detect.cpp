@@ -593,6 +593,17 @@ std::vector<Principal_contact> touching_pairs(const Contact_body& a, const Conta
   return touching_filtered(a, b, pose_of_a, ex, nullptr);
 }
 
+std::vector<Principal_contact> touching_pairs_exhaustive(const Contact_body& a, const Contact_body& b,
+                                                         const Pose& pose_of_a) {
+  const Exact_pair ex(a, b, pose_of_a);
+  std::vector<Principal_contact> out;
+  for (const Elem e : a.impl().elems)
+    for (const Elem f : b.impl().elems)
+      if (auto t = touch<Integer>(a.polyhedron(), ex.a(), e, b.polyhedron(), ex.b(), f)) out.push_back({*t, e.index, f.index});
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
 Detect_result detect_double(const Contact_body& a, const Contact_body& b, const Pose& pose_of_a) {
   Detect_result res;
   const Relation r = relation_double(a.body(), b.body(), pose_of_a);

@@ -2,3 +2,4 @@ cstate_add_test(test_contact_model test_principal_contact.cpp LIBS cstate::conta
 cstate_add_test(test_contact_detect test_detect.cpp LIBS cstate::contact)
 cstate_add_test(test_contact_constraints test_constraints.cpp LIBS cstate::contact)
 cstate_add_test(test_contact_neighbours test_neighbours.cpp LIBS cstate::contact)
+cstate_add_test(test_contact_detect_property test_detect_property.cpp LIBS cstate::contact)

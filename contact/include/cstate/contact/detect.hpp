@@ -72,6 +72,10 @@ namespace internal {
 /// Every touching element pair (before the principal and concave rules), for tests and
 /// analysis; `pose_of_a` must be non-penetrating.
 std::vector<Principal_contact> touching_pairs(const Contact_body& a, const Contact_body& b, const Pose& pose_of_a);
+/// The same touching pairs by brute force: every element pair, exact integers only, no box
+/// tree and no interval filter (a reference for tests of the filtered path).
+std::vector<Principal_contact> touching_pairs_exhaustive(const Contact_body& a, const Contact_body& b,
+                                                         const Pose& pose_of_a);
 /// The same algorithm with double arithmetic and no exact fallback (benchmarks only).
 Detect_result detect_double(const Contact_body& a, const Contact_body& b, const Pose& pose_of_a);
 }  // namespace internal

@@ -1,0 +1,143 @@
+// Property tests of detect(): the filtered path (box tree + interval filter + exact
+// fallback) finds exactly the touching pairs of a brute-force exact evaluation of every
+// element pair, on random rational poses built to touch; and the CF is unchanged when the
+// whole scene is moved by a rational rigid motion (B's points mapped by g, pose g∘C).
+#include "cstate/contact/detect.hpp"
+#include "scenes.hpp"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+using namespace cstate;
+namespace T = cstate::test;
+
+namespace {
+
+Rational frac(long n, long d) { return Rational(n) / d; }
+
+Quaternion random_quaternion(std::mt19937_64& g, int range) {
+  std::uniform_int_distribution<int> c(-range, range);
+  for (;;) {
+    int w = c(g), x = c(g), y = c(g), z = c(g);
+    if (w || x || y || z) return Quaternion(w, x, y, z);
+  }
+}
+
+// Contact poses: a random rotation (often one of the 24 axis-aligned ones, so faces lie
+// flush), then a translation putting a chosen element point of A exactly on a chosen point
+// of B: A's lowest vertex along a face normal of B into that face plane at a point of the
+// face's outer loop, or a vertex / edge point of A onto a vertex / edge point of B.
+Pose contact_pose(const Polyhedron& a, const Polyhedron& b, std::mt19937_64& g) {
+  static const int axis_aligned[][4] = {{1, 0, 0, 0}, {1, 0, 0, 1}, {0, 0, 0, 1}, {1, 0, 0, -1}, {1, 1, 0, 0},
+                                        {0, 1, 0, 0}, {1, -1, 0, 0}, {1, 0, 1, 0}, {0, 0, 1, 0}, {1, 0, -1, 0},
+                                        {1, 1, 1, 1}, {1, -1, -1, 1}, {0, 1, 1, 0}, {0, 1, 0, 1}};
+  Quaternion q = g() % 2 ? random_quaternion(g, 4)
+                         : [&] {
+                             const int* c = axis_aligned[g() % std::size(axis_aligned)];
+                             return Quaternion(c[0], c[1], c[2], c[3]);
+                           }();
+  Pose rot(q, Vec3());
+  auto pick = [&](std::size_t n) { return std::uniform_int_distribution<std::size_t>(0, n - 1)(g); };
+  auto edge_point = [&](const Polyhedron& p, int e, const Pose& m) {
+    Rational s = frac(static_cast<long>(g() % 5), 4);
+    return m.apply(p.edge_source(e)) + s * (m.apply(p.edge_target(e)) - m.apply(p.edge_source(e)));
+  };
+  Vec3 from, to;
+  switch (g() % 3) {
+    case 0: {
+      const auto& f = b.faces()[pick(b.faces().size())];
+      Rational lo;
+      bool first = true;
+      for (const auto& v : a.vertices()) {
+        Vec3 x = rot.apply(v.point);
+        if (first || dot(f.normal, x) < lo) {
+          lo = dot(f.normal, x);
+          from = x;
+          first = false;
+        }
+      }
+      const auto& loop = f.loops[0];
+      const Vec3& p0 = b.vertex(loop[pick(loop.size())]).point;
+      const Vec3& p1 = b.vertex(loop[pick(loop.size())]).point;
+      to = p0 + frac(static_cast<long>(g() % 3), 2) * (p1 - p0);
+      break;
+    }
+    case 1:
+      from = rot.apply(a.vertices()[pick(a.vertices().size())].point);
+      to = g() % 2 ? b.vertices()[pick(b.vertices().size())].point
+                   : edge_point(b, static_cast<int>(pick(b.edges().size())), Pose());
+      break;
+    default:
+      from = edge_point(a, static_cast<int>(pick(a.edges().size())), rot);
+      to = edge_point(b, static_cast<int>(pick(b.edges().size())), Pose());
+      break;
+  }
+  return Pose(q, to - from);
+}
+
+struct Pair {
+  const char* name;
+  T::Mesh a, b;
+};
+
+std::vector<Pair> pairs() {
+  return {{"cube/box", T::box(0, 0, 0, 1, 1, 1), T::box(0, 0, 0, 2, 2, 1)},
+          {"L/L", T::l_block(), T::l_block()},
+          {"cube/slot", T::box(0, 0, 0, 1, 1, 1), T::u_slot()},
+          {"cube/plate", T::box(0, 0, 0, 1, 1, 1), T::plate_with_hole()},
+          {"diamond/groove", T::diamond_prism(0, 2), T::v_groove(1)},
+          {"spike/corner", T::spike(), T::corner_notch()}};
+}
+
+}  // namespace
+
+TEST(DetectProperty, FilteredPairsEqualBruteForceExact) {
+  std::mt19937_64 g(77);
+  for (const auto& pr : pairs()) {
+    Contact_body A(T::make(pr.a, "A")), B(T::make(pr.b, "B"));
+    int contacts = 0, checked = 0;
+    for (int k = 0; k < 1500; ++k) {
+      const Pose pose = contact_pose(A.polyhedron(), B.polyhedron(), g);
+      if (relation(A.body(), B.body(), pose) != Relation::touching) continue;
+      ++checked;
+      auto fast = internal::touching_pairs(A, B, pose);
+      auto slow = internal::touching_pairs_exhaustive(A, B, pose);
+      ASSERT_EQ(Contact_formation(fast), Contact_formation(slow)) << pr.name << " at " << to_string(pose);
+      const Detect_result r = detect(A, B, pose);
+      ASSERT_EQ(r.status, Detect_status::contact);
+      contacts += r.cf.size() > 1 ? 1 : 0;
+    }
+    EXPECT_GE(checked, 500) << pr.name;  // the generator must mostly produce contacts
+    RecordProperty(std::string(pr.name) + " touching poses", checked);
+    RecordProperty(std::string(pr.name) + " multi-PC CFs", contacts);
+  }
+}
+
+TEST(DetectProperty, CfInvariantUnderRigidMotionsOfTheScene) {
+  std::mt19937_64 g(91);
+  int compared = 0;
+  for (const auto& pr : pairs()) {
+    Contact_body A(T::make(pr.a, "A")), B(T::make(pr.b, "B"));
+    std::vector<std::pair<Pose, Detect_result>> cases;
+    while (cases.size() < 25) {
+      const Pose pose = contact_pose(A.polyhedron(), B.polyhedron(), g);
+      Detect_result r = detect(A, B, pose);
+      if (r.status == Detect_status::contact) cases.emplace_back(pose, r);
+    }
+    for (int m = 0; m < 4; ++m) {
+      std::uniform_int_distribution<int> c(-30, 30), d(1, 11);
+      const Pose gm(random_quaternion(g, 7), Vec3(frac(c(g), d(g)), frac(c(g), d(g)), frac(c(g), d(g))));
+      T::Mesh moved = pr.b;
+      for (auto& p : moved.points) p = gm.apply(p);
+      Contact_body gB(T::make(moved, "gB"));
+      for (const auto& [pose, r] : cases) {
+        const Detect_result s = detect(A, gB, gm.compose(pose));
+        ASSERT_EQ(s.status, r.status) << pr.name;
+        ASSERT_EQ(to_string(s.cf), to_string(r.cf)) << pr.name << " at " << to_string(pose) << " moved by " << to_string(gm);
+        ++compared;
+      }
+    }
+  }
+  EXPECT_GE(compared, 500);
+}
