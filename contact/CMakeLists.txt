@@ -3,6 +3,7 @@ add_library(cstate_contact
   src/principal_contact.cpp
   src/detect.cpp
   src/validity.cpp
+  src/contact_plane.cpp
   src/constraints.cpp
   src/neighbours.cpp
 )

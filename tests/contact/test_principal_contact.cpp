@@ -67,3 +67,32 @@ TEST(ContactFormation, BadTextNamesThePart) {
     EXPECT_STREQ(e.what(), "model 'box.off' has no element v8 (it has 8 vertices)");
   }
 }
+
+#include "cstate/contact/contact_plane.hpp"
+
+TEST(ContactPlane, PerType) {
+  // Unit cube A tilted on its edge e0 by q = (2,1,0,0) (cos 3/5, sin 4/5 about x) on the
+  // table box [−10,10]² × [−1,0] (B's top f1: normal (0,0,1), offset 0).
+  Polyhedron a = test::make(test::box(0, 0, 0, 1, 1, 1), "A"), b = test::make(test::box(-10, -10, -1, 10, 10, 0), "B");
+  const Pose tilt(Quaternion(2, 1, 0, 0), Vec3());
+  auto p = contact_plane(a, b, parse_principal_contact("e-f(e0,f1)"), tilt);
+  ASSERT_TRUE(p);
+  EXPECT_EQ(p->normal, Vec3(0, 0, 1));
+  EXPECT_EQ(p->offset, Rational(0));
+  // f-v with A's bottom f0 (outward normal (0,0,−1)) moved by (0,0,1/2): the plane z = 1/2
+  // with A's normal reversed, (0,0,1)·x = 1/2.
+  auto q = contact_plane(a, b, parse_principal_contact("f-v(f0,v4)"), Pose::translation_by(Vec3(0, 0, Rational(1) / 2)));
+  ASSERT_TRUE(q);
+  EXPECT_EQ(q->normal, Vec3(0, 0, 1));
+  EXPECT_EQ(q->offset, Rational(1, 2));
+  // e-e-cross of A's e0 (along x) and B's e3 (v1-v2, along y at x = 10, z = −1): plane
+  // normal (1,0,0) × (0,1,0) = (0,0,1) through (10,−10,−1): z = −1.
+  auto c = contact_plane(a, b, parse_principal_contact("e-e-cross(e0,e3)"), Pose());
+  ASSERT_TRUE(c);
+  EXPECT_EQ(c->normal, Vec3(0, 0, 1));
+  EXPECT_EQ(c->offset, Rational(-1));
+  // Degenerate PCs have none; parallel "crossing" edges are a precondition error.
+  EXPECT_FALSE(contact_plane(a, b, parse_principal_contact("v-v(v0,v1)"), Pose()));
+  EXPECT_FALSE(contact_plane(a, b, parse_principal_contact("e-e-touch(e0,e0)"), Pose()));
+  EXPECT_THROW(contact_plane(a, b, parse_principal_contact("e-e-cross(e0,e0)"), Pose()), Precondition_error);
+}
