@@ -61,17 +61,6 @@ std::array<Vec3, 2> perpendicular_basis(const Vec3& w) {
   return {n1, n2};
 }
 
-/// The direction as coprime integers with its first nonzero component positive.
-Vec3 normalized_direction(const Vec3& v) {
-  Vec3 p = primitive_direction(v);
-  for (int i = 0; i < 3; ++i) {
-    if (sgn(p[i]) == 0) continue;
-    if (sgn(p[i]) < 0) p = -p;
-    break;
-  }
-  return p;
-}
-
 /// Three non-collinear vertices (A's frame) of a face, from its outer loop. A valid face
 /// has nonzero area, so they exist.
 std::array<Vec3, 3> three_noncollinear(const Polyhedron& p, int face) {
@@ -104,7 +93,7 @@ std::pair<Vec3, Vec3> world_edge(const Polyhedron& a, int e, const Pose& pose) {
 
 void add_axis(std::vector<Vec3>& set, const Vec3& v) {
   if (v.is_zero()) return;
-  Vec3 d = normalized_direction(v);
+  Vec3 d = line_direction(v);
   for (const auto& s : set)
     if (parallel(s, d)) return;
   set.push_back(d);

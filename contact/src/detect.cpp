@@ -17,7 +17,7 @@
 #include <limits>
 #include <numeric>
 #include <optional>
-#include <set>
+#include <type_traits>
 #include <utility>
 
 namespace cstate {
@@ -558,32 +558,34 @@ std::vector<Principal_contact> touching_filtered(const Contact_body& A, const Co
   return out;
 }
 
+// The result for a relation other than touching (no CF to compute), or nothing.
+std::optional<Detect_result> without_contact(Relation r) {
+  if (r == Relation::separated) return Detect_result{Detect_status::separated, {}};
+  if (r == Relation::penetrating) return Detect_result{Detect_status::penetrating, {}};
+  return std::nullopt;
+}
+
+// Touching pairs → principal rule → concave rule → principal rule → the CF.
+template <class T, class WA, class WB>
+Detect_result formation(const Polyhedron& pa, const WA& world_a, const Polyhedron& pb, const WB& world_b,
+                        const std::vector<Principal_contact>& pairs, const Pose& pose) {
+  auto pcs = principal(pa, pb, concave_rule<T>(pa, world_a, pb, world_b, principal(pa, pb, pairs)));
+  if (pcs.empty() && !std::is_same_v<T, double>)  // the double build may be wrong: no check
+    throw std::logic_error("detect: the bodies touch but no element pair touches (please report this pose: " +
+                           to_string(pose) + ")");
+  return Detect_result{Detect_status::contact, Contact_formation(std::move(pcs))};
+}
+
 }  // namespace
 
 Detect_result detect(const Contact_body& a, const Contact_body& b, const Pose& pose_of_a, Detect_stats* stats) {
   if (stats) ++stats->calls;
-  Detect_result res;
-  const Relation r = relation(a.body(), b.body(), pose_of_a);
-  if (r == Relation::separated) return res;
-  if (r == Relation::penetrating) {
-    res.status = Detect_status::penetrating;
-    return res;
-  }
-  const Polyhedron& pa = a.polyhedron();
-  const Polyhedron& pb = b.polyhedron();
+  if (auto r = without_contact(relation(a.body(), b.body(), pose_of_a))) return *r;
   const Exact_pair ex(a, b, pose_of_a);
-  auto pairs = touching_filtered(a, b, pose_of_a, ex, stats);
-  auto p1 = principal(pa, pb, pairs);
-  auto p2 = concave_rule<Integer>(
-      pa, [&]() -> const internal::Exact_world& { return ex.a(); }, pb,
-      [&]() -> const internal::Exact_world& { return ex.b(); }, p1);
-  auto p3 = principal(pa, pb, p2);
-  if (p3.empty())
-    throw std::logic_error("detect: the bodies touch but no element pair touches (please report this pose: " +
-                           to_string(pose_of_a) + ")");
-  res.status = Detect_status::contact;
-  res.cf = Contact_formation(std::move(p3));
-  return res;
+  const auto pairs = touching_filtered(a, b, pose_of_a, ex, stats);
+  return formation<Integer>(
+      a.polyhedron(), [&]() -> const internal::Exact_world& { return ex.a(); }, b.polyhedron(),
+      [&]() -> const internal::Exact_world& { return ex.b(); }, pairs, pose_of_a);
 }
 
 namespace internal {
@@ -605,13 +607,7 @@ std::vector<Principal_contact> touching_pairs_exhaustive(const Contact_body& a, 
 }
 
 Detect_result detect_double(const Contact_body& a, const Contact_body& b, const Pose& pose_of_a) {
-  Detect_result res;
-  const Relation r = relation_double(a.body(), b.body(), pose_of_a);
-  if (r == Relation::separated) return res;
-  if (r == Relation::penetrating) {
-    res.status = Detect_status::penetrating;
-    return res;
-  }
+  if (auto r = without_contact(relation_double(a.body(), b.body(), pose_of_a))) return *r;
   const Polyhedron& pa = a.polyhedron();
   const Polyhedron& pb = b.polyhedron();
   Scratch& sc = scratch();
@@ -628,13 +624,9 @@ Detect_result detect_double(const Contact_body& a, const Contact_body& b, const 
     });
   }
   std::sort(pairs.begin(), pairs.end());
-  auto p3 = principal(pa, pb,
-                      concave_rule<double>(
-                          pa, [&]() -> const World<double>& { return sc.da; }, pb,
-                          [&]() -> const World<double>& { return sc.db; }, principal(pa, pb, pairs)));
-  res.status = Detect_status::contact;
-  res.cf = Contact_formation(std::move(p3));
-  return res;
+  return formation<double>(
+      pa, [&]() -> const World<double>& { return sc.da; }, pb, [&]() -> const World<double>& { return sc.db; }, pairs,
+      pose_of_a);
 }
 
 }  // namespace internal

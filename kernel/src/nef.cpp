@@ -51,26 +51,6 @@ Vec3 to_vec(const Point_3& p) {
   return Vec3(Rational(CGAL::exact(p.x())), Rational(CGAL::exact(p.y())), Rational(CGAL::exact(p.z())));
 }
 
-// Coprime integer multiple of v (positive multiple). v must be nonzero.
-Vec3 primitive(const Vec3& v) {
-  Integer l = 1;
-  for (int i = 0; i < 3; ++i) mpz_lcm(l.get_mpz_t(), l.get_mpz_t(), v[i].get_den_mpz_t());
-  Integer c[3];
-  Integer g = 0;
-  for (int i = 0; i < 3; ++i) {
-    c[i] = v[i].get_num() * (l / v[i].get_den());
-    mpz_gcd(g.get_mpz_t(), g.get_mpz_t(), c[i].get_mpz_t());
-  }
-  return Vec3(Rational(c[0] / g), Rational(c[1] / g), Rational(c[2] / g));
-}
-
-// The parallel class representative of a nonzero direction: coprime, first nonzero > 0.
-Vec3 sign_normalized(const Vec3& v) {
-  Vec3 p = primitive(v);
-  int s = sgn(p.x) != 0 ? sgn(p.x) : (sgn(p.y) != 0 ? sgn(p.y) : sgn(p.z));
-  return s < 0 ? -p : p;
-}
-
 // Closed triangle surface -> Nef polyhedron (the closed solid it bounds).
 Nef nef_from_triangles(const std::vector<Vec3>& points, const std::vector<std::array<int, 3>>& tris,
                        const std::string& name) {
@@ -118,7 +98,7 @@ Convex_piece make_piece(std::vector<Vec3> verts, const std::vector<std::vector<V
     Vec3 n;
     for (std::size_t i = 0; i < poly.size(); ++i) n += cross(poly[i], poly[(i + 1) % poly.size()]);
     if (n.is_zero()) throw Precondition_error("convex piece has a face of zero area");
-    n = primitive(n);
+    n = primitive_direction(n);
     Rational off = dot(n, poly[0]);
     int side = sgn(dot(n, c) - off);
     if (side == 0) throw Precondition_error("convex piece is flat (centroid on a face plane)");
@@ -135,7 +115,7 @@ Convex_piece make_piece(std::vector<Vec3> verts, const std::vector<std::vector<V
   for (const auto& e : edges) {
     Vec3 d = e.second - e.first;
     if (d.is_zero()) continue;
-    Vec3 s = sign_normalized(d);
+    Vec3 s = line_direction(d);
     if (dirs_seen.insert(s).second) piece.edge_directions.push_back(s);
   }
   // Postcondition: every vertex satisfies every face inequality (exact check, cheap).
@@ -157,7 +137,7 @@ Convex_piece piece_from_convex_polyhedron(const Polyhedron& p) {
   }
   std::set<Vec3, Vec3_less> dirs_seen;
   for (std::size_t e = 0; e < p.edges().size(); ++e) {
-    Vec3 s = sign_normalized(p.edge_direction(static_cast<int>(e)));
+    Vec3 s = line_direction(p.edge_direction(static_cast<int>(e)));
     if (dirs_seen.insert(s).second) piece.edge_directions.push_back(s);
   }
   return piece;

@@ -70,8 +70,11 @@ std::optional<Rational> try_parse(std::string_view t) {
     exp10 = std::stol(std::string(ed));
     if (eneg) exp10 = -exp10;
   }
-  std::string digits = std::string(int_part) + std::string(frac_part);
-  if (digits.empty()) digits = "0";
+  std::string digits;
+  digits.reserve(int_part.size() + frac_part.size() + 1);
+  digits.append(int_part.data(), int_part.size());
+  digits.append(frac_part.data(), frac_part.size());
+  if (digits.empty()) digits.push_back('0');
   exp10 -= static_cast<long>(frac_part.size());
   Integer n = digits_to_integer(digits);
   Integer p;

@@ -16,6 +16,12 @@ Vec3 primitive_direction(const Vec3& v) {
   return {Rational(c[0] / g), Rational(c[1] / g), Rational(c[2] / g)};
 }
 
+Vec3 line_direction(const Vec3& v) {
+  Vec3 p = primitive_direction(v);
+  const int s = sgn(p.x) != 0 ? sgn(p.x) : (sgn(p.y) != 0 ? sgn(p.y) : sgn(p.z));
+  return s < 0 ? -p : p;
+}
+
 std::string to_string(const Vec3& v) { return to_string(v.x) + "," + to_string(v.y) + "," + to_string(v.z); }
 
 }  // namespace cstate

@@ -56,6 +56,10 @@ inline bool parallel(const Vec3& a, const Vec3& b) { return cross(a, b).is_zero(
 /// The same direction scaled to coprime integers (positive multiple). Zero stays zero.
 Vec3 primitive_direction(const Vec3& v);
 
+/// The representative of v's parallel class (the line, either sense): coprime integers with
+/// the first nonzero component positive. Zero stays zero.
+Vec3 line_direction(const Vec3& v);
+
 /// "x,y,z" with exact numbers (see to_string(Rational)).
 std::string to_string(const Vec3& v);
 
