@@ -4,6 +4,7 @@
 // go to stderr as one line "cstate: error: ..." with exit status 1 (bad input) or 2 (bad
 // usage). --help works on every subcommand.
 #include "cstate/contact/constraints.hpp"
+#include "cstate/contact/contact_plane.hpp"
 #include "cstate/contact/detect.hpp"
 #include "cstate/contact/neighbours.hpp"
 #include "cstate/contact/validity.hpp"
@@ -157,7 +158,15 @@ int run_detect(const std::string& a_path, const std::string& b_path, const std::
   if (as_json) {
     json j = {{"status", cstate::to_string(r.status)}};
     if (r.status == cstate::Detect_status::contact) {
-      j["cf"] = cstate::to_json(r.cf);
+      json pcs = json::array();
+      for (const auto& pc : r.cf.pcs()) {
+        json o = cstate::to_json(pc);
+        if (auto pl = cstate::contact_plane(a.polyhedron(), b.polyhedron(), pc, pose))
+          o["plane"] = {{"normal", {cstate::to_string(pl->normal.x), cstate::to_string(pl->normal.y), cstate::to_string(pl->normal.z)}},
+                        {"offset", cstate::to_string(pl->offset)}};
+        pcs.push_back(o);
+      }
+      j["cf"] = pcs;
       j["text"] = cstate::to_string(r.cf);
       j["dof"] = cstate::dof(a.polyhedron(), b.polyhedron(), r.cf, pose);
     }

@@ -117,7 +117,11 @@ TEST(Cli, DetectJson) {
   auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["status"], "contact");
   EXPECT_EQ(j["cf"].size(), 3u);
-  for (const auto& pc : j["cf"]) EXPECT_EQ(pc["type"], "f-f");
+  for (const auto& pc : j["cf"]) {
+    EXPECT_EQ(pc["type"], "f-f");
+    ASSERT_TRUE(pc.contains("plane"));  // B's face plane: x = 1, x = 3 or z = 1
+    EXPECT_EQ(pc["plane"]["normal"].size(), 3u);
+  }
   EXPECT_EQ(j["dof"], 1);
   // The text form printed without --json is accepted back by --cf.
   Result t = run("detect " + m + "box.off " + m + "slot.off --pose \"q=1,0,0,0 t=1,0,1\"");
