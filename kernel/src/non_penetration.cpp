@@ -5,8 +5,10 @@
 // answer (certified doubles with a rigorous error bound, or outward-rounded intervals) or by
 // integer arithmetic (GMP mpz over common denominators). No tolerance takes part in any
 // decision: the error bounds only decide when a float answer is certain.
-// internal::relation_double() runs the same filter code on plain doubles and trusts it: it
-// is NOT exact and exists for benchmarks only.
+// internal::relation_double() runs the same filter code as stage 1 below (Filter<double>,
+// real coordinates R x + t with R = M / |q|^2) on plain doubles and trusts it: it is NOT
+// exact and exists for benchmarks only. (Stage 2 uses its own integer-scaled code,
+// Int_filter; the double instantiation of Filter is untouched by it.)
 //
 // Method.
 //  * Body: the convex pieces of the body (convex_decomposition, once, in its own frame);
@@ -33,8 +35,15 @@
 //        static forward error bound (γ_32 · magnitude, see kErr); settles strict separation
 //        and clear overlap; used when all inputs lie in a safe range (no overflow/underflow);
 //     2. intervals (CGAL::Interval_nt<false> under Protect_FPU_rounding) for the pairs that
-//        stage 1 left open; besides strict/overlap they prove exact equality of touching ends
-//        when the data are exact doubles (axis-aligned poses);
+//        stage 1 left open, evaluated on INTEGERS: the same quantities as the exact stage
+//        (integer vertices over a common denominator per piece, integer axes M n_A, n_B,
+//        (M e_A) × e_B, cross-multiplied by the positive denominators; see Int_filter).
+//        Integers of at most 53 bits convert to point intervals, and every sum and product
+//        of such point intervals whose value stays below 2^53 in magnitude is exact, so when
+//        the numbers are small the projections of touching features come out as equal point
+//        intervals and the tie is certain (weak separation proven without the exact stage).
+//        Larger numbers give rounded (still rigorous) intervals and the exact stage decides;
+//        correctness never depends on the size;
 //     3. exact integers (GMP mpz over common denominators) for the axes still open.
 //    A pair proven penetrating ends the query at once; exact work starts only after all
 //    pairs have been filtered. Exact data of A's moved pieces are made lazily, once per piece
@@ -51,6 +60,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -103,8 +113,6 @@ template <class NT>
 NT from_rational(const Rational& r);
 template <>
 double from_rational<double>(const Rational& r) { return r.get_d(); }
-template <>
-Interval from_rational<Interval>(const Rational& r) { return Interval(CGAL::to_interval(r)); }
 template <class NT>
 inline NT dot3(const V3<NT>& a, const V3<NT>& b) {
   return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
@@ -150,6 +158,29 @@ struct Exact_piece {
   std::vector<IV3> edges;
 };
 
+// The integers of Exact_piece as intervals for stage 2 (Int_filter): point intervals when
+// an integer has at most 53 bits, enclosures otherwise.
+struct Int_piece {
+  std::vector<V3<Interval>> vertices;      // X = den * vertex
+  std::vector<V3<Interval>> normals, edges;
+  std::vector<Interval> own_min, own_max;  // range of normals[k] · X over the vertices
+  Interval den;
+  bool ok = true;  // every input integer has at most kIntBits bits (see Int_filter)
+};
+
+// Stage 2 bound on the bits of each input integer: the deepest stage-2 expression is a
+// product of 7 such integers with a few additions (< 2^(7 * 128 + 16)), so no interval
+// bound overflows to infinity (and no NaN can appear). Larger data go to the exact stage.
+constexpr std::size_t kIntBits = 128;
+
+inline Interval int_interval(const Integer& z) {
+  if (mpz_sizeinbase(z.get_mpz_t(), 2) <= 53) return Interval(z.get_d());  // exact
+  return Interval(CGAL::to_interval(z));
+}
+inline bool small_int(const Integer& z) { return mpz_sizeinbase(z.get_mpz_t(), 2) <= kIntBits; }
+inline V3<Interval> int_interval(const IV3& v) { return {int_interval(v[0]), int_interval(v[1]), int_interval(v[2])}; }
+inline bool small_int(const IV3& v) { return small_int(v[0]) && small_int(v[1]) && small_int(v[2]); }
+
 // Magnitude bounds for the certified double stage (upper bounds, exact values rounded up).
 struct Magnitudes {
   double x = 0;                  // max |coordinate| over the vertices
@@ -161,7 +192,7 @@ struct Magnitudes {
 struct Piece_data {
   Exact_piece exact;
   Float_piece<double> fd;
-  Float_piece<Interval> fi;
+  Int_piece ii;
   Magnitudes mag;
   Box box;  // own frame, outward rounded
   Center_box<double> cb_d;
@@ -182,8 +213,6 @@ template <class NT>
 const Float_piece<NT>& float_piece(const Piece_data& p);
 template <>
 const Float_piece<double>& float_piece<double>(const Piece_data& p) { return p.fd; }
-template <>
-const Float_piece<Interval>& float_piece<Interval>(const Piece_data& p) { return p.fi; }
 template <class NT>
 const Center_box<NT>& center_box(const Piece_data& p);
 template <>
@@ -252,7 +281,32 @@ Piece_data make_piece_data(const Convex_piece& piece) {
       f.edges.push_back({from_rational<NT>(u.x), from_rational<NT>(u.y), from_rational<NT>(u.z)});
   };
   fill(d.fd, double());
-  fill(d.fi, Interval());
+  // Stage 2 integers.
+  Int_piece& ii = d.ii;
+  ii.den = int_interval(e.den);
+  ii.ok = small_int(e.den);
+  for (const IV3& x : e.vertices) {
+    ii.vertices.push_back(int_interval(x));
+    ii.ok = ii.ok && small_int(x);
+  }
+  {
+    Integer p, mn, mx;
+    for (const IV3& n : e.normals) {
+      ii.normals.push_back(int_interval(n));
+      ii.ok = ii.ok && small_int(n);
+      for (std::size_t v = 0; v < e.vertices.size(); ++v) {
+        p = n[0] * e.vertices[v][0] + n[1] * e.vertices[v][1] + n[2] * e.vertices[v][2];
+        if (v == 0 || p < mn) mn = p;
+        if (v == 0 || p > mx) mx = p;
+      }
+      ii.own_min.push_back(int_interval(mn));
+      ii.own_max.push_back(int_interval(mx));
+    }
+  }
+  for (const IV3& u : e.edges) {
+    ii.edges.push_back(int_interval(u));
+    ii.ok = ii.ok && small_int(u);
+  }
   // Magnitudes, and whether every input is in the range where the error model of the
   // certified double stage holds (conversion relative error <= 2u, no overflow/underflow).
   auto up = [](const Rational& r) { return CGAL::to_interval(abs(r)).second; };
@@ -274,12 +328,15 @@ Piece_data make_piece_data(const Convex_piece& piece) {
   for (const Vec3& n : piece.face_normals) d.mag.normal1.push_back(l1(n));
   for (const Vec3& u : piece.edge_directions) d.mag.edge1.push_back(l1(u));
   // Box, outward rounded (from the enclosing intervals).
-  for (std::size_t i = 0; i < 3; ++i) {
-    d.box.lo[i] = d.fi.vertices[0][i].inf();
-    d.box.hi[i] = d.fi.vertices[0][i].sup();
-    for (const auto& v : d.fi.vertices) {
-      d.box.lo[i] = std::min(d.box.lo[i], v[i].inf());
-      d.box.hi[i] = std::max(d.box.hi[i], v[i].sup());
+  for (int i = 0; i < 3; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    const auto b0 = CGAL::to_interval(piece.vertices[0][i]);
+    d.box.lo[k] = b0.first;
+    d.box.hi[k] = b0.second;
+    for (const Vec3& v : piece.vertices) {
+      const auto b = CGAL::to_interval(v[i]);
+      d.box.lo[k] = std::min(d.box.lo[k], b.first);
+      d.box.hi[k] = std::max(d.box.hi[k], b.second);
     }
   }
   make_center_boxes(d.box, d.cb_d, d.cb_i);
@@ -438,8 +495,13 @@ inline Axis_verdict classify_certified(const NT& a0, const NT& a1, const NT& b0,
   return Axis_verdict::unknown;
 }
 
-// NT = Interval: rigorous interval filter. NT = double, certified: doubles with the error
-// bound above (never proves equality, so exact ties go on to the interval stage).
+struct Int_filter;
+Verdict int_test_pair(Int_filter& f, int pa, int pb);
+
+// NT = Interval: rigorous interval filter; its traversal boxes come from R = M / |q|^2 and t
+// as intervals, its piece pairs are tested on integers by Int_filter (stage 2).
+// NT = double, certified: doubles with the error bound above (never proves equality, so
+// exact ties go on to the interval stage).
 // NT = double, not certified: plain doubles (relation_double, not exact).
 template <class NT, bool certified = false>
 struct Filter {
@@ -451,6 +513,7 @@ struct Filter {
   Relation_stats& stats;
   double t_mag = 0;  // certified: max |t_c| (upper bound)
   bool touching = false;
+  Int_filter* ints = nullptr;  // NT = Interval: the stage-2 pair test
 
   Axis_verdict judge(const NT& a0, const NT& a1, const NT& b0, const NT& b1, double mag) const {
     if constexpr (certified) return classify_certified(a0, a1, b0, b1, kErr * mag + kTiny);
@@ -521,8 +584,15 @@ struct Filter {
     return m;
   }
 
-  // Separating-axis test of A's piece pa (moved) against B's piece pb.
+  // Separating-axis test of A's piece pa (moved) against B's piece pb. The interval
+  // instantiation delegates to the integer-scaled Int_filter; the double instantiations
+  // (stage 1, relation_double) run test_pair_float.
   Verdict test_pair(int pa, int pb) {
+    if constexpr (std::is_same_v<NT, Interval>) return int_test_pair(*ints, pa, pb);
+    else return test_pair_float(pa, pb);
+  }
+
+  Verdict test_pair_float(int pa, int pb) {
     ++stats.piece_pairs_tested;
     const Float_piece<NT>& fa = float_piece<NT>(a.data[static_cast<std::size_t>(pa)]);
     const Float_piece<NT>& fb = float_piece<NT>(b.data[static_cast<std::size_t>(pb)]);
@@ -785,6 +855,176 @@ void all_axes(const Body::Impl& a, const Body::Impl& b, int pa, int pb, std::vec
   pending.push_back({pa, pb, false, first, axes.size()});
 }
 
+// ---- stage 2: intervals on integers ----------------------------------------------------
+//
+// The pose in integers: den = |q|^2, M = den R (Rotation_matrix::m), Dt = lcm of the
+// denominators of t, T = Dt t. A vertex of A's piece, integer X over the piece's
+// denominator DA, moves to
+//   R X / DA + t = V / LA,   V = Dt M X + den DA T,   LA = den DA Dt;
+// a vertex of B's piece is Y / DB. Axes, positive multiples of the real ones (enough for
+// the comparisons): A's face normal n -> M n (= den R n); B's n_B; edge pair
+// (M e_A) × e_B (= den (R e_A) × e_B). A projection a / LA and a B projection b / DB compare
+// as a DB and b LA (LA, DB > 0). On the axis M n of A's own normal n,
+//   (M n) · V / LA = (Dt den (n · X) + DA (M n) · T) / (DA Dt)     (MᵀM = den² I),
+// so A's range there is its own range of n · X, over L0 = DA Dt.
+// All of these are integers: as point intervals (inputs of at most 53 bits) every sum and
+// product whose value stays below 2^53 is exact, so equal projections give equal point
+// intervals and a tie (weak separation) is proven; larger values are merely enclosed and
+// the exact stage decides what the enclosures leave open. The same formulas as the exact
+// stage (Exact_path), evaluated in Interval_nt<false>: it runs under Protect_FPU_rounding.
+struct Int_frame {
+  std::array<V3<Interval>, 3> m;
+  Interval den, dt;
+  V3<Interval> T;
+  bool ok = true;  // every integer has at most kIntBits bits
+};
+
+Int_frame int_frame(const Pose& pose) {
+  const Rotation_matrix& R = pose.matrix();
+  const Vec3& t = pose.translation();
+  Int_frame f;
+  Integer dt = 1;
+  for (int k = 0; k < 3; ++k)
+    if (t[k].get_den() != 1) mpz_lcm(dt.get_mpz_t(), dt.get_mpz_t(), t[k].get_den_mpz_t());
+  f.dt = int_interval(dt);
+  f.den = int_interval(R.den);
+  f.ok = small_int(dt) && small_int(R.den);
+  Integer T;
+  for (std::size_t i = 0; i < 3; ++i) {
+    f.m[i] = int_interval(R.m[i]);
+    f.ok = f.ok && small_int(R.m[i]);
+    const Rational& c = t[static_cast<int>(i)];
+    mpz_divexact(T.get_mpz_t(), dt.get_mpz_t(), c.get_den_mpz_t());
+    T *= c.get_num();
+    f.T[i] = int_interval(T);
+    f.ok = f.ok && small_int(T);
+  }
+  return f;
+}
+
+struct Int_moved {
+  std::vector<V3<Interval>> vertices;      // V, over la
+  std::vector<V3<Interval>> normals;       // M n
+  std::vector<Interval> own_min, own_max;  // A's range on M n, over l0
+  std::vector<V3<Interval>> edges;         // M e
+  Interval la, l0;                         // den DA Dt, DA Dt
+};
+
+struct Int_scratch {
+  std::vector<Int_moved> moved;
+  std::vector<char> ready;
+  void reset(std::size_t np) {
+    if (moved.size() < np) moved.resize(np);
+    ready.assign(np, 0);
+  }
+};
+
+struct Int_filter {
+  const Body::Impl& a;
+  const Body::Impl& b;
+  const Int_frame& f;
+  Int_scratch& is;
+  Filter_scratch<Interval>& s;  // receives the open axes and pairs
+  Relation_stats& stats;
+
+  V3<Interval> mat(const V3<Interval>& v) const { return {dot3(f.m[0], v), dot3(f.m[1], v), dot3(f.m[2], v)}; }
+
+  const Int_moved& moved(int p) {
+    auto k = static_cast<std::size_t>(p);
+    Int_moved& m = is.moved[k];
+    if (!is.ready[k]) {
+      const Int_piece& e = a.data[k].ii;
+      const Interval dd = f.den * e.den;
+      m.l0 = e.den * f.dt;
+      m.la = f.den * m.l0;
+      const V3<Interval> shift{dd * f.T[0], dd * f.T[1], dd * f.T[2]};
+      m.vertices.resize(e.vertices.size());
+      for (std::size_t v = 0; v < e.vertices.size(); ++v) {
+        const V3<Interval> x = mat(e.vertices[v]);
+        m.vertices[v] = {f.dt * x[0] + shift[0], f.dt * x[1] + shift[1], f.dt * x[2] + shift[2]};
+      }
+      const Interval dtden = f.dt * f.den;
+      m.normals.resize(e.normals.size());
+      m.own_min.resize(e.normals.size());
+      m.own_max.resize(e.normals.size());
+      for (std::size_t i = 0; i < e.normals.size(); ++i) {
+        m.normals[i] = mat(e.normals[i]);
+        const Interval sh = e.den * dot3(m.normals[i], f.T);
+        m.own_min[i] = dtden * e.own_min[i] + sh;
+        m.own_max[i] = dtden * e.own_max[i] + sh;
+      }
+      m.edges.resize(e.edges.size());
+      for (std::size_t i = 0; i < e.edges.size(); ++i) m.edges[i] = mat(e.edges[i]);
+      is.ready[k] = 1;
+    }
+    return m;
+  }
+
+  Verdict test_pair(int pa, int pb) {
+    ++stats.piece_pairs_tested;
+    const Int_piece& ea = a.data[static_cast<std::size_t>(pa)].ii;
+    const Int_piece& eb = b.data[static_cast<std::size_t>(pb)].ii;
+    if (!(f.ok && ea.ok && eb.ok)) {  // numbers too large for safe intervals: exact
+      all_axes(a, b, pa, pb, s.axes, s.pending);
+      return Verdict::unknown;
+    }
+    const Int_moved& ma = moved(pa);
+    const std::size_t first = s.axes.size();
+    bool weak = false;
+    Interval a0, a1, b0, b1;
+    // a / la against b / DB.
+    auto judge = [&](const Interval& la) { return classify(a0 * eb.den, a1 * eb.den, b0 * la, b1 * la); };
+    auto settle = [&](Axis_verdict v, std::uint8_t kind, std::size_t i, std::size_t j) {
+      ++stats.axis_tests;
+      if (v == Axis_verdict::weak) weak = true;
+      else if (v == Axis_verdict::unknown)
+        s.axes.push_back({kind, static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(j)});
+      return v == Axis_verdict::strict;
+    };
+    for (std::size_t k = 0; k < ma.normals.size(); ++k) {
+      a0 = ma.own_min[k];
+      a1 = ma.own_max[k];
+      project(eb.vertices, ma.normals[k], b0, b1);
+      if (settle(judge(ma.l0), 0, k, 0)) {
+        s.axes.resize(first);
+        return Verdict::separated;
+      }
+    }
+    for (std::size_t k = 0; k < eb.normals.size(); ++k) {
+      project(ma.vertices, eb.normals[k], a0, a1);
+      b0 = eb.own_min[k];
+      b1 = eb.own_max[k];
+      if (settle(judge(ma.la), 1, k, 0)) {
+        s.axes.resize(first);
+        return Verdict::separated;
+      }
+    }
+    for (std::size_t i = 0; i < ma.edges.size(); ++i) {
+      for (std::size_t j = 0; j < eb.edges.size(); ++j) {
+        const V3<Interval> u = cross3(ma.edges[i], eb.edges[j]);
+        if (certainly_zero(u[0]) && certainly_zero(u[1]) && certainly_zero(u[2])) continue;  // parallel
+        if (maybe_zero(u[0]) && maybe_zero(u[1]) && maybe_zero(u[2])) {
+          settle(Axis_verdict::unknown, 2, i, j);
+          continue;
+        }
+        project(ma.vertices, u, a0, a1);
+        project(eb.vertices, u, b0, b1);
+        if (settle(judge(ma.la), 2, i, j)) {
+          s.axes.resize(first);
+          return Verdict::separated;
+        }
+      }
+    }
+    if (s.axes.size() > first) {
+      s.pending.push_back({pa, pb, weak, first, s.axes.size()});
+      return Verdict::unknown;
+    }
+    return weak ? Verdict::touching : Verdict::penetrating;
+  }
+};
+
+Verdict int_test_pair(Int_filter& f, int pa, int pb) { return f.test_pair(pa, pb); }
+
 
 bool safe_for_doubles(const Pose& pose) {
   if (!(pose.matrix().den.get_d() < 1e30)) return false;  // then |M_ij| <= |q|^2 < 1e30 too
@@ -833,6 +1073,7 @@ Relation relation(const Body& a, const Body& b, const Pose& pose_of_a, Relation_
 
   thread_local Filter_scratch<double> dscratch;
   thread_local Filter_scratch<Interval> scratch;
+  thread_local Int_scratch iscratch;
   scratch.axes.clear();
   scratch.pending.clear();
   bool touching = false;
@@ -853,12 +1094,11 @@ Relation relation(const Body& a, const Body& b, const Pose& pose_of_a, Relation_
     if (v == Verdict::penetrating) return Relation::penetrating;
     touching = v == Verdict::touching;
     if (!dscratch.pending.empty()) {
-      // Stage 2: the undecided pairs again, in intervals.
-      reset(scratch, ia);
-      Pose_enclosure mi = pose_intervals(pose_of_a);
+      // Stage 2: the undecided pairs again, in intervals on integers.
+      const Int_frame fr = int_frame(pose_of_a);
+      iscratch.reset(ia.pieces.size());
       CGAL::Protect_FPU_rounding<true> guard;
-      Filter<Interval> fi{ia, ib, {}, {}, scratch, stats};
-      mi.set(fi);
+      Int_filter fi{ia, ib, fr, iscratch, scratch, stats};
       for (const Pending_pair& pp : dscratch.pending) {
         Verdict w = fi.test_pair(pp.a, pp.b);
         if (w == Verdict::penetrating) return Relation::penetrating;
@@ -868,10 +1108,14 @@ Relation relation(const Body& a, const Body& b, const Pose& pose_of_a, Relation_
   } else if (finite_pose(pose_of_a)) {
     reset(scratch, ia);
     Pose_enclosure mi = pose_intervals(pose_of_a);
+    const Int_frame fr = int_frame(pose_of_a);
+    iscratch.reset(ia.pieces.size());
     Verdict v;
     {
       CGAL::Protect_FPU_rounding<true> guard;  // rounding towards +inf for Interval_nt<false>
       Filter<Interval> f{ia, ib, {}, {}, scratch, stats};
+      Int_filter fi{ia, ib, fr, iscratch, scratch, stats};
+      f.ints = &fi;
       mi.set(f);
       v = f.run();
     }

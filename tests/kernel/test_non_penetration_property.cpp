@@ -95,9 +95,13 @@ std::vector<Quaternion> axis_rotations() {
   return out;
 }
 
+// Small components one time in three, otherwise components up to ±30000, whose
+// coordinates exceed 53 bits once moved, so that the interval stage cannot settle exact
+// ties and the exact (mpz) stage is exercised against the oracle too.
 Quaternion random_quaternion(Rng& rng) {
+  const long r = rng.integer(0, 2) == 0 ? 3 : 30000;
   for (;;) {
-    long w = rng.integer(-3, 3), x = rng.integer(-3, 3), y = rng.integer(-3, 3), z = rng.integer(-3, 3);
+    long w = rng.integer(-r, r), x = rng.integer(-r, r), y = rng.integer(-r, r), z = rng.integer(-r, r);
     if (w != 0 || x != 0 || y != 0 || z != 0) return Quaternion(w, x, y, z);
   }
 }
