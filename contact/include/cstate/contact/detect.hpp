@@ -6,7 +6,6 @@
 #include "cstate/kernel/non_penetration.hpp"
 #include "cstate/kernel/pose.hpp"
 
-#include <array>
 #include <cstdint>
 #include <memory>
 
