@@ -114,7 +114,9 @@ Polyhedron::Polyhedron(std::vector<Vec3> points, std::vector<std::vector<int>> f
       used[sz(i)] = 1;
     }
   }
-  if (nf < 4) fail("the mesh has only " + std::to_string(nf) + " faces; a closed polyhedron needs at least 4");
+  if (nf < 4)
+    fail("the mesh has only " + std::to_string(nf) + (nf == 1 ? " face" : " faces") +
+         "; a closed polyhedron needs at least 4");
   {
     std::vector<int> order(nv);
     std::iota(order.begin(), order.end(), 0);
