@@ -77,8 +77,7 @@ P3<T> cross(const P3<T>& a, const P3<T>& b) {
 }
 template <class T>
 bool is_zero(const P3<T>& a) { return all_zero(a.x, a.y, a.z); }
-template <class T>
-T sub_dot(const P3<T>& n, const P3<T>& p, const T& d) { return dot(n, p) - d; }
+
 template <class T>
 bool equal(const P3<T>& a, const P3<T>& b) { return is_zero(a - b); }
 
