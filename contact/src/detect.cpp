@@ -394,6 +394,7 @@ struct Contact_body::Impl {
   internal::Body_integers integers;
   internal::Body_coords<Interval> intervals;
   internal::Body_coords<double> doubles;
+  std::optional<internal::Body_coords<internal::Int128>> small;  // when every integer has <= 62 bits
   std::vector<Elem> elems;
   Box_tree tree;  // element boxes in the body frame
 
@@ -402,6 +403,11 @@ struct Contact_body::Impl {
     interiors = internal::face_interior_points(q);
     integers = internal::body_integers(q, interiors);
     doubles = internal::convert<double>(integers);
+    try {
+      small = internal::convert<internal::Int128>(integers);
+    } catch (const CGAL::Uncertain_conversion_exception&) {
+      small.reset();  // too large for the 128-bit stage: GMP only
+    }
     elems = element_list(q);
     internal::Placement identity;
     for (std::size_t r = 0; r < 3; ++r) {
@@ -480,35 +486,72 @@ class Exact_pair {
   mutable std::unique_ptr<Worlds> w_;
 };
 
-// The interval placements of a query, computed from the pose without building the integer
-// frame: the same formulas as internal::query_frame, evaluated in intervals.
-std::pair<internal::Placement_t<Interval>, internal::Placement_t<Interval>> interval_frame(
-    const internal::Body_integers& a, const internal::Body_integers& b, const Pose& pose, Interval& D) {
+// The placements of a query in T (intervals, or checked 128-bit integers), computed from
+// the pose without building the GMP frame: the formulas of internal::query_frame.
+template <class T>
+std::pair<internal::Placement_t<T>, internal::Placement_t<T>> frame_in(const internal::Body_integers& a,
+                                                                       const internal::Body_integers& b,
+                                                                       const Pose& pose, T& D) {
   using internal::from_integer;
   const Rotation_matrix& R = pose.matrix();
   const Vec3& t = pose.translation();
   Integer Lt = 1;
   for (int k = 0; k < 3; ++k)
     if (t[k].get_den() != 1) mpz_lcm(Lt.get_mpz_t(), Lt.get_mpz_t(), t[k].get_den_mpz_t());
-  const Interval lt = from_integer<Interval>(Lt), den = from_integer<Interval>(R.den);
-  const Interval la = from_integer<Interval>(a.L), lb = from_integer<Interval>(b.L);
-  internal::Placement_t<Interval> pa, pb;
+  const T lt = from_integer<T>(Lt), den = from_integer<T>(R.den);
+  const T la = from_integer<T>(a.L), lb = from_integer<T>(b.L);
+  internal::Placement_t<T> pa, pb;
   for (std::size_t r = 0; r < 3; ++r) {
     for (std::size_t c = 0; c < 3; ++c) {
-      pa.Mn[r][c] = from_integer<Interval>(R.m[r][c]);
+      pa.Mn[r][c] = from_integer<T>(R.m[r][c]);
       pa.Mi[r][c] = lt * pa.Mn[r][c];
-      pb.Mn[r][c] = pb.Mi[r][c] = Interval(r == c ? 1 : 0);
+      pb.Mn[r][c] = pb.Mi[r][c] = T(r == c ? 1 : 0);
     }
     const Rational& tr = t[static_cast<int>(r)];
-    const Interval tt = from_integer<Interval>(Integer(tr.get_num() * (Lt / tr.get_den())));
+    const T tt = from_integer<T>(Integer(tr.get_num() * (Lt / tr.get_den())));
     pa.Ti[r] = den * la * tt;
-    pb.Ti[r] = Interval(0);
+    pb.Ti[r] = T(0);
   }
   pa.s = lb;
   pb.s = den * la * lt;
   D = pb.s * lb;
   return {pa, pb};
 }
+
+// The 128-bit exact worlds of a query, built on first use; absent when a number does not
+// fit (then the GMP worlds decide).
+class Small_pair {
+ public:
+  Small_pair(const Contact_body& A, const Contact_body& B, const Pose& pose) : A_(A), B_(B), pose_(pose) {}
+  struct Worlds {
+    internal::Placement_t<internal::Int128> pa, pb;
+    internal::Exact_world_t<internal::Int128> a, b;
+    Worlds(const Contact_body& A, const Contact_body& B, std::pair<internal::Placement_t<internal::Int128>,
+                                                                   internal::Placement_t<internal::Int128>> f)
+        : pa(f.first), pb(f.second), a(A.polyhedron(), *A.impl().small, pa), b(B.polyhedron(), *B.impl().small, pb) {}
+  };
+  const Worlds* get() const {
+    if (state_ == 0) {
+      state_ = -1;
+      if (A_.impl().small && B_.impl().small) {
+        try {
+          internal::Int128 D;
+          w_ = std::make_unique<Worlds>(A_, B_, frame_in<internal::Int128>(A_.integers(), B_.integers(), pose_, D));
+          state_ = 1;
+        } catch (const CGAL::Uncertain_conversion_exception&) {
+        }
+      }
+    }
+    return state_ == 1 ? w_.get() : nullptr;
+  }
+
+ private:
+  const Contact_body& A_;
+  const Contact_body& B_;
+  const Pose& pose_;
+  mutable int state_ = 0;
+  mutable std::unique_ptr<Worlds> w_;
+};
 
 // Touching pairs, filtered: interval first, exact when a sign is uncertain.
 std::vector<Principal_contact> touching_filtered(const Contact_body& A, const Contact_body& B, const Pose& ex_pose,
@@ -519,13 +562,14 @@ std::vector<Principal_contact> touching_filtered(const Contact_body& A, const Co
   {
     CGAL::Protect_FPU_rounding<true> guard;
     Interval D;
-    const auto [fa, fb] = interval_frame(A.integers(), B.integers(), ex_pose, D);
+    const auto [fa, fb] = frame_in<Interval>(A.integers(), B.integers(), ex_pose, D);
     internal::place_world(pa, A.impl().intervals, fa, sc.wa);
     internal::place_world(pb, B.impl().intervals, fb, sc.wb);
     element_boxes(pa, sc.wa, D, sc.boxes);
   }
   std::vector<Principal_contact> out;
-  std::uint64_t candidates = 0, exact = 0;
+  std::uint64_t candidates = 0, exact = 0, gmp = 0;
+  const Small_pair small(A, B, ex_pose);
   const auto& elems_a = A.impl().elems;
   const auto& elems_b = B.impl().elems;
   for (std::size_t i = 0; i < elems_a.size(); ++i) {
@@ -544,7 +588,17 @@ std::vector<Principal_contact> touching_filtered(const Contact_body& A, const Co
       if (!decided) {
         ++exact;
         if (st) ++st->exact_by_kinds[3 * static_cast<int>(e.kind) + static_cast<int>(f.kind)];
-        t = touch<Integer>(pa, ex.a(), e, pb, ex.b(), f);
+        if (const auto* w = small.get()) {
+          try {
+            t = touch<internal::Int128>(pa, w->a, e, pb, w->b, f);
+            decided = true;
+          } catch (const CGAL::Uncertain_conversion_exception&) {  // a 128-bit overflow
+          }
+        }
+        if (!decided) {
+          ++gmp;
+          t = touch<Integer>(pa, ex.a(), e, pb, ex.b(), f);
+        }
       }
       if (t) out.push_back({*t, e.index, f.index});
     });
@@ -552,6 +606,7 @@ std::vector<Principal_contact> touching_filtered(const Contact_body& A, const Co
   if (st) {
     st->candidate_pairs += candidates;
     st->exact_tests += exact;
+    st->gmp_tests += gmp;
     st->touching_pairs += out.size();
   }
   std::sort(out.begin(), out.end());
@@ -590,9 +645,10 @@ Detect_result detect(const Contact_body& a, const Contact_body& b, const Pose& p
 
 namespace internal {
 
-std::vector<Principal_contact> touching_pairs(const Contact_body& a, const Contact_body& b, const Pose& pose_of_a) {
+std::vector<Principal_contact> touching_pairs(const Contact_body& a, const Contact_body& b, const Pose& pose_of_a,
+                                              Detect_stats* stats) {
   const Exact_pair ex(a, b, pose_of_a);
-  return touching_filtered(a, b, pose_of_a, ex, nullptr);
+  return touching_filtered(a, b, pose_of_a, ex, stats);
 }
 
 std::vector<Principal_contact> touching_pairs_exhaustive(const Contact_body& a, const Contact_body& b,

@@ -193,15 +193,23 @@ TEST(Detect, StatsCountTheFilter) {
   EXPECT_GT(st.candidate_pairs, 0u);
   EXPECT_GT(st.touching_pairs, 0u);
   EXPECT_EQ(st.exact_tests, 0u);
-  // The same contact slid by 1/3^40 along x: the common denominator has a factor 3^40 >
-  // 2^53 (odd, so no double holds it exactly), the rounded intervals cannot certify the zero
-  // of v1's height, and the exact path decides.
+  // The same contact slid along x by 1/3^30: the products of the integers exceed 2^53 (3^30
+  // is odd, so no double holds them exactly), the rounded intervals cannot certify the zero
+  // of v1's height, and the checked 128-bit stage decides it (no GMP).
+  auto slid = [&](unsigned e) {
+    mpz_class p;
+    mpz_ui_pow_ui(p.get_mpz_t(), 3, e);
+    return rot(6, 3, 2, -1, Vec3(Rational(1) / Rational(p), 0, frac(3, 5)));
+  };
   Detect_stats st2;
-  mpz_class three40;
-  mpz_ui_pow_ui(three40.get_mpz_t(), 3, 40);
-  const Pose far = rot(6, 3, 2, -1, Vec3(Rational(1) / Rational(three40), 0, frac(3, 5)));
-  EXPECT_EQ(to_string(detect(A, B, far, &st2).cf), "v-f(v1,f1)");
+  EXPECT_EQ(to_string(detect(A, B, slid(30), &st2).cf), "v-f(v1,f1)");
   EXPECT_GT(st2.exact_tests, 0u);
+  EXPECT_EQ(st2.gmp_tests, 0u);
+  // Slid by 1/3^40: the denominator alone has 64 bits, more than the 128-bit stage takes
+  // (62-bit inputs), so GMP decides.
+  Detect_stats st3;
+  EXPECT_EQ(to_string(detect(A, B, slid(40), &st3).cf), "v-f(v1,f1)");
+  EXPECT_GT(st3.gmp_tests, 0u);
 }
 
 TEST(Validity, SatisfiesAndIsValid) {

@@ -50,6 +50,7 @@ struct Detect_stats {
   std::uint64_t calls = 0;
   std::uint64_t candidate_pairs = 0;   ///< element pairs that passed the box broad phase
   std::uint64_t exact_tests = 0;       ///< pair tests the interval filter could not decide
+  std::uint64_t gmp_tests = 0;         ///< of those, the ones too large for checked 128-bit integers
   std::uint64_t touching_pairs = 0;    ///< pairs whose relative interiors meet
   /// exact_tests split by element kinds: index 3 · kind(A's element) + kind(B's element),
   /// kinds vertex 0, edge 1, face 2.
@@ -70,7 +71,8 @@ Detect_result detect(const Contact_body& a, const Contact_body& b, const Pose& p
 namespace internal {
 /// Every touching element pair (before the principal and concave rules), for tests and
 /// analysis; `pose_of_a` must be non-penetrating.
-std::vector<Principal_contact> touching_pairs(const Contact_body& a, const Contact_body& b, const Pose& pose_of_a);
+std::vector<Principal_contact> touching_pairs(const Contact_body& a, const Contact_body& b, const Pose& pose_of_a,
+                                              Detect_stats* stats = nullptr);
 /// The same touching pairs by brute force: every element pair, exact integers only, no box
 /// tree and no interval filter (a reference for tests of the filtered path).
 std::vector<Principal_contact> touching_pairs_exhaustive(const Contact_body& a, const Contact_body& b,

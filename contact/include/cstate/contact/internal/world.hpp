@@ -29,6 +29,9 @@ template <class T>
 T from_integer(const Integer& z) {
   if constexpr (std::is_same_v<T, Integer>) {
     return z;
+  } else if constexpr (std::is_same_v<T, Int128>) {
+    if (mpz_sizeinbase(z.get_mpz_t(), 2) > 62) int128_overflow();
+    return Int128::raw(static_cast<__int128>(z.get_si()));
   } else {
     if (mpz_sizeinbase(z.get_mpz_t(), 2) <= 53) return T(z.get_d());
     if constexpr (std::is_same_v<T, double>) return z.get_d();
@@ -121,7 +124,7 @@ void fill_face_geom(Face_geom<T>& g, const Polyhedron& p, int f, const W& w, con
   const Face& F = p.faces()[static_cast<std::size_t>(f)];
   g.n = n;
   g.d = dot(n, w.vertex(F.loops[0][0]));
-  g.drop = projection_axis(CGAL::to_double(n.x), CGAL::to_double(n.y), CGAL::to_double(n.z));
+  g.drop = projection_axis(approx(n.x), approx(n.y), approx(n.z));
   g.loops.resize(F.loops.size());
   for (std::size_t k = 0; k < F.loops.size(); ++k) {
     auto& l = g.loops[k];
@@ -153,33 +156,37 @@ void place_world(const Polyhedron& p, const Body_coords<T>& bi, const Placement_
                    place_point<T>(pl, bi.interiors[i]));
 }
 
-/// The exact (integer) elements of a body in the query frame, computed on first use.
-class Exact_world {
+/// The exact (integer) elements of a body in the query frame, computed on first use, in
+/// T = Integer (GMP) or T = Int128 (checked; throws on overflow).
+template <class T>
+class Exact_world_t {
  public:
-  Exact_world(const Polyhedron& p, const Body_integers& bi, const Placement& pl)
+  Exact_world_t(const Polyhedron& p, const Body_coords<T>& bi, const Placement_t<T>& pl)
       : p_(&p), bi_(&bi), pl_(pl), v_(bi.vertices.size()), f_(bi.normals.size()) {}
-  const P3<Integer>& vertex(int i) const {
+  const P3<T>& vertex(int i) const {
     auto& slot = v_[static_cast<std::size_t>(i)];
-    if (!slot) slot = place_point<Integer>(pl_, bi_->vertices[static_cast<std::size_t>(i)]);
+    if (!slot) slot = place_point<T>(pl_, bi_->vertices[static_cast<std::size_t>(i)]);
     return *slot;
   }
-  const Face_geom<Integer>& face(int i) const {
+  const Face_geom<T>& face(int i) const {
     auto& slot = f_[static_cast<std::size_t>(i)];
     if (!slot) {
-      slot.emplace();
-      fill_face_geom(*slot, *p_, i, *this, place_normal<Integer>(pl_, bi_->normals[static_cast<std::size_t>(i)]),
-                     place_point<Integer>(pl_, bi_->interiors[static_cast<std::size_t>(i)]));
+      Face_geom<T> g;
+      fill_face_geom(g, *p_, i, *this, place_normal<T>(pl_, bi_->normals[static_cast<std::size_t>(i)]),
+                     place_point<T>(pl_, bi_->interiors[static_cast<std::size_t>(i)]));
+      slot = std::move(g);
     }
     return *slot;
   }
 
  private:
   const Polyhedron* p_;
-  const Body_integers* bi_;
-  Placement pl_;
-  mutable std::vector<std::optional<P3<Integer>>> v_;
-  mutable std::vector<std::optional<Face_geom<Integer>>> f_;
+  const Body_coords<T>* bi_;
+  Placement_t<T> pl_;
+  mutable std::vector<std::optional<P3<T>>> v_;
+  mutable std::vector<std::optional<Face_geom<T>>> f_;
 };
+using Exact_world = Exact_world_t<Integer>;
 
 // ---- element-pair tests, relative interiors (open) ----------------------------------
 // A-side and B-side accessors are World<T> or Exact_world; ea/eb index the polyhedra.
