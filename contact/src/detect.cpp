@@ -450,9 +450,45 @@ namespace {
 // Per-thread scratch reused across calls (no allocation in steady state).
 struct Scratch {
   World<Interval> wa, wb;
+  World<internal::Int128> za, zb;
   World<double> da, db;
   std::vector<Box> boxes;
 };
+
+// Boxes of A's elements from the 128-bit world: real coordinate x = v / D. The doubles of v
+// and D and their quotient are each within one ulp (relative 2^-52, in any rounding mode;
+// no overflow or underflow at these magnitudes), so x lies within 3 · 2^-52 |x̃| of the
+// computed x̃; widening by 2^-48 |x̃| covers that and the rounding of the widening itself.
+// The boxes only filter candidate pairs, never decide a contact.
+void element_boxes_128(const Polyhedron& p, const World<internal::Int128>& w, const internal::Int128& D,
+                       std::vector<Box>& out) {
+  const double d = static_cast<double>(D.v);
+  out.clear();
+  for (std::size_t v = 0; v < p.vertices().size(); ++v) {
+    Box b;
+    const auto& q = w.vertex(static_cast<int>(v));
+    for (int k = 0; k < 3; ++k) {
+      const double x = static_cast<double>(q[k].v) / d;
+      const double r = std::abs(x) * 0x1p-48;
+      b.lo[k] = x - r;
+      b.hi[k] = x + r;
+    }
+    out.push_back(b);
+  }
+  auto join = [](Box a, const Box& b) {
+    for (int k = 0; k < 3; ++k) {
+      a.lo[k] = std::min(a.lo[k], b.lo[k]);
+      a.hi[k] = std::max(a.hi[k], b.hi[k]);
+    }
+    return a;
+  };
+  for (const auto& e : p.edges()) out.push_back(join(out[ix(e.vertices[0])], out[ix(e.vertices[1])]));
+  for (const auto& f : p.faces()) {
+    Box b = out[ix(f.loops[0][0])];
+    for (int v : f.loops[0]) b = join(b, out[ix(v)]);
+    out.push_back(b);
+  }
+}
 Scratch& scratch() {
   static thread_local Scratch s;
   return s;
@@ -518,48 +554,31 @@ std::pair<internal::Placement_t<T>, internal::Placement_t<T>> frame_in(const int
   return {pa, pb};
 }
 
-// The 128-bit exact worlds of a query, built on first use; absent when a number does not
-// fit (then the GMP worlds decide).
-class Small_pair {
- public:
-  Small_pair(const Contact_body& A, const Contact_body& B, const Pose& pose) : A_(A), B_(B), pose_(pose) {}
-  struct Worlds {
-    internal::Placement_t<internal::Int128> pa, pb;
-    internal::Exact_world_t<internal::Int128> a, b;
-    Worlds(const Contact_body& A, const Contact_body& B, std::pair<internal::Placement_t<internal::Int128>,
-                                                                   internal::Placement_t<internal::Int128>> f)
-        : pa(f.first), pb(f.second), a(A.polyhedron(), *A.impl().small, pa), b(B.polyhedron(), *B.impl().small, pb) {}
-  };
-  const Worlds* get() const {
-    if (state_ == 0) {
-      state_ = -1;
-      if (A_.impl().small && B_.impl().small) {
-        try {
-          internal::Int128 D;
-          w_ = std::make_unique<Worlds>(A_, B_, frame_in<internal::Int128>(A_.integers(), B_.integers(), pose_, D));
-          state_ = 1;
-        } catch (const CGAL::Uncertain_conversion_exception&) {
-        }
-      }
-    }
-    return state_ == 1 ? w_.get() : nullptr;
+// The 128-bit worlds of A and B at the pose, when every integer fits (62-bit inputs).
+bool place_128(const Contact_body& A, const Contact_body& B, const Pose& pose, Scratch& sc) {
+  if (!A.impl().small || !B.impl().small) return false;
+  try {
+    internal::Int128 D;
+    const auto [fa, fb] = frame_in<internal::Int128>(A.integers(), B.integers(), pose, D);
+    internal::place_world(A.polyhedron(), *A.impl().small, fa, sc.za);
+    internal::place_world(B.polyhedron(), *B.impl().small, fb, sc.zb);
+    element_boxes_128(A.polyhedron(), sc.za, D, sc.boxes);
+    return true;
+  } catch (const CGAL::Uncertain_conversion_exception&) {  // a number too large
+    return false;
   }
+}
 
- private:
-  const Contact_body& A_;
-  const Contact_body& B_;
-  const Pose& pose_;
-  mutable int state_ = 0;
-  mutable std::unique_ptr<Worlds> w_;
-};
-
-// Touching pairs, filtered: interval first, exact when a sign is uncertain.
+// Touching pairs. When the query's integers fit, every candidate pair is decided exactly on
+// checked 128-bit integers (GMP on an overflow). Otherwise intervals filter first and the
+// pairs they leave open are decided on GMP integers.
 std::vector<Principal_contact> touching_filtered(const Contact_body& A, const Contact_body& B, const Pose& ex_pose,
                                                  const Exact_pair& ex, Detect_stats* st) {
   const Polyhedron& pa = A.polyhedron();
   const Polyhedron& pb = B.polyhedron();
   Scratch& sc = scratch();
-  {
+  const bool use128 = place_128(A, B, ex_pose, sc);
+  if (!use128) {
     CGAL::Protect_FPU_rounding<true> guard;
     Interval D;
     const auto [fa, fb] = frame_in<Interval>(A.integers(), B.integers(), ex_pose, D);
@@ -568,8 +587,7 @@ std::vector<Principal_contact> touching_filtered(const Contact_body& A, const Co
     element_boxes(pa, sc.wa, D, sc.boxes);
   }
   std::vector<Principal_contact> out;
-  std::uint64_t candidates = 0, exact = 0, gmp = 0;
-  const Small_pair small(A, B, ex_pose);
+  std::uint64_t candidates = 0, open = 0, by128 = 0, gmp = 0;
   const auto& elems_a = A.impl().elems;
   const auto& elems_b = B.impl().elems;
   for (std::size_t i = 0; i < elems_a.size(); ++i) {
@@ -580,32 +598,29 @@ std::vector<Principal_contact> touching_filtered(const Contact_body& A, const Co
       std::optional<Pc_type> t;
       bool decided = false;
       try {
-        CGAL::Protect_FPU_rounding<true> guard;
-        t = touch<Interval>(pa, sc.wa, e, pb, sc.wb, f);
+        if (use128) {
+          t = touch<internal::Int128>(pa, sc.za, e, pb, sc.zb, f);
+          ++by128;
+        } else {
+          CGAL::Protect_FPU_rounding<true> guard;
+          t = touch<Interval>(pa, sc.wa, e, pb, sc.wb, f);
+        }
         decided = true;
-      } catch (const CGAL::Uncertain_conversion_exception&) {
+      } catch (const CGAL::Uncertain_conversion_exception&) {  // 128-bit overflow or uncertain interval
       }
       if (!decided) {
-        ++exact;
+        if (!use128) ++open;
         if (st) ++st->exact_by_kinds[3 * static_cast<int>(e.kind) + static_cast<int>(f.kind)];
-        if (const auto* w = small.get()) {
-          try {
-            t = touch<internal::Int128>(pa, w->a, e, pb, w->b, f);
-            decided = true;
-          } catch (const CGAL::Uncertain_conversion_exception&) {  // a 128-bit overflow
-          }
-        }
-        if (!decided) {
-          ++gmp;
-          t = touch<Integer>(pa, ex.a(), e, pb, ex.b(), f);
-        }
+        ++gmp;
+        t = touch<Integer>(pa, ex.a(), e, pb, ex.b(), f);
       }
       if (t) out.push_back({*t, e.index, f.index});
     });
   }
   if (st) {
     st->candidate_pairs += candidates;
-    st->exact_tests += exact;
+    st->exact_tests += open;
+    st->int128_tests += by128;
     st->gmp_tests += gmp;
     st->touching_pairs += out.size();
   }

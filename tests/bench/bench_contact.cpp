@@ -163,6 +163,7 @@ void bm_detect(benchmark::State& state) {
   state.counters["candidates"] = static_cast<double>(st.candidate_pairs) / n;
   state.counters["exact_tests"] = static_cast<double>(st.exact_tests) / n;
   state.counters["gmp_tests"] = static_cast<double>(st.gmp_tests) / n;
+  state.counters["int128_tests"] = static_cast<double>(st.int128_tests) / n;
   state.counters["touching"] = static_cast<double>(st.touching_pairs) / n;
   const char* kinds[] = {"vv", "ve", "vf", "ev", "ee", "ef", "fv", "fe", "ff"};
   for (int k = 0; k < 9; ++k)

@@ -181,35 +181,30 @@ TEST(Detect, InvariantUnderRandomRigidMotionsOfTheScene) {
   EXPECT_GE(checked, 500u);
 }
 
-TEST(Detect, StatsCountTheFilter) {
-  // Both bodies are taken to integers over one common denominator per query; when those
-  // integers stay below 2^53 the interval filter computes exact zeros as point intervals
-  // and certifies every incidence (no exact test), as for the block on a vertex
-  // (|q|² = 50, t with denominator 5).
+TEST(Detect, StatsCountTheStages) {
+  // Both bodies are taken to integers over one common denominator per query. For the block
+  // on a vertex (|q|² = 50, t with denominator 5) they are small: every candidate pair is
+  // decided exactly on checked 128-bit integers, no interval filter and no GMP.
   Contact_body A(T::make(unit)), B(T::make(table));
   Detect_stats st;
   EXPECT_EQ(to_string(detect(A, B, rot(6, 3, 2, -1, Vec3(0, 0, frac(3, 5))), &st).cf), "v-f(v1,f1)");
   EXPECT_EQ(st.calls, 1u);
   EXPECT_GT(st.candidate_pairs, 0u);
   EXPECT_GT(st.touching_pairs, 0u);
+  EXPECT_EQ(st.int128_tests, st.candidate_pairs);
   EXPECT_EQ(st.exact_tests, 0u);
-  // The same contact slid along x by 1/3^30: the products of the integers exceed 2^53 (3^30
-  // is odd, so no double holds them exactly), the rounded intervals cannot certify the zero
-  // of v1's height, and the checked 128-bit stage decides it (no GMP).
-  auto slid = [&](unsigned e) {
-    mpz_class p;
-    mpz_ui_pow_ui(p.get_mpz_t(), 3, e);
-    return rot(6, 3, 2, -1, Vec3(Rational(1) / Rational(p), 0, frac(3, 5)));
-  };
+  EXPECT_EQ(st.gmp_tests, 0u);
+  // Slid along x by 1/3^40: the denominator alone has 64 bits, more than the 128-bit stage
+  // takes (62-bit inputs). The interval filter runs; 3^40 is odd, so no double holds the
+  // products exactly, the zero of v1's height stays uncertain and GMP decides it.
+  mpz_class p;
+  mpz_ui_pow_ui(p.get_mpz_t(), 3, 40);
   Detect_stats st2;
-  EXPECT_EQ(to_string(detect(A, B, slid(30), &st2).cf), "v-f(v1,f1)");
+  EXPECT_EQ(to_string(detect(A, B, rot(6, 3, 2, -1, Vec3(Rational(1) / Rational(p), 0, frac(3, 5))), &st2).cf),
+            "v-f(v1,f1)");
+  EXPECT_EQ(st2.int128_tests, 0u);
   EXPECT_GT(st2.exact_tests, 0u);
-  EXPECT_EQ(st2.gmp_tests, 0u);
-  // Slid by 1/3^40: the denominator alone has 64 bits, more than the 128-bit stage takes
-  // (62-bit inputs), so GMP decides.
-  Detect_stats st3;
-  EXPECT_EQ(to_string(detect(A, B, slid(40), &st3).cf), "v-f(v1,f1)");
-  EXPECT_GT(st3.gmp_tests, 0u);
+  EXPECT_EQ(st2.gmp_tests, st2.exact_tests);
 }
 
 TEST(Validity, SatisfiesAndIsValid) {

@@ -32,8 +32,8 @@ Pose contact_pose(const Polyhedron& a, const Polyhedron& b, std::mt19937_64& g) 
   static const int axis_aligned[][4] = {{1, 0, 0, 0}, {1, 0, 0, 1}, {0, 0, 0, 1}, {1, 0, 0, -1}, {1, 1, 0, 0},
                                         {0, 1, 0, 0}, {1, -1, 0, 0}, {1, 0, 1, 0}, {0, 0, 1, 0}, {1, 0, -1, 0},
                                         {1, 1, 1, 1}, {1, -1, -1, 1}, {0, 1, 1, 0}, {0, 1, 0, 1}};
-  // One time in four the rotation has components up to ±3000: the moved integers then
-  // exceed what intervals settle, and the checked 128-bit stage (or GMP) decides.
+  // One time in four the rotation has components up to ±3000: the moved integers then may
+  // exceed the 128-bit stage, and intervals with GMP decide.
   Quaternion q = g() % 2 ? random_quaternion(g, g() % 2 ? 3000 : 4)
                          : [&] {
                              const int* c = axis_aligned[g() % std::size(axis_aligned)];
@@ -99,15 +99,15 @@ TEST(DetectProperty, FilteredPairsEqualBruteForceExact) {
   for (const auto& pr : pairs()) {
     Contact_body A(T::make(pr.a, "A")), B(T::make(pr.b, "B"));
     int contacts = 0, checked = 0;
-    std::uint64_t exact_tests = 0, gmp_tests = 0;
+    std::uint64_t by128 = 0, by_intervals = 0;
     for (int k = 0; k < 1500; ++k) {
       const Pose pose = contact_pose(A.polyhedron(), B.polyhedron(), g);
       if (relation(A.body(), B.body(), pose) != Relation::touching) continue;
       ++checked;
       Detect_stats st;
       auto fast = internal::touching_pairs(A, B, pose, &st);
-      exact_tests += st.exact_tests;
-      gmp_tests += st.gmp_tests;
+      by128 += st.int128_tests;
+      by_intervals += st.candidate_pairs - st.int128_tests;
       auto slow = internal::touching_pairs_exhaustive(A, B, pose);
       ASSERT_EQ(Contact_formation(fast), Contact_formation(slow)) << pr.name << " at " << to_string(pose);
       const Detect_result r = detect(A, B, pose);
@@ -115,7 +115,8 @@ TEST(DetectProperty, FilteredPairsEqualBruteForceExact) {
       contacts += r.cf.size() > 1 ? 1 : 0;
     }
     EXPECT_GE(checked, 500) << pr.name;  // the generator must mostly produce contacts
-    EXPECT_GT(exact_tests, gmp_tests) << pr.name;  // the 128-bit stage is exercised
+    EXPECT_GT(by128, 0u) << pr.name;         // both stages are exercised: 128-bit for small
+    EXPECT_GT(by_intervals, 0u) << pr.name;  // numbers, intervals + GMP for large rotations
     RecordProperty(std::string(pr.name) + " touching poses", checked);
     RecordProperty(std::string(pr.name) + " multi-PC CFs", contacts);
   }

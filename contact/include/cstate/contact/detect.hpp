@@ -49,10 +49,11 @@ class Contact_body {
 struct Detect_stats {
   std::uint64_t calls = 0;
   std::uint64_t candidate_pairs = 0;   ///< element pairs that passed the box broad phase
-  std::uint64_t exact_tests = 0;       ///< pair tests the interval filter could not decide
-  std::uint64_t gmp_tests = 0;         ///< of those, the ones too large for checked 128-bit integers
+  std::uint64_t exact_tests = 0;       ///< pair tests the interval filter ran on and could not decide
+  std::uint64_t int128_tests = 0;      ///< pair tests decided exactly on checked 128-bit integers
+  std::uint64_t gmp_tests = 0;         ///< pair tests decided on GMP integers (numbers too large)
   std::uint64_t touching_pairs = 0;    ///< pairs whose relative interiors meet
-  /// exact_tests split by element kinds: index 3 · kind(A's element) + kind(B's element),
+  /// gmp_tests split by element kinds: index 3 · kind(A's element) + kind(B's element),
   /// kinds vertex 0, edge 1, face 2.
   std::uint64_t exact_by_kinds[9] = {0, 0, 0, 0, 0, 0, 0, 0, 0};
 };
