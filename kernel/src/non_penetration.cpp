@@ -78,6 +78,12 @@ const char* to_string(Relation r) {
 namespace {
 
 using Interval = CGAL::Interval_nt<false>;  // requires rounding towards +inf (guard below)
+
+// The input range in which the certified double stage's error model holds (no overflow,
+// no underflow). These bounds decide only which filter stage may run, never an answer:
+// inputs outside the range skip stage 1 and go to the interval and exact stages.
+constexpr double kCertifiedRangeMin = 1e-30;
+constexpr double kCertifiedRangeMax = 1e30;
 template <class NT>
 using V3 = std::array<NT, 3>;
 using IV3 = std::array<Integer, 3>;
@@ -313,7 +319,7 @@ Piece_data make_piece_data(const Convex_piece& piece) {
   auto in_range = [](const Rational& r) {
     if (sgn(r) == 0) return true;
     double v = std::fabs(r.get_d());
-    return v > 1e-30 && v < 1e30;
+    return v > kCertifiedRangeMin && v < kCertifiedRangeMax;
   };
   for (const Vec3& v : piece.vertices)
     for (int i = 0; i < 3; ++i) {
@@ -484,9 +490,11 @@ struct Filter_scratch {
 // |x_j| <= X, |t_c| <= T, integer normals and edges by their 1-norms. kErr = 64u covers γ_32
 // with a factor of 2 for the rounding of the bound itself and of the final subtraction.
 constexpr double kErr = 64.0 * 0x1p-53;
-// Absolute slack for underflow. In the safe range (nonzero inputs and |t_c| in [1e-30, 1e30],
-// |q|^2 < 1e30) no intermediate result comes near the subnormal range.
-constexpr double kTiny = 1e-200;
+// Part of the rigorous error bound of stage 1 (not a tolerance): an absolute term for
+// underflow. In the certified range (nonzero inputs and |t_c| in [kCertifiedRangeMin,
+// kCertifiedRangeMax], |q|^2 < kCertifiedRangeMax) no intermediate result comes near the
+// subnormal range, so 2^-664 over-covers it.
+constexpr double kTiny = 0x1p-664;
 
 template <class NT>
 inline Axis_verdict classify_certified(const NT& a0, const NT& a1, const NT& b0, const NT& b1, double e) {
@@ -1027,12 +1035,12 @@ Verdict int_test_pair(Int_filter& f, int pa, int pb) { return f.test_pair(pa, pb
 
 
 bool safe_for_doubles(const Pose& pose) {
-  if (!(pose.matrix().den.get_d() < 1e30)) return false;  // then |M_ij| <= |q|^2 < 1e30 too
+  if (!(pose.matrix().den.get_d() < kCertifiedRangeMax)) return false;  // then |M_ij| <= |q|^2 too
   for (int i = 0; i < 3; ++i) {
     const Rational& c = pose.translation()[i];
     if (sgn(c) == 0) continue;
     double v = std::fabs(c.get_d());
-    if (!(v > 1e-30 && v < 1e30)) return false;
+    if (!(v > kCertifiedRangeMin && v < kCertifiedRangeMax)) return false;
   }
   return true;
 }
