@@ -201,6 +201,46 @@ int run_lcn(const std::string& a_path, const std::string& b_path, const std::str
   return 0;
 }
 
+std::vector<cstate::Element_pair> parse_candidates(const std::string& text, const cstate::Polyhedron& a,
+                                                   const cstate::Polyhedron& b) {
+  std::vector<cstate::Element_pair> out;
+  std::stringstream in(text);
+  for (std::string item; std::getline(in, item, ',');) {
+    const auto colon = item.find(':');
+    if (colon == std::string::npos)
+      throw cstate::Input_error("candidate '" + item + "' is not a pair A:B of element ids (e.g. v0:f1)");
+    cstate::Element_pair p{cstate::parse_element_ref(item.substr(0, colon)), cstate::parse_element_ref(item.substr(colon + 1))};
+    a.check(p.a);
+    b.check(p.b);
+    out.push_back(p);
+  }
+  if (out.empty()) throw cstate::Input_error("no candidate element pairs given (e.g. --candidates v0:f1,e2:e3)");
+  return out;
+}
+
+int run_mcn(const std::string& a_path, const std::string& b_path, const std::string& cf_text,
+            const std::string& candidates, std::size_t max_added, bool as_json, std::size_t limit) {
+  const cstate::Polyhedron a = cstate::read_polyhedron(a_path), b = cstate::read_polyhedron(b_path);
+  const cstate::Contact_formation cf = cstate::parse_contact_formation(cf_text, &a, &b);
+  const auto pairs = parse_candidates(candidates, a, b);
+  std::vector<cstate::Contact_formation> mcn;
+  try {
+    mcn = cstate::mcn_cfs(a, b, cf, pairs, max_added, limit);
+  } catch (const cstate::Precondition_error& e) {
+    throw cstate::Input_error(std::string(e.what()) + " (raise --limit to enumerate them)");
+  }
+  std::ostringstream out;
+  if (as_json) {
+    json arr = json::array();
+    for (const auto& c : mcn) arr.push_back({{"cf", cstate::to_json(c)}, {"text", cstate::to_string(c)}});
+    out << json{{"cf", cstate::to_string(cf)}, {"count", mcn.size()}, {"mcn", arr}}.dump() << "\n";
+  } else {
+    for (const auto& c : mcn) out << cstate::to_string(c) << "\n";
+  }
+  std::cout << out.str();
+  return 0;
+}
+
 int run_dof(const std::string& a_path, const std::string& b_path, const std::string& cf_text,
             const std::string& pose_text, bool as_json) {
   const cstate::Pose pose = cstate::parse_pose(pose_text);
@@ -249,7 +289,8 @@ int main(int argc, char** argv) {
 
   std::string model, a_path, b_path, pose_text, cf_text;
   bool as_json = false, elements = false;
-  std::size_t limit = 100000;
+  std::size_t limit = 100000, max_added = 1;
+  std::string candidates;
 
   auto* inspect = app.add_subcommand("inspect", "Validate a model (OFF/OBJ) and print its element counts");
   inspect->add_option("MODEL", model, "Model file (.off or .obj)")->required();
@@ -274,6 +315,15 @@ int main(int argc, char** argv) {
   lcn->add_option("--cf", cf_text, "CF text, e.g. \"f-f(f0,f5) + e-f(e3,f2)\"")->required();
   lcn->add_option("--limit", limit, "Refuse to enumerate more than this many CFs")->capture_default_str();
   lcn->add_flag("--json", as_json, "Print {\"lcn\": [{\"cf\", \"text\"}, ...]}");
+
+  auto* mcn = app.add_subcommand("mcn", "The more-constrained-neighbour CFs of a CF made of candidate element pairs");
+  mcn->add_option("A", a_path, "Model A")->required();
+  mcn->add_option("B", b_path, "Model B")->required();
+  mcn->add_option("--cf", cf_text, "CF text (may be \"none\")")->required();
+  mcn->add_option("--candidates", candidates, "Element pairs A:B that may come into contact, e.g. v0:f1,e2:e3")->required();
+  mcn->add_option("--max-added", max_added, "At most this many PCs added to the CF")->capture_default_str();
+  mcn->add_option("--limit", limit, "Refuse to enumerate more than this many CFs")->capture_default_str();
+  mcn->add_flag("--json", as_json, "Print {\"mcn\": [{\"cf\", \"text\"}, ...]}");
 
   auto* dofc = app.add_subcommand("dof", "DOF and rotation axes of a CF at a pose where it holds");
   dofc->add_option("A", a_path, "Moving model A")->required();
@@ -309,6 +359,7 @@ int main(int argc, char** argv) {
     if (*pen) return run_penetrates(a_path, b_path, pose_text, as_json);
     if (*det) return run_detect(a_path, b_path, pose_text, as_json);
     if (*lcn) return run_lcn(a_path, b_path, cf_text, as_json, limit);
+    if (*mcn) return run_mcn(a_path, b_path, cf_text, candidates, max_added, as_json, limit);
     if (*dofc) return run_dof(a_path, b_path, cf_text, pose_text, as_json);
   } catch (const cstate::Input_error& e) {
     std::cerr << "cstate: error: " << one_line(e.what()) << "\n";

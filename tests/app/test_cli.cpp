@@ -49,7 +49,7 @@ void expect_one_line_error(const Result& r, int status, const std::string& needl
 }  // namespace
 
 TEST(Cli, HelpOnEverySubcommand) {
-  for (const char* sub : {"", "inspect ", "penetrates ", "detect ", "lcn ", "dof "}) {
+  for (const char* sub : {"", "inspect ", "penetrates ", "detect ", "lcn ", "mcn ", "dof "}) {
     Result r = run(std::string(sub) + "--help");
     EXPECT_EQ(r.status, 0) << sub;
     EXPECT_NE(r.out.find("Usage"), std::string::npos) << r.out;
@@ -169,4 +169,20 @@ TEST(Cli, ContactErrors) {
                         "A and B are separated");
   expect_one_line_error(run("detect " + c + " " + b + " --pose \"q=1,0,0,0 t=0,0,x\""), 1, "'x' is not an exact number");
   expect_one_line_error(run("lcn " + c + " " + b), 2, "--cf");
+}
+
+TEST(Cli, McnJson) {
+  // Every MCN CF must have the given CF as an LCN CF: run lcn on each result and find it.
+  const std::string m = models(), c = m + "cube.off", b = m + "box.off";
+  Result r = run("mcn " + c + " " + b + " --cf \"e-f(e0,f1)\" --candidates f0:f1,e0:e8 --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  auto j = nlohmann::json::parse(r.out);
+  ASSERT_GT(j["mcn"].size(), 0u);
+  for (const auto& x : j["mcn"]) {
+    Result l = run("lcn " + c + " " + b + " --cf \"" + x["text"].get<std::string>() + "\"");
+    ASSERT_EQ(l.status, 0) << l.err;
+    EXPECT_NE(("\n" + l.out).find("\ne-f(e0,f1)\n"), std::string::npos) << x["text"];
+  }
+  expect_one_line_error(run("mcn " + c + " " + b + " --cf none --candidates v0f1"), 1, "is not a pair A:B");
+  expect_one_line_error(run("mcn " + c + " " + b + " --cf none --candidates v0:f9"), 1, "has no element f9");
 }
