@@ -178,26 +178,36 @@ int run_detect(const std::string& a_path, const std::string& b_path, const std::
   return 0;
 }
 
+// The CFs of a neighbour enumeration, one text form per line or {"cf", "count", key: [...]}.
+void print_cfs(const char* key, const cstate::Contact_formation& cf, const std::vector<cstate::Contact_formation>& list,
+               bool as_json) {
+  std::ostringstream out;
+  if (as_json) {
+    json arr = json::array();
+    for (const auto& c : list) arr.push_back({{"cf", cstate::to_json(c)}, {"text", cstate::to_string(c)}});
+    out << json{{"cf", cstate::to_string(cf)}, {"count", list.size()}, {key, arr}}.dump() << "\n";
+  } else {
+    for (const auto& c : list) out << cstate::to_string(c) << "\n";
+  }
+  std::cout << out.str();
+}
+
+// Runs an enumeration whose size is bounded by --limit, turning the refusal into bad input.
+template <class F>
+std::vector<cstate::Contact_formation> within_limit(F&& enumerate) {
+  try {
+    return enumerate();
+  } catch (const cstate::Precondition_error& e) {
+    throw cstate::Input_error(std::string(e.what()) + " (raise --limit to enumerate them)");
+  }
+}
+
 int run_lcn(const std::string& a_path, const std::string& b_path, const std::string& cf_text, bool as_json,
             std::size_t limit) {
   const cstate::Polyhedron a = cstate::read_polyhedron(a_path), b = cstate::read_polyhedron(b_path);
   const cstate::Contact_formation cf = cstate::parse_contact_formation(cf_text, &a, &b);
   if (cf.empty()) throw cstate::Input_error("the empty CF 'none' has no LCN CFs (give at least one principal contact)");
-  std::vector<cstate::Contact_formation> lcn;
-  try {
-    lcn = cstate::lcn_cfs(a, b, cf, limit);
-  } catch (const cstate::Precondition_error& e) {
-    throw cstate::Input_error(std::string(e.what()) + " (raise --limit to enumerate them)");
-  }
-  std::ostringstream out;
-  if (as_json) {
-    json arr = json::array();
-    for (const auto& c : lcn) arr.push_back({{"cf", cstate::to_json(c)}, {"text", cstate::to_string(c)}});
-    out << json{{"cf", cstate::to_string(cf)}, {"count", lcn.size()}, {"lcn", arr}}.dump() << "\n";
-  } else {
-    for (const auto& c : lcn) out << cstate::to_string(c) << "\n";
-  }
-  std::cout << out.str();
+  print_cfs("lcn", cf, within_limit([&] { return cstate::lcn_cfs(a, b, cf, limit); }), as_json);
   return 0;
 }
 
@@ -223,21 +233,7 @@ int run_mcn(const std::string& a_path, const std::string& b_path, const std::str
   const cstate::Polyhedron a = cstate::read_polyhedron(a_path), b = cstate::read_polyhedron(b_path);
   const cstate::Contact_formation cf = cstate::parse_contact_formation(cf_text, &a, &b);
   const auto pairs = parse_candidates(candidates, a, b);
-  std::vector<cstate::Contact_formation> mcn;
-  try {
-    mcn = cstate::mcn_cfs(a, b, cf, pairs, max_added, limit);
-  } catch (const cstate::Precondition_error& e) {
-    throw cstate::Input_error(std::string(e.what()) + " (raise --limit to enumerate them)");
-  }
-  std::ostringstream out;
-  if (as_json) {
-    json arr = json::array();
-    for (const auto& c : mcn) arr.push_back({{"cf", cstate::to_json(c)}, {"text", cstate::to_string(c)}});
-    out << json{{"cf", cstate::to_string(cf)}, {"count", mcn.size()}, {"mcn", arr}}.dump() << "\n";
-  } else {
-    for (const auto& c : mcn) out << cstate::to_string(c) << "\n";
-  }
-  std::cout << out.str();
+  print_cfs("mcn", cf, within_limit([&] { return cstate::mcn_cfs(a, b, cf, pairs, max_added, limit); }), as_json);
   return 0;
 }
 
@@ -282,6 +278,12 @@ int run_dof(const std::string& a_path, const std::string& b_path, const std::str
 
 }  // namespace
 
+// The two model positionals every pair command takes.
+void add_models(CLI::App* sub, std::string& a_path, std::string& b_path) {
+  sub->add_option("A", a_path, "Model A (moving, placed by the pose)")->required();
+  sub->add_option("B", b_path, "Model B (fixed)")->required();
+}
+
 int main(int argc, char** argv) {
   CLI::App app{"cstate — exact contact state graphs between two polyhedra (Xiao & Ji, divide and merge)", "cstate"};
   app.require_subcommand(1);
@@ -298,27 +300,23 @@ int main(int argc, char** argv) {
   inspect->add_flag("--elements", elements, "Also list every vertex, edge and face with its relations");
 
   auto* pen = app.add_subcommand("penetrates", "Exact relation (separated/touching/penetrating) of A at a pose and B");
-  pen->add_option("A", a_path, "Moving model A")->required();
-  pen->add_option("B", b_path, "Fixed model B")->required();
+  add_models(pen, a_path, b_path);
   pen->add_option("--pose", pose_text, "Pose of A: \"q=W,X,Y,Z t=X,Y,Z\" (exact numbers)")->required();
   pen->add_flag("--json", as_json, "Print {\"relation\": ...}");
 
   auto* det = app.add_subcommand("detect", "Exact contact formation (principal contacts) of A at a pose against B");
-  det->add_option("A", a_path, "Moving model A")->required();
-  det->add_option("B", b_path, "Fixed model B")->required();
+  add_models(det, a_path, b_path);
   det->add_option("--pose", pose_text, "Pose of A: \"q=W,X,Y,Z t=X,Y,Z\" (exact numbers)")->required();
   det->add_flag("--json", as_json, "Print {\"status\", \"cf\", \"text\", \"dof\"}");
 
   auto* lcn = app.add_subcommand("lcn", "The less-constrained-neighbour CFs of a CF (topology, Xiao & Ji 2.2)");
-  lcn->add_option("A", a_path, "Model A")->required();
-  lcn->add_option("B", b_path, "Model B")->required();
+  add_models(lcn, a_path, b_path);
   lcn->add_option("--cf", cf_text, "CF text, e.g. \"f-f(f0,f5) + e-f(e3,f2)\"")->required();
   lcn->add_option("--limit", limit, "Refuse to enumerate more than this many CFs")->capture_default_str();
   lcn->add_flag("--json", as_json, "Print {\"lcn\": [{\"cf\", \"text\"}, ...]}");
 
   auto* mcn = app.add_subcommand("mcn", "The more-constrained-neighbour CFs of a CF made of candidate element pairs");
-  mcn->add_option("A", a_path, "Model A")->required();
-  mcn->add_option("B", b_path, "Model B")->required();
+  add_models(mcn, a_path, b_path);
   mcn->add_option("--cf", cf_text, "CF text (may be \"none\")")->required();
   mcn->add_option("--candidates", candidates, "Element pairs A:B that may come into contact, e.g. v0:f1,e2:e3")->required();
   mcn->add_option("--max-added", max_added, "At most this many PCs added to the CF")->capture_default_str();
@@ -326,8 +324,7 @@ int main(int argc, char** argv) {
   mcn->add_flag("--json", as_json, "Print {\"mcn\": [{\"cf\", \"text\"}, ...]}");
 
   auto* dofc = app.add_subcommand("dof", "DOF and rotation axes of a CF at a pose where it holds");
-  dofc->add_option("A", a_path, "Moving model A")->required();
-  dofc->add_option("B", b_path, "Fixed model B")->required();
+  add_models(dofc, a_path, b_path);
   dofc->add_option("--cf", cf_text, "CF text; it must hold at the pose")->required();
   dofc->add_option("--pose", pose_text, "Pose of A")->required();
   dofc->add_flag("--json", as_json, "Print {\"dof\", \"keeping_axes\"}");

@@ -390,7 +390,6 @@ std::vector<Principal_contact> concave_rule(const Polyhedron& pa, const WA& worl
 
 struct Contact_body::Impl {
   Body body;
-  std::vector<Vec3> interiors;
   internal::Body_integers integers;
   internal::Body_coords<Interval> intervals;
   internal::Body_coords<double> doubles;
@@ -400,8 +399,7 @@ struct Contact_body::Impl {
 
   explicit Impl(const Polyhedron& p) : body(p) {
     const Polyhedron& q = body.polyhedron();
-    interiors = internal::face_interior_points(q);
-    integers = internal::body_integers(q, interiors);
+    integers = internal::body_integers(q, internal::face_interior_points(q));
     doubles = internal::convert<double>(integers);
     try {
       small = internal::convert<internal::Int128>(integers);
@@ -433,7 +431,6 @@ Contact_body::Contact_body(Contact_body&&) noexcept = default;
 Contact_body& Contact_body::operator=(Contact_body&&) noexcept = default;
 const Polyhedron& Contact_body::polyhedron() const { return impl_->body.polyhedron(); }
 const Body& Contact_body::body() const { return impl_->body; }
-const std::vector<Vec3>& Contact_body::face_interiors() const { return impl_->interiors; }
 const internal::Body_integers& Contact_body::integers() const { return impl_->integers; }
 
 const char* to_string(Detect_status s) {

@@ -34,8 +34,6 @@ class Contact_body {
 
   const Polyhedron& polyhedron() const;
   const Body& body() const;
-  /// A point strictly inside each face (body frame): the centroid of its first triangle.
-  const std::vector<Vec3>& face_interiors() const;
   /// The body's coordinates as integers over one denominator (internal/world.hpp).
   const internal::Body_integers& integers() const;
 
