@@ -294,19 +294,12 @@ std::optional<Pc_type> touch(const Polyhedron& pa, const WA& wa, Elem ea, const 
   return std::nullopt;
 }
 
-// Calls f(r') for r itself and every element that has r in its boundary (its cofaces).
+// f(r) for r itself and then for each of its cofaces; true as soon as one call is.
 template <class F>
 bool any_self_or_coface(const Polyhedron& p, const Element_ref& r, F&& f) {
   if (f(r)) return true;
-  if (r.kind == Element_kind::vertex) {
-    for (int e : p.vertex(r.index).edges)
-      if (f(Element_ref{Element_kind::edge, e})) return true;
-    for (int g : p.vertex(r.index).faces)
-      if (f(Element_ref{Element_kind::face, g})) return true;
-  } else if (r.kind == Element_kind::edge) {
-    if (f(Element_ref{Element_kind::face, p.edge(r.index).face_left})) return true;
-    if (f(Element_ref{Element_kind::face, p.edge(r.index).face_right})) return true;
-  }
+  for (const Element_ref& c : p.cofaces(r))
+    if (f(c)) return true;
   return false;
 }
 
@@ -332,17 +325,6 @@ std::vector<Principal_contact> principal(const Polyhedron& pa, const Polyhedron&
   return out;
 }
 
-bool convex_element(const Polyhedron& p, const Element_ref& r) {
-  if (r.kind == Element_kind::vertex) return p.vertex(r.index).kind == Vertex_kind::convex;
-  if (r.kind == Element_kind::edge) return p.edge(r.index).convex;
-  return true;
-}
-
-std::vector<int> incident_faces(const Polyhedron& p, const Element_ref& r) {
-  if (r.kind == Element_kind::vertex) return p.vertex(r.index).faces;
-  return {p.edge(r.index).face_left, p.edge(r.index).face_right};
-}
-
 // Whether element r of a body (world accessor w) lies in the plane of face g.
 template <class T, class W>
 bool lies_in_plane(const Polyhedron& p, const W& w, const Element_ref& r, const internal::Face_geom<T>& g) {
@@ -366,17 +348,17 @@ std::vector<Principal_contact> concave_rule(const Polyhedron& pa, const WA& worl
       continue;
     }
     const Element_ref ra = pc.a_ref(), rb = pc.b_ref();
-    const bool ca = convex_element(pa, ra), cb = convex_element(pb, rb);
+    const bool ca = pa.is_convex(ra), cb = pb.is_convex(rb);
     if (ca && cb) {
       out.push_back(pc);
       continue;
     }
     std::vector<Principal_contact> repl;
     if (!cb)
-      for (int f : incident_faces(pb, rb))
+      for (int f : pb.incident_faces(rb))
         if (lies_in_plane<T>(pa, world_a(), ra, world_b().face(f))) repl.push_back({pc_type_of(ra.kind, Element_kind::face), ra.index, f});
     if (!ca)
-      for (int f : incident_faces(pa, ra))
+      for (int f : pa.incident_faces(ra))
         if (lies_in_plane<T>(pb, world_b(), rb, world_a().face(f))) repl.push_back({pc_type_of(Element_kind::face, rb.kind), f, rb.index});
     if (repl.empty()) repl.push_back(pc);
     out.insert(out.end(), repl.begin(), repl.end());

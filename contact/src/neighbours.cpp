@@ -25,41 +25,6 @@
 namespace cstate {
 namespace {
 
-/// Boundary elements of an element (face: its edges and vertices; edge: its two vertices).
-std::vector<Element_ref> boundary_of(const Polyhedron& p, const Element_ref& r) {
-  std::vector<Element_ref> out;
-  if (r.kind == Element_kind::face) {
-    const Face& f = p.face(r.index);
-    for (int e : f.edges) out.push_back({Element_kind::edge, e});
-    for (int v : f.vertices) out.push_back({Element_kind::vertex, v});
-  } else if (r.kind == Element_kind::edge) {
-    for (int v : p.edge(r.index).vertices) out.push_back({Element_kind::vertex, v});
-  }
-  return out;
-}
-
-/// Elements bounded by an element (vertex: its incident edges and faces; edge: its two faces).
-std::vector<Element_ref> bounded_by(const Polyhedron& p, const Element_ref& r) {
-  std::vector<Element_ref> out;
-  if (r.kind == Element_kind::vertex) {
-    const Vertex& v = p.vertex(r.index);
-    for (int e : v.edges) out.push_back({Element_kind::edge, e});
-    for (int f : v.faces) out.push_back({Element_kind::face, f});
-  } else if (r.kind == Element_kind::edge) {
-    const Edge& e = p.edge(r.index);
-    out.push_back({Element_kind::face, e.face_left});
-    if (e.face_right != e.face_left) out.push_back({Element_kind::face, e.face_right});
-  }
-  return out;
-}
-
-/// A convex edge or a convex vertex (faces are never elements of degenerate PCs).
-bool is_convex_element(const Polyhedron& p, const Element_ref& r) {
-  if (r.kind == Element_kind::edge) return p.edge(r.index).convex;
-  if (r.kind == Element_kind::vertex) return p.vertex(r.index).kind == Vertex_kind::convex;
-  return false;
-}
-
 /// The PCs an element pair can form: one type, or for edge–edge both e-e-cross and
 /// e-e-touch; degenerate types only between convex elements.
 void add_pcs_of_pair(const Polyhedron& a, const Polyhedron& b, const Element_ref& ra, const Element_ref& rb,
@@ -71,7 +36,7 @@ void add_pcs_of_pair(const Polyhedron& a, const Polyhedron& b, const Element_ref
     types = {pc_type_of(ra.kind, rb.kind)};
   }
   for (Pc_type t : types) {
-    if (is_degenerate(t) && !(is_convex_element(a, ra) && is_convex_element(b, rb))) continue;
+    if (is_degenerate(t) && !(a.is_convex(ra) && b.is_convex(rb))) continue;
     out.push_back({t, ra.index, rb.index});
   }
 }
@@ -116,8 +81,8 @@ bool perfect_left_matching(const std::vector<std::vector<int>>& allowed, int rig
 std::vector<Principal_contact> lcn_pcs(const Polyhedron& a, const Polyhedron& b, const Principal_contact& pc) {
   check_pc(a, b, pc);
   std::vector<Principal_contact> out;
-  for (const auto& x : boundary_of(a, pc.a_ref())) add_pcs_of_pair(a, b, x, pc.b_ref(), out);
-  for (const auto& y : boundary_of(b, pc.b_ref())) add_pcs_of_pair(a, b, pc.a_ref(), y, out);
+  for (const auto& x : a.boundary(pc.a_ref())) add_pcs_of_pair(a, b, x, pc.b_ref(), out);
+  for (const auto& y : b.boundary(pc.b_ref())) add_pcs_of_pair(a, b, pc.a_ref(), y, out);
   canonicalize(out);
   return out;
 }
@@ -128,8 +93,8 @@ std::vector<Principal_contact> lcn_pcs(const Polyhedron& a, const Polyhedron& b,
 std::vector<Principal_contact> mcn_pcs(const Polyhedron& a, const Polyhedron& b, const Principal_contact& pc) {
   check_pc(a, b, pc);
   std::vector<Principal_contact> candidates;
-  for (const auto& x : bounded_by(a, pc.a_ref())) add_pcs_of_pair(a, b, x, pc.b_ref(), candidates);
-  for (const auto& y : bounded_by(b, pc.b_ref())) add_pcs_of_pair(a, b, pc.a_ref(), y, candidates);
+  for (const auto& x : a.cofaces(pc.a_ref())) add_pcs_of_pair(a, b, x, pc.b_ref(), candidates);
+  for (const auto& y : b.cofaces(pc.b_ref())) add_pcs_of_pair(a, b, pc.a_ref(), y, candidates);
   canonicalize(candidates);
   std::vector<Principal_contact> out;
   for (const auto& q : candidates) {

@@ -464,4 +464,52 @@ Rational Polyhedron::volume() const {
   return v / 6;
 }
 
+std::vector<Element_ref> Polyhedron::boundary(const Element_ref& r) const {
+  std::vector<Element_ref> out;
+  if (r.kind == Element_kind::face) {
+    const Face& f = face(r.index);
+    out.reserve(f.edges.size() + f.vertices.size());
+    for (int e : f.edges) out.push_back({Element_kind::edge, e});
+    for (int v : f.vertices) out.push_back({Element_kind::vertex, v});
+  } else if (r.kind == Element_kind::edge) {
+    for (int v : edge(r.index).vertices) out.push_back({Element_kind::vertex, v});
+  }
+  return out;
+}
+
+std::vector<Element_ref> Polyhedron::cofaces(const Element_ref& r) const {
+  std::vector<Element_ref> out;
+  if (r.kind == Element_kind::vertex) {
+    const Vertex& v = vertex(r.index);
+    out.reserve(v.edges.size() + v.faces.size());
+    for (int e : v.edges) out.push_back({Element_kind::edge, e});
+    for (int f : v.faces) out.push_back({Element_kind::face, f});
+  } else if (r.kind == Element_kind::edge) {
+    out.push_back({Element_kind::face, edge(r.index).face_left});
+    out.push_back({Element_kind::face, edge(r.index).face_right});
+  }
+  return out;
+}
+
+std::vector<int> Polyhedron::incident_faces(const Element_ref& r) const {
+  switch (r.kind) {
+    case Element_kind::vertex: return vertex(r.index).faces;
+    case Element_kind::edge: {
+      const Edge& e = edge(r.index);
+      return {std::min(e.face_left, e.face_right), std::max(e.face_left, e.face_right)};
+    }
+    case Element_kind::face: face(r.index); return {r.index};
+  }
+  return {};
+}
+
+bool Polyhedron::is_convex(const Element_ref& r) const {
+  switch (r.kind) {
+    case Element_kind::vertex: return vertex(r.index).kind == Vertex_kind::convex;
+    case Element_kind::edge: return edge(r.index).convex;
+    case Element_kind::face: face(r.index); return true;
+  }
+  return true;
+}
+
 }  // namespace cstate

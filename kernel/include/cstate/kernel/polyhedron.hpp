@@ -127,6 +127,19 @@ class Polyhedron {
   /// true iff every edge is convex (the polyhedron is a convex body).
   bool is_convex() const { return concave_edge_count() == 0; }
 
+  /// The boundary elements of r: a face's edges (sorted), then its vertices (sorted); an
+  /// edge's two vertices; nothing for a vertex. This relation is what the LCN relation of
+  /// contacts is built from (Xiao & Ji §2.2).
+  std::vector<Element_ref> boundary(const Element_ref& r) const;
+  /// The elements that have r in their boundary (its cofaces): a vertex's edges, then its
+  /// faces; an edge's left face, then its right face; nothing for a face.
+  std::vector<Element_ref> cofaces(const Element_ref& r) const;
+  /// The faces incident to a vertex or an edge (sorted); {r} itself for a face.
+  std::vector<int> incident_faces(const Element_ref& r) const;
+  /// A convex edge, a convex vertex, or any face (a face is flat, never non-convex). The
+  /// non-convex elements are concave edges and concave or saddle vertices.
+  bool is_convex(const Element_ref& r) const;
+
   /// Exact signed volume (positive for a valid outward-oriented polyhedron).
   Rational volume() const;
 
