@@ -1,2 +1,3 @@
-add_executable(cstate main.cpp)
-target_link_libraries(cstate PRIVATE cstate::contact nlohmann_json::nlohmann_json CLI11::CLI11 cstate_warnings)
+# The `cstate` program: a thin front end, one file per command group (app/cli.hpp).
+add_executable(cstate main.cpp cli.cpp model_commands.cpp contact_commands.cpp)
+target_link_libraries(cstate PRIVATE cstate::contact cstate::contact_io CLI11::CLI11 cstate_warnings)

@@ -13,4 +13,5 @@ endfunction()
 
 add_subdirectory(kernel)
 add_subdirectory(contact)
+add_subdirectory(contact/io)
 add_subdirectory(app)

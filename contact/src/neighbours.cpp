@@ -19,6 +19,7 @@
 
 #include <algorithm>
 #include <functional>
+#include <optional>
 #include <set>
 #include <string>
 
@@ -26,18 +27,18 @@ namespace cstate {
 namespace {
 
 /// The PCs an element pair can form: one type, or for edge–edge both e-e-cross and
-/// e-e-touch; degenerate types only between convex elements.
+/// e-e-touch; only the admissible ones (is_admissible).
 void add_pcs_of_pair(const Polyhedron& a, const Polyhedron& b, const Element_ref& ra, const Element_ref& rb,
                      std::vector<Principal_contact>& out) {
-  std::vector<Pc_type> types;
+  auto add = [&](Pc_type t) {
+    const Principal_contact pc{t, ra.index, rb.index};
+    if (is_admissible(a, b, pc)) out.push_back(pc);
+  };
   if (ra.kind == Element_kind::edge && rb.kind == Element_kind::edge) {
-    types = {Pc_type::e_e_cross, Pc_type::e_e_touch};
+    add(Pc_type::e_e_cross);
+    add(Pc_type::e_e_touch);
   } else {
-    types = {pc_type_of(ra.kind, rb.kind)};
-  }
-  for (Pc_type t : types) {
-    if (is_degenerate(t) && !(a.is_convex(ra) && b.is_convex(rb))) continue;
-    out.push_back({t, ra.index, rb.index});
+    add(pc_type_of(ra.kind, rb.kind));
   }
 }
 
@@ -78,8 +79,89 @@ bool perfect_left_matching(const std::vector<std::vector<int>>& allowed, int rig
 
 }  // namespace
 
-std::vector<Principal_contact> lcn_pcs(const Polyhedron& a, const Polyhedron& b, const Principal_contact& pc) {
+namespace {
+
+std::string kind_of(const Polyhedron& p, const Element_ref& r) {
+  if (r.kind == Element_kind::edge) return p.edge(r.index).convex ? "convex edge" : "concave edge";
+  if (r.kind == Element_kind::vertex) return std::string(to_string(p.vertex(r.index).kind)) + " vertex";
+  return "face";
+}
+
+bool not_concave_vertex(const Polyhedron& p, const Element_ref& r) {
+  return p.vertex(r.index).kind != Vertex_kind::concave;
+}
+
+std::string refusal(const Polyhedron& a, const Polyhedron& b, const Principal_contact& pc, const char* needs,
+                    const char* rule) {
+  return to_string(pc) + " cannot be a principal contact: " + to_string(pc.a_ref()) + " is a " + kind_of(a, pc.a_ref()) +
+         " and " + to_string(pc.b_ref()) + " a " + kind_of(b, pc.b_ref()) + ", but " + to_string(pc.type) + " needs " +
+         needs + " (contact/README.md, " + rule + ")";
+}
+
+}  // namespace
+
+std::optional<std::string> inadmissibility_reason(const Polyhedron& a, const Polyhedron& b,
+                                                  const Principal_contact& pc) {
   check_pc(a, b, pc);
+  const Element_ref ra = pc.a_ref(), rb = pc.b_ref();
+  bool ok = true;
+  const char* needs = "";
+  switch (pc.type) {
+    case Pc_type::e_e_touch: ok = a.is_convex(ra) && b.is_convex(rb); needs = "both edges convex"; break;
+    case Pc_type::v_v: ok = a.is_convex(ra) && b.is_convex(rb); needs = "both vertices convex"; break;
+    case Pc_type::e_v:
+      ok = a.is_convex(ra) && not_concave_vertex(b, rb);
+      needs = "a convex edge and a convex or saddle vertex";
+      break;
+    case Pc_type::v_e:
+      ok = not_concave_vertex(a, ra) && b.is_convex(rb);
+      needs = "a convex or saddle vertex and a convex edge";
+      break;
+    default: break;  // non-degenerate types: any elements
+  }
+  if (ok) return std::nullopt;
+  return refusal(a, b, pc, needs, "PC vocabulary");
+}
+
+std::optional<std::string> convexity_conflict(const Polyhedron& a, const Polyhedron& b, const Principal_contact& pc) {
+  if (auto why = inadmissibility_reason(a, b, pc)) return why;
+  const Element_ref ra = pc.a_ref(), rb = pc.b_ref();
+  bool ok = true;
+  const char* needs = "";
+  switch (pc.type) {
+    case Pc_type::f_e: ok = b.is_convex(rb); needs = "B's edge convex"; break;
+    case Pc_type::e_f: ok = a.is_convex(ra); needs = "A's edge convex"; break;
+    case Pc_type::f_v: ok = not_concave_vertex(b, rb); needs = "B's vertex convex or saddle"; break;
+    case Pc_type::v_f: ok = not_concave_vertex(a, ra); needs = "A's vertex convex or saddle"; break;
+    case Pc_type::e_e_cross: ok = a.is_convex(ra) && b.is_convex(rb); needs = "both edges convex"; break;
+    default: break;
+  }
+  if (ok) return std::nullopt;
+  return refusal(a, b, pc, needs, "local applicability");
+}
+
+bool convexity_allows(const Polyhedron& a, const Polyhedron& b, const Principal_contact& pc) {
+  return !convexity_conflict(a, b, pc).has_value();
+}
+
+bool is_admissible(const Polyhedron& a, const Polyhedron& b, const Principal_contact& pc) {
+  return !inadmissibility_reason(a, b, pc).has_value();
+}
+
+void check_admissible(const Polyhedron& a, const Polyhedron& b, const Contact_formation& cf) {
+  for (const auto& pc : cf.pcs())
+    if (auto why = inadmissibility_reason(a, b, pc)) throw Input_error(*why);
+}
+
+namespace {
+void require_admissible(const char* who, const Polyhedron& a, const Polyhedron& b, const Contact_formation& cf) {
+  for (const auto& pc : cf.pcs())
+    if (auto why = inadmissibility_reason(a, b, pc)) throw Precondition_error(std::string(who) + ": " + *why);
+}
+}  // namespace
+
+std::vector<Principal_contact> lcn_pcs(const Polyhedron& a, const Polyhedron& b, const Principal_contact& pc) {
+  if (!is_admissible(a, b, pc)) return {};
   std::vector<Principal_contact> out;
   for (const auto& x : a.boundary(pc.a_ref())) add_pcs_of_pair(a, b, x, pc.b_ref(), out);
   for (const auto& y : b.boundary(pc.b_ref())) add_pcs_of_pair(a, b, pc.a_ref(), y, out);
@@ -88,10 +170,10 @@ std::vector<Principal_contact> lcn_pcs(const Polyhedron& a, const Polyhedron& b,
 }
 
 // The converse of lcn_pcs: the candidates (one element replaced by an element it bounds) are
-// kept only when pc is among their LCN PCs, so q ∈ mcn_pcs(p) ⇔ p ∈ lcn_pcs(q) exactly
-// (a degenerate pc between non-convex elements, which lcn_pcs never produces, has no MCN PC).
+// kept only when pc is among their LCN PCs, so q ∈ mcn_pcs(p) ⇔ p ∈ lcn_pcs(q) exactly, for
+// all PCs p, q (an inadmissible PC has neither LCN nor MCN PCs, and is never produced).
 std::vector<Principal_contact> mcn_pcs(const Polyhedron& a, const Polyhedron& b, const Principal_contact& pc) {
-  check_pc(a, b, pc);
+  if (!is_admissible(a, b, pc)) return {};
   std::vector<Principal_contact> candidates;
   for (const auto& x : a.cofaces(pc.a_ref())) add_pcs_of_pair(a, b, x, pc.b_ref(), candidates);
   for (const auto& y : b.cofaces(pc.b_ref())) add_pcs_of_pair(a, b, pc.a_ref(), y, candidates);
@@ -107,6 +189,10 @@ std::vector<Principal_contact> mcn_pcs(const Polyhedron& a, const Polyhedron& b,
 bool is_lcn_cf(const Polyhedron& a, const Polyhedron& b, const Contact_formation& lcn, const Contact_formation& cf) {
   for (const auto& pc : lcn.pcs()) check_pc(a, b, pc);
   for (const auto& pc : cf.pcs()) check_pc(a, b, pc);
+  const auto admissible = [&](const Principal_contact& pc) { return is_admissible(a, b, pc); };
+  if (!std::all_of(lcn.pcs().begin(), lcn.pcs().end(), admissible) ||
+      !std::all_of(cf.pcs().begin(), cf.pcs().end(), admissible))
+    return false;
   if (lcn.empty() || lcn.size() > cf.size() || lcn == cf) return false;
   std::vector<std::vector<Principal_contact>> relaxed;
   relaxed.reserve(cf.size());
@@ -123,7 +209,9 @@ bool is_lcn_cf(const Polyhedron& a, const Polyhedron& b, const Contact_formation
 }
 
 std::vector<Contact_formation> lcn_cfs(const Polyhedron& a, const Polyhedron& b, const Contact_formation& cf,
-                                       std::size_t limit) {
+                                       const Lcn_options& options) {
+  require_admissible("lcn_cfs", a, b, cf);
+  const std::size_t limit = options.limit;
   const std::size_t n = cf.size();
   // Option k of PC i: 0 keep, 1 drop, 2 + j replace by its j-th LCN PC.
   std::vector<std::vector<Principal_contact>> relaxed;
@@ -158,8 +246,9 @@ std::vector<Contact_formation> lcn_cfs(const Polyhedron& a, const Polyhedron& b,
 }
 
 std::vector<Contact_formation> mcn_cfs(const Polyhedron& a, const Polyhedron& b, const Contact_formation& cf,
-                                       const std::vector<Element_pair>& candidates, std::size_t max_added,
-                                       std::size_t limit) {
+                                       const std::vector<Element_pair>& candidates, const Mcn_options& options) {
+  require_admissible("mcn_cfs", a, b, cf);
+  const std::size_t max_added = cf.empty() ? 1 : options.max_added, limit = options.limit;
   for (const auto& c : candidates) {
     a.check(c.a);
     b.check(c.b);
@@ -221,7 +310,8 @@ std::vector<Contact_formation> mcn_cfs(const Polyhedron& a, const Polyhedron& b,
   }
   std::vector<Contact_formation> out;
   for (const auto& r : found)
-    if (is_lcn_cf(a, b, cf, r)) out.push_back(r);
+    // From free space (cf = none) the MCN CFs are the first contacts: single PCs.
+    if (cf.empty() ? r.size() == 1 : is_lcn_cf(a, b, cf, r)) out.push_back(r);
   return out;
 }
 

@@ -3,7 +3,6 @@
 
 #include "cstate/kernel/error.hpp"
 
-#include <nlohmann/json.hpp>
 
 #include <algorithm>
 
@@ -127,16 +126,6 @@ Contact_formation parse_contact_formation(std::string_view text, const Polyhedro
   Contact_formation cf(pcs);
   if (cf.size() != pcs.size()) throw Input_error("contact formation '" + s + "' lists a principal contact twice");
   return cf;
-}
-
-nlohmann::json to_json(const Principal_contact& pc) {
-  return {{"type", to_string(pc.type)}, {"a", to_string(pc.a_ref())}, {"b", to_string(pc.b_ref())}};
-}
-
-nlohmann::json to_json(const Contact_formation& cf) {
-  nlohmann::json j = nlohmann::json::array();
-  for (const auto& pc : cf.pcs()) j.push_back(to_json(pc));
-  return j;
 }
 
 Contact_formation mirrored(const Contact_formation& cf) {

@@ -58,7 +58,7 @@ TEST(Cli, HelpOnEverySubcommand) {
 
 TEST(Cli, InspectJsonKeys) {
   // The L-block (datasets/README.md): 12 vertices, 18 edges, 8 faces, 1 concave edge.
-  Result r = run("inspect " + models() + "l_block.off --json");
+  Result r = run("inspect " + models() + "l_block.off --json --pieces");
   ASSERT_EQ(r.status, 0) << r.err;
   auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["vertices"], 12);
@@ -68,6 +68,10 @@ TEST(Cli, InspectJsonKeys) {
   EXPECT_EQ(j["concave_edges"], 1);
   EXPECT_GE(j["convex_pieces"].get<int>(), 2);  // non-convex: at least two pieces
   EXPECT_EQ(j["volume"], "3");
+  // Without --pieces no convex decomposition is computed or reported.
+  Result q = run("inspect " + models() + "l_block.off --json");
+  ASSERT_EQ(q.status, 0) << q.err;
+  EXPECT_FALSE(nlohmann::json::parse(q.out).contains("convex_pieces"));
 }
 
 TEST(Cli, InspectElementsListsIds) {
@@ -169,6 +173,18 @@ TEST(Cli, ContactErrors) {
                         "A and B are separated");
   expect_one_line_error(run("detect " + c + " " + b + " --pose \"q=1,0,0,0 t=0,0,x\""), 1, "'x' is not an exact number");
   expect_one_line_error(run("lcn " + c + " " + b), 2, "--cf");
+  // A CF with a PC outside the vocabulary (an e-e-touch with the L-block's one concave edge,
+  // contact/README.md) is refused with the rule it breaks.
+  const std::string l = m + "l_block.off";
+  Result in = run("inspect " + l + " --json --elements");
+  ASSERT_EQ(in.status, 0);
+  std::string concave;
+  const auto elements = nlohmann::json::parse(in.out);
+  for (const auto& e : elements["edge_list"])
+    if (!e["convex"].get<bool>()) concave = e["id"].get<std::string>();
+  ASSERT_FALSE(concave.empty());
+  expect_one_line_error(run("lcn " + c + " " + l + " --cf \"e-e-touch(e0," + concave + ")\""), 1,
+                        "e-e-touch(e0," + concave + ") cannot be a principal contact");
 }
 
 TEST(Cli, McnJson) {
@@ -184,5 +200,12 @@ TEST(Cli, McnJson) {
     EXPECT_NE(("\n" + l.out).find("\ne-f(e0,f1)\n"), std::string::npos) << x["text"];
   }
   expect_one_line_error(run("mcn " + c + " " + b + " --cf none --candidates v0f1"), 1, "is not a pair A:B");
+  expect_one_line_error(run("mcn " + c + " " + b + " --cf none --candidates " + std::string(300, 'v')), 1,
+                        "is not a pair A:B");
+  // From free space the MCN CFs are the single PCs of the candidates: f-f(f0,f1), v-f(v0,f1),
+  // and e-e-cross and e-e-touch of the two convex edges e0, e8.
+  Result n = run("mcn " + c + " " + b + " --cf none --candidates f0:f1,v0:f1,e0:e8");
+  ASSERT_EQ(n.status, 0) << n.err;
+  EXPECT_EQ(n.out, "f-f(f0,f1)\nv-f(v0,f1)\ne-e-cross(e0,e8)\ne-e-touch(e0,e8)\n");
   expect_one_line_error(run("mcn " + c + " " + b + " --cf none --candidates v0:f9"), 1, "has no element f9");
 }

@@ -11,12 +11,16 @@
 // So f0 has edges {e0,e1,e3,e5} and vertices {v0..v3}; f1 has edges {e8,e9,e10,e11} and
 // vertices {v4..v7}. Every element of a box is convex.
 #include "cstate/contact/neighbours.hpp"
+#include "cstate/contact/detect.hpp"
 #include "cstate/kernel/error.hpp"
 #include "constraint_scenes.hpp"
+#include "scenes.hpp"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <map>
+#include <random>
 #include <set>
 
 namespace cstate {
@@ -108,8 +112,12 @@ TEST_F(Boxes, McnPcsHandCounts) {
 // B = the L prism (constraint_scenes.hpp); its floor y = 0 is bounded by the concave edge x = y = 0 along
 // z (between floor and wall) and three convex edges; the floor's two vertices on the concave
 // edge are saddles (one concave and two convex incident edges), the other two convex.
-// e-f(e0 of the box, floor): v-f ×2, e-e-cross ×4, e-e-touch ×3 (not with the concave edge),
-// e-v ×2 (only the convex vertices) = 11. v-f(v0, floor): v-e ×3 + v-v ×2 = 5.
+// The vocabulary (contact/README.md): e-e-touch needs two convex edges, e-v a convex edge
+// and a convex or saddle vertex, v-v two convex vertices; non-degenerate types any elements.
+// e-f(e0 of the box, floor): A's side: v-f ×2 (e0's vertices); B's side, the floor's 4 edges
+// and 4 vertices: e-e-cross ×4, e-e-touch ×3 (not with the concave edge), e-v ×4 (the two
+// convex vertices and the two saddles) = 13. v-f(v0, floor): v-e ×3 (the convex edges) +
+// v-v ×2 (the convex vertices; not the saddles) = 5.
 TEST(Neighbours, DegenerateLcnPcsNeedConvexElements) {
   const Polyhedron a = make(box(0, 0, 0, 1, 1, 1), "A"), b = make(test::ct::l_prism(), "L");
   const int floor = face_with(b, Vec3(0, 1, 0), 0);
@@ -117,17 +125,207 @@ TEST(Neighbours, DegenerateLcnPcsNeedConvexElements) {
   ASSERT_FALSE(b.edge(concave).convex);
   ASSERT_EQ(b.face(floor).edges.size(), 4u);
   const Pcs ef = lcn_pcs(a, b, pc(Pc_type::e_f, 0, floor));
-  EXPECT_EQ(ef.size(), 11u);
-  EXPECT_EQ(std::count_if(ef.begin(), ef.end(), [](auto& p) { return p.type == Pc_type::e_e_touch; }), 3);
-  EXPECT_EQ(std::count_if(ef.begin(), ef.end(), [](auto& p) { return p.type == Pc_type::e_v; }), 2);
+  EXPECT_EQ(ef.size(), 13u);
+  auto count = [&](Pc_type t) { return std::count_if(ef.begin(), ef.end(), [&](auto& p) { return p.type == t; }); };
+  EXPECT_EQ(count(Pc_type::v_f), 2);
+  EXPECT_EQ(count(Pc_type::e_e_cross), 4);
+  EXPECT_EQ(count(Pc_type::e_e_touch), 3);
+  EXPECT_EQ(count(Pc_type::e_v), 4);
   EXPECT_EQ(std::find(ef.begin(), ef.end(), pc(Pc_type::e_e_touch, 0, concave)), ef.end());
   EXPECT_NE(std::find(ef.begin(), ef.end(), pc(Pc_type::e_e_cross, 0, concave)), ef.end());
+  // ... which the stricter local test removes: a convex edge crossing a groove's apex line
+  // inside a plane through it penetrates one of the groove's faces.
+  EXPECT_FALSE(convexity_allows(a, b, pc(Pc_type::e_e_cross, 0, concave)));
   EXPECT_EQ(lcn_pcs(a, b, pc(Pc_type::v_f, 0, floor)).size(), 5u);
-  // The saddle vertex at (0,0,−1) is no partner of a degenerate PC.
+  // The saddle vertex at (0,0,−1) is a partner of e-v (a convex edge through a saddle, the
+  // concave rule's kept case) but not of v-v.
   const int saddle = vertex_at(b, Vec3(0, 0, -1));
   EXPECT_EQ(b.vertex(saddle).kind, Vertex_kind::saddle);
-  // v-e(v0, concave edge) would relax to v-v with the edge's endpoints, both saddles: none.
+  EXPECT_NE(std::find(ef.begin(), ef.end(), pc(Pc_type::e_v, 0, saddle)), ef.end());
+  EXPECT_TRUE(is_admissible(a, b, pc(Pc_type::e_v, 0, saddle)));
+  EXPECT_FALSE(is_admissible(a, b, pc(Pc_type::v_v, 0, saddle)));
+  // v-e(v0, concave edge) is no PC (the concave rule turns it into two v-f): it has neither
+  // LCN nor MCN PCs, and the reason names the concave edge.
+  EXPECT_FALSE(is_admissible(a, b, pc(Pc_type::v_e, 0, concave)));
   EXPECT_TRUE(lcn_pcs(a, b, pc(Pc_type::v_e, 0, concave)).empty());
+  EXPECT_TRUE(mcn_pcs(a, b, pc(Pc_type::v_e, 0, concave)).empty());
+  EXPECT_EQ(*inadmissibility_reason(a, b, pc(Pc_type::v_e, 0, concave)),
+            "v-e(v0,e" + std::to_string(concave) + ") cannot be a principal contact: v0 is a convex vertex and e" +
+                std::to_string(concave) +
+                " a concave edge, but v-e needs a convex or saddle vertex and a convex edge (contact/README.md, PC "
+                "vocabulary)");
+}
+
+// The vocabulary and the stricter convexity test, row by row, on the L prism (B) and a box
+// (A): the L prism's concave edge (x = y = 0 along z), a saddle at its end, and the box's
+// convex elements; A's side from the L prism as A against the box. Each row follows from the
+// tangent cones (contact/README.md).
+TEST(Neighbours, VocabularyRows) {
+  const Polyhedron box_p = make(box(0, 0, 0, 1, 1, 1), "A"), l = make(test::ct::l_prism(), "L");
+  const int floor = face_with(l, Vec3(0, 1, 0), 0);
+  const int concave = edge_between(l, Vec3(0, 0, -1), Vec3(0, 0, 2));
+  const int saddle = vertex_at(l, Vec3(0, 0, -1));
+  // The box's v0 is convex and e0 a convex edge; f0 a face.
+  struct Row {
+    Pc_type type;
+    int a, b;
+    bool admissible, allowed;
+  } rows[] = {
+      {Pc_type::f_f, 0, floor, true, true},          {Pc_type::f_e, 0, concave, true, false},
+      {Pc_type::f_v, 0, saddle, true, true},         {Pc_type::e_e_cross, 0, concave, true, false},
+      {Pc_type::e_e_touch, 0, concave, false, false}, {Pc_type::e_v, 0, saddle, true, true},
+      {Pc_type::v_e, 0, concave, false, false},      {Pc_type::v_v, 0, saddle, false, false},
+  };
+  for (const auto& r : rows) {
+    EXPECT_EQ(is_admissible(box_p, l, pc(r.type, r.a, r.b)), r.admissible) << to_string(pc(r.type, r.a, r.b));
+    EXPECT_EQ(convexity_allows(box_p, l, pc(r.type, r.a, r.b)), r.allowed) << to_string(pc(r.type, r.a, r.b));
+  }
+  // Mirrored: the L prism moves. Its concave edge cannot lie in the box's face (e-f), its
+  // saddle may touch it (v-f) and may sit in a convex edge (v-e).
+  EXPECT_TRUE(is_admissible(l, box_p, pc(Pc_type::e_f, concave, 0)));
+  EXPECT_FALSE(convexity_allows(l, box_p, pc(Pc_type::e_f, concave, 0)));
+  EXPECT_TRUE(convexity_allows(l, box_p, pc(Pc_type::v_f, saddle, 0)));
+  EXPECT_TRUE(convexity_allows(l, box_p, pc(Pc_type::v_e, saddle, 0)));
+  EXPECT_FALSE(is_admissible(l, box_p, pc(Pc_type::e_v, concave, 0)));
+  // A concave vertex (corner_notch's v7 = origin, three concave edges) touches nothing but by
+  // the concave rule's faces: neither v-f nor f-v nor any degenerate PC.
+  const Polyhedron notch = make(test::corner_notch(), "notch");
+  ASSERT_EQ(notch.vertex(7).kind, Vertex_kind::concave);
+  EXPECT_FALSE(convexity_allows(notch, box_p, pc(Pc_type::v_f, 7, 0)));
+  EXPECT_FALSE(convexity_allows(box_p, notch, pc(Pc_type::f_v, 0, 7)));
+  EXPECT_FALSE(is_admissible(box_p, notch, pc(Pc_type::e_v, 0, 7)));
+  EXPECT_FALSE(is_admissible(box_p, notch, pc(Pc_type::v_v, 0, 7)));
+  EXPECT_TRUE(is_admissible(box_p, notch, pc(Pc_type::v_f, 0, 6)));
+}
+
+// MCN from free space: the first contacts are the single admissible PCs of the candidate
+// pairs. Box A on box B: (f0, f1) gives f-f; (e0, e8) gives e-e-cross and e-e-touch (both
+// edges convex); (v0, f1) gives v-f. --max-added is irrelevant from none (one PC at a time).
+TEST_F(Boxes, McnCfsFromNoneAreFirstContacts) {
+  const std::vector<Element_pair> cand{{{Element_kind::face, 0}, {Element_kind::face, 1}},
+                                       {{Element_kind::edge, 0}, {Element_kind::edge, 8}},
+                                       {{Element_kind::vertex, 0}, {Element_kind::face, 1}}};
+  const std::vector<Contact_formation> expected = [] {
+    std::vector<Contact_formation> v{cf_of({pc(Pc_type::f_f, 0, 1)}), cf_of({pc(Pc_type::e_e_cross, 0, 8)}),
+                                     cf_of({pc(Pc_type::e_e_touch, 0, 8)}), cf_of({pc(Pc_type::v_f, 0, 1)})};
+    std::sort(v.begin(), v.end());
+    return v;
+  }();
+  EXPECT_EQ(mcn_cfs(a, b, Contact_formation(), cand), expected);
+  EXPECT_EQ(mcn_cfs(a, b, Contact_formation(), cand, {.max_added = 3}), expected);
+  // On the L prism the concave edge forms no e-e-touch: only e-e-cross from (e0, concave).
+  const Polyhedron l = make(test::ct::l_prism(), "L");
+  const int concave = edge_between(l, Vec3(0, 0, -1), Vec3(0, 0, 2));
+  EXPECT_EQ(mcn_cfs(a, l, Contact_formation(), {{{Element_kind::edge, 0}, {Element_kind::edge, concave}}}),
+            (std::vector<Contact_formation>{cf_of({pc(Pc_type::e_e_cross, 0, concave)})}));
+}
+
+// An inadmissible CF is refused by the enumerations (Precondition_error with the reason).
+TEST(Neighbours, EnumerationsRefuseInadmissibleCfs) {
+  const Polyhedron a = make(box(0, 0, 0, 1, 1, 1), "A"), l = make(test::ct::l_prism(), "L");
+  const int concave = edge_between(l, Vec3(0, 0, -1), Vec3(0, 0, 2));
+  const Contact_formation bad = cf_of({pc(Pc_type::v_e, 0, concave)});
+  try {
+    lcn_cfs(a, l, bad);
+    ADD_FAILURE();
+  } catch (const Precondition_error& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("lcn_cfs: v-e(v0,e", 0), 0u) << e.what();
+  }
+  EXPECT_THROW(mcn_cfs(a, l, bad, {}), Precondition_error);
+  EXPECT_THROW(check_admissible(a, l, bad), Input_error);
+  EXPECT_FALSE(is_lcn_cf(a, l, bad, cf_of({pc(Pc_type::v_e, 0, concave), pc(Pc_type::f_f, 0, 2)})));
+}
+
+// One vocabulary: every PC that detect returns is admissible, is reached from its neighbours
+// (an f-f is an MCN PC of each of its LCN PCs; any other PC is an LCN PC of each of its MCN
+// PCs, and it has some), and lcn_pcs / mcn_pcs are inverse on it. Over the hand-made scenes
+// of the detect tests (convex and non-convex pairs) at random contact poses: A's vertex or an
+// edge point put exactly on a vertex, an edge point or a face point of B, at an axis-aligned
+// or random rotation.
+TEST(Neighbours, DetectedPcsAreTheVocabulary) {
+  using test::Mesh;
+  const std::vector<std::pair<Mesh, Mesh>> pairs = {
+      {box(0, 0, 0, 1, 1, 1), test::ct::l_prism()},
+      {box(0, 0, 0, 1, 1, 1), test::corner_notch()},
+      {test::spike(), test::v_groove(2)},
+      {test::diamond_prism(0, 2), test::v_groove(1)},
+      {box(0, 0, 0, 1, 1, 1), test::u_slot()},
+      {test::l_block(), test::l_block()},
+      {test::tetrahedron(Vec3(0, 0, 2), Vec3(2, 2, 0), Vec3(2, 2, 2), Vec3(2, 3, 3)), test::l_block()},
+      {test::ct::l_prism(), box(0, 0, 0, 1, 1, 1)},
+  };
+  static const int rotations[][4] = {{1, 0, 0, 0}, {1, 0, 0, 1}, {0, 0, 0, 1}, {1, 1, 0, 0}, {0, 1, 0, 0},
+                                     {1, 0, 1, 0}, {1, 1, 1, 1}, {0, 1, 1, 0}, {1, -1, -1, 1}, {2, 1, 0, 0}};
+  std::mt19937_64 g(20261215);
+  std::map<Pc_type, int> seen;
+  int contacts = 0;
+  auto check = [&](const Polyhedron& a, const Polyhedron& b, const Principal_contact& p) {
+    ASSERT_TRUE(is_admissible(a, b, p)) << *inadmissibility_reason(a, b, p);
+    ASSERT_TRUE(convexity_allows(a, b, p)) << *convexity_conflict(a, b, p);
+    const auto l = lcn_pcs(a, b, p), m = mcn_pcs(a, b, p);
+    for (const auto& q : l) {
+      const auto back = mcn_pcs(a, b, q);
+      ASSERT_TRUE(std::binary_search(back.begin(), back.end(), p)) << to_string(p) << " / " << to_string(q);
+    }
+    for (const auto& q : m) {
+      const auto back = lcn_pcs(a, b, q);
+      ASSERT_TRUE(std::binary_search(back.begin(), back.end(), p)) << to_string(p) << " / " << to_string(q);
+    }
+    if (p.type == Pc_type::f_f)
+      ASSERT_FALSE(l.empty()) << to_string(p);
+    else
+      ASSERT_FALSE(m.empty()) << to_string(p);
+    ++seen[p.type];
+  };
+  for (const auto& [ma, mb] : pairs) {
+    const Contact_body a(make(ma, "A")), b(make(mb, "B"));
+    const Polyhedron &pa = a.polyhedron(), &pb = b.polyhedron();
+    auto pick = [&](std::size_t n) { return std::uniform_int_distribution<std::size_t>(0, n - 1)(g); };
+    auto point_on = [&](const Polyhedron& p, const Pose& m) -> Vec3 {
+      switch (g() % 3) {
+        case 0: return m.apply(p.vertices()[pick(p.vertices().size())].point);
+        case 1: {
+          const int e = static_cast<int>(pick(p.edges().size()));
+          const Rational s = Rational(static_cast<long>(1 + g() % 3)) / 4;
+          return m.apply(p.edge_source(e) + s * p.edge_direction(e));
+        }
+        default: {  // a point of an input triangle: (2 x0 + x1 + x2) / 4 or the centroid
+          const auto& t = p.triangles()[pick(p.triangles().size())];
+          const auto& x = p.input_points();
+          const Vec3 c = g() % 2 ? (Rational(2) * x[t[0]] + x[t[1]] + x[t[2]]) / Rational(4)
+                                 : (x[t[0]] + x[t[1]] + x[t[2]]) / Rational(3);
+          return m.apply(c);
+        }
+      }
+    };
+    for (int k = 0; k < 400; ++k) {
+      const int* r = rotations[g() % std::size(rotations)];
+      const Pose rot(Quaternion(r[0], r[1], r[2], r[3]), Vec3());
+      const Vec3 from = g() % 2 ? rot.apply(pa.vertices()[pick(pa.vertices().size())].point) : point_on(pa, rot);
+      const Vec3 to = point_on(pb, Pose());
+      const Pose pose(rot.rotation(), to - from);
+      const Detect_result d = detect(a, b, pose);
+      if (d.status != Detect_status::contact) continue;
+      ++contacts;
+      for (const auto& p : d.cf.pcs()) check(pa, pb, p);
+    }
+  }
+  // The fixed scene of the concave rule's kept row: an edge through a saddle vertex, e-v.
+  {
+    const Contact_body a(make(test::tetrahedron(Vec3(0, 0, 2), Vec3(2, 2, 0), Vec3(2, 2, 2), Vec3(2, 3, 3)), "A"));
+    const Contact_body b(make(test::l_block(), "B"));
+    const Detect_result d = detect(a, b, Pose());
+    ASSERT_EQ(to_string(d.cf), "e-v(e0,v9)");
+    EXPECT_EQ(b.polyhedron().vertex(9).kind, Vertex_kind::saddle);
+    check(a.polyhedron(), b.polyhedron(), d.cf.pcs()[0]);
+  }
+  EXPECT_GT(contacts, 300);
+  std::string summary;
+  for (const auto& [t, n] : seen) summary += std::string(to_string(t)) + " " + std::to_string(n) + ", ";
+  // Random contact poses reach every non-degenerate type and some degenerate ones.
+  for (Pc_type t : {Pc_type::f_f, Pc_type::f_e, Pc_type::e_f, Pc_type::f_v, Pc_type::v_f, Pc_type::e_e_cross,
+                    Pc_type::e_v})
+    EXPECT_GT(seen[t], 0) << to_string(t) << " never seen: " << summary;
 }
 
 /// Every type-consistent PC between a and b (all element pairs; edge–edge both types).
@@ -185,9 +383,24 @@ TEST(Neighbours, LcnCfsOfThreeFaceFacesInACorner) {
   const auto lcns = lcn_cfs(a, b, cf);
   EXPECT_EQ(lcns.size(), 5830u);
   std::size_t by_size[4] = {0, 0, 0, 0};
+  // Each PC of an LCN CF comes from the pool of one f-f (itself or one of its 16 LCN PCs;
+  // the three pools are disjoint, see above), and no pool gives two PCs.
+  std::vector<Pcs> pools;
+  for (const auto& p : cf.pcs()) {
+    Pcs pool = lcn_pcs(a, b, p);
+    pool.push_back(p);
+    pools.push_back(sorted(pool));
+  }
   for (const auto& c : lcns) {
     ++by_size[c.size()];
-    ASSERT_TRUE(is_lcn_cf(a, b, c, cf)) << to_string(c);
+    int used[3] = {0, 0, 0};
+    for (const auto& p : c.pcs()) {
+      int in = 0;
+      for (int k = 0; k < 3; ++k)
+        if (std::binary_search(pools[k].begin(), pools[k].end(), p)) ++used[k], ++in;
+      ASSERT_EQ(in, 1) << to_string(p) << " in " << to_string(c);
+    }
+    ASSERT_TRUE(used[0] <= 1 && used[1] <= 1 && used[2] <= 1) << to_string(c);
   }
   EXPECT_EQ(by_size[3], 4912u);
   EXPECT_EQ(by_size[2], 867u);
@@ -195,8 +408,8 @@ TEST(Neighbours, LcnCfsOfThreeFaceFacesInACorner) {
   EXPECT_TRUE(std::is_sorted(lcns.begin(), lcns.end()));
   EXPECT_EQ(std::adjacent_find(lcns.begin(), lcns.end()), lcns.end());
   // The count is the product 18³ = 5832: a smaller limit is refused.
-  EXPECT_THROW(lcn_cfs(a, b, cf, 5831), Precondition_error);
-  EXPECT_EQ(lcn_cfs(a, b, cf, 5832).size(), 5830u);
+  EXPECT_THROW(lcn_cfs(a, b, cf, {.limit = 5831}), Precondition_error);
+  EXPECT_EQ(lcn_cfs(a, b, cf, {.limit = 5832}).size(), 5830u);
   // Mirrored symmetry: the LCN CFs of the mirrored CF are the mirrored LCN CFs.
   std::vector<Contact_formation> mirrored_lcns;
   for (const auto& c : lcns) mirrored_lcns.push_back(mirrored(c));
@@ -299,18 +512,21 @@ TEST_F(Boxes, McnCfs) {
   std::sort(expected.begin(), expected.end());
   const auto got = mcn_cfs(a, b, cf, cand);
   EXPECT_EQ(got, expected);
-  for (const auto& r : got) EXPECT_TRUE(is_lcn_cf(a, b, cf, r)) << to_string(r);
+  // Cross-check with the other direction's enumeration: CF_i is among the LCN CFs of each.
+  for (const auto& r : got) {
+    const auto l = lcn_cfs(a, b, r);
+    EXPECT_TRUE(std::binary_search(l.begin(), l.end(), cf)) << to_string(r);
+  }
   // Without additions: {e-f}, {f-f}.
-  EXPECT_EQ(mcn_cfs(a, b, cf, cand, 0), (std::vector<Contact_formation>{cf_of({ff}), cf_of({ef})}));
+  EXPECT_EQ(mcn_cfs(a, b, cf, cand, {.max_added = 0}), (std::vector<Contact_formation>{cf_of({ff}), cf_of({ef})}));
 
   // {v-f(v0,f1), v-f(v1,f1)} with the candidate (e0,f1), e0 = (v0,v1), no additions: each PC
   // keep or → e-f(e0,f1): {v-f(v0), e-f}, {e-f, v-f(v1)}, {e-f}. The last has fewer PCs than
   // CF_i, so CF_i is not its LCN CF: 2 results.
   const Contact_formation two = cf_of({vf, pc(Pc_type::v_f, 1, 1)});
-  const auto got2 = mcn_cfs(a, b, two, {cand[0]}, 0);
+  const auto got2 = mcn_cfs(a, b, two, {cand[0]}, {.max_added = 0});
   EXPECT_EQ(got2, (std::vector<Contact_formation>{cf_of({ef, vf}), cf_of({ef, pc(Pc_type::v_f, 1, 1)})}));
-  for (const auto& r : got2) EXPECT_TRUE(is_lcn_cf(a, b, two, r));
-  EXPECT_THROW(mcn_cfs(a, b, two, {cand[0]}, 0, 3), Precondition_error);  // 2·2 choices > 3
+  EXPECT_THROW(mcn_cfs(a, b, two, {cand[0]}, {.max_added = 0, .limit = 3}), Precondition_error);  // 2·2 choices > 3
   EXPECT_THROW(mcn_cfs(a, b, cf, {{{Element_kind::edge, 99}, {Element_kind::face, 1}}}), Input_error);
 }
 
@@ -331,17 +547,28 @@ TEST(Neighbours, McnCfsConsistency) {
   const Contact_formation corner = cf_of(pcs);
   const auto lcns = lcn_cfs(a, b, corner);
   std::size_t checked = 0;
+  std::map<Contact_formation, std::vector<Contact_formation>> lcn_of;  // lcn_cfs, computed once per CF
+  std::size_t cross_checked = 0;
   for (std::size_t i = 0; i < lcns.size(); i += 97) {  // a spread-out sample
-    const auto mcns = mcn_cfs(a, b, lcns[i], cand, 1);
-    for (const auto& r : mcns) ASSERT_TRUE(is_lcn_cf(a, b, lcns[i], r));
+    const auto mcns = mcn_cfs(a, b, lcns[i], cand, {.max_added = 1});
+    // Cross-check by the other enumeration: lcns[i] is an LCN CF of every result (for the
+    // corner itself and the results of at most 2 PCs, whose enumerations are small).
+    for (const auto& r : mcns) {
+      if (r.size() > 2 && r != corner) continue;
+      ++cross_checked;
+      auto it = lcn_of.find(r);
+      if (it == lcn_of.end()) it = lcn_of.emplace(r, lcn_cfs(a, b, r)).first;
+      ASSERT_TRUE(std::binary_search(it->second.begin(), it->second.end(), lcns[i])) << to_string(r);
+    }
     // With one addition allowed, the corner CF is found again from every LCN CF that lost at
     // most one PC: each remaining PC upgrades back to its f-f, the dropped f-f is added.
-    if (is_lcn_cf(a, b, lcns[i], corner) && lcns[i].size() + 1 >= corner.size()) {
+    if (lcns[i].size() + 1 >= corner.size()) {
       EXPECT_TRUE(std::binary_search(mcns.begin(), mcns.end(), corner)) << to_string(lcns[i]);
       ++checked;
     }
   }
   EXPECT_GT(checked, 10u);
+  EXPECT_GT(cross_checked, 50u);
 }
 
 }  // namespace

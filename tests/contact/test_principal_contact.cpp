@@ -4,7 +4,6 @@
 #include "../kernel/test_models.hpp"
 
 #include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
 
 using namespace cstate;
 
@@ -22,17 +21,12 @@ TEST(PcType, TenNamesRoundTrip) {
   EXPECT_FALSE(is_degenerate(Pc_type::e_e_cross));
 }
 
-TEST(ContactFormation, CanonicalTextAndJson) {
+TEST(ContactFormation, CanonicalText) {
   // Listed out of order with extra spaces: canonical order is by type (f-f first), then A's
   // element, then B's.
   auto cf = parse_contact_formation("  v-f(v3,f1) +f-f(f0,f5)+ e-f(e3,f2) ");
   EXPECT_EQ(to_string(cf), "f-f(f0,f5) + e-f(e3,f2) + v-f(v3,f1)");
   EXPECT_EQ(parse_contact_formation(to_string(cf)), cf);
-  auto j = to_json(cf);
-  ASSERT_EQ(j.size(), 3u);
-  EXPECT_EQ(j[2]["type"], "v-f");
-  EXPECT_EQ(j[2]["a"], "v3");
-  EXPECT_EQ(j[2]["b"], "f1");
   EXPECT_EQ(to_string(parse_contact_formation("none")), "none");
   EXPECT_EQ(to_string(mirrored(cf)), "f-f(f5,f0) + f-e(f2,e3) + f-v(f1,v3)");
 }

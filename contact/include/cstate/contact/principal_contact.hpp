@@ -13,8 +13,6 @@
 
 #include "cstate/kernel/polyhedron.hpp"
 
-#include <nlohmann/json_fwd.hpp>
-
 #include <compare>
 #include <string>
 #include <string_view>
@@ -87,11 +85,6 @@ std::string to_string(const Contact_formation& cf);
 /// offending part; element ids are checked against the models when given.
 Contact_formation parse_contact_formation(std::string_view s, const Polyhedron* a = nullptr,
                                           const Polyhedron* b = nullptr);
-
-/// {"type": "v-f", "a": "v3", "b": "f1"}.
-nlohmann::json to_json(const Principal_contact& pc);
-/// [PC objects...].
-nlohmann::json to_json(const Contact_formation& cf);
 
 /// The CF with A and B exchanged: every PC mirrored (a and b swapped), re-sorted.
 Contact_formation mirrored(const Contact_formation& cf);

@@ -1,0 +1,46 @@
+// app/cli.hpp — what the command groups of the `cstate` program share. Nothing here is
+// for library users: every capability lives in the libraries; a command parses, calls, prints.
+//
+// Conventions of every command:
+//  * the whole output is printed at once at the end (emit), never partially;
+//  * errors: one line "cstate: error: ..." on stderr, nothing on stdout; exit status
+//    0 done, 1 bad input, 2 bad usage, 3 internal error, 4 a definite "no" to a yes/no
+//    question;
+//  * --help on every subcommand.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace cstate::cli {
+
+/// A subcommand and what runs it once parsed; run() returns the exit status.
+struct Command {
+  CLI::App* sub = nullptr;
+  std::function<int()> run;
+};
+using Registry = std::vector<Command>;
+
+/// Command groups (one file each).
+void add_model_commands(CLI::App& app, Registry& out);    // inspect, penetrates
+void add_contact_commands(CLI::App& app, Registry& out);  // detect, lcn, mcn, dof
+
+/// The two model positionals every pair command takes.
+void add_models(CLI::App* sub, std::string& a_path, std::string& b_path);
+/// The --pose option.
+void add_pose(CLI::App* sub, std::string& pose_text, const std::string& what = "Pose of A");
+
+/// Writes the whole output to stdout at once.
+void emit(const std::string& text);
+
+/// Options of one subcommand, kept alive for its run().
+template <class T>
+std::shared_ptr<T> options() {
+  return std::make_shared<T>();
+}
+
+}  // namespace cstate::cli

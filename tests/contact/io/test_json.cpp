@@ -1,0 +1,90 @@
+// Tests of contact/io/json.hpp: the JSON forms of PCs, CFs, poses and planes, both ways, and
+// the messages for malformed values.
+#include "cstate/contact/io/json.hpp"
+#include "cstate/kernel/error.hpp"
+
+#include <gtest/gtest.h>
+
+namespace cstate {
+namespace {
+
+TEST(Json, ContactFormationBothWays) {
+  const auto cf = parse_contact_formation("v-f(v3,f1) + f-f(f0,f5) + e-f(e3,f2)");
+  const auto j = to_json(cf);
+  // Canonical order: f-f, e-f, v-f.
+  ASSERT_EQ(j.size(), 3u);
+  EXPECT_EQ(j[2]["type"], "v-f");
+  EXPECT_EQ(j[2]["a"], "v3");
+  EXPECT_EQ(j[2]["b"], "f1");
+  EXPECT_EQ(j[0], (nlohmann::json{{"type", "f-f"}, {"a", "f0"}, {"b", "f5"}}));
+  EXPECT_EQ(contact_formation_from_json(j, "cf"), cf);
+  EXPECT_EQ(to_json(Contact_formation()), nlohmann::json::array());
+  EXPECT_TRUE(contact_formation_from_json(nlohmann::json::array(), "cf").empty());
+}
+
+TEST(Json, PoseBothWaysExactly) {
+  // q = (1, 2, 0, 0) is primitive with w > 0, kept as is; t has a fraction and an integer.
+  const Pose p = parse_pose("q=1,2,0,0 t=1/3,-2,5/7");
+  const auto j = to_json(p);
+  EXPECT_EQ(j["q"], (nlohmann::json{"1", "2", "0", "0"}));
+  EXPECT_EQ(j["t"], (nlohmann::json{"1/3", "-2", "5/7"}));
+  EXPECT_EQ(pose_from_json(j, "pose"), p);
+  // Rational quaternion components are scaled to the canonical integer quaternion:
+  // (1/2, 1, 0, 0) ~ (1, 2, 0, 0). Decimals are exact: 0.1 = 1/10.
+  const auto k = nlohmann::json::parse(R"({"q": ["1/2", "1", "0", "0"], "t": ["0.1", "0", "0"]})");
+  const Pose r = pose_from_json(k, "pose");
+  EXPECT_EQ(r.rotation(), p.rotation());
+  EXPECT_EQ(r.translation(), Vec3(Rational(1) / 10, 0, 0));
+}
+
+TEST(Json, PlaneIsExactStrings) {
+  const Plane pl{Vec3(0, 0, -1), Rational(3) / 2};
+  EXPECT_EQ(to_json(pl), nlohmann::json::parse(R"({"normal": ["0", "0", "-1"], "offset": "3/2"})"));
+}
+
+TEST(Json, BadValuesNameWhere) {
+  struct Case {
+    const char* json;
+    const char* message;
+  } pose_cases[] = {
+      {R"([1, 2])", "pose: expected an object, got [1,2]"},
+      {R"({"t": ["0", "0", "0"]})", "pose: missing \"q\""},
+      {R"({"q": ["1", "0", "0"], "t": ["0", "0", "0"]})", "pose.q: expected an array of 4 numbers"},
+      {R"({"q": [1, 0, 0, 0], "t": ["0", "0", "0"]})", "pose.q[0]: expected an exact number as a string"},
+      {R"({"q": ["0", "0", "0", "0"], "t": ["0", "0", "0"]})", "pose.q: the zero quaternion is no rotation"},
+      {R"({"q": ["1", "0", "0", "0"], "t": ["0", "x", "0"]})", "pose.t[1]: "},
+  };
+  for (const auto& c : pose_cases) {
+    try {
+      pose_from_json(nlohmann::json::parse(c.json), "pose");
+      ADD_FAILURE() << "accepted " << c.json;
+    } catch (const Input_error& e) {
+      EXPECT_NE(std::string(e.what()).find(c.message), std::string::npos) << e.what();
+    }
+  }
+  try {
+    contact_formation_from_json(nlohmann::json::parse(R"([{"type": "v-f", "a": "v3", "b": "f1"},
+                                                          {"type": "v-f", "a": "v3", "b": "f1"}])"),
+                                "cf");
+    ADD_FAILURE();
+  } catch (const Input_error& e) {
+    EXPECT_STREQ(e.what(), "cf: lists a principal contact twice");
+  }
+  try {
+    contact_formation_from_json(nlohmann::json::parse(R"([{"type": "x-y", "a": "v3", "b": "f1"}])"), "cf");
+    ADD_FAILURE();
+  } catch (const Input_error& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("cf[0]: ", 0), 0u) << e.what();
+  }
+  // A long value is quoted shortened, never in full.
+  const std::string big = "[\"" + std::string(500, 'x') + "\"]";
+  try {
+    pose_from_json(nlohmann::json::parse(big), "pose");
+    ADD_FAILURE();
+  } catch (const Input_error& e) {
+    EXPECT_LT(std::string(e.what()).size(), 120u) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace cstate
