@@ -402,6 +402,14 @@ TEST(Neighbours, LcnCfsOfThreeFaceFacesInACorner) {
     }
     ASSERT_TRUE(used[0] <= 1 && used[1] <= 1 && used[2] <= 1) << to_string(c);
   }
+  // The convexity filter: each inner face of the corner block has 2 concave edges (along the
+  // other inner faces) and the concave corner vertex (three concave edges) among its 4 edges
+  // and 4 vertices; f-e with a concave edge and f-v with a concave vertex cannot hold. So 13
+  // of the 16 LCN PCs stay, 15 choices per PC: 15³ − 2 = 3373 hypotheses pass.
+  const auto passes = std::count_if(lcns.begin(), lcns.end(), [&](const Contact_formation& c) {
+    return std::all_of(c.pcs().begin(), c.pcs().end(), [&](const Principal_contact& p) { return convexity_allows(a, b, p); });
+  });
+  EXPECT_EQ(passes, 3373);
   EXPECT_EQ(by_size[3], 4912u);
   EXPECT_EQ(by_size[2], 867u);
   EXPECT_EQ(by_size[1], 51u);
