@@ -49,15 +49,8 @@ int projection_axis(double nx, double ny, double nz) {
 
 namespace {
 
-Integer lcm_of_denominators(const std::vector<Vec3>& pts, Integer l) {
-  for (const auto& p : pts)
-    for (int k = 0; k < 3; ++k) mpz_lcm(l.get_mpz_t(), l.get_mpz_t(), p[k].get_den_mpz_t());
-  return l;
-}
-
 P3<Integer> scaled(const Vec3& p, const Integer& L) {
-  auto c = [&](const Rational& r) -> Integer { return r.get_num() * (L / r.get_den()); };
-  return {c(p.x), c(p.y), c(p.z)};
+  return {scaled_numerator(p.x, L), scaled_numerator(p.y, L), scaled_numerator(p.z, L)};
 }
 
 }  // namespace
@@ -66,35 +59,11 @@ Body_integers body_integers(const Polyhedron& p, const std::vector<Vec3>& interi
   Body_integers bi;
   std::vector<Vec3> pts;
   for (const auto& v : p.vertices()) pts.push_back(v.point);
-  bi.L = lcm_of_denominators(interiors, lcm_of_denominators(pts, Integer(1)));
+  bi.L = lcm(lcm_of_denominators(interiors), lcm_of_denominators(pts));
   for (const auto& x : pts) bi.vertices.push_back(scaled(x, bi.L));
   for (const auto& x : interiors) bi.interiors.push_back(scaled(x, bi.L));
   for (const auto& f : p.faces()) bi.normals.push_back(scaled(f.normal, Integer(1)));
   return bi;
-}
-
-Query_frame query_frame(const Body_integers& a, const Body_integers& b, const Pose& pose) {
-  const Rotation_matrix& R = pose.matrix();
-  const Vec3& t = pose.translation();
-  Integer Lt = 1;
-  for (int k = 0; k < 3; ++k) mpz_lcm(Lt.get_mpz_t(), Lt.get_mpz_t(), t[k].get_den_mpz_t());
-  Query_frame q;
-  for (std::size_t r = 0; r < 3; ++r)
-    for (std::size_t c = 0; c < 3; ++c) {
-      q.a.Mn[r][c] = R.m[r][c];
-      q.a.Mi[r][c] = Lt * R.m[r][c];
-      q.b.Mn[r][c] = q.b.Mi[r][c] = Integer(r == c ? 1 : 0);
-    }
-  const Integer dla = R.den * a.L;
-  for (std::size_t r = 0; r < 3; ++r) {
-    const Rational& tr = t[static_cast<int>(r)];
-    q.a.Ti[r] = dla * tr.get_num() * (Lt / tr.get_den());
-    q.b.Ti[r] = 0;
-  }
-  q.a.s = b.L;
-  q.b.s = dla * Lt;
-  q.D = q.b.s * b.L;
-  return q;
 }
 
 }  // namespace internal
@@ -501,47 +470,14 @@ class Exact_pair {
   mutable std::unique_ptr<Worlds> w_;
 };
 
-// The placements of a query in T (intervals, or checked 128-bit integers), computed from
-// the pose without building the GMP frame: the formulas of internal::query_frame.
-template <class T>
-std::pair<internal::Placement_t<T>, internal::Placement_t<T>> frame_in(const internal::Body_integers& a,
-                                                                       const internal::Body_integers& b,
-                                                                       const Pose& pose, T& D) {
-  using internal::from_integer;
-  const Rotation_matrix& R = pose.matrix();
-  const Vec3& t = pose.translation();
-  Integer Lt = 1;
-  for (int k = 0; k < 3; ++k)
-    if (t[k].get_den() != 1) mpz_lcm(Lt.get_mpz_t(), Lt.get_mpz_t(), t[k].get_den_mpz_t());
-  const T lt = from_integer<T>(Lt), den = from_integer<T>(R.den);
-  const T la = from_integer<T>(a.L), lb = from_integer<T>(b.L);
-  internal::Placement_t<T> pa, pb;
-  for (std::size_t r = 0; r < 3; ++r) {
-    for (std::size_t c = 0; c < 3; ++c) {
-      pa.Mn[r][c] = from_integer<T>(R.m[r][c]);
-      pa.Mi[r][c] = lt * pa.Mn[r][c];
-      pb.Mn[r][c] = pb.Mi[r][c] = T(r == c ? 1 : 0);
-    }
-    const Rational& tr = t[static_cast<int>(r)];
-    const T tt = from_integer<T>(Integer(tr.get_num() * (Lt / tr.get_den())));
-    pa.Ti[r] = den * la * tt;
-    pb.Ti[r] = T(0);
-  }
-  pa.s = lb;
-  pb.s = den * la * lt;
-  D = pb.s * lb;
-  return {pa, pb};
-}
-
 // The 128-bit worlds of A and B at the pose, when every integer fits (62-bit inputs).
 bool place_128(const Contact_body& A, const Contact_body& B, const Pose& pose, Scratch& sc) {
   if (!A.impl().small || !B.impl().small) return false;
   try {
-    internal::Int128 D;
-    const auto [fa, fb] = frame_in<internal::Int128>(A.integers(), B.integers(), pose, D);
-    internal::place_world(A.polyhedron(), *A.impl().small, fa, sc.za);
-    internal::place_world(B.polyhedron(), *B.impl().small, fb, sc.zb);
-    element_boxes_128(A.polyhedron(), sc.za, D, sc.boxes);
+    const auto f = internal::query_frame_in<internal::Int128>(A.integers(), B.integers(), pose);
+    internal::place_world(A.polyhedron(), *A.impl().small, f.a, sc.za);
+    internal::place_world(B.polyhedron(), *B.impl().small, f.b, sc.zb);
+    element_boxes_128(A.polyhedron(), sc.za, f.D, sc.boxes);
     return true;
   } catch (const CGAL::Uncertain_conversion_exception&) {  // a number too large
     return false;
@@ -559,11 +495,10 @@ std::vector<Principal_contact> touching_filtered(const Contact_body& A, const Co
   const bool use128 = place_128(A, B, ex_pose, sc);
   if (!use128) {
     CGAL::Protect_FPU_rounding<true> guard;
-    Interval D;
-    const auto [fa, fb] = frame_in<Interval>(A.integers(), B.integers(), ex_pose, D);
-    internal::place_world(pa, A.impl().intervals, fa, sc.wa);
-    internal::place_world(pb, B.impl().intervals, fb, sc.wb);
-    element_boxes(pa, sc.wa, D, sc.boxes);
+    const auto f = internal::query_frame_in<Interval>(A.integers(), B.integers(), ex_pose);
+    internal::place_world(pa, A.impl().intervals, f.a, sc.wa);
+    internal::place_world(pb, B.impl().intervals, f.b, sc.wb);
+    element_boxes(pa, sc.wa, f.D, sc.boxes);
   }
   std::vector<Principal_contact> out;
   std::uint64_t candidates = 0, open = 0, by128 = 0, gmp = 0;

@@ -2,6 +2,7 @@
 #include "cstate/kernel/rotation.hpp"
 
 #include "cstate/kernel/error.hpp"
+#include "cstate/kernel/scaling.hpp"
 
 namespace cstate {
 
@@ -14,11 +15,10 @@ Quaternion::Quaternion(Integer w, Integer x, Integer y, Integer z)
 
 Quaternion Quaternion::from_rationals(const Rational& w, const Rational& x, const Rational& y,
                                       const Rational& z) {
+  const Integer l = lcm_of_denominators({&w, &x, &y, &z});
   const Rational* r[4] = {&w, &x, &y, &z};
-  Integer l = 1;
-  for (auto* p : r) mpz_lcm(l.get_mpz_t(), l.get_mpz_t(), p->get_den_mpz_t());
   Integer c[4];
-  for (int i = 0; i < 4; ++i) c[i] = r[i]->get_num() * (l / r[i]->get_den());
+  for (int i = 0; i < 4; ++i) c[i] = scaled_numerator(*r[i], l);
   return Quaternion(c[0], c[1], c[2], c[3]);
 }
 

@@ -4,8 +4,10 @@
 #pragma once
 
 #include "cstate/contact/internal/geometry.hpp"
+#include "cstate/kernel/error.hpp"
 #include "cstate/kernel/polyhedron.hpp"
 #include "cstate/kernel/pose.hpp"
+#include "cstate/kernel/scaling.hpp"
 
 #include <array>
 #include <optional>
@@ -96,11 +98,42 @@ Placement_t<T> convert(const Placement& p) {
 /// with den = |q|², L_t the lcm of t's denominators and T = t L_t,
 ///   A: s = L_B, Mi = L_t M, Ti = den L_A T, Mn = M;   B: s = den L_A L_t, Mi = I, Ti = 0, Mn = I;
 ///   D = den L_A L_t L_B.
-struct Query_frame {
-  Placement a, b;
-  Integer D;
+/// Computed directly in T (GMP integers, checked 128-bit integers — which throw on
+/// overflow — or intervals), so no stage builds another stage's numbers.
+template <class T>
+struct Query_frame_t {
+  Placement_t<T> a, b;
+  T D;
 };
-Query_frame query_frame(const Body_integers& a, const Body_integers& b, const Pose& pose);
+using Query_frame = Query_frame_t<Integer>;
+
+template <class T>
+Query_frame_t<T> query_frame_in(const Body_integers& a, const Body_integers& b, const Pose& pose) {
+  const Rotation_matrix& R = pose.matrix();
+  const Vec3& t = pose.translation();
+  const Integer Lt = lcm_of_denominators(t);
+  const T lt = from_integer<T>(Lt), den = from_integer<T>(R.den);
+  const T la = from_integer<T>(a.L), lb = from_integer<T>(b.L);
+  Query_frame_t<T> q;
+  for (std::size_t r = 0; r < 3; ++r) {
+    for (std::size_t c = 0; c < 3; ++c) {
+      q.a.Mn[r][c] = from_integer<T>(R.m[r][c]);
+      q.a.Mi[r][c] = lt * q.a.Mn[r][c];
+      q.b.Mn[r][c] = q.b.Mi[r][c] = T(r == c ? 1 : 0);
+    }
+    q.a.Ti[r] = den * la * from_integer<T>(scaled_numerator(t[static_cast<int>(r)], Lt));
+    q.b.Ti[r] = T(0);
+  }
+  q.a.s = lb;
+  q.b.s = den * la * lt;
+  q.D = q.b.s * lb;
+  return q;
+}
+
+/// The exact frame (GMP integers).
+inline Query_frame query_frame(const Body_integers& a, const Body_integers& b, const Pose& pose) {
+  return query_frame_in<Integer>(a, b, pose);
+}
 
 template <class T>
 P3<T> place_point(const Placement_t<T>& pl, const P3<T>& x) {
@@ -113,9 +146,20 @@ P3<T> place_normal(const Placement_t<T>& pl, const P3<T>& n) {
   return {c(0), c(1), c(2)};
 }
 
-/// Chooses the projection axis from a double proposal: the component of largest magnitude
-/// of an (exactly nonzero) integer-scaled normal is nonzero exactly.
+/// Proposes the projection axis from doubles: the component of largest magnitude.
 int projection_axis(double nx, double ny, double nz);
+
+/// The projection axis of normal n: the double proposal, checked exactly (sign_of: exact for
+/// integers, certain-or-throw for intervals) to be a nonzero component; another nonzero
+/// component otherwise. Throws Precondition_error for the zero vector.
+template <class T>
+int nonzero_axis(const P3<T>& n) {
+  const int proposed = projection_axis(approx(n.x), approx(n.y), approx(n.z));
+  if (sign_of(n[proposed]) != 0) return proposed;
+  for (int k = 0; k < 3; ++k)
+    if (sign_of(n[k]) != 0) return k;
+  throw Precondition_error("nonzero_axis: the zero normal has no projection axis");
+}
 
 /// Fills g from world vertices `w.vertex(i)`, a world normal and interior point, reusing
 /// g's storage (no allocation once g has held this face before).
@@ -124,7 +168,7 @@ void fill_face_geom(Face_geom<T>& g, const Polyhedron& p, int f, const W& w, con
   const Face& F = p.faces()[static_cast<std::size_t>(f)];
   g.n = n;
   g.d = dot(n, w.vertex(F.loops[0][0]));
-  g.drop = projection_axis(approx(n.x), approx(n.y), approx(n.z));
+  g.drop = nonzero_axis(n);
   g.loops.resize(F.loops.size());
   for (std::size_t k = 0; k < F.loops.size(); ++k) {
     auto& l = g.loops[k];
