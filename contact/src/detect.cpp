@@ -6,6 +6,7 @@
 // uncertain, exactly → principal rule → concave rule → principal rule.
 #include "cstate/contact/detect.hpp"
 
+#include "cstate/contact/internal/detect_internal.hpp"
 #include "cstate/contact/internal/world.hpp"
 #include "cstate/kernel/error.hpp"
 
@@ -382,7 +383,9 @@ Contact_body::Contact_body(Contact_body&&) noexcept = default;
 Contact_body& Contact_body::operator=(Contact_body&&) noexcept = default;
 const Polyhedron& Contact_body::polyhedron() const { return impl_->body.polyhedron(); }
 const Body& Contact_body::body() const { return impl_->body; }
-const internal::Body_integers& Contact_body::integers() const { return impl_->integers; }
+namespace internal {
+const Body_integers& Contact_body_access::integers(const Contact_body& b) { return b.impl_->integers; }
+}  // namespace internal
 
 const char* to_string(Detect_status s) {
   switch (s) {
@@ -456,9 +459,9 @@ class Exact_pair {
     internal::Query_frame frame;
     internal::Exact_world a, b;
     Worlds(const Contact_body& A, const Contact_body& B, const Pose& pose)
-        : frame(internal::query_frame(A.integers(), B.integers(), pose)),
-          a(A.polyhedron(), A.integers(), frame.a),
-          b(B.polyhedron(), B.integers(), frame.b) {}
+        : frame(internal::query_frame(internal::Contact_body_access::integers(A), internal::Contact_body_access::integers(B), pose)),
+          a(A.polyhedron(), internal::Contact_body_access::integers(A), frame.a),
+          b(B.polyhedron(), internal::Contact_body_access::integers(B), frame.b) {}
   };
   const Worlds& get() const {
     if (!w_) w_ = std::make_unique<Worlds>(A_, B_, pose_);
@@ -472,11 +475,11 @@ class Exact_pair {
 
 // The 128-bit worlds of A and B at the pose, when every integer fits (62-bit inputs).
 bool place_128(const Contact_body& A, const Contact_body& B, const Pose& pose, Scratch& sc) {
-  if (!A.impl().small || !B.impl().small) return false;
+  if (!internal::Contact_body_access::impl(A).small || !internal::Contact_body_access::impl(B).small) return false;
   try {
-    const auto f = internal::query_frame_in<internal::Int128>(A.integers(), B.integers(), pose);
-    internal::place_world(A.polyhedron(), *A.impl().small, f.a, sc.za);
-    internal::place_world(B.polyhedron(), *B.impl().small, f.b, sc.zb);
+    const auto f = internal::query_frame_in<internal::Int128>(internal::Contact_body_access::integers(A), internal::Contact_body_access::integers(B), pose);
+    internal::place_world(A.polyhedron(), *internal::Contact_body_access::impl(A).small, f.a, sc.za);
+    internal::place_world(B.polyhedron(), *internal::Contact_body_access::impl(B).small, f.b, sc.zb);
     element_boxes_128(A.polyhedron(), sc.za, f.D, sc.boxes);
     return true;
   } catch (const CGAL::Uncertain_conversion_exception&) {  // a number too large
@@ -495,18 +498,18 @@ std::vector<Principal_contact> touching_filtered(const Contact_body& A, const Co
   const bool use128 = place_128(A, B, ex_pose, sc);
   if (!use128) {
     CGAL::Protect_FPU_rounding<true> guard;
-    const auto f = internal::query_frame_in<Interval>(A.integers(), B.integers(), ex_pose);
-    internal::place_world(pa, A.impl().intervals, f.a, sc.wa);
-    internal::place_world(pb, B.impl().intervals, f.b, sc.wb);
+    const auto f = internal::query_frame_in<Interval>(internal::Contact_body_access::integers(A), internal::Contact_body_access::integers(B), ex_pose);
+    internal::place_world(pa, internal::Contact_body_access::impl(A).intervals, f.a, sc.wa);
+    internal::place_world(pb, internal::Contact_body_access::impl(B).intervals, f.b, sc.wb);
     element_boxes(pa, sc.wa, f.D, sc.boxes);
   }
   std::vector<Principal_contact> out;
   std::uint64_t candidates = 0, open = 0, by128 = 0, gmp = 0;
-  const auto& elems_a = A.impl().elems;
-  const auto& elems_b = B.impl().elems;
+  const auto& elems_a = internal::Contact_body_access::impl(A).elems;
+  const auto& elems_b = internal::Contact_body_access::impl(B).elems;
   for (std::size_t i = 0; i < elems_a.size(); ++i) {
     const Elem e = elems_a[i];
-    B.impl().tree.query(sc.boxes[i], [&](int j) {
+    internal::Contact_body_access::impl(B).tree.query(sc.boxes[i], [&](int j) {
       const Elem f = elems_b[ix(j)];
       ++candidates;
       std::optional<Pc_type> t;
@@ -584,8 +587,8 @@ std::vector<Principal_contact> touching_pairs_exhaustive(const Contact_body& a, 
                                                          const Pose& pose_of_a) {
   const Exact_pair ex(a, b, pose_of_a);
   std::vector<Principal_contact> out;
-  for (const Elem e : a.impl().elems)
-    for (const Elem f : b.impl().elems)
+  for (const Elem e : internal::Contact_body_access::impl(a).elems)
+    for (const Elem f : internal::Contact_body_access::impl(b).elems)
       if (auto t = touch<Integer>(a.polyhedron(), ex.a(), e, b.polyhedron(), ex.b(), f)) out.push_back({*t, e.index, f.index});
   std::sort(out.begin(), out.end());
   return out;
@@ -596,15 +599,15 @@ Detect_result detect_double(const Contact_body& a, const Contact_body& b, const 
   const Polyhedron& pa = a.polyhedron();
   const Polyhedron& pb = b.polyhedron();
   Scratch& sc = scratch();
-  const Query_frame frame = query_frame(a.integers(), b.integers(), pose_of_a);
-  place_world(pa, a.impl().doubles, convert<double>(frame.a), sc.da);
-  place_world(pb, b.impl().doubles, convert<double>(frame.b), sc.db);
+  const Query_frame frame = query_frame(internal::Contact_body_access::integers(a), internal::Contact_body_access::integers(b), pose_of_a);
+  place_world(pa, internal::Contact_body_access::impl(a).doubles, convert<double>(frame.a), sc.da);
+  place_world(pb, internal::Contact_body_access::impl(b).doubles, convert<double>(frame.b), sc.db);
   element_boxes(pa, sc.da, from_integer<double>(frame.D), sc.boxes);
   std::vector<Principal_contact> pairs;
-  for (std::size_t i = 0; i < a.impl().elems.size(); ++i) {
-    const Elem e = a.impl().elems[i];
-    b.impl().tree.query(sc.boxes[i], [&](int j) {
-      const Elem f = b.impl().elems[ix(j)];
+  for (std::size_t i = 0; i < internal::Contact_body_access::impl(a).elems.size(); ++i) {
+    const Elem e = internal::Contact_body_access::impl(a).elems[i];
+    internal::Contact_body_access::impl(b).tree.query(sc.boxes[i], [&](int j) {
+      const Elem f = internal::Contact_body_access::impl(b).elems[ix(j)];
       if (auto t = touch<double>(pa, sc.da, e, pb, sc.db, f)) pairs.push_back({*t, e.index, f.index});
     });
   }

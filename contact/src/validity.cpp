@@ -1,6 +1,7 @@
 // Exact validity of a PC (closed contact condition) and of a CF (detect() equality).
 #include "cstate/contact/validity.hpp"
 
+#include "cstate/contact/internal/detect_internal.hpp"
 #include "cstate/contact/internal/world.hpp"
 #include "cstate/kernel/error.hpp"
 
@@ -84,9 +85,9 @@ bool closed_incidence(const Polyhedron& pa, const WA& wa, const Polyhedron& pb, 
 bool is_valid(const Contact_body& a, const Contact_body& b, const Principal_contact& pc, const Pose& pose_of_a) {
   a.polyhedron().check(pc.a_ref());
   b.polyhedron().check(pc.b_ref());
-  const internal::Query_frame frame = internal::query_frame(a.integers(), b.integers(), pose_of_a);
-  internal::Exact_world wa(a.polyhedron(), a.integers(), frame.a);
-  internal::Exact_world wb(b.polyhedron(), b.integers(), frame.b);
+  const internal::Query_frame frame = internal::query_frame(internal::Contact_body_access::integers(a), internal::Contact_body_access::integers(b), pose_of_a);
+  internal::Exact_world wa(a.polyhedron(), internal::Contact_body_access::integers(a), frame.a);
+  internal::Exact_world wb(b.polyhedron(), internal::Contact_body_access::integers(b), frame.b);
   return closed_incidence(a.polyhedron(), wa, b.polyhedron(), wb, pc);
 }
 

@@ -13,6 +13,7 @@
 //
 // Run: ./dev bench   (or build-bench/tests/bench/cstate_bench_contact --benchmark_min_time=0.5)
 #include "cstate/contact/detect.hpp"
+#include "cstate/contact/internal/detect_internal.hpp"
 #include "cstate/kernel/read_polyhedron.hpp"
 
 #include <benchmark/benchmark.h>

@@ -3,6 +3,7 @@
 // element pair, on random rational poses built to touch; and the CF is unchanged when the
 // whole scene is moved by a rational rigid motion (B's points mapped by g, pose g∘C).
 #include "cstate/contact/detect.hpp"
+#include "cstate/contact/internal/detect_internal.hpp"
 #include "scenes.hpp"
 
 #include <gtest/gtest.h>

@@ -12,7 +12,7 @@
 namespace cstate {
 
 namespace internal {
-struct Body_integers;
+struct Contact_body_access;
 }
 
 enum class Detect_status { separated, penetrating, contact };
@@ -34,13 +34,10 @@ class Contact_body {
 
   const Polyhedron& polyhedron() const;
   const Body& body() const;
-  /// The body's coordinates as integers over one denominator (internal/world.hpp).
-  const internal::Body_integers& integers() const;
-
-  struct Impl;
-  const Impl& impl() const { return *impl_; }
 
  private:
+  friend struct internal::Contact_body_access;  // internal/detect_internal.hpp
+  struct Impl;
   std::unique_ptr<Impl> impl_;
 };
 
@@ -67,17 +64,5 @@ struct Detect_stats {
 Detect_result detect(const Contact_body& a, const Contact_body& b, const Pose& pose_of_a,
                      Detect_stats* stats = nullptr);
 
-namespace internal {
-/// Every touching element pair (before the principal and concave rules), for tests and
-/// analysis; `pose_of_a` must be non-penetrating.
-std::vector<Principal_contact> touching_pairs(const Contact_body& a, const Contact_body& b, const Pose& pose_of_a,
-                                              Detect_stats* stats = nullptr);
-/// The same touching pairs by brute force: every element pair, exact integers only, no box
-/// tree and no interval filter (a reference for tests of the filtered path).
-std::vector<Principal_contact> touching_pairs_exhaustive(const Contact_body& a, const Contact_body& b,
-                                                         const Pose& pose_of_a);
-/// The same algorithm with double arithmetic and no exact fallback (benchmarks only).
-Detect_result detect_double(const Contact_body& a, const Contact_body& b, const Pose& pose_of_a);
-}  // namespace internal
 
 }  // namespace cstate
