@@ -66,3 +66,39 @@ inline Mesh spike() {
 }
 
 }  // namespace cstate::test
+
+namespace cstate::test {
+
+/// A triangle mesh whose triangles are oriented outward about the interior point c (each
+/// triangle (p0,p1,p2) reordered so that det(p1 − p0, p2 − p0, p0 − c) > 0): for convex
+/// bodies given by their triangles.
+inline Mesh oriented_about(std::vector<Vec3> points, std::vector<std::vector<int>> triangles, const Vec3& c) {
+  Mesh m;
+  m.points = std::move(points);
+  for (auto& t : triangles) {
+    const Vec3 &p0 = m.points[static_cast<std::size_t>(t[0])], &p1 = m.points[static_cast<std::size_t>(t[1])],
+               &p2 = m.points[static_cast<std::size_t>(t[2])];
+    if (sgn(det(p1 - p0, p2 - p0, p0 - c)) < 0) std::swap(t[1], t[2]);
+    m.faces.push_back(t);
+  }
+  return m;
+}
+
+/// The octahedron with vertices v0..v5 = (±r,0,0), (0,±r,0), (0,0,±r) in the order +x, −x,
+/// +y, −y, +z, −z; 8 triangular faces (one per octant), 12 edges.
+inline Mesh octahedron(int r) {
+  std::vector<Vec3> p = {{r, 0, 0}, {-r, 0, 0}, {0, r, 0}, {0, -r, 0}, {0, 0, r}, {0, 0, -r}};
+  std::vector<std::vector<int>> t;
+  for (int x : {0, 1})
+    for (int y : {2, 3})
+      for (int z : {4, 5}) t.push_back({x, y, z});
+  return oriented_about(std::move(p), std::move(t), Vec3());
+}
+
+/// The wedge (triangular prism) with right-triangle profile (0,0),(a,0),(0,b) over z in [0,h].
+inline Mesh wedge(int a, int b, int h) { return extrude({{0, 0}, {a, 0}, {0, b}}, 0, h); }
+
+/// The prism over the hexagon (2,0),(1,2),(−1,2),(−2,0),(−1,−2),(1,−2) over z in [0,h].
+inline Mesh hexagonal_prism(int h) { return extrude({{2, 0}, {1, 2}, {-1, 2}, {-2, 0}, {-1, -2}, {1, -2}}, 0, h); }
+
+}  // namespace cstate::test
