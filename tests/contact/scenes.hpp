@@ -102,3 +102,24 @@ inline Mesh wedge(int a, int b, int h) { return extrude({{0, 0}, {a, 0}, {0, b}}
 inline Mesh hexagonal_prism(int h) { return extrude({{2, 0}, {1, 2}, {-1, 2}, {-2, 0}, {-1, -2}, {1, -2}}, 0, h); }
 
 }  // namespace cstate::test
+
+namespace cstate::test {
+
+/// The box [0,4]³ with a square pyramid cut from its corner (4,4,4): the pyramid has apex
+/// (4,4,4) and base [2,4]² at z = 0, i.e. the open region x > 2 + z/2, y > 2 + z/2 is
+/// removed. Vertices v0..v9: (0,0,0), (4,0,0), (4,2,0), (2,2,0), (2,4,0), (0,4,0), (0,0,4),
+/// (4,0,4), (4,4,4), (0,4,4). Faces: f0 bottom z=0 (an L), f1 top z=4 (the full square),
+/// f2 y=0, f3 x=0, f4 x=4 (below y = 2 + z/2), f5 y=4 (left of x = 2 + z/2), f6 the notch face
+/// x = 2 + z/2 (triangle v3 v4 v8), f7 the notch face y = 2 + z/2 (triangle v3 v8 v2).
+/// v8 = (4,4,4) is a saddle vertex: five faces (f1, f4, f5, f6, f7), four convex edges (to v7,
+/// v9, v2, v4) and one concave edge v3-v8 along (1,1,2), the floor of the notch. The top
+/// face f1 keeps its 90° corner at v8 and the body lies below z = 4.
+inline Mesh notched_box() {
+  Mesh m;
+  m.points = {{0, 0, 0}, {4, 0, 0}, {4, 2, 0}, {2, 2, 0}, {2, 4, 0}, {0, 4, 0}, {0, 0, 4}, {4, 0, 4}, {4, 4, 4}, {0, 4, 4}};
+  m.faces = {{0, 5, 4, 3, 2, 1}, {6, 7, 8, 9}, {0, 1, 7, 6}, {0, 6, 9, 5},
+             {1, 2, 8, 7},       {4, 5, 9, 8}, {3, 4, 8},    {2, 3, 8}};
+  return m;
+}
+
+}  // namespace cstate::test

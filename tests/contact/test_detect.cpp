@@ -97,6 +97,13 @@ std::vector<Scene> scenes() {
       // (v1-v5, x = 0, y = 1, along z); A turned by q = (1,0,1,0) ((x,y,z) → (z,y,−x)) and
       // moved by (0,2,0): its bottom ridge e7 (v3-v7) runs along x at y = 1, z = 0.
       {"crossing edges", diamond_xy, diamond_xy, rot(1, 0, 1, 0, Vec3(0, 2, 0)), "e-e-cross(e7,e4)"},
+      // Crossing edges, second scene: the block tilted on its edge e0 (as in "block tilted
+      // on an edge": e0 from (0,0,0) to (1,0,0), the rest of A in z > 0) across the ridge of
+      // a tetrahedron whose edge e0 = v0-v1 from (1/2,−1,0) to (1/2,1,0) is its only part in
+      // z = 0 (v2, v3 at z = −2). A ∩ B is the crossing point (1/2,0,0), inside both edges.
+      {"tilted block across a ridge", unit,
+       T::tetrahedron(Vec3(frac(1, 2), -1, 0), Vec3(frac(1, 2), 1, 0), Vec3(-1, 0, -2), Vec3(2, 0, -2)), rot(2, 1, 0, 0),
+       "e-e-cross(e0,e0)"},
       // Concave rule, convex vertex on a concave edge: the spike's apex v0 at (0,0,2) on the
       // groove edge; its cone (±1,4,±1) stays above the sides y = |x|/2: v-f with f5 and f6.
       {"vertex in a V-groove", T::spike(), T::v_groove(2), Pose::translation_by(Vec3(0, 0, 2)),
@@ -111,6 +118,32 @@ std::vector<Scene> scenes() {
       // (it leaves through the notch on one side and above the top on the other): kept as e-v.
       {"edge through a saddle vertex",
        T::tetrahedron(Vec3(0, 0, 2), Vec3(2, 2, 0), Vec3(2, 2, 2), Vec3(2, 3, 3)), T::l_block(), Pose(), "e-v(e0,v9)"},
+      // Concave rule, convex vertex at a saddle vertex: the tetrahedron's apex v0 at the
+      // L-block's v9 = (1,1,1) (top end of the concave edge v3-v9; faces f1 top z = 1, f4
+      // y = 1, f5 x = 1), its other vertices in x > 1, y > 1 (the notch of the L), so every
+      // other point of A has x > 1 and y > 1 and lies outside B: A ∩ B = {v9}, the only
+      // touching pair is v-v(v0,v9). v9 is a saddle vertex and each of its face planes
+      // passes through the point: v-f with f1, f4 and f5.
+      {"convex vertex at a saddle vertex",
+       T::tetrahedron(Vec3(1, 1, 1), Vec3(2, 3, 2), Vec3(3, 2, 2), Vec3(3, 3, 4)), T::l_block(), Pose(),
+       "v-f(v0,f1) + v-f(v0,f4) + v-f(v0,f5)"},
+      // The same from above at the notched box's saddle vertex v8 = (4,4,4) (five faces f1,
+      // f4, f5, f6, f7; scenes.hpp): the apex v0 at v8, the other vertices above z = 4, where
+      // B is not: A ∩ B = {v8}, v-v(v0,v8), which the concave rule turns into v-f with all
+      // five faces.
+      {"convex vertex on a saddle vertex from above",
+       T::tetrahedron(Vec3(4, 4, 4), Vec3(3, 5, 5), Vec3(5, 3, 5), Vec3(5, 5, 6)), T::notched_box(), Pose(),
+       "v-f(v0,f1) + v-f(v0,f4) + v-f(v0,f5) + v-f(v0,f6) + v-f(v0,f7)"},
+      // Concave rule, a face plane contains the edge: the tetrahedron's e0 = v0-v1 from
+      // (3,5,4) to (5,3,4) lies in the notched box's top plane z = 4 and passes through the
+      // saddle vertex v8 = (4,4,4) at its midpoint; v2, v3 are above z = 4. A ∩ B lies in
+      // z = 4, where A is e0 and B the top square [0,4]²: e0's points (4+s, 4−s) are in the
+      // square only for s = 0, so A ∩ B = {v8} and the only touching pair is e-v(e0,v8). Of
+      // v8's faces only f1 (z = 4) has a plane containing e0 (f4 x = 4, f5 y = 4 and the notch
+      // planes x − z/2 = 2, y − z/2 = 2 meet e0 only at v8): e-f(e0,f1).
+      {"edge through a saddle vertex in its face plane",
+       T::tetrahedron(Vec3(3, 5, 4), Vec3(5, 3, 4), Vec3(4, 4, 6), Vec3(5, 5, 5)), T::notched_box(), Pose(),
+       "e-f(e0,f1)"},
       // Separated by 1/10^9 above the table.
       {"just above the table", unit, table, Pose::translation_by(Vec3(0, 0, frac(1, 1000000000))), "separated"},
   };
@@ -140,16 +173,21 @@ TEST(Detect, HandDerivedScenes) {
 }
 
 TEST(Detect, EveryPcTypeInTwoScenes) {
-  // Tally the PC types the scenes produce (plus the mirrored scenes): each of the ten
-  // types must appear in at least two scenes.
+  // Tally the PC types of each scene together with its mirror (A and B swapped, pose
+  // inverted: v-f there is f-v here) as ONE scene: each of the ten types must appear in at
+  // least two different scenes.
   std::map<Pc_type, std::set<std::string>> seen;
   for (const auto& s : scenes()) {
     auto r = run(s.a, s.b, s.pose);
     auto m = run(s.b, s.a, s.pose.inverse());
     for (const auto& pc : r.cf.pcs()) seen[pc.type].insert(s.name);
-    for (const auto& pc : m.cf.pcs()) seen[pc.type].insert(std::string(s.name) + " (mirrored)");
+    for (const auto& pc : m.cf.pcs()) seen[pc.type].insert(s.name);
   }
-  for (Pc_type t : all_pc_types) EXPECT_GE(seen[t].size(), 2u) << to_string(t);
+  for (Pc_type t : all_pc_types) {
+    std::string names;
+    for (const auto& n : seen[t]) names += " '" + n + "'";
+    EXPECT_GE(seen[t].size(), 2u) << to_string(t) << " only in" << names;
+  }
 }
 
 TEST(Detect, SwappingRolesMirrorsTheCf) {
@@ -165,46 +203,63 @@ TEST(Detect, SwappingRolesMirrorsTheCf) {
 
 TEST(Detect, InvariantUnderRandomRigidMotionsOfTheScene) {
   // Moving the whole scene by g (B's points mapped by g, A's pose composed with g) changes
-  // no incidence: the CF is the same. 30 motions per scene, over 500 in all.
+  // no incidence: the CF is the hand-derived one of the scene. 30 motions per scene; the
+  // test has power only if the motions really turn the scene, so the motions with a
+  // rotation other than the identity are counted (random_motion draws q in [−9,9]⁴: the
+  // identity, q = (w,0,0,0), comes once in about 7000 draws).
   std::mt19937_64 rng(20261213);
-  std::size_t checked = 0;
+  std::size_t rotated = 0;
   for (const auto& s : scenes()) {
     Contact_body A(T::make(s.a, "A"));
-    const std::string expected = describe(detect(A, Contact_body(T::make(s.b, "B")), s.pose));
     for (int k = 0; k < 30; ++k) {
       const Pose g = random_motion(rng);
       Contact_body B(T::make(moved(s.b, g), "gB"));
-      EXPECT_EQ(describe(detect(A, B, g.compose(s.pose))), expected) << s.name << " under " << to_string(g);
-      ++checked;
+      EXPECT_EQ(describe(detect(A, B, g.compose(s.pose))), s.cf) << s.name << " under " << to_string(g);
+      if (!g.rotation().is_identity()) ++rotated;
     }
   }
-  EXPECT_GE(checked, 500u);
+  EXPECT_GE(rotated, 500u);
 }
 
 TEST(Detect, StatsCountTheStages) {
   // Both bodies are taken to integers over one common denominator per query. For the block
   // on a vertex (|q|² = 50, t with denominator 5) they are small: every candidate pair is
   // decided exactly on checked 128-bit integers, no interval filter and no GMP.
+  // Counts by hand: A touches the table only at v1 = (4/5,0,0), inside the top face f1; the
+  // next lowest vertex v5 is at z = 12/25, and A stays within |x|, |y| ≤ 2, far from the
+  // table's sides (x, y = ±10). The element boxes that reach z = 0 are those of v1's star
+  // (v1, its 3 edges, its 3 faces), and the only table element they meet is f1: 7
+  // candidate pairs, of which one touches (v-f(v1,f1): v1 is in no open edge or face of A
+  // that could touch f1 too — its edges and faces rise from v1).
   Contact_body A(T::make(unit)), B(T::make(table));
   Detect_stats st;
   EXPECT_EQ(to_string(detect(A, B, rot(6, 3, 2, -1, Vec3(0, 0, frac(3, 5))), &st).cf), "v-f(v1,f1)");
   EXPECT_EQ(st.calls, 1u);
-  EXPECT_GT(st.candidate_pairs, 0u);
-  EXPECT_GT(st.touching_pairs, 0u);
+  EXPECT_EQ(st.candidate_pairs, 7u);
+  EXPECT_EQ(st.touching_pairs, 1u);
   EXPECT_EQ(st.int128_tests, st.candidate_pairs);
   EXPECT_EQ(st.exact_tests, 0u);
   EXPECT_EQ(st.gmp_tests, 0u);
   // Slid along x by 1/3^40: the denominator alone has 64 bits, more than the 128-bit stage
   // takes (62-bit inputs). The interval filter runs; 3^40 is odd, so no double holds the
-  // products exactly, the zero of v1's height stays uncertain and GMP decides it.
+  // products exactly, the zero of v1's height stays uncertain and GMP decides it. The same
+  // 7 candidates; of them only the vertex–face pair (v1, f1) needs that zero: each edge and
+  // face of v1's star also has a vertex at height ≥ 12/25, a certain "not in the plane" that
+  // decides its pair in intervals. So exactly one pair, of kinds (vertex, face), goes to GMP.
   mpz_class p;
   mpz_ui_pow_ui(p.get_mpz_t(), 3, 40);
   Detect_stats st2;
   EXPECT_EQ(to_string(detect(A, B, rot(6, 3, 2, -1, Vec3(Rational(1) / Rational(p), 0, frac(3, 5))), &st2).cf),
             "v-f(v1,f1)");
   EXPECT_EQ(st2.int128_tests, 0u);
+  EXPECT_EQ(st2.candidate_pairs, 7u);
+  EXPECT_EQ(st2.touching_pairs, 1u);
   EXPECT_GT(st2.exact_tests, 0u);
+  EXPECT_EQ(st2.exact_tests, 1u);
   EXPECT_EQ(st2.gmp_tests, st2.exact_tests);
+  EXPECT_EQ(st2.gmp_tests, 1u);
+  const int vertex_face = 3 * static_cast<int>(Element_kind::vertex) + static_cast<int>(Element_kind::face);
+  for (int k = 0; k < 9; ++k) EXPECT_EQ(st2.exact_by_kinds[k], k == vertex_face ? 1u : 0u) << k;
 }
 
 TEST(Validity, SatisfiesAndIsValid) {

@@ -7,7 +7,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
+#include <set>
 
 using namespace cstate;
 namespace T = cstate::test;
@@ -98,7 +100,7 @@ TEST(DetectProperty, FilteredPairsEqualBruteForceExact) {
   std::mt19937_64 g(77);
   for (const auto& pr : pairs()) {
     Contact_body A(T::make(pr.a, "A")), B(T::make(pr.b, "B"));
-    int contacts = 0, checked = 0;
+    int contacts = 0, checked = 0, expansions = 0;
     std::uint64_t by128 = 0, by_intervals = 0;
     for (int k = 0; k < 1500; ++k) {
       const Pose pose = contact_pose(A.polyhedron(), B.polyhedron(), g);
@@ -112,6 +114,31 @@ TEST(DetectProperty, FilteredPairsEqualBruteForceExact) {
       ASSERT_EQ(Contact_formation(fast), Contact_formation(slow)) << pr.name << " at " << to_string(pose);
       const Detect_result r = detect(A, B, pose);
       ASSERT_EQ(r.status, Detect_status::contact);
+      // Every PC of the CF is a touching pair of the brute force, or comes from one by the
+      // concave rule: a non-degenerate PC that keeps one element of a degenerate touching
+      // pair and replaces the other, non-convex, element by one of its incident faces.
+      ASSERT_FALSE(r.cf.empty()) << pr.name << " at " << to_string(pose);
+      for (const auto& pc : r.cf.pcs()) {
+        const bool touching = std::find(slow.begin(), slow.end(), pc) != slow.end();
+        const bool expanded = std::any_of(slow.begin(), slow.end(), [&](const Principal_contact& t) {
+          if (!is_degenerate(t.type) || is_degenerate(pc.type)) return false;
+          auto faces_of = [](const Polyhedron& p, const Element_ref& r) { return p.incident_faces(r); };
+          auto has = [](const std::vector<int>& v, int f) { return std::find(v.begin(), v.end(), f) != v.end(); };
+          const bool b_side = pc.a_ref() == t.a_ref() && pc.b_ref().kind == Element_kind::face &&
+                              !B.polyhedron().is_convex(t.b_ref()) && has(faces_of(B.polyhedron(), t.b_ref()), pc.b);
+          const bool a_side = pc.b_ref() == t.b_ref() && pc.a_ref().kind == Element_kind::face &&
+                              !A.polyhedron().is_convex(t.a_ref()) && has(faces_of(A.polyhedron(), t.a_ref()), pc.a);
+          return b_side || a_side;
+        });
+        ASSERT_TRUE(touching || expanded) << to_string(pc) << " in " << to_string(r.cf) << ", " << pr.name << " at "
+                                          << to_string(pose);
+        expansions += touching ? 0 : 1;
+      }
+      // Convex bodies that touch meet in one convex set S, and the only principal pair is
+      // (smallest face of A containing S, smallest face of B containing S): one PC.
+      if (A.polyhedron().is_convex() && B.polyhedron().is_convex()) {
+        ASSERT_EQ(r.cf.size(), 1u) << to_string(r.cf) << ", " << pr.name << " at " << to_string(pose);
+      }
       contacts += r.cf.size() > 1 ? 1 : 0;
     }
     EXPECT_GE(checked, 500) << pr.name;  // the generator must mostly produce contacts
@@ -119,23 +146,34 @@ TEST(DetectProperty, FilteredPairsEqualBruteForceExact) {
     EXPECT_GT(by_intervals, 0u) << pr.name;  // numbers, intervals + GMP for large rotations
     RecordProperty(std::string(pr.name) + " touching poses", checked);
     RecordProperty(std::string(pr.name) + " multi-PC CFs", contacts);
+    RecordProperty(std::string(pr.name) + " concave-rule PCs", expansions);
   }
 }
 
 TEST(DetectProperty, CfInvariantUnderRigidMotionsOfTheScene) {
+  // 25 contact poses per pair, each compared under 4 motions of the whole scene. The
+  // comparison has power only if the poses differ: each pair's 25 poses must give at least
+  // 5 different CFs (a generator stuck on one contact would not), and the motions must turn
+  // the scene (random_quaternion(7) is the identity once in about 3000 draws).
   std::mt19937_64 g(91);
-  int compared = 0;
+  int rotated = 0;
   for (const auto& pr : pairs()) {
     Contact_body A(T::make(pr.a, "A")), B(T::make(pr.b, "B"));
     std::vector<std::pair<Pose, Detect_result>> cases;
+    std::set<Contact_formation> distinct;
     while (cases.size() < 25) {
       const Pose pose = contact_pose(A.polyhedron(), B.polyhedron(), g);
       Detect_result r = detect(A, B, pose);
-      if (r.status == Detect_status::contact) cases.emplace_back(pose, r);
+      if (r.status == Detect_status::contact) {
+        distinct.insert(r.cf);
+        cases.emplace_back(pose, r);
+      }
     }
+    EXPECT_GE(distinct.size(), 5u) << pr.name;
     for (int m = 0; m < 4; ++m) {
       std::uniform_int_distribution<int> c(-30, 30), d(1, 11);
       const Pose gm(random_quaternion(g, 7), Vec3(frac(c(g), d(g)), frac(c(g), d(g)), frac(c(g), d(g))));
+      if (!gm.rotation().is_identity()) ++rotated;
       T::Mesh moved = pr.b;
       for (auto& p : moved.points) p = gm.apply(p);
       Contact_body gB(T::make(moved, "gB"));
@@ -143,9 +181,8 @@ TEST(DetectProperty, CfInvariantUnderRigidMotionsOfTheScene) {
         const Detect_result s = detect(A, gB, gm.compose(pose));
         ASSERT_EQ(s.status, r.status) << pr.name;
         ASSERT_EQ(to_string(s.cf), to_string(r.cf)) << pr.name << " at " << to_string(pose) << " moved by " << to_string(gm);
-        ++compared;
       }
     }
   }
-  EXPECT_GE(compared, 500);
+  EXPECT_GE(rotated, 20);
 }
