@@ -186,6 +186,10 @@ TEST(DetectIndependent, LpClassifierAgreesWithDetectOnFirstContactDrops) {
       const Detect_result r = detect(A, B, *pose);
       ASSERT_EQ(r.status, Detect_status::contact) << pr.name << " at " << to_string(*pose);
       ASSERT_EQ(to_string(r.cf), to_string(Contact_formation({pc}))) << pr.name << " at " << to_string(*pose);
+      // The roles swapped (B placed by the inverse pose against A): the mirrored PC.
+      const Detect_result m = detect(B, A, pose->inverse());
+      ASSERT_EQ(to_string(m.cf), to_string(Contact_formation({{mirrored(pc.type), pc.b, pc.a}})))
+          << pr.name << " swapped, at " << to_string(*pose);
       ++by_type[pc.type];
       ++by_pair_type[pr.name][pc.type];
       ++pair_poses;
