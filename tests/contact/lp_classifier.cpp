@@ -100,32 +100,27 @@ Lp_pair::Lp_pair(const Polyhedron& a, const Polyhedron& b, const Pose& pose_of_a
 }
 
 Relation Lp_pair::relation() const {
-  // max τ subject to n_i·x + τ ≤ d_i, as min −τ; the optimum is −τ*.
-  Program lp = base_program(rows_);
-  for (std::size_t i = 0; i < rows_.size(); ++i) lp.set_a(3, static_cast<int>(i), CGAL::Gmpz(1));
-  lp.set_c(3, CGAL::Gmpz(-1));
-  ++lp_count_;
-  const Solution s = CGAL::solve_linear_program(lp, CGAL::Gmpzf());
-  if (!s.is_optimal()) throw std::logic_error("the slack LP is not optimal (is A bounded?)");
-  const int sign_tau = -static_cast<int>(s.objective_value_numerator().sign()) *
-                       static_cast<int>(s.objective_value_denominator().sign());
-  return sign_tau > 0 ? Relation::penetrating : (sign_tau == 0 ? Relation::touching : Relation::separated);
+  if (!relation_) {
+    // max τ subject to n_i·x + τ ≤ d_i, as min −τ; the optimum is −τ*.
+    Program lp = base_program(rows_);
+    for (std::size_t i = 0; i < rows_.size(); ++i) lp.set_a(3, static_cast<int>(i), CGAL::Gmpz(1));
+    lp.set_c(3, CGAL::Gmpz(-1));
+    ++lp_count_;
+    const Solution s = CGAL::solve_linear_program(lp, CGAL::Gmpzf());
+    if (!s.is_optimal()) throw std::logic_error("the slack LP is not optimal (is A bounded?)");
+    const int sign_tau = -static_cast<int>(s.objective_value_numerator().sign()) *
+                         static_cast<int>(s.objective_value_denominator().sign());
+    relation_ = sign_tau > 0 ? Relation::penetrating : (sign_tau == 0 ? Relation::touching : Relation::separated);
+    auto it = s.variable_values_begin();  // read while lp is alive
+    for (int j = 0; j < 3; ++j, ++it) x0_[j] = to_rational(*it);
+  }
+  return *relation_;
 }
 
 Principal_contact Lp_pair::principal_contact() const {
   // One point x0 of S: the optimum of the slack LP at τ* = 0 (touching), read back exactly.
-  Program lp = base_program(rows_);
-  for (std::size_t i = 0; i < rows_.size(); ++i) lp.set_a(3, static_cast<int>(i), CGAL::Gmpz(1));
-  lp.set_c(3, CGAL::Gmpz(-1));
-  ++lp_count_;
-  const Solution s0 = CGAL::solve_linear_program(lp, CGAL::Gmpzf());
-  if (!s0.is_optimal() || !CGAL::is_zero(s0.objective_value_numerator()))
-    throw std::logic_error("principal_contact: the bodies do not touch");
-  Vec3 x0;
-  {
-    auto it = s0.variable_values_begin();
-    for (int j = 0; j < 3; ++j, ++it) x0[j] = to_rational(*it);
-  }
+  if (relation() != Relation::touching) throw std::logic_error("principal_contact: the bodies do not touch");
+  const Vec3& x0 = x0_;
 
   // Tight rows: those through x0 whose minimum of n·x − d over S is 0.
   const std::size_t na = a_.faces().size();

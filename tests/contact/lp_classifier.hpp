@@ -31,6 +31,7 @@
 #include "cstate/kernel/polyhedron.hpp"
 #include "cstate/kernel/pose.hpp"
 
+#include <optional>
 #include <vector>
 
 namespace cstate::test {
@@ -38,7 +39,8 @@ namespace cstate::test {
 /// The convex bodies A (at pose_of_a) and B as exact half-spaces, ready for LPs.
 class Lp_pair {
  public:
-  /// Preconditions: a and b are convex (every edge convex). Throws std::logic_error otherwise.
+  /// Preconditions: a and b are convex (every edge convex; std::logic_error otherwise) and
+  /// outlive this object (they are kept by reference; the pose is copied).
   Lp_pair(const Polyhedron& a, const Polyhedron& b, const Pose& pose_of_a);
 
   /// separated / touching / penetrating, from the sign of the maximal common slack.
@@ -63,6 +65,8 @@ class Lp_pair {
   Pose pose_;
   std::vector<Row> rows_;  // A's faces (in face order), then B's faces
   mutable std::size_t lp_count_ = 0;
+  mutable std::optional<Relation> relation_;  // computed once, with
+  mutable Vec3 x0_;                           // one point of A ∩ B when they meet
 };
 
 }  // namespace cstate::test

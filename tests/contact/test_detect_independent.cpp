@@ -176,7 +176,7 @@ TEST(DetectIndependent, LpClassifierAgreesWithDetectOnFirstContactDrops) {
       const Vec3 aim = element_point(pb, g) - rot.apply(element_point(pa, g));
       Relation rel = Relation::separated;
       const std::optional<Pose> pose = first_contact(A.body(), B.body(), q, aim, d, &rel);
-      ASSERT_TRUE(pose.has_value()) << pr.name << ": the aimed points coincide at s = 0";
+      ASSERT_TRUE(pose.has_value()) << pr.name << ": separated at s = 0, where the aimed points coincide";
       // The first contact of convex bodies along a line is a touching pose (shown above).
       ASSERT_EQ(rel, Relation::touching) << pr.name << " at " << to_string(*pose);
       T::Lp_pair lp(pa, pb, *pose);
