@@ -201,6 +201,17 @@ TEST(Detect, SwappingRolesMirrorsTheCf) {
   }
 }
 
+TEST(Detect, SaddleVertexScenesWithRolesSwapped) {
+  // The saddle-vertex scenes with B moved against A (pose⁻¹): the concave rule now applies
+  // to A's saddle vertex, giving f-v / f-e with A's faces (ids as in the scenes above).
+  const T::Mesh apex = T::tetrahedron(Vec3(1, 1, 1), Vec3(2, 3, 2), Vec3(3, 2, 2), Vec3(3, 3, 4));
+  EXPECT_EQ(describe(run(T::l_block(), apex, Pose())), "f-v(f1,v0) + f-v(f4,v0) + f-v(f5,v0)");
+  const T::Mesh edge = T::tetrahedron(Vec3(3, 5, 4), Vec3(5, 3, 4), Vec3(4, 4, 6), Vec3(5, 5, 5));
+  EXPECT_EQ(describe(run(T::notched_box(), edge, Pose())), "f-e(f1,e0)");
+  // The notched box lowered by 1/10^9 leaves the edge (at z = 4) above its top: separated.
+  EXPECT_EQ(describe(run(T::notched_box(), edge, Pose::translation_by(Vec3(0, 0, -frac(1, 1000000000))))), "separated");
+}
+
 TEST(Detect, InvariantUnderRandomRigidMotionsOfTheScene) {
   // Moving the whole scene by g (B's points mapped by g, A's pose composed with g) changes
   // no incidence: the CF is the hand-derived one of the scene. 30 motions per scene; the
