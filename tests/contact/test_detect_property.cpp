@@ -2,6 +2,9 @@
 // fallback) finds exactly the touching pairs of a brute-force exact evaluation of every
 // element pair, on random rational poses built to touch; and the CF is unchanged when the
 // whole scene is moved by a rational rigid motion (B's points mapped by g, pose g∘C).
+// The brute force runs the same incidence predicates as the filtered path, so it checks the
+// broad phase and the filter stages, not the predicates; test_detect_independent.cpp checks
+// the classification itself against exact LPs that share no predicate with contact/.
 #include "cstate/contact/detect.hpp"
 #include "scenes.hpp"
 
