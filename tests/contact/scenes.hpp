@@ -66,3 +66,60 @@ inline Mesh spike() {
 }
 
 }  // namespace cstate::test
+
+namespace cstate::test {
+
+/// A triangle mesh whose triangles are oriented outward about the interior point c (each
+/// triangle (p0,p1,p2) reordered so that det(p1 − p0, p2 − p0, p0 − c) > 0): for convex
+/// bodies given by their triangles.
+inline Mesh oriented_about(std::vector<Vec3> points, std::vector<std::vector<int>> triangles, const Vec3& c) {
+  Mesh m;
+  m.points = std::move(points);
+  for (auto& t : triangles) {
+    const Vec3 &p0 = m.points[static_cast<std::size_t>(t[0])], &p1 = m.points[static_cast<std::size_t>(t[1])],
+               &p2 = m.points[static_cast<std::size_t>(t[2])];
+    if (sgn(det(p1 - p0, p2 - p0, p0 - c)) < 0) std::swap(t[1], t[2]);
+    m.faces.push_back(t);
+  }
+  return m;
+}
+
+/// The octahedron with vertices v0..v5 = (±r,0,0), (0,±r,0), (0,0,±r) in the order +x, −x,
+/// +y, −y, +z, −z; 8 triangular faces (one per octant), 12 edges.
+inline Mesh octahedron(int r) {
+  std::vector<Vec3> p = {{r, 0, 0}, {-r, 0, 0}, {0, r, 0}, {0, -r, 0}, {0, 0, r}, {0, 0, -r}};
+  std::vector<std::vector<int>> t;
+  for (int x : {0, 1})
+    for (int y : {2, 3})
+      for (int z : {4, 5}) t.push_back({x, y, z});
+  return oriented_about(std::move(p), std::move(t), Vec3());
+}
+
+/// The wedge (triangular prism) with right-triangle profile (0,0),(a,0),(0,b) over z in [0,h].
+inline Mesh wedge(int a, int b, int h) { return extrude({{0, 0}, {a, 0}, {0, b}}, 0, h); }
+
+/// The prism over the hexagon (2,0),(1,2),(−1,2),(−2,0),(−1,−2),(1,−2) over z in [0,h].
+inline Mesh hexagonal_prism(int h) { return extrude({{2, 0}, {1, 2}, {-1, 2}, {-2, 0}, {-1, -2}, {1, -2}}, 0, h); }
+
+}  // namespace cstate::test
+
+namespace cstate::test {
+
+/// The box [0,4]³ with a square pyramid cut from its corner (4,4,4): the pyramid has apex
+/// (4,4,4) and base [2,4]² at z = 0, i.e. the open region x > 2 + z/2, y > 2 + z/2 is
+/// removed. Vertices v0..v9: (0,0,0), (4,0,0), (4,2,0), (2,2,0), (2,4,0), (0,4,0), (0,0,4),
+/// (4,0,4), (4,4,4), (0,4,4). Faces: f0 bottom z=0 (an L), f1 top z=4 (the full square),
+/// f2 y=0, f3 x=0, f4 x=4 (below y = 2 + z/2), f5 y=4 (left of x = 2 + z/2), f6 the notch face
+/// x = 2 + z/2 (triangle v3 v4 v8), f7 the notch face y = 2 + z/2 (triangle v3 v8 v2).
+/// v8 = (4,4,4) is a saddle vertex: five faces (f1, f4, f5, f6, f7), four convex edges (to v7,
+/// v9, v2, v4) and one concave edge v3-v8 along (1,1,2), the floor of the notch. The top
+/// face f1 keeps its 90° corner at v8 and the body lies below z = 4.
+inline Mesh notched_box() {
+  Mesh m;
+  m.points = {{0, 0, 0}, {4, 0, 0}, {4, 2, 0}, {2, 2, 0}, {2, 4, 0}, {0, 4, 0}, {0, 0, 4}, {4, 0, 4}, {4, 4, 4}, {0, 4, 4}};
+  m.faces = {{0, 5, 4, 3, 2, 1}, {6, 7, 8, 9}, {0, 1, 7, 6}, {0, 6, 9, 5},
+             {1, 2, 8, 7},       {4, 5, 9, 8}, {3, 4, 8},    {2, 3, 8}};
+  return m;
+}
+
+}  // namespace cstate::test
