@@ -9,7 +9,7 @@ add_library(cstate_contact
 )
 add_library(cstate::contact ALIAS cstate_contact)
 target_include_directories(cstate_contact PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(cstate_contact PUBLIC cstate::kernel PRIVATE cstate_warnings)
+target_link_libraries(cstate_contact PUBLIC cstate::kernel PRIVATE Boost::boost cstate_warnings)
 
 # cstate::contact_io — JSON forms of the vocabulary (the only target that needs nlohmann_json).
 add_library(cstate_contact_io src/io/json.cpp)

@@ -17,6 +17,9 @@
 #include "cstate/kernel/error.hpp"
 #include "cstate/kernel/number.hpp"
 
+#include <boost/graph/adjacency_list.hpp>
+#include <boost/graph/max_cardinality_matching.hpp>
+
 #include <algorithm>
 #include <functional>
 #include <optional>
@@ -54,27 +57,17 @@ void check_pc(const Polyhedron& a, const Polyhedron& b, const Principal_contact&
 
 bool same_pair(const Element_pair& p, const Element_ref& a, const Element_ref& b) { return p.a == a && p.b == b; }
 
-/// Kuhn's augmenting-path bipartite matching: can every left node be matched to a distinct
-/// right node along `allowed`?
+/// Can every left node be matched to a distinct right node along `allowed`? A maximum
+/// cardinality matching (Boost.Graph, Edmonds) of the bipartite graph left ∪ right.
 bool perfect_left_matching(const std::vector<std::vector<int>>& allowed, int right_count) {
-  std::vector<int> match_right(static_cast<std::size_t>(right_count), -1);
-  std::function<bool(int, std::vector<char>&)> augment = [&](int l, std::vector<char>& seen) {
-    for (int r : allowed[static_cast<std::size_t>(l)]) {
-      if (seen[static_cast<std::size_t>(r)]) continue;
-      seen[static_cast<std::size_t>(r)] = 1;
-      int& m = match_right[static_cast<std::size_t>(r)];
-      if (m < 0 || augment(m, seen)) {
-        m = l;
-        return true;
-      }
-    }
-    return false;
-  };
-  for (int l = 0; l < static_cast<int>(allowed.size()); ++l) {
-    std::vector<char> seen(static_cast<std::size_t>(right_count), 0);
-    if (!augment(l, seen)) return false;
-  }
-  return true;
+  using Graph = boost::adjacency_list<boost::vecS, boost::vecS, boost::undirectedS>;
+  const auto left = allowed.size();
+  Graph g(left + static_cast<std::size_t>(right_count));
+  for (std::size_t l = 0; l < left; ++l)
+    for (int r : allowed[l]) boost::add_edge(l, left + static_cast<std::size_t>(r), g);
+  std::vector<Graph::vertex_descriptor> mate(boost::num_vertices(g));
+  boost::edmonds_maximum_cardinality_matching(g, mate.data());
+  return boost::matching_size(g, mate.data()) == left;
 }
 
 }  // namespace
