@@ -1,9 +1,10 @@
 // Exact contact detection (see detect.hpp and contact/README.md for the rules).
 //
-// Pipeline: relation() (exact non-penetration) → element boxes of A at the pose (interval
-// arithmetic) against a box tree over B's elements → per candidate pair the incidence test
-// of its element kinds (internal/world.hpp), evaluated with intervals and, when a sign is
-// uncertain, exactly → principal rule → concave rule → principal rule.
+// Pipeline: relation() (exact non-penetration) → element boxes of A at the pose against a box
+// tree over B's elements → per candidate pair the incidence test of its element kinds
+// (internal/world.hpp), evaluated exactly on checked 128-bit integers when the query fits
+// (GMP on an overflow), or else with intervals and, when a sign is uncertain, on GMP
+// integers → principal rule → concave rule → principal rule.
 #include "cstate/contact/detect.hpp"
 
 #include "cstate/contact/internal/detect_internal.hpp"
@@ -71,6 +72,7 @@ Body_integers body_integers(const Polyhedron& p, const std::vector<Vec3>& interi
 
 namespace {
 
+using Access = internal::Contact_body_access;
 using internal::Interval;
 using internal::P3;
 using internal::World;
@@ -446,7 +448,7 @@ Scratch& scratch() {
 }
 
 // The exact worlds of one query (integers over the common denominator), built on first
-// use: most queries never leave the interval filter.
+// use: most queries never leave the 128-bit stage or the interval filter.
 class Exact_pair {
  public:
   Exact_pair(const Contact_body& A, const Contact_body& B, const Pose& pose) : A_(A), B_(B), pose_(pose) {}
@@ -459,9 +461,9 @@ class Exact_pair {
     internal::Query_frame frame;
     internal::Exact_world a, b;
     Worlds(const Contact_body& A, const Contact_body& B, const Pose& pose)
-        : frame(internal::query_frame(internal::Contact_body_access::integers(A), internal::Contact_body_access::integers(B), pose)),
-          a(A.polyhedron(), internal::Contact_body_access::integers(A), frame.a),
-          b(B.polyhedron(), internal::Contact_body_access::integers(B), frame.b) {}
+        : frame(internal::query_frame(Access::integers(A), Access::integers(B), pose)),
+          a(A.polyhedron(), Access::integers(A), frame.a),
+          b(B.polyhedron(), Access::integers(B), frame.b) {}
   };
   const Worlds& get() const {
     if (!w_) w_ = std::make_unique<Worlds>(A_, B_, pose_);
@@ -475,11 +477,11 @@ class Exact_pair {
 
 // The 128-bit worlds of A and B at the pose, when every integer fits (62-bit inputs).
 bool place_128(const Contact_body& A, const Contact_body& B, const Pose& pose, Scratch& sc) {
-  if (!internal::Contact_body_access::impl(A).small || !internal::Contact_body_access::impl(B).small) return false;
+  if (!Access::impl(A).small || !Access::impl(B).small) return false;
   try {
-    const auto f = internal::query_frame_in<internal::Int128>(internal::Contact_body_access::integers(A), internal::Contact_body_access::integers(B), pose);
-    internal::place_world(A.polyhedron(), *internal::Contact_body_access::impl(A).small, f.a, sc.za);
-    internal::place_world(B.polyhedron(), *internal::Contact_body_access::impl(B).small, f.b, sc.zb);
+    const auto f = internal::query_frame_in<internal::Int128>(Access::integers(A), Access::integers(B), pose);
+    internal::place_world(A.polyhedron(), *Access::impl(A).small, f.a, sc.za);
+    internal::place_world(B.polyhedron(), *Access::impl(B).small, f.b, sc.zb);
     element_boxes_128(A.polyhedron(), sc.za, f.D, sc.boxes);
     return true;
   } catch (const CGAL::Uncertain_conversion_exception&) {  // a number too large
@@ -498,18 +500,18 @@ std::vector<Principal_contact> touching_filtered(const Contact_body& A, const Co
   const bool use128 = place_128(A, B, ex_pose, sc);
   if (!use128) {
     CGAL::Protect_FPU_rounding<true> guard;
-    const auto f = internal::query_frame_in<Interval>(internal::Contact_body_access::integers(A), internal::Contact_body_access::integers(B), ex_pose);
-    internal::place_world(pa, internal::Contact_body_access::impl(A).intervals, f.a, sc.wa);
-    internal::place_world(pb, internal::Contact_body_access::impl(B).intervals, f.b, sc.wb);
+    const auto f = internal::query_frame_in<Interval>(Access::integers(A), Access::integers(B), ex_pose);
+    internal::place_world(pa, Access::impl(A).intervals, f.a, sc.wa);
+    internal::place_world(pb, Access::impl(B).intervals, f.b, sc.wb);
     element_boxes(pa, sc.wa, f.D, sc.boxes);
   }
   std::vector<Principal_contact> out;
   std::uint64_t candidates = 0, open = 0, by128 = 0, gmp = 0;
-  const auto& elems_a = internal::Contact_body_access::impl(A).elems;
-  const auto& elems_b = internal::Contact_body_access::impl(B).elems;
+  const auto& elems_a = Access::impl(A).elems;
+  const auto& elems_b = Access::impl(B).elems;
   for (std::size_t i = 0; i < elems_a.size(); ++i) {
     const Elem e = elems_a[i];
-    internal::Contact_body_access::impl(B).tree.query(sc.boxes[i], [&](int j) {
+    Access::impl(B).tree.query(sc.boxes[i], [&](int j) {
       const Elem f = elems_b[ix(j)];
       ++candidates;
       std::optional<Pc_type> t;
@@ -587,8 +589,8 @@ std::vector<Principal_contact> touching_pairs_exhaustive(const Contact_body& a, 
                                                          const Pose& pose_of_a) {
   const Exact_pair ex(a, b, pose_of_a);
   std::vector<Principal_contact> out;
-  for (const Elem e : internal::Contact_body_access::impl(a).elems)
-    for (const Elem f : internal::Contact_body_access::impl(b).elems)
+  for (const Elem e : Access::impl(a).elems)
+    for (const Elem f : Access::impl(b).elems)
       if (auto t = touch<Integer>(a.polyhedron(), ex.a(), e, b.polyhedron(), ex.b(), f)) out.push_back({*t, e.index, f.index});
   std::sort(out.begin(), out.end());
   return out;
@@ -599,15 +601,15 @@ Detect_result detect_double(const Contact_body& a, const Contact_body& b, const 
   const Polyhedron& pa = a.polyhedron();
   const Polyhedron& pb = b.polyhedron();
   Scratch& sc = scratch();
-  const Query_frame frame = query_frame(internal::Contact_body_access::integers(a), internal::Contact_body_access::integers(b), pose_of_a);
-  place_world(pa, internal::Contact_body_access::impl(a).doubles, convert<double>(frame.a), sc.da);
-  place_world(pb, internal::Contact_body_access::impl(b).doubles, convert<double>(frame.b), sc.db);
+  const Query_frame frame = query_frame(Access::integers(a), Access::integers(b), pose_of_a);
+  place_world(pa, Access::impl(a).doubles, convert<double>(frame.a), sc.da);
+  place_world(pb, Access::impl(b).doubles, convert<double>(frame.b), sc.db);
   element_boxes(pa, sc.da, from_integer<double>(frame.D), sc.boxes);
   std::vector<Principal_contact> pairs;
-  for (std::size_t i = 0; i < internal::Contact_body_access::impl(a).elems.size(); ++i) {
-    const Elem e = internal::Contact_body_access::impl(a).elems[i];
-    internal::Contact_body_access::impl(b).tree.query(sc.boxes[i], [&](int j) {
-      const Elem f = internal::Contact_body_access::impl(b).elems[ix(j)];
+  for (std::size_t i = 0; i < Access::impl(a).elems.size(); ++i) {
+    const Elem e = Access::impl(a).elems[i];
+    Access::impl(b).tree.query(sc.boxes[i], [&](int j) {
+      const Elem f = Access::impl(b).elems[ix(j)];
       if (auto t = touch<double>(pa, sc.da, e, pb, sc.db, f)) pairs.push_back({*t, e.index, f.index});
     });
   }

@@ -85,9 +85,11 @@ bool closed_incidence(const Polyhedron& pa, const WA& wa, const Polyhedron& pb, 
 bool is_valid(const Contact_body& a, const Contact_body& b, const Principal_contact& pc, const Pose& pose_of_a) {
   a.polyhedron().check(pc.a_ref());
   b.polyhedron().check(pc.b_ref());
-  const internal::Query_frame frame = internal::query_frame(internal::Contact_body_access::integers(a), internal::Contact_body_access::integers(b), pose_of_a);
-  internal::Exact_world wa(a.polyhedron(), internal::Contact_body_access::integers(a), frame.a);
-  internal::Exact_world wb(b.polyhedron(), internal::Contact_body_access::integers(b), frame.b);
+  const auto& ia = internal::Contact_body_access::integers(a);
+  const auto& ib = internal::Contact_body_access::integers(b);
+  const internal::Query_frame frame = internal::query_frame(ia, ib, pose_of_a);
+  internal::Exact_world wa(a.polyhedron(), ia, frame.a);
+  internal::Exact_world wb(b.polyhedron(), ib, frame.b);
   return closed_incidence(a.polyhedron(), wa, b.polyhedron(), wb, pc);
 }
 

@@ -60,7 +60,9 @@ struct Detect_stats {
 ///    elements), with degenerate pairs involving a non-convex edge or vertex replaced by
 ///    non-degenerate PCs with the incident faces (paper, footnote 2), principal rule again.
 /// Guarantee: exact; every decision is the sign of a rational expression. Cost: a box tree
-/// over B's elements, interval-filtered predicates, exact only near degeneracy.
+/// over B's elements; each candidate pair decided on checked 128-bit integers when the
+/// query's integers fit (62 bits), otherwise by intervals with GMP integers only where the
+/// intervals cannot decide (contact/README.md, "Exact evaluation").
 Detect_result detect(const Contact_body& a, const Contact_body& b, const Pose& pose_of_a,
                      Detect_stats* stats = nullptr);
 
