@@ -3,8 +3,9 @@
 
 #include "cstate/kernel/error.hpp"
 
+#include <algorithm>
 #include <cctype>
-#include <optional>
+#include <string>
 
 namespace cstate {
 namespace {
@@ -22,41 +23,69 @@ Integer digits_to_integer(std::string_view s) {
   return z;
 }
 
-// Parses [sign] digits [. digits] [e [sign] digits] or [sign] digits / digits.
-std::optional<Rational> try_parse(std::string_view t) {
-  if (t.empty()) return std::nullopt;
+enum class Defect { none, not_a_number, too_many_digits, exponent_too_large };
+
+struct Parsed {
+  Rational value;
+  Defect defect = Defect::none;
+  std::size_t digits = 0;  // the longest digit string (too_many_digits)
+  std::string exponent;    // the exponent as written (exponent_too_large)
+};
+
+Parsed good(Rational r) {
+  Parsed p;
+  p.value = std::move(r);
+  return p;
+}
+
+Parsed bad(Defect d) {
+  Parsed p;
+  p.defect = d;
+  return p;
+}
+
+// Parses [sign] digits [. digits] [e [sign] digits] or [sign] digits / digits, within the
+// limits of number.hpp (checked before any big number is made).
+Parsed try_parse(std::string_view t) {
+  if (t.empty()) return bad(Defect::not_a_number);
   bool negative = false;
   std::string_view s = t;
   if (s[0] == '+' || s[0] == '-') {
     negative = s[0] == '-';
     s.remove_prefix(1);
   }
-  if (s.empty()) return std::nullopt;
+  if (s.empty()) return bad(Defect::not_a_number);
+  auto too_long = [](std::size_t n) {
+    Parsed p = bad(Defect::too_many_digits);
+    p.digits = n;
+    return p;
+  };
   if (auto slash = s.find('/'); slash != std::string_view::npos) {
     std::string_view num = s.substr(0, slash), den = s.substr(slash + 1);
-    if (!all_digits(num) || !all_digits(den)) return std::nullopt;
+    if (!all_digits(num) || !all_digits(den)) return bad(Defect::not_a_number);
+    if (std::max(num.size(), den.size()) > max_number_digits) return too_long(std::max(num.size(), den.size()));
     Integer d = digits_to_integer(den);
-    if (d == 0) return std::nullopt;
+    if (d == 0) return bad(Defect::not_a_number);
     Rational r(digits_to_integer(num), d);
     r.canonicalize();
-    return negative ? Rational(-r) : r;
+    return good(negative ? Rational(-r) : r);
   }
   // Decimal with optional exponent.
   std::string_view mantissa = s, exponent;
   if (auto e = s.find_first_of("eE"); e != std::string_view::npos) {
     mantissa = s.substr(0, e);
     exponent = s.substr(e + 1);
-    if (exponent.empty()) return std::nullopt;
+    if (exponent.empty()) return bad(Defect::not_a_number);
   }
   std::string_view int_part = mantissa, frac_part;
   if (auto dot = mantissa.find('.'); dot != std::string_view::npos) {
     int_part = mantissa.substr(0, dot);
     frac_part = mantissa.substr(dot + 1);
-    if (int_part.empty() && frac_part.empty()) return std::nullopt;
-    if (!int_part.empty() && !all_digits(int_part)) return std::nullopt;
-    if (!frac_part.empty() && !all_digits(frac_part)) return std::nullopt;
+    if (int_part.empty() && frac_part.empty()) return bad(Defect::not_a_number);
+    if (!int_part.empty() && !all_digits(int_part)) return bad(Defect::not_a_number);
+    if (!frac_part.empty() && !all_digits(frac_part)) return bad(Defect::not_a_number);
   } else if (!all_digits(int_part)) {
-    return std::nullopt;
+    return bad(Defect::not_a_number);
   }
   long exp10 = 0;
   if (!exponent.empty()) {
@@ -66,10 +95,18 @@ std::optional<Rational> try_parse(std::string_view t) {
       eneg = ed[0] == '-';
       ed.remove_prefix(1);
     }
-    if (!all_digits(ed) || ed.size() > 6) return std::nullopt;  // |exponent| < 10^6
-    exp10 = std::stol(std::string(ed));
+    if (!all_digits(ed)) return bad(Defect::not_a_number);
+    // Leading zeros carry no value; compare the significant digits with the limit.
+    std::string_view sig = ed.substr(std::min(ed.find_first_not_of('0'), ed.size()));
+    if (sig.size() > 6 || std::stol(std::string(sig.empty() ? "0" : sig)) > max_decimal_exponent) {
+      Parsed p = bad(Defect::exponent_too_large);
+      p.exponent = std::string(exponent);
+      return p;
+    }
+    exp10 = std::stol(std::string(sig.empty() ? "0" : sig));
     if (eneg) exp10 = -exp10;
   }
+  if (int_part.size() + frac_part.size() > max_number_digits) return too_long(int_part.size() + frac_part.size());
   std::string digits;
   digits.reserve(int_part.size() + frac_part.size() + 1);
   digits.append(int_part.data(), int_part.size());
@@ -81,22 +118,34 @@ std::optional<Rational> try_parse(std::string_view t) {
   mpz_ui_pow_ui(p.get_mpz_t(), 10, static_cast<unsigned long>(exp10 < 0 ? -exp10 : exp10));
   Rational r = exp10 < 0 ? Rational(n, p) : Rational(n * p);
   r.canonicalize();
-  return negative ? Rational(-r) : r;
+  return good(negative ? Rational(-r) : r);
 }
 
 }  // namespace
 
 Rational parse_rational(std::string_view token) {
-  if (auto r = try_parse(token)) return *r;
-  std::string shown(token.substr(0, 40));
-  if (token.size() > 40) shown += "...";
+  Parsed p = try_parse(token);
+  // Built by appending: GCC 12 warns (-Wrestrict, a false positive) on "'" + std::string&&.
+  std::string shown(1, '\'');
+  shown += excerpt(token);
+  shown += '\'';
+  switch (p.defect) {
+    case Defect::none: return p.value;
+    case Defect::too_many_digits:
+      throw Input_error(shown + " has " + std::to_string(p.digits) + " digits (at most " +
+                        std::to_string(max_number_digits) + " are accepted)");
+    case Defect::exponent_too_large:
+      throw Input_error(shown + " has the exponent " + excerpt(p.exponent, 20) + " (its magnitude may be at most " +
+                        std::to_string(max_decimal_exponent) + ")");
+    case Defect::not_a_number: break;
+  }
   if (token.empty()) throw Input_error("empty number");
-  throw Input_error("'" + shown + "' is not an exact number (expected an integer, p/q or a finite decimal)");
+  throw Input_error(shown + " is not an exact number (expected an integer, p/q or a finite decimal)");
 }
 
 bool is_rational_token(std::string_view token) noexcept {
   try {
-    return try_parse(token).has_value();
+    return try_parse(token).defect == Defect::none;
   } catch (...) {
     return false;
   }

@@ -36,7 +36,7 @@ std::vector<Expected> corpus() {
 
 }  // namespace
 
-TEST(MalformedCorpus, HasAtLeastFifteenCases) { EXPECT_GE(corpus().size(), 15u); }
+TEST(MalformedCorpus, HasAtLeastFortyCases) { EXPECT_GE(corpus().size(), 43u); }
 
 TEST(MalformedCorpus, EachRejectedWithItsMessage) {
   for (const auto& e : corpus()) {
@@ -49,6 +49,9 @@ TEST(MalformedCorpus, EachRejectedWithItsMessage) {
       EXPECT_EQ(what.find('\n'), std::string::npos) << "message must be one line: " << what;
       // The message names the file it is about.
       EXPECT_NE(what.find(e.file), std::string::npos) << what;
+      // ... and stays short whatever the file holds (tokens are quoted by an excerpt of at
+      // most 60 characters): the path plus at most 200 characters.
+      EXPECT_LE(what.size(), dir.size() + e.file.size() + 200) << e.file << ": " << what.substr(0, 300);
     }
   }
 }

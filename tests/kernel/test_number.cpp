@@ -74,3 +74,73 @@ TEST(Vec3, CrossDotOrientation) {
   EXPECT_EQ(cstate::orientation(Vec3(), x, y, z), 1);
   EXPECT_EQ(cstate::orientation(Vec3(), x, y, Vec3(5, 7, 0)), 0);
 }
+
+// Limits (number.hpp): at most max_number_digits = 10000 digits per digit string, decimal
+// exponents of magnitude at most max_decimal_exponent = 1000; past them a clear error that
+// quotes at most ~60 characters of the token.
+TEST(ParseRational, ExponentLimit) {
+  Rational ten_to_1000(mpz_class(1));
+  for (int i = 0; i < 1000; ++i) ten_to_1000 *= 10;
+  EXPECT_EQ(parse_rational("1e1000"), ten_to_1000);
+  EXPECT_EQ(parse_rational("1e+1000"), ten_to_1000);
+  EXPECT_EQ(parse_rational("1e0001000"), ten_to_1000);  // leading zeros of the exponent carry no value
+  EXPECT_EQ(parse_rational("-1e-1000"), -1 / ten_to_1000);
+  for (const char* bad : {"1e1001", "1e-1001", "1e999999", "2.5e1000000000000"}) {
+    EXPECT_FALSE(cstate::is_rational_token(bad)) << bad;
+    try {
+      parse_rational(bad);
+      ADD_FAILURE() << bad << " accepted";
+    } catch (const Input_error& e) {
+      const std::string what = e.what();
+      EXPECT_NE(what.find("(its magnitude may be at most 1000)"), std::string::npos) << what;
+      EXPECT_NE(what.find(std::string("'") + bad + "'"), std::string::npos) << what;
+    }
+  }
+}
+
+TEST(ParseRational, DigitLimit) {
+  const std::string nines(10000, '9');
+  // 10^10000 − 1 exactly: the longest integer accepted.
+  Rational expected(mpz_class(1));
+  for (int i = 0; i < 10000; ++i) expected *= 10;
+  expected -= 1;
+  EXPECT_EQ(parse_rational(nines), expected);
+  EXPECT_EQ(parse_rational("1/" + nines), 1 / expected);
+  // ".000…01" with 10000 fraction digits is 10^−10000; with the leading "0" it has 10001.
+  EXPECT_EQ(parse_rational("." + std::string(9999, '0') + "1"), 1 / (expected + 1));
+  EXPECT_FALSE(cstate::is_rational_token("0." + std::string(9999, '0') + "1"));
+  for (const std::string& bad : {nines + "9", "1/" + nines + "9", nines + ".5", "." + nines + "9"}) {
+    EXPECT_FALSE(cstate::is_rational_token(bad));
+    try {
+      parse_rational(bad);
+      ADD_FAILURE() << "accepted";
+    } catch (const Input_error& e) {
+      const std::string what = e.what();
+      EXPECT_NE(what.find("has 10001 digits (at most 10000 are accepted)"), std::string::npos) << what;
+      EXPECT_LT(what.size(), 160u) << what;  // the token is quoted by an excerpt only
+    }
+  }
+}
+
+TEST(ParseRational, LongGarbageIsQuotedShort) {
+  const std::string junk(1000000, 'x');
+  try {
+    parse_rational(junk);
+    FAIL();
+  } catch (const Input_error& e) {
+    const std::string what = e.what();
+    // 57 characters of the token, "...", its length, then the explanation.
+    EXPECT_NE(what.find("'" + std::string(57, 'x') + "...(1000000 characters)' is not an exact number"), std::string::npos)
+        << what.substr(0, 200);
+    EXPECT_LT(what.size(), 160u);
+  }
+  EXPECT_EQ(cstate::excerpt(std::string(60, 'y')), std::string(60, 'y'));  // 60 characters are quoted in full
+  EXPECT_EQ(cstate::excerpt(std::string(61, 'y')), std::string(57, 'y') + "...(61 characters)");
+}
+
+TEST(Errors, InternalErrorIsNotAnInputError) {
+  const cstate::Internal_error e("two edges join v1 and v2");
+  EXPECT_EQ(std::string(e.what()), "internal error: two edges join v1 and v2");
+  const std::logic_error& base = e;  // a logic error (a bug), never a user's bad file
+  EXPECT_EQ(dynamic_cast<const Input_error*>(&base), nullptr);
+}

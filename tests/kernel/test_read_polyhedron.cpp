@@ -48,3 +48,134 @@ TEST(ReadPolyhedron, BundledDatasetsLoad) {
     EXPECT_NO_THROW(cstate::read_polyhedron(dir + f)) << f;
   }
 }
+
+// ---- OFF variants (kernel/README.md, "Reading OFF") ----
+
+namespace {
+
+std::string message_of(const std::string& text, const std::string& name = "t.off") {
+  try {
+    cstate::parse_off(text, name);
+  } catch (const cstate::Input_error& e) {
+    return e.what();
+  }
+  return "accepted";
+}
+
+// The 0.1 x 0.2 x 1/3 box of box_off with `vertex_extra` after each vertex's coordinates,
+// `face_extra` after each face's index list, and `header` instead of "OFF".
+std::string box_variant(const std::string& header, const std::string& vertex_extra, const std::string& face_extra) {
+  const char* v[] = {"0 0 0", "0.1 0 0", "0.1 0.2 0", "0 0.2 0", "0 0 1/3", "0.1 0 1/3", "0.1 0.2 1/3", "0 0.2 1/3"};
+  const char* f[] = {"4 0 3 2 1", "4 4 5 6 7", "4 0 1 5 4", "4 1 2 6 5", "4 2 3 7 6", "4 3 0 4 7"};
+  std::string s = header + "\n8 6 0\n";
+  for (const char* p : v) s += std::string(p) + (vertex_extra.empty() ? "" : " " + vertex_extra) + "\n";
+  for (const char* q : f) s += std::string(q) + (face_extra.empty() ? "" : " " + face_extra) + "\n";
+  return s;
+}
+
+}  // namespace
+
+TEST(ReadOff, VariantsWithIgnoredVertexValues) {
+  // Each variant declares what follows x y z; the geometry is the box (volume 1/150).
+  EXPECT_EQ(cstate::parse_off(box_variant("COFF", "0.5 0.5 0.5", "")).volume(), Rational(1, 150));      // RGB
+  EXPECT_EQ(cstate::parse_off(box_variant("COFF", "192 192 192 255", "")).volume(), Rational(1, 150));  // RGBA
+  EXPECT_EQ(cstate::parse_off(box_variant("NOFF", "0 0 -1", "")).volume(), Rational(1, 150));
+  EXPECT_EQ(cstate::parse_off(box_variant("CNOFF", "0 0 1 1 0 0", "")).volume(), Rational(1, 150));
+  EXPECT_EQ(cstate::parse_off(box_variant("CNOFF", "0 0 1 1 0 0 1", "")).volume(), Rational(1, 150));
+  EXPECT_EQ(cstate::parse_off(box_variant("STOFF", "0.25 0.75", "")).volume(), Rational(1, 150));
+  EXPECT_EQ(cstate::parse_off(box_variant("STCNOFF", "0 0 1 1 0 0 0.25 0.75", "")).volume(), Rational(1, 150));
+  // nOFF: the dimension (3) comes before the counts, on the header line or the next.
+  std::string s = box_variant("nOFF", "", "");
+  EXPECT_EQ(cstate::parse_off("nOFF\n3\n" + s.substr(5)).volume(), Rational(1, 150));
+  EXPECT_EQ(cstate::parse_off("nOFF 3\n" + s.substr(5)).volume(), Rational(1, 150));
+  EXPECT_EQ(cstate::parse_off("nOFF 3 8 6 0\n" + s.substr(s.find("0 0 0\n"))).volume(), Rational(1, 150));
+}
+
+TEST(ReadOff, VariantsRejectWhatTheyDoNotDeclare) {
+  // Plain OFF: exactly 3 numbers per vertex (unchanged).
+  EXPECT_NE(message_of(box_variant("OFF", "0.5 0.5 0.5", "")).find("vertex 0 needs 3 coordinates, found 6 tokens"),
+            std::string::npos);
+  // COFF: the colour has 3 or 4 values, not 2 or 5.
+  EXPECT_NE(message_of(box_variant("COFF", "1 1", "")).find("t.off:3: vertex 0 needs 3 coordinates, a colour (3 or 4 "
+                                                             "values) (COFF), found 5 tokens"),
+            std::string::npos)
+      << message_of(box_variant("COFF", "1 1", ""));
+  EXPECT_NE(message_of(box_variant("COFF", "1 1 1 1 1", "")).find("found 8 tokens"), std::string::npos);
+  // NOFF needs its normal.
+  EXPECT_NE(message_of(box_variant("NOFF", "", "")).find("vertex 0 needs 3 coordinates, a normal (3 values) (NOFF), "
+                                                         "found 3 tokens"),
+            std::string::npos);
+  // Ignored values must still be numbers.
+  EXPECT_NE(message_of(box_variant("COFF", "1 nan 1", "")).find("t.off:3: bad vertex attribute: 'nan' is not an exact number"),
+            std::string::npos);
+  EXPECT_NE(message_of(box_variant("OFF", "", "0.5 x 0.5")).find("t.off:11: bad face colour: 'x' is not an exact number"),
+            std::string::npos);
+  // Unsupported forms are named.
+  EXPECT_NE(message_of(box_variant("4OFF", "1", "")).find("t.off:1: '4OFF': homogeneous coordinates (4OFF) are not supported"),
+            std::string::npos);
+  EXPECT_NE(message_of("nOFF\n4\n" + box_variant("OFF", "", "").substr(4))
+                .find("t.off:2: dimension '4' after nOFF is not supported (cstate models are 3-dimensional)"),
+            std::string::npos);
+  EXPECT_NE(message_of("OFF BINARY\n").find("t.off:1: binary OFF is not supported"), std::string::npos);
+  EXPECT_NE(message_of("XOFF\n8 6 0\n").find("expected 'OFF' or the counts line, found 'XOFF'"), std::string::npos);
+}
+
+TEST(ReadOff, FaceColours) {
+  // RGB and RGBA face colours after the index list are ignored, in any variant, when one of
+  // them is not a plain integer (an index list never holds one)...
+  EXPECT_EQ(cstate::parse_off(box_variant("OFF", "", ".7 0 0")).volume(), Rational(1, 150));
+  EXPECT_EQ(cstate::parse_off(box_variant("OFF", "", "0.5 0.5 0.5 1")).volume(), Rational(1, 150));
+  // ...or, in a file that declares colours (COFF), also when all are integers (0..255).
+  EXPECT_EQ(cstate::parse_off(box_variant("COFF", "255 0 0", "255 0 0")).volume(), Rational(1, 150));
+  // Three or four integers after the list of a plain OFF: a miscounted face, still an error
+  // (face 0 is "4 0 3 2 1" followed by "5 6 7": it lists 7 values).
+  EXPECT_NE(message_of(box_variant("OFF", "", "5 6 7")).find("t.off:11: face 0 announces 4 vertices but lists 7"),
+            std::string::npos);
+  // One or two extra values are never a colour, and fewer than announced is always an error.
+  EXPECT_NE(message_of(box_variant("COFF", "1 1 1", "0.5")).find("face 0 announces 4 vertices but lists 5"), std::string::npos);
+  EXPECT_NE(message_of(box_variant("COFF", "1 1 1", "0.5 0.5")).find("face 0 announces 4 vertices but lists 6"),
+            std::string::npos);
+  EXPECT_NE(message_of(box_variant("COFF", "1 1 1", "0.5 0.5 0.5 0.5 0.5")).find("announces 4 vertices but lists 9"),
+            std::string::npos);
+}
+
+TEST(ReadOff, LookAlikeFilesLoad) {
+  // tests/kernel/lookalike/: files written the way real ones are (CGAL's COFF files carry
+  // RGBA integer vertex colours; hand-edited files have comments everywhere). Both are the
+  // 2 x 2 x 1 box: volume 4, 6 faces, 12 edges, 8 vertices.
+  const std::string dir = std::string(CSTATE_SOURCE_DIR) + "/tests/kernel/lookalike/";
+  for (const char* f : {"coff_box.off", "commented.off"}) {
+    const auto p = cstate::read_polyhedron(dir + f);
+    EXPECT_EQ(p.volume(), Rational(4)) << f;
+    EXPECT_EQ(p.faces().size(), 6u) << f;
+    EXPECT_EQ(p.edges().size(), 12u) << f;
+    EXPECT_EQ(p.vertices().size(), 8u) << f;
+  }
+}
+
+TEST(ReadOff, HugeCountsAreCheckedAgainstTheFile) {
+  // The header announces 999,999,999 vertices but the file holds 2: a clear error, no
+  // allocation for a billion vertices (this threw std::bad_alloc before).
+  EXPECT_NE(message_of("OFF\n999999999 6 0\n0 0 0\n1 0 0\n").find("t.off: the file ends after 2 of 999999999 vertices"),
+            std::string::npos);
+  EXPECT_NE(message_of("OFF\n3 999999999 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n")
+                .find("t.off: the file ends after 1 of 999999999 faces"),
+            std::string::npos);
+  // A face announcing a billion vertices.
+  EXPECT_NE(message_of("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n999999999 0 1 2\n")
+                .find("t.off:6: face 0 announces 999999999 vertices but lists 3"),
+            std::string::npos);
+}
+
+TEST(ReadOff, LongTokensAreQuotedShort) {
+  const std::string junk(200000, '7');
+  // A 200,000-digit count, a 200,000-character header word, a long coordinate: every message
+  // quotes at most 57 characters and the length.
+  for (const std::string& text : {"OFF\n" + junk + " 6 0\n", "X" + junk + "\n8 6 0\n",
+                                  "OFF\n1 1 0\n" + junk + "x 0 0\n3 0 0 0\n", box_variant("OFF", "", "").replace(
+                                      box_variant("OFF", "", "").find("0.1 0 0"), 3, "0.1" + junk)}) {
+    const std::string m = message_of(text);
+    EXPECT_LT(m.size(), 240u) << m.substr(0, 300);
+    EXPECT_NE(m.find("...(2000"), std::string::npos) << m.substr(0, 300);
+  }
+}
