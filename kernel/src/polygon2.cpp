@@ -3,7 +3,12 @@
 
 #include "cstate/kernel/error.hpp"
 
+#include <CGAL/Constrained_Delaunay_triangulation_2.h>
+#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/Interval_nt.h>
+#include <CGAL/Polygon_2_algorithms.h>
+#include <CGAL/Triangulation_face_base_with_info_2.h>
+#include <CGAL/Triangulation_vertex_base_with_info_2.h>
 
 #include <algorithm>
 #include <cmath>
@@ -91,7 +96,9 @@ bool segments_intersect(const Point2& a, const Point2& b, const Point2& c, const
   return false;
 }
 
-bool is_simple(const std::vector<Point2>& loop) {
+namespace {
+
+bool is_simple_small(const std::vector<Point2>& loop) {
   const std::size_t n = loop.size();
   if (n < 3) return false;
   for (std::size_t i = 0; i < n; ++i)
@@ -124,7 +131,7 @@ bool is_simple(const std::vector<Point2>& loop) {
   return true;
 }
 
-std::vector<std::array<int, 3>> triangulate(const std::vector<Point2>& loop) {
+std::vector<std::array<int, 3>> triangulate_small(const std::vector<Point2>& loop) {
   const int n = static_cast<int>(loop.size());
   std::vector<std::array<int, 3>> out;
   if (n < 3) throw Precondition_error("triangulate: polygon with fewer than 3 vertices");
@@ -165,6 +172,99 @@ std::vector<std::array<int, 3>> triangulate(const std::vector<Point2>& loop) {
   if (orient2(P(a), P(cur), P(c)) <= 0) throw Precondition_error("triangulate: degenerate last triangle");
   out.push_back({a, cur, c});
   return out;
+}
+
+// Polygons of more than small_polygon vertices use CGAL's plane sweep (is_simple_2,
+// O(n log n)) and a constrained Delaunay triangulation of the loop (O(n log n)), with
+// Epeck: exact predicates on the exact coordinates behind an interval filter. Smaller ones
+// use the direct tests above (O(n²) and O(n³) with tiny constants). Both decide the same
+// property: distinct points, no two non-adjacent edges meet, adjacent edges only at their
+// shared vertex (collinear neighbours allowed, folding back not).
+constexpr std::size_t small_polygon = 32;
+
+using Ek = CGAL::Exact_predicates_exact_constructions_kernel;
+
+std::vector<Ek::Point_2> to_epeck(const std::vector<Point2>& loop) {
+  std::vector<Ek::Point_2> out;
+  out.reserve(loop.size());
+  for (const auto& p : loop) out.emplace_back(Ek::FT(p.u), Ek::FT(p.v));
+  return out;
+}
+
+bool is_simple_large(const std::vector<Point2>& loop) {
+  const auto pts = to_epeck(loop);
+  return CGAL::is_simple_2(pts.begin(), pts.end(), Ek());
+}
+
+struct Face_info {
+  int nesting = -1;
+};
+using Vb = CGAL::Triangulation_vertex_base_with_info_2<int, Ek>;
+using Fb0 = CGAL::Constrained_triangulation_face_base_2<Ek>;
+using Fb = CGAL::Triangulation_face_base_with_info_2<Face_info, Ek, Fb0>;
+using Tds = CGAL::Triangulation_data_structure_2<Vb, Fb>;
+using Cdt = CGAL::Constrained_Delaunay_triangulation_2<Ek, Tds, CGAL::No_constraint_intersection_tag>;
+
+// Nesting level of every face: 0 outside, +1 across each constrained edge (CGAL's
+// "triangulating a polygonal domain" example); the polygon's interior is level 1.
+void mark_nesting(Cdt& cdt) {
+  std::vector<Cdt::Edge> border;
+  auto flood = [&](Cdt::Face_handle start, int level) {
+    if (start->info().nesting != -1) return;
+    std::vector<Cdt::Face_handle> stack{start};
+    while (!stack.empty()) {
+      auto fh = stack.back();
+      stack.pop_back();
+      if (fh->info().nesting != -1) continue;
+      fh->info().nesting = level;
+      for (int i = 0; i < 3; ++i) {
+        auto n = fh->neighbor(i);
+        if (n->info().nesting != -1) continue;
+        if (cdt.is_constrained(Cdt::Edge(fh, i)))
+          border.emplace_back(fh, i);
+        else
+          stack.push_back(n);
+      }
+    }
+  };
+  flood(cdt.infinite_face(), 0);
+  while (!border.empty()) {
+    Cdt::Edge e = border.back();
+    border.pop_back();
+    auto n = e.first->neighbor(e.second);
+    if (n->info().nesting == -1) flood(n, e.first->info().nesting + 1);
+  }
+}
+
+std::vector<std::array<int, 3>> triangulate_large(const std::vector<Point2>& loop) {
+  const auto pts = to_epeck(loop);
+  const std::size_t n = pts.size();
+  std::vector<std::pair<Ek::Point_2, int>> with_info;
+  with_info.reserve(n);
+  for (std::size_t i = 0; i < n; ++i) with_info.emplace_back(pts[i], static_cast<int>(i));
+  Cdt cdt;
+  cdt.insert(with_info.begin(), with_info.end());
+  if (cdt.number_of_vertices() != n) throw Precondition_error("triangulate: repeated points");
+  std::vector<Cdt::Vertex_handle> handle(n);
+  for (auto v = cdt.finite_vertices_begin(); v != cdt.finite_vertices_end(); ++v) handle[static_cast<std::size_t>(v->info())] = v;
+  for (std::size_t i = 0; i < n; ++i) cdt.insert_constraint(handle[i], handle[(i + 1) % n]);
+  mark_nesting(cdt);
+  std::vector<std::array<int, 3>> out;
+  out.reserve(n - 2);
+  for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f)
+    if (f->info().nesting % 2 == 1) out.push_back({f->vertex(0)->info(), f->vertex(1)->info(), f->vertex(2)->info()});
+  if (out.size() != n - 2) throw Precondition_error("triangulate: the loop does not bound a simple polygon");
+  return out;
+}
+
+}  // namespace
+
+bool is_simple(const std::vector<Point2>& loop) {
+  return loop.size() <= small_polygon ? is_simple_small(loop) : is_simple_large(loop);
+}
+
+std::vector<std::array<int, 3>> triangulate(const std::vector<Point2>& loop) {
+  return loop.size() <= small_polygon ? triangulate_small(loop) : triangulate_large(loop);
 }
 
 Location locate(const std::vector<std::vector<Point2>>& loops, const Point2& p) {

@@ -18,9 +18,9 @@
 #include "cstate/kernel/internal/self_intersection.hpp"
 
 #include <algorithm>
-#include <map>
+#include <functional>
+#include <limits>
 #include <numeric>
-#include <set>
 #include <sstream>
 
 namespace cstate {
@@ -64,7 +64,7 @@ std::string to_string(const Element_ref& r) {
 
 Element_ref parse_element_ref(std::string_view t) {
   auto bad = [&]() {
-    return Input_error("'" + std::string(t) + "' is not an element id (expected v<i>, e<i> or f<i>, e.g. v0, e12, f3)");
+    return Input_error("'" + excerpt(t) + "' is not an element id (expected v<i>, e<i> or f<i>, e.g. v0, e12, f3)");
   };
   if (t.size() < 2 || t.size() > 10) throw bad();
   Element_ref r;
@@ -91,280 +91,369 @@ const char* to_string(Vertex_kind k) {
   return "?";
 }
 
-Polyhedron::Polyhedron(std::vector<Vec3> points, std::vector<std::vector<int>> faces, std::string name)
-    : name_(std::move(name)), points_(std::move(points)), input_faces_(std::move(faces)) {
-  auto fail = [&](const std::string& msg) { throw Input_error(name_ + ": " + msg); };
-  const std::size_t nv = points_.size(), nf = input_faces_.size();
+namespace {
 
-  // 1. Counts, indices, duplicates, unused vertices.
+// The failure report of one model: Input_error("<name>: <defect>").
+struct Reporter {
+  const std::string& name;
+  [[noreturn]] void operator()(const std::string& msg) const { throw Input_error(name + ": " + msg); }
+  [[noreturn]] void internal(const std::string& msg) const { throw Internal_error(name + ": " + msg); }
+};
+
+std::string str(std::size_t i) { return std::to_string(i); }
+std::string str(int i) { return std::to_string(i); }
+
+// Step 1: counts and indices (a face of >= 3 in-range indices, none twice; >= 4 faces).
+void validate_indices(std::size_t nv, const std::vector<std::vector<int>>& faces, const Reporter& fail) {
+  const std::size_t nf = faces.size();
   if (nv == 0) fail("the mesh has no vertices");
   if (nf == 0) fail("the mesh has no faces");
-  std::vector<char> used(nv, 0);
+  std::vector<std::pair<int, std::size_t>> sorted;  // (vertex, position in the face)
   for (std::size_t f = 0; f < nf; ++f) {
-    const auto& F = input_faces_[f];
-    if (F.size() < 3)
-      fail("face " + std::to_string(f) + " has only " + std::to_string(F.size()) +
-           " vertices (a face needs at least 3)");
-    std::set<int> seen;
-    for (int i : F) {
+    const auto& F = faces[f];
+    if (F.size() < 3) fail("face " + str(f) + " has only " + str(F.size()) + " vertices (a face needs at least 3)");
+    for (int i : F)
       if (i < 0 || sz(i) >= nv)
-        fail("face " + std::to_string(f) + " refers to vertex " + std::to_string(i) + ", but there are only " +
-             std::to_string(nv) + " vertices");
-      if (!seen.insert(i).second) fail("face " + std::to_string(f) + " uses vertex " + std::to_string(i) + " twice");
-      used[sz(i)] = 1;
-    }
+        fail("face " + str(f) + " refers to vertex " + str(i) + ", but there are only " + str(nv) + " vertices");
+    sorted.clear();
+    for (std::size_t k = 0; k < F.size(); ++k) sorted.emplace_back(F[k], k);
+    std::sort(sorted.begin(), sorted.end());
+    // The first position, in the order of the face, that repeats an earlier vertex.
+    std::size_t first_repeat = F.size();
+    for (std::size_t k = 1; k < sorted.size(); ++k)
+      if (sorted[k].first == sorted[k - 1].first) first_repeat = std::min(first_repeat, sorted[k].second);
+    if (first_repeat < F.size()) fail("face " + str(f) + " uses vertex " + str(F[first_repeat]) + " twice");
   }
-  if (nf < 4)
-    fail("the mesh has only " + std::to_string(nf) + (nf == 1 ? " face" : " faces") +
-         "; a closed polyhedron needs at least 4");
-  {
-    std::vector<int> order(nv);
-    std::iota(order.begin(), order.end(), 0);
-    std::sort(order.begin(), order.end(), [&](int a, int b) { return points_[sz(a)] < points_[sz(b)]; });
-    for (std::size_t k = 1; k < nv; ++k)
-      if (points_[sz(order[k])] == points_[sz(order[k - 1])]) {
-        int a = std::min(order[k], order[k - 1]), b = std::max(order[k], order[k - 1]);
-        fail("vertices " + std::to_string(a) + " and " + std::to_string(b) + " have the same coordinates (" +
-             to_string(points_[sz(a)]) + ")");
-      }
-  }
-  for (std::size_t i = 0; i < nv; ++i)
-    if (!used[i]) fail("vertex " + std::to_string(i) + " is not used by any face");
+  if (nf < 4) fail("the mesh has only " + str(nf) + (nf == 1 ? " face" : " faces") + "; a closed polyhedron needs at least 4");
+}
 
-  // 2. Closed, manifold, consistently oriented, connected.
-  std::map<std::pair<int, int>, std::vector<int>> directed;  // (a, b) -> faces traversing a->b
-  for (std::size_t f = 0; f < nf; ++f) {
-    const auto& F = input_faces_[f];
-    for (std::size_t k = 0; k < F.size(); ++k) directed[{F[k], F[(k + 1) % F.size()]}].push_back(static_cast<int>(f));
+// Step 2 (weld): no two vertices at one point, no vertex outside every face.
+void validate_vertices(const std::vector<Vec3>& points, const std::vector<std::vector<int>>& faces, const Reporter& fail) {
+  const std::size_t nv = points.size();
+  std::vector<int> order(nv);
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(), [&](int a, int b) { return points[sz(a)] < points[sz(b)]; });
+  for (std::size_t k = 1; k < nv; ++k)
+    if (points[sz(order[k])] == points[sz(order[k - 1])]) {
+      int a = std::min(order[k], order[k - 1]), b = std::max(order[k], order[k - 1]);
+      fail("vertices " + str(a) + " and " + str(b) + " have the same coordinates (" + excerpt(to_string(points[sz(a)])) + ")");
+    }
+  std::vector<char> used(nv, 0);
+  for (const auto& F : faces)
+    for (int i : F) used[sz(i)] = 1;
+  for (std::size_t i = 0; i < nv; ++i)
+    if (!used[i]) fail("vertex " + str(i) + " is not used by any face");
+}
+
+// The directed edges a -> b of the input faces, sorted, and the undirected mesh edges.
+struct Topology {
+  struct Half {
+    int a, b, face;
+    auto operator<=>(const Half&) const = default;
+  };
+  std::vector<Half> halves;                      // sorted by (a, b, face)
+  std::vector<std::pair<int, int>> mesh_edges;  // a < b, sorted
+  /// The one input face that traverses a -> b (exists for every edge after step 3).
+  int face_of(int a, int b) const {
+    auto it = std::lower_bound(halves.begin(), halves.end(), Half{a, b, -1});
+    return it->face;
   }
-  std::vector<std::pair<int, int>> mesh_edges;
-  for (const auto& [e, fs] : directed) {
-    auto [a, b] = e;
-    auto twin = directed.find({b, a});
-    const std::size_t n_ab = fs.size(), n_ba = twin == directed.end() ? 0 : twin->second.size();
-    const std::string en = std::to_string(std::min(a, b)) + "-" + std::to_string(std::max(a, b));
+};
+
+// Step 3a (edges): closed, edge-manifold, consistently oriented.
+Topology build_topology(const std::vector<std::vector<int>>& faces, const Reporter& fail) {
+  Topology t;
+  for (std::size_t f = 0; f < faces.size(); ++f) {
+    const auto& F = faces[f];
+    for (std::size_t k = 0; k < F.size(); ++k) t.halves.push_back({F[k], F[(k + 1) % F.size()], static_cast<int>(f)});
+  }
+  std::sort(t.halves.begin(), t.halves.end());
+  // For every undirected edge {a, b} (visited from its run a -> b, or b -> a when a -> b is
+  // missing): the faces traversing each way.
+  auto run = [&](int a, int b) {
+    auto lo = std::lower_bound(t.halves.begin(), t.halves.end(), Topology::Half{a, b, -1});
+    auto hi = lo;
+    while (hi != t.halves.end() && hi->a == a && hi->b == b) ++hi;
+    return std::make_pair(lo, hi);
+  };
+  for (std::size_t i = 0; i < t.halves.size();) {
+    const int a = t.halves[i].a, b = t.halves[i].b;
+    std::size_t j = i;
+    while (j < t.halves.size() && t.halves[j].a == a && t.halves[j].b == b) ++j;
+    const std::size_t n_ab = j - i;
+    auto [tlo, thi] = run(b, a);
+    const std::size_t n_ba = static_cast<std::size_t>(thi - tlo);
+    const std::string en = str(std::min(a, b)) + "-" + str(std::max(a, b));
     if (n_ab + n_ba > 2) {
-      std::vector<int> all = fs;
-      if (twin != directed.end()) all.insert(all.end(), twin->second.begin(), twin->second.end());
+      std::vector<int> all;
+      for (std::size_t k = i; k < j; ++k) all.push_back(t.halves[k].face);
+      for (auto it = tlo; it != thi; ++it) all.push_back(it->face);
       std::sort(all.begin(), all.end());
-      fail("non-manifold edge " + en + ": shared by " + std::to_string(n_ab + n_ba) + " faces (" + list_ints(all) + ")");
+      fail("non-manifold edge " + en + ": shared by " + str(n_ab + n_ba) + " faces (" + list_ints(all) + ")");
     }
     if (n_ab == 2)
-      fail("faces " + std::to_string(fs[0]) + " and " + std::to_string(fs[1]) +
-           " are inconsistently oriented: both traverse edge " + en + " from vertex " + std::to_string(a) +
-           " to vertex " + std::to_string(b));
+      fail("faces " + str(t.halves[i].face) + " and " + str(t.halves[i + 1].face) +
+           " are inconsistently oriented: both traverse edge " + en + " from vertex " + str(a) + " to vertex " + str(b));
     if (n_ba == 0)
-      fail("the mesh is not closed: edge " + en + " of face " + std::to_string(fs[0]) +
+      fail("the mesh is not closed: edge " + en + " of face " + str(t.halves[i].face) +
            " has no neighbouring face (a hole in the surface)");
-    if (a < b) mesh_edges.emplace_back(a, b);
+    if (a < b) t.mesh_edges.emplace_back(a, b);
+    i = j;
   }
-  std::sort(mesh_edges.begin(), mesh_edges.end());
-  auto face_of = [&](int a, int b) { return directed.at({a, b}).front(); };
-  {
-    // Vertex manifoldness: the corners around each vertex form one cycle.
-    std::vector<std::map<int, int>> next_around(nv);  // at v: incoming-from u -> outgoing-to w
-    for (std::size_t f = 0; f < nf; ++f) {
-      const auto& F = input_faces_[f];
-      const std::size_t n = F.size();
-      for (std::size_t k = 0; k < n; ++k) next_around[sz(F[k])][F[(k + n - 1) % n]] = F[(k + 1) % n];
-    }
-    for (std::size_t v = 0; v < nv; ++v) {
-      // corner (u -> v -> w); the next corner around v enters from w.
-      std::set<int> visited;
-      int fans = 0;
-      for (const auto& [u, w] : next_around[v]) {
-        if (visited.count(u)) continue;
-        ++fans;
-        int cur = u;
-        while (!visited.count(cur)) {
-          visited.insert(cur);
-          auto it = next_around[v].find(next_around[v].at(cur));
-          if (it == next_around[v].end()) break;
-          cur = it->first;
-        }
-      }
-      if (fans > 1)
-        fail("non-manifold vertex " + std::to_string(v) + ": its faces form " + std::to_string(fans) +
-             " separate fans (the surface pinches there)");
-    }
-  }
-  {
-    Union_find uf(nf);
-    for (const auto& [a, b] : mesh_edges) uf.unite(face_of(a, b), face_of(b, a));
-    std::set<int> roots;
-    for (std::size_t f = 0; f < nf; ++f) roots.insert(uf.find(static_cast<int>(f)));
-    if (roots.size() > 1)
-      fail("the mesh has " + std::to_string(roots.size()) +
-           " separate shells (connected components); a cstate model is one connected closed surface");
-  }
+  std::sort(t.mesh_edges.begin(), t.mesh_edges.end());
+  return t;
+}
 
-  // 3. Planar, nonzero area, simple; triangulate.
-  std::vector<Vec3> in_normal(nf);
-  for (std::size_t f = 0; f < nf; ++f) {
-    const auto& F = input_faces_[f];
+// Step 3b (vertices): the corners around each vertex form one cycle (one fan).
+void validate_vertex_fans(const std::vector<std::vector<int>>& faces, const Reporter& fail) {
+  struct Corner {
+    int v, from, to;  // the corner from -> v -> to of one face
+    auto operator<=>(const Corner&) const = default;
+  };
+  std::vector<Corner> corners;
+  for (const auto& F : faces) {
+    const std::size_t n = F.size();
+    for (std::size_t k = 0; k < n; ++k) corners.push_back({F[k], F[(k + n - 1) % n], F[(k + 1) % n]});
+  }
+  std::sort(corners.begin(), corners.end());
+  std::vector<char> visited(corners.size(), 0);
+  for (std::size_t lo = 0; lo < corners.size();) {
+    const int v = corners[lo].v;
+    std::size_t hi = lo;
+    while (hi < corners.size() && corners[hi].v == v) ++hi;
+    // Around v, the corner entering from u leaves to w; the next corner enters from w.
+    auto find = [&](int from) -> std::size_t {
+      auto it = std::lower_bound(corners.begin() + static_cast<std::ptrdiff_t>(lo),
+                                 corners.begin() + static_cast<std::ptrdiff_t>(hi), Corner{v, from, -1});
+      if (it == corners.begin() + static_cast<std::ptrdiff_t>(hi) || it->from != from) return corners.size();
+      return static_cast<std::size_t>(it - corners.begin());
+    };
+    int fans = 0;
+    for (std::size_t c = lo; c < hi; ++c) {
+      if (visited[c]) continue;
+      ++fans;
+      for (std::size_t cur = c; cur < corners.size() && !visited[cur]; cur = find(corners[cur].to)) visited[cur] = 1;
+    }
+    if (fans > 1)
+      fail("non-manifold vertex " + str(v) + ": its faces form " + str(fans) + " separate fans (the surface pinches there)");
+    lo = hi;
+  }
+}
+
+// Step 3c: one connected shell.
+void validate_one_shell(std::size_t nf, const Topology& topo, const Reporter& fail) {
+  Union_find uf(nf);
+  for (const auto& [a, b] : topo.mesh_edges) uf.unite(topo.face_of(a, b), topo.face_of(b, a));
+  std::size_t roots = 0;
+  for (std::size_t f = 0; f < nf; ++f) roots += uf.find(static_cast<int>(f)) == static_cast<int>(f);
+  if (roots > 1)
+    fail("the mesh has " + str(roots) + " separate shells (connected components); a cstate model is one connected closed surface");
+}
+
+// Step 4 (per-face geometry): nonzero area, planar, simple; the face's primitive normal and
+// its triangles (input point indices, CCW about the normal).
+struct Face_geometry {
+  std::vector<Vec3> normals;
+  std::vector<std::array<int, 3>> triangles;
+  std::vector<int> triangle_face;
+};
+
+Face_geometry face_geometry(const std::vector<Vec3>& points, const std::vector<std::vector<int>>& faces,
+                            const Reporter& fail) {
+  Face_geometry g;
+  g.normals.resize(faces.size());
+  std::vector<internal::Point2> loop;
+  for (std::size_t f = 0; f < faces.size(); ++f) {
+    const auto& F = faces[f];
     const std::size_t n = F.size();
     Vec3 N;
-    for (std::size_t k = 0; k < n; ++k) N += cross(points_[sz(F[k])], points_[sz(F[(k + 1) % n])]);
-    if (N.is_zero())
-      fail("face " + std::to_string(f) + " has zero area (its vertices are collinear or it folds onto itself)");
-    const Rational d = dot(N, points_[sz(F[0])]);
+    for (std::size_t k = 0; k < n; ++k) N += cross(points[sz(F[k])], points[sz(F[(k + 1) % n])]);
+    if (N.is_zero()) fail("face " + str(f) + " has zero area (its vertices are collinear or it folds onto itself)");
+    const Rational d = dot(N, points[sz(F[0])]);
     for (std::size_t k = 1; k < n; ++k)
-      if (dot(N, points_[sz(F[k])]) != d)
-        fail("face " + std::to_string(f) + " is not planar: vertex " + std::to_string(F[k]) +
-             " is off the plane of the face");
-    in_normal[f] = primitive_direction(N);
-    internal::Projection proj(in_normal[f]);
-    std::vector<internal::Point2> loop;
-    loop.reserve(n);
-    for (int i : F) loop.push_back(proj(points_[sz(i)]));
+      if (dot(N, points[sz(F[k])]) != d)
+        fail("face " + str(f) + " is not planar: vertex " + str(F[k]) + " is off the plane of the face");
+    g.normals[f] = primitive_direction(N);
+    internal::Projection proj(g.normals[f]);
+    loop.clear();
+    for (int i : F) loop.push_back(proj(points[sz(i)]));
     if (!internal::is_simple(loop))
-      fail("face " + std::to_string(f) + " is not a simple polygon (its boundary crosses or touches itself)");
+      fail("face " + str(f) + " is not a simple polygon (its boundary crosses or touches itself)");
     if (sgn(internal::signed_area2(loop)) <= 0)
-      fail("face " + std::to_string(f) + " has zero area (its vertices are collinear or it folds onto itself)");
+      fail("face " + str(f) + " has zero area (its vertices are collinear or it folds onto itself)");
     std::vector<std::array<int, 3>> local;
     try {
       local = internal::triangulate(loop);
-    } catch (const Precondition_error&) {
-      fail("face " + std::to_string(f) + " could not be triangulated (is it a simple polygon?)");
+    } catch (const Precondition_error& e) {
+      fail.internal("face " + str(f) + ", a simple polygon, could not be triangulated (" + e.what() + ")");
     }
     for (const auto& t : local) {
-      triangles_.push_back({F[sz(t[0])], F[sz(t[1])], F[sz(t[2])]});
-      triangle_face_.push_back(static_cast<int>(f));
+      g.triangles.push_back({F[sz(t[0])], F[sz(t[1])], F[sz(t[2])]});
+      g.triangle_face.push_back(static_cast<int>(f));
     }
   }
+  return g;
+}
 
-  // 4. Self-intersection.
-  if (auto hit = internal::find_self_intersection(points_, triangles_, triangle_face_, mesh_edges)) {
-    int fa = triangle_face_[sz(hit->first)], fb = triangle_face_[sz(hit->second)];
-    fail("faces " + std::to_string(std::min(fa, fb)) + " and " + std::to_string(std::max(fa, fb)) +
-         " intersect each other (self-intersection)");
+// Step 5: no two faces meet other than along their shared edges and vertices.
+void validate_no_self_intersection(const std::vector<Vec3>& points, const Face_geometry& g, const Topology& topo,
+                                   const Reporter& fail) {
+  if (auto hit = internal::find_self_intersection(points, g.triangles, g.triangle_face, topo.mesh_edges)) {
+    int fa = g.triangle_face[sz(hit->first)], fb = g.triangle_face[sz(hit->second)];
+    fail("faces " + str(std::min(fa, fb)) + " and " + str(std::max(fa, fb)) + " intersect each other (self-intersection)");
   }
+}
 
-  // 5. Outward orientation.
-  {
-    const Rational vol = volume();
-    if (sgn(vol) < 0)
-      fail("the faces are oriented inward (the signed volume " + to_string(vol) +
-           " is negative); reverse the vertex order of every face");
-    if (sgn(vol) == 0) fail("the mesh encloses zero volume");
-  }
+// Step 6: outward orientation (positive signed volume).
+void validate_outward(const Rational& vol, const Reporter& fail) {
+  if (sgn(vol) < 0)
+    fail("the faces are oriented inward (the signed volume " + excerpt(to_string(vol)) +
+         " is negative); reverse the vertex order of every face");
+  if (sgn(vol) == 0) fail("the mesh encloses zero volume");
+}
 
-  // Merge coplanar edge-adjacent faces with the same orientation.
+// Step 7 (merge): edge-adjacent input faces with the same normal form one maximal face;
+// faces are numbered by their smallest input face. Returns input face -> face.
+std::vector<int> merge_coplanar(const std::vector<Vec3>& normals, const Topology& topo) {
+  const std::size_t nf = normals.size();
   Union_find groups(nf);
-  for (const auto& [a, b] : mesh_edges) {
-    int f = face_of(a, b), g = face_of(b, a);
-    if (in_normal[sz(f)] == in_normal[sz(g)]) groups.unite(f, g);
+  for (const auto& [a, b] : topo.mesh_edges) {
+    int f = topo.face_of(a, b), g = topo.face_of(b, a);
+    if (normals[sz(f)] == normals[sz(g)]) groups.unite(f, g);
   }
-  std::map<int, int> root_to_face;  // union-find roots are the smallest member: ids by min input face
-  input_face_to_face_.assign(nf, -1);
+  // Union-find roots are the smallest member, so numbering roots in input order numbers
+  // the groups by their smallest input face.
+  std::vector<int> face_of_root(nf, -1), out(nf, -1);
+  int next = 0;
   for (std::size_t f = 0; f < nf; ++f) {
-    int r = groups.find(static_cast<int>(f));
-    auto [it, fresh] = root_to_face.emplace(r, static_cast<int>(root_to_face.size()));
-    input_face_to_face_[f] = it->second;
+    const int r = groups.find(static_cast<int>(f));
+    if (face_of_root[sz(r)] < 0) face_of_root[sz(r)] = next++;
+    out[f] = face_of_root[sz(r)];
   }
-  faces_.resize(root_to_face.size());
-  for (std::size_t f = 0; f < nf; ++f) faces_[sz(input_face_to_face_[f])].input_faces.push_back(static_cast<int>(f));
-  for (auto& F : faces_) {
-    F.normal = in_normal[sz(F.input_faces.front())];
-    F.offset = dot(F.normal, points_[sz(input_faces_[sz(F.input_faces.front())].front())]);
-  }
-  auto group_of_half = [&](int a, int b) { return input_face_to_face_[sz(face_of(a, b))]; };
+  return out;
+}
 
-  // Boundary segments (mesh edges between different merged faces) and vertex degrees.
+// Step 8 (corners and edges): boundary segments are mesh edges between two different merged
+// faces; a vertex on no segment lies inside a face, one on exactly two collinear segments
+// lies inside an edge; the others are the corners (vertex ids in input order). Edges are
+// the maximal chains of segments between corners, sorted by their vertex ids.
+struct Corners_and_edges {
+  std::vector<int> vid;  // input vertex -> vertex id, or -1
+  std::vector<Vertex> vertices;
+  std::vector<Edge> edges;
+};
+
+Corners_and_edges build_edges(const std::vector<Vec3>& points, const Topology& topo,
+                              const std::function<int(int, int)>& face_of_half, const Reporter& fail) {
+  const std::size_t nv = points.size();
+  Corners_and_edges out;
   std::vector<std::vector<int>> seg_at(nv);  // vertex -> other endpoints of boundary segments
-  for (const auto& [a, b] : mesh_edges)
-    if (group_of_half(a, b) != group_of_half(b, a)) {
+  for (const auto& [a, b] : topo.mesh_edges)
+    if (face_of_half(a, b) != face_of_half(b, a)) {
       seg_at[sz(a)].push_back(b);
       seg_at[sz(b)].push_back(a);
     }
-  std::vector<int> vid(nv, -1);  // input vertex -> vertex id (corners only)
+  out.vid.assign(nv, -1);
   std::vector<char> chain(nv, 0);
   for (std::size_t i = 0; i < nv; ++i) {
     const auto& s = seg_at[i];
-    if (s.empty()) continue;  // interior to a merged face
-    if (s.size() == 2 && parallel(points_[sz(s[0])] - points_[i], points_[sz(s[1])] - points_[i])) {
-      chain[i] = 1;  // in the middle of a straight edge
+    if (s.empty()) continue;
+    if (s.size() == 2 && parallel(points[sz(s[0])] - points[i], points[sz(s[1])] - points[i])) {
+      chain[i] = 1;
       continue;
     }
-    vid[i] = static_cast<int>(vertices_.size());
+    out.vid[i] = static_cast<int>(out.vertices.size());
     Vertex V;
-    V.point = points_[i];
+    V.point = points[i];
     V.input_index = static_cast<int>(i);
-    vertices_.push_back(std::move(V));
+    out.vertices.push_back(std::move(V));
   }
-
-  // Edges: maximal chains of boundary segments between corners.
-  std::set<std::pair<int, int>> used_seg;
-  std::vector<Edge> edges;
+  // Walk each chain from a corner; a segment is used once (marked at both ends).
+  std::vector<std::vector<char>> used(nv);
+  for (std::size_t i = 0; i < nv; ++i) used[i].assign(seg_at[i].size(), 0);
+  auto mark = [&](int a, int b) {
+    const auto& s = seg_at[sz(a)];
+    for (std::size_t k = 0; k < s.size(); ++k)
+      if (s[k] == b) used[sz(a)][k] = 1;
+  };
   for (std::size_t c = 0; c < nv; ++c) {
-    if (vid[c] < 0) continue;
-    for (int first : seg_at[c]) {
-      if (used_seg.count({static_cast<int>(c), first})) continue;
+    if (out.vid[c] < 0) continue;
+    for (std::size_t k0 = 0; k0 < seg_at[c].size(); ++k0) {
+      if (used[c][k0]) continue;
       std::vector<int> path{static_cast<int>(c)};
-      int prev = static_cast<int>(c), cur = first;
-      used_seg.insert({prev, cur});
-      used_seg.insert({cur, prev});
+      int prev = static_cast<int>(c), cur = seg_at[c][k0];
+      mark(prev, cur);
+      mark(cur, prev);
       path.push_back(cur);
       while (chain[sz(cur)]) {
         const auto& s = seg_at[sz(cur)];
         int nxt = s[0] == prev ? s[1] : s[0];
         prev = cur;
         cur = nxt;
-        used_seg.insert({prev, cur});
-        used_seg.insert({cur, prev});
+        mark(prev, cur);
+        mark(cur, prev);
         path.push_back(cur);
       }
-      if (vid[sz(path.front())] > vid[sz(path.back())]) std::reverse(path.begin(), path.end());
+      if (out.vid[sz(path.front())] > out.vid[sz(path.back())]) std::reverse(path.begin(), path.end());
       Edge E;
-      E.vertices = {vid[sz(path.front())], vid[sz(path.back())]};
-      E.face_left = group_of_half(path[0], path[1]);
-      E.face_right = group_of_half(path[1], path[0]);
-      E.input_chain = path;
-      edges.push_back(std::move(E));
+      E.vertices = {out.vid[sz(path.front())], out.vid[sz(path.back())]};
+      E.face_left = face_of_half(path[0], path[1]);
+      E.face_right = face_of_half(path[1], path[0]);
+      E.input_chain = std::move(path);
+      out.edges.push_back(std::move(E));
     }
   }
   for (std::size_t i = 0; i < nv; ++i)
-    for (int j : seg_at[i])
-      if (!used_seg.count({static_cast<int>(i), j}))
-        fail("internal error: edge chain through vertex " + std::to_string(i) + " has no corner");
-  std::sort(edges.begin(), edges.end(), [](const Edge& a, const Edge& b) { return a.vertices < b.vertices; });
-  edges_ = std::move(edges);
-  std::map<std::pair<int, int>, int> edge_id;
-  for (std::size_t e = 0; e < edges_.size(); ++e) {
-    auto key = std::make_pair(edges_[e].vertices[0], edges_[e].vertices[1]);
-    if (!edge_id.emplace(key, static_cast<int>(e)).second)
-      fail("internal error: two edges join vertices v" + std::to_string(key.first) + " and v" + std::to_string(key.second));
-  }
+    for (std::size_t k = 0; k < seg_at[i].size(); ++k)
+      if (!used[i][k]) fail.internal("edge chain through vertex " + str(i) + " has no corner");
+  std::sort(out.edges.begin(), out.edges.end(), [](const Edge& a, const Edge& b) { return a.vertices < b.vertices; });
+  for (std::size_t e = 1; e < out.edges.size(); ++e)
+    if (out.edges[e].vertices == out.edges[e - 1].vertices)
+      fail.internal("two edges join vertices v" + str(out.edges[e].vertices[0]) + " and v" + str(out.edges[e].vertices[1]));
+  return out;
+}
 
-  // Face loops from the boundary half-edges of each merged face.
-  for (std::size_t fid = 0; fid < faces_.size(); ++fid) {
-    Face& F = faces_[fid];
-    std::map<int, int> succ;  // boundary half-edge a -> b of this face
+// Step 9 (loops): the boundary half-edges of each merged face form its loops: one outer loop
+// (positive area about the normal), holes; each rotated to start at its smallest corner id,
+// the outer first, the holes by their first id.
+void build_face_loops(std::vector<Face>& faces, const std::vector<Vec3>& points,
+                      const std::vector<std::vector<int>>& input_faces, const std::vector<int>& vid,
+                      const std::vector<Edge>& edges, const std::function<int(int, int)>& face_of_half,
+                      const Reporter& fail) {
+  for (std::size_t fid = 0; fid < faces.size(); ++fid) {
+    Face& F = faces[fid];
+    std::vector<std::pair<int, int>> succ;  // boundary half-edges a -> b of this face, sorted by a
     for (int f : F.input_faces) {
-      const auto& P = input_faces_[sz(f)];
+      const auto& P = input_faces[sz(f)];
       for (std::size_t k = 0; k < P.size(); ++k) {
         int a = P[k], b = P[(k + 1) % P.size()];
-        if (group_of_half(b, a) == static_cast<int>(fid)) continue;  // interior edge of the merged face
-        if (!succ.emplace(a, b).second)
-          fail("the coplanar faces " + list_ints(F.input_faces) + " form a face whose boundary touches itself at vertex " +
-               std::to_string(a) + " (not supported)");
+        if (face_of_half(b, a) != static_cast<int>(fid)) succ.emplace_back(a, b);  // else interior to the face
       }
     }
+    std::sort(succ.begin(), succ.end());
+    for (std::size_t k = 1; k < succ.size(); ++k)
+      if (succ[k].first == succ[k - 1].first)
+        fail("the coplanar faces " + list_ints(F.input_faces) + " form a face whose boundary touches itself at vertex " +
+             str(succ[k].first) + " (not supported)");
+    auto next_of = [&](int a) -> std::size_t {
+      auto it = std::lower_bound(succ.begin(), succ.end(), std::make_pair(a, std::numeric_limits<int>::min()));
+      if (it == succ.end() || it->first != a) fail.internal("open boundary loop at vertex " + str(a));
+      return static_cast<std::size_t>(it - succ.begin());
+    };
     internal::Projection proj(F.normal);
     std::vector<std::vector<int>> loops;
     std::vector<Rational> areas;
-    std::set<int> done;
-    for (const auto& [start, unused_next] : succ) {
-      if (done.count(start)) continue;
+    std::vector<char> done(succ.size(), 0);
+    for (std::size_t s = 0; s < succ.size(); ++s) {
+      if (done[s]) continue;
       std::vector<int> loop;
-      int cur = start;
-      while (!done.count(cur)) {
-        done.insert(cur);
-        loop.push_back(cur);
-        cur = succ.at(cur);
+      for (std::size_t cur = s; !done[cur]; cur = next_of(succ[cur].second)) {
+        done[cur] = 1;
+        loop.push_back(succ[cur].first);
       }
       std::vector<internal::Point2> pl;
-      for (int i : loop) pl.push_back(proj(points_[sz(i)]));
+      pl.reserve(loop.size());
+      for (int i : loop) pl.push_back(proj(points[sz(i)]));
       areas.push_back(internal::signed_area2(pl));
       loops.push_back(std::move(loop));
     }
@@ -375,32 +464,32 @@ Polyhedron::Polyhedron(std::vector<Vec3> points, std::vector<std::vector<int>> f
           fail("the coplanar faces " + list_ints(F.input_faces) + " form a face with more than one outer boundary");
         outer = static_cast<int>(k);
       }
-    if (outer < 0) fail("internal error: merged face has no outer boundary");
-    // Rotate each loop to start at its smallest corner id; outer first, holes by first id.
+    if (outer < 0) fail.internal("merged face f" + str(fid) + " has no outer boundary");
     std::vector<std::pair<std::vector<int>, std::vector<int>>> ordered;  // (corner loop, input loop)
-    for (std::size_t k = 0; k < loops.size(); ++k) {
-      auto& L = loops[k];
+    for (auto& L : loops) {
       std::size_t best = L.size();
       for (std::size_t i = 0; i < L.size(); ++i)
         if (vid[sz(L[i])] >= 0 && (best == L.size() || vid[sz(L[i])] < vid[sz(L[best])])) best = i;
-      if (best == L.size()) fail("internal error: face loop without corners");
+      if (best == L.size()) fail.internal("a loop of face f" + str(fid) + " has no corners");
       std::rotate(L.begin(), L.begin() + static_cast<std::ptrdiff_t>(best), L.end());
       std::vector<int> corners;
       for (int i : L)
         if (vid[sz(i)] >= 0) corners.push_back(vid[sz(i)]);
       ordered.emplace_back(std::move(corners), L);
     }
-    std::pair<std::vector<int>, std::vector<int>> outer_loop = ordered[sz(outer)];
+    auto outer_loop = std::move(ordered[sz(outer)]);
     ordered.erase(ordered.begin() + outer);
     std::sort(ordered.begin(), ordered.end());
     ordered.insert(ordered.begin(), std::move(outer_loop));
     for (auto& [corners, input] : ordered) {
       for (std::size_t i = 0; i < corners.size(); ++i) {
-        int a = corners[i], b = corners[(i + 1) % corners.size()];
-        auto it = edge_id.find({std::min(a, b), std::max(a, b)});
-        if (it == edge_id.end()) fail("internal error: face loop step without an edge");
-        F.edges.push_back(it->second);
-        F.vertices.push_back(a);
+        const std::array<int, 2> key{std::min(corners[i], corners[(i + 1) % corners.size()]),
+                                     std::max(corners[i], corners[(i + 1) % corners.size()])};
+        auto it = std::lower_bound(edges.begin(), edges.end(), key,
+                                   [](const Edge& e, const std::array<int, 2>& k) { return e.vertices < k; });
+        if (it == edges.end() || it->vertices != key) fail.internal("a loop step of face f" + str(fid) + " has no edge");
+        F.edges.push_back(static_cast<int>(it - edges.begin()));
+        F.vertices.push_back(corners[i]);
       }
       F.loops.push_back(std::move(corners));
       F.input_loops.push_back(std::move(input));
@@ -408,28 +497,62 @@ Polyhedron::Polyhedron(std::vector<Vec3> points, std::vector<std::vector<int>> f
     std::sort(F.edges.begin(), F.edges.end());
     std::sort(F.vertices.begin(), F.vertices.end());
   }
+}
 
-  // Edge convexity, vertex incidences and kinds.
-  for (std::size_t e = 0; e < edges_.size(); ++e) {
-    Edge& E = edges_[e];
-    const Vec3 d = edge_direction(static_cast<int>(e));
-    const Rational s = dot(cross(faces_[sz(E.face_left)].normal, faces_[sz(E.face_right)].normal), d);
-    if (sgn(s) == 0) fail("internal error: edge e" + std::to_string(e) + " between coplanar faces");
+// Step 10 (classify): edge convexity from the two face normals, vertex incidences and kinds.
+void classify(std::vector<Vertex>& vertices, std::vector<Edge>& edges, const std::vector<Face>& faces,
+              const Reporter& fail) {
+  for (std::size_t e = 0; e < edges.size(); ++e) {
+    Edge& E = edges[e];
+    const Vec3 d = vertices[sz(E.vertices[1])].point - vertices[sz(E.vertices[0])].point;
+    const Rational s = dot(cross(faces[sz(E.face_left)].normal, faces[sz(E.face_right)].normal), d);
+    if (sgn(s) == 0) fail.internal("edge e" + str(e) + " lies between coplanar faces");
     E.convex = sgn(s) > 0;
     for (int v : E.vertices) {
-      vertices_[sz(v)].edges.push_back(static_cast<int>(e));
-      vertices_[sz(v)].faces.push_back(E.face_left);
-      vertices_[sz(v)].faces.push_back(E.face_right);
+      vertices[sz(v)].edges.push_back(static_cast<int>(e));
+      vertices[sz(v)].faces.push_back(E.face_left);
+      vertices[sz(v)].faces.push_back(E.face_right);
     }
   }
-  for (auto& V : vertices_) {
+  for (auto& V : vertices) {
     std::sort(V.edges.begin(), V.edges.end());
     std::sort(V.faces.begin(), V.faces.end());
     V.faces.erase(std::unique(V.faces.begin(), V.faces.end()), V.faces.end());
     bool any_convex = false, any_concave = false;
-    for (int e : V.edges) (edges_[sz(e)].convex ? any_convex : any_concave) = true;
+    for (int e : V.edges) (edges[sz(e)].convex ? any_convex : any_concave) = true;
     V.kind = any_convex && any_concave ? Vertex_kind::saddle : (any_convex ? Vertex_kind::convex : Vertex_kind::concave);
   }
+}
+
+}  // namespace
+
+Polyhedron::Polyhedron(std::vector<Vec3> points, std::vector<std::vector<int>> faces, std::string name)
+    : name_(std::move(name)), points_(std::move(points)), input_faces_(std::move(faces)) {
+  const Reporter fail{name_};
+  validate_indices(points_.size(), input_faces_, fail);
+  validate_vertices(points_, input_faces_, fail);
+  const Topology topo = build_topology(input_faces_, fail);
+  validate_vertex_fans(input_faces_, fail);
+  validate_one_shell(input_faces_.size(), topo, fail);
+  Face_geometry geometry = face_geometry(points_, input_faces_, fail);
+  validate_no_self_intersection(points_, geometry, topo, fail);
+  triangles_ = std::move(geometry.triangles);
+  triangle_face_ = std::move(geometry.triangle_face);
+  validate_outward(volume(), fail);
+
+  input_face_to_face_ = merge_coplanar(geometry.normals, topo);
+  const auto face_of_half = [&](int a, int b) { return input_face_to_face_[sz(topo.face_of(a, b))]; };
+  faces_.resize(input_face_to_face_.empty() ? 0 : sz(*std::max_element(input_face_to_face_.begin(), input_face_to_face_.end()) + 1));
+  for (std::size_t f = 0; f < input_faces_.size(); ++f) faces_[sz(input_face_to_face_[f])].input_faces.push_back(static_cast<int>(f));
+  for (auto& F : faces_) {
+    F.normal = geometry.normals[sz(F.input_faces.front())];
+    F.offset = dot(F.normal, points_[sz(input_faces_[sz(F.input_faces.front())].front())]);
+  }
+  Corners_and_edges ce = build_edges(points_, topo, face_of_half, fail);
+  vertices_ = std::move(ce.vertices);
+  edges_ = std::move(ce.edges);
+  build_face_loops(faces_, points_, input_faces_, ce.vid, edges_, face_of_half, fail);
+  classify(vertices_, edges_, faces_, fail);
 }
 
 bool Polyhedron::has(const Element_ref& r) const {

@@ -1,7 +1,7 @@
 // Exact self-intersection test of a triangle surface.
 //
-// Pairs of triangles of different input faces whose (outward-rounded) boxes overlap are
-// tested exactly:
+// Pairs of triangles of different input faces whose (outward-rounded) boxes overlap (CGAL
+// box_intersection_d, all three axes) are tested exactly (Epeck predicates):
 //  * no shared vertex: CGAL::do_intersect(Triangle_3, Triangle_3);
 //  * one shared vertex v, T1 = (v,a,b), T2 = (v,c,d): they meet beyond v iff segment ab
 //    meets T2 or segment cd meets T1 (the intersection is a convex set containing v; its
@@ -11,25 +11,24 @@
 //    the same side of uv; a shared triangulation diagonal is always an intersection.
 #include "cstate/kernel/internal/self_intersection.hpp"
 
-#include <CGAL/Simple_cartesian.h>
-#include <CGAL/gmpxx.h>
+#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
+#include <CGAL/box_intersection_d.h>
 #include <CGAL/intersections.h>
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <numeric>
 
 namespace cstate::internal {
 namespace {
 
-using K = CGAL::Simple_cartesian<mpq_class>;
+// Epeck: exact predicates on the exact input coordinates, answered by an interval filter
+// when it is certain (the usual case for triangles that merely have overlapping boxes).
+using K = CGAL::Exact_predicates_exact_constructions_kernel;
 using P3 = K::Point_3;
+using Box = CGAL::Box_intersection_d::Box_with_info_d<double, 3, int>;
 
-struct Box {
-  double lo[3], hi[3];
-};
-
+// get_d() truncates toward zero (and overflows to ±inf), so one ulp outward encloses r.
 double down(const Rational& r) { return std::nextafter(r.get_d(), -std::numeric_limits<double>::infinity()); }
 double up(const Rational& r) { return std::nextafter(r.get_d(), std::numeric_limits<double>::infinity()); }
 
@@ -39,34 +38,34 @@ std::optional<std::pair<int, int>> find_self_intersection(const std::vector<Vec3
                                                           const std::vector<std::array<int, 3>>& tris,
                                                           const std::vector<int>& tri_face,
                                                           const std::vector<std::pair<int, int>>& mesh_edges) {
+  auto at = [](auto& v, int i) -> decltype(auto) { return v[static_cast<std::size_t>(i)]; };
   std::vector<P3> P;
   P.reserve(points.size());
-  for (const auto& p : points) P.emplace_back(p.x, p.y, p.z);
-  std::vector<Box> boxes(tris.size());
+  for (const auto& p : points) P.emplace_back(K::FT(p.x), K::FT(p.y), K::FT(p.z));
+  std::vector<Box> boxes;
+  boxes.reserve(tris.size());
   for (std::size_t t = 0; t < tris.size(); ++t) {
-    Box& b = boxes[t];
+    double lo[3], hi[3];
     for (int k = 0; k < 3; ++k) {
-      b.lo[k] = std::numeric_limits<double>::infinity();
-      b.hi[k] = -std::numeric_limits<double>::infinity();
+      lo[k] = std::numeric_limits<double>::infinity();
+      hi[k] = -std::numeric_limits<double>::infinity();
     }
     for (int idx : tris[t])
       for (int k = 0; k < 3; ++k) {
-        b.lo[k] = std::min(b.lo[k], down(points[static_cast<std::size_t>(idx)][k]));
-        b.hi[k] = std::max(b.hi[k], up(points[static_cast<std::size_t>(idx)][k]));
+        lo[k] = std::min(lo[k], down(at(points, idx)[k]));
+        hi[k] = std::max(hi[k], up(at(points, idx)[k]));
       }
+    boxes.emplace_back(lo, hi, static_cast<int>(t));
   }
-  std::vector<int> order(tris.size());
-  std::iota(order.begin(), order.end(), 0);
-  std::sort(order.begin(), order.end(), [&](int a, int b) { return boxes[static_cast<std::size_t>(a)].lo[0] < boxes[static_cast<std::size_t>(b)].lo[0]; });
 
   auto tri = [&](int t) {
-    const auto& v = tris[static_cast<std::size_t>(t)];
-    return K::Triangle_3(P[static_cast<std::size_t>(v[0])], P[static_cast<std::size_t>(v[1])], P[static_cast<std::size_t>(v[2])]);
+    const auto& v = at(tris, t);
+    return K::Triangle_3(at(P, v[0]), at(P, v[1]), at(P, v[2]));
   };
 
   auto intersect = [&](int s, int t) -> bool {
-    const auto& A = tris[static_cast<std::size_t>(s)];
-    const auto& B = tris[static_cast<std::size_t>(t)];
+    const auto& A = at(tris, s);
+    const auto& B = at(tris, t);
     int shared = 0;
     int ia[3], ib[3];  // positions of shared vertices
     for (int i = 0; i < 3; ++i)
@@ -77,8 +76,8 @@ std::optional<std::pair<int, int>> find_self_intersection(const std::vector<Vec3
           ++shared;
         }
     if (shared == 0) return CGAL::do_intersect(tri(s), tri(t));
-    auto pa = [&](int i) -> const P3& { return P[static_cast<std::size_t>(A[static_cast<std::size_t>(i)])]; };
-    auto pb = [&](int j) -> const P3& { return P[static_cast<std::size_t>(B[static_cast<std::size_t>(j)])]; };
+    auto pa = [&](int i) -> const P3& { return at(P, A[static_cast<std::size_t>(i)]); };
+    auto pb = [&](int j) -> const P3& { return at(P, B[static_cast<std::size_t>(j)]); };
     if (shared == 1) {
       K::Segment_3 opp_a(pa((ia[0] + 1) % 3), pa((ia[0] + 2) % 3));
       K::Segment_3 opp_b(pb((ib[0] + 1) % 3), pb((ib[0] + 2) % 3));
@@ -94,25 +93,31 @@ std::optional<std::pair<int, int>> find_self_intersection(const std::vector<Vec3
       const P3& a = pa(3 - ia[0] - ia[1]);
       const P3& b = pb(3 - ib[0] - ib[1]);
       if (CGAL::orientation(u, v, a, b) != CGAL::COPLANAR) return false;
-      K::Vector_3 e = v - u;
-      return CGAL::cross_product(e, a - u) * CGAL::cross_product(e, b - u) > 0;
+      // Coplanar: they overlap iff the apexes lie on the same side of uv.
+      return CGAL::coplanar_orientation(u, v, a, b) == CGAL::POSITIVE;
     }
     return true;  // the same triangle twice
   };
 
-  for (std::size_t i = 0; i < order.size(); ++i) {
-    const int s = order[i];
-    const Box& bs = boxes[static_cast<std::size_t>(s)];
-    for (std::size_t j = i + 1; j < order.size(); ++j) {
-      const int t = order[j];
-      const Box& bt = boxes[static_cast<std::size_t>(t)];
-      if (bt.lo[0] > bs.hi[0]) break;
-      if (bt.lo[1] > bs.hi[1] || bs.lo[1] > bt.hi[1] || bt.lo[2] > bs.hi[2] || bs.lo[2] > bt.hi[2]) continue;
-      if (tri_face[static_cast<std::size_t>(s)] == tri_face[static_cast<std::size_t>(t)]) continue;
-      if (intersect(s, t)) return std::make_pair(std::min(s, t), std::max(s, t));
+  // Every pair of overlapping closed boxes (CGAL's box_intersection_d: a segment-tree sweep
+  // in all three dimensions, O(n log³ n + k) for k reported pairs); the answer is the
+  // intersecting pair of the smallest (lower face, higher face), so it does not depend on
+  // the order in which the pairs are reported.
+  std::optional<std::pair<int, int>> best;
+  std::pair<int, int> best_faces{std::numeric_limits<int>::max(), std::numeric_limits<int>::max()};
+  auto report = [&](const Box& bs, const Box& bt) {
+    const int s = bs.info(), t = bt.info();
+    const int fs = at(tri_face, s), ft = at(tri_face, t);
+    if (fs == ft) return;
+    const std::pair<int, int> faces(std::min(fs, ft), std::max(fs, ft));
+    if (faces >= best_faces) return;
+    if (intersect(s, t)) {
+      best_faces = faces;
+      best = std::make_pair(std::min(s, t), std::max(s, t));
     }
-  }
-  return std::nullopt;
+  };
+  CGAL::box_self_intersection_d(boxes.begin(), boxes.end(), report);
+  return best;
 }
 
 }  // namespace cstate::internal

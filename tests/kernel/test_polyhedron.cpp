@@ -192,3 +192,122 @@ TEST(Polyhedron, RejectsZeroThicknessFold) {
   std::vector<std::vector<int>> f = {{0, 1, 2}, {0, 2, 1}, {1, 3, 2}, {1, 2, 3}};
   EXPECT_THROW(Polyhedron(pts, f, "fold"), Input_error);
 }
+
+// ---- Many-sided and long, thin models (faces of more than 32 vertices take the plane
+// sweep / constrained Delaunay path of internal/polygon2; the self-intersection sweep runs
+// in all three axes) ----
+
+namespace {
+
+// The convex polygon P_i = (i, i²), i = 0..k, closed by the chord back to P_0 (CCW: the
+// parabola is below the chord y = k x). Twice its area by the shoelace formula:
+// Σ_{i<k} (i (i+1)² − (i+1) i²) + (k·0 − 0·k²) = Σ_{i<k} i (i+1) = (k−1) k (k+1) / 3.
+std::vector<std::pair<Rational, Rational>> parabola(int k) {
+  std::vector<std::pair<Rational, Rational>> p;
+  for (int i = 0; i <= k; ++i) p.emplace_back(i, i * i);
+  return p;
+}
+
+std::string message(const T::Mesh& m) {
+  try {
+    T::make(m, "m");
+  } catch (const Input_error& e) {
+    return e.what();
+  }
+  return "accepted";
+}
+
+}  // namespace
+
+TEST(Polyhedron, ManySidedPrism) {
+  for (int k : {20, 31, 32, 100, 1000}) {  // caps of k + 1 vertices: both sides of the 32 threshold
+    Polyhedron p = T::make(T::extrude(parabola(k), 0, 1));
+    const std::size_t n = static_cast<std::size_t>(k) + 1;  // polygon vertices
+    // Volume = area × height 1 = (k−1) k (k+1) / 6.
+    EXPECT_EQ(p.volume(), Rational((k - 1) * k * (k + 1)) / 6) << k;
+    EXPECT_EQ(p.faces().size(), n + 2) << k;
+    EXPECT_EQ(p.edges().size(), 3 * n) << k;
+    EXPECT_EQ(p.vertices().size(), 2 * n) << k;
+    EXPECT_TRUE(p.is_convex()) << k;
+    // Each cap is triangulated into n − 2 triangles, each wall into 2.
+    EXPECT_EQ(p.triangles().size(), 2 * (n - 2) + 2 * n) << k;
+    EXPECT_EQ(p.face(1).loops.size(), 1u);
+    EXPECT_EQ(p.face(1).loops[0].size(), n);
+  }
+}
+
+TEST(Polyhedron, ManySidedFacesRejectedAsBefore) {
+  for (int k : {20, 100}) {  // the same defects, small-polygon path and plane-sweep path
+    // Two neighbours swapped: P4 P6 P5 P7: segment P4P6 (slope 10) passes above P5 = (5, 25)
+    // (it is at 26 there) and below P7's segment at x = 6 (36 < 37): the cap crosses itself.
+    auto crossing = parabola(k);
+    std::swap(crossing[5], crossing[6]);
+    EXPECT_NE(message(T::extrude(crossing, 0, 1)).find("m: face 0 is not a simple polygon"), std::string::npos) << k;
+    // Folding back: after P_k comes the midpoint of P_{k−1} P_k, on the edge just walked.
+    auto fold = parabola(k);
+    fold.emplace_back((fold[static_cast<std::size_t>(k) - 1].first + fold.back().first) / 2,
+                      (fold[static_cast<std::size_t>(k) - 1].second + fold.back().second) / 2);
+    const std::string m = message(T::extrude(fold, 0, 1));
+    EXPECT_TRUE(m.find("is not a simple polygon") != std::string::npos || m.find("zero area") != std::string::npos) << m;
+    // A vertex of the cap touching a non-adjacent edge: the extra vertex X = (k/2, k²/2)
+    // inserted between P_2 and P_3 lies on the chord y = k x (the edge P_k -> P_0).
+    auto touch = parabola(k);
+    touch.insert(touch.begin() + 3, {Rational(k) / 2, Rational(k * k) / 2});
+    EXPECT_NE(message(T::extrude(touch, 0, 1)).find("m: face 0 is not a simple polygon"), std::string::npos) << k;
+  }
+  // Collinear neighbours are allowed on both paths: the midpoint of the chord is inserted
+  // (not a corner: it lies in the middle of a straight edge), the wall over the chord is
+  // given as two quads that merge. Volume and counts as without it.
+  for (int k : {20, 100}) {
+    auto with_mid = parabola(k);
+    with_mid.emplace_back(Rational(k) / 2, Rational(k * k) / 2);
+    Polyhedron p = T::make(T::extrude(with_mid, 0, 1));
+    const std::size_t n = static_cast<std::size_t>(k) + 1;
+    EXPECT_EQ(p.volume(), Rational((k - 1) * k * (k + 1)) / 6) << k;
+    EXPECT_EQ(p.faces().size(), n + 2) << k;
+    EXPECT_EQ(p.vertices().size(), 2 * n) << k;
+    EXPECT_EQ(p.edges().size(), 3 * n) << k;
+  }
+}
+
+TEST(Polyhedron, LongThinRod) {
+  // A square tube along y: ring j (j = 0..L) has corners (0, j, z), (1/10, j, z),
+  // (1/10, j, z + 1/10), (0, j, z + 1/10) with z = (j mod 2)/20: the bottom and top quads
+  // tilt alternately (never coplanar with a neighbour), the two walls x = 0 and x = 1/10
+  // merge into one (2L+2)-gon each. Every box overlaps every other along x.
+  const int L = 400;
+  T::Mesh m;
+  for (int j = 0; j <= L; ++j) {
+    const Rational z = Rational(j % 2) / 20, y = j;
+    const Rational w = Rational(1) / 10;
+    m.points.emplace_back(0, y, z);
+    m.points.emplace_back(w, y, z);
+    m.points.emplace_back(w, y, z + w);
+    m.points.emplace_back(0, y, z + w);
+  }
+  for (int j = 0; j < L; ++j)
+    for (int k = 0; k < 4; ++k) m.faces.push_back({4 * j + k, 4 * (j + 1) + k, 4 * (j + 1) + (k + 1) % 4, 4 * j + (k + 1) % 4});
+  m.faces.push_back({0, 1, 2, 3});
+  m.faces.push_back({4 * L + 3, 4 * L + 2, 4 * L + 1, 4 * L});
+  Polyhedron p = T::make(m);
+  // Volume: the cross-section (1/10)² = 1/100 swept along y (the z offset of each ring
+  // shears the tube but keeps the area of every y-section): L/100.
+  EXPECT_EQ(p.volume(), Rational(L) / 100);
+  // Faces: 2L tilted bottom/top quads + 2 merged walls + 2 caps; every input vertex is a corner.
+  EXPECT_EQ(p.faces().size(), static_cast<std::size_t>(2 * L + 4));
+  EXPECT_EQ(p.vertices().size(), static_cast<std::size_t>(4 * (L + 1)));
+  // The wall x = 0 is the face of the input quad k = 3 of ring 0 (input face 3).
+  const auto& wall = p.face(p.input_face_to_face()[3]);
+  EXPECT_EQ(wall.normal, Vec3(-1, 0, 0));
+  EXPECT_EQ(wall.input_faces.size(), static_cast<std::size_t>(L));
+  EXPECT_EQ(wall.loops[0].size(), static_cast<std::size_t>(2 * L + 2));
+  // Saddle vertices along the walls' zig-zag: at a ring 0 < j < L the bottom edge bends.
+  std::size_t saddles = 0;
+  for (const auto& v : p.vertices()) saddles += v.kind == Vertex_kind::saddle;
+  EXPECT_GT(saddles, 0u);
+  // Pushing ring L/2 through the neighbouring ring's wall makes it self-intersect: move
+  // ring 200 to y = 201.5, past ring 201 (the tube folds back onto itself).
+  for (int k = 0; k < 4; ++k) m.points[static_cast<std::size_t>(4 * (L / 2) + k)].y = Rational(403, 2);
+  const std::string msg = message(m);
+  EXPECT_NE(msg.find("intersect each other (self-intersection)"), std::string::npos) << msg;
+}
