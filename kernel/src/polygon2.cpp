@@ -264,7 +264,14 @@ bool is_simple(const std::vector<Point2>& loop) {
 }
 
 std::vector<std::array<int, 3>> triangulate(const std::vector<Point2>& loop) {
-  return loop.size() <= small_polygon ? triangulate_small(loop) : triangulate_large(loop);
+  if (loop.size() > small_polygon) return triangulate_large(loop);
+  try {
+    return triangulate_small(loop);
+  } catch (const Precondition_error&) {
+    // Ear clipping needs a strictly convex ear at every stage; should collinear vertices
+    // ever leave none, the constrained triangulation handles every simple polygon.
+    return triangulate_large(loop);
+  }
 }
 
 Location locate(const std::vector<std::vector<Point2>>& loops, const Point2& p) {

@@ -1,16 +1,22 @@
-// Polyhedron construction and validation (DESIGN.md §4). The checks run in this order and
-// the first failure throws Input_error("<name>: <defect>"); input elements are named by
-// their 0-based position in the file ("face 3", "vertex 5", "edge 1-2"):
-//  1. counts and indices (empty mesh, face with < 3 vertices, index out of range, a vertex
-//     used twice in one face), duplicate vertex coordinates, unused vertices;
-//  2. closed (every edge has a neighbour), edge-manifold (no edge in > 2 faces), consistent
-//     orientation (each edge traversed once each way), vertex-manifold (one fan per
-//     vertex), one connected shell;
-//  3. each face planar, of nonzero area and a simple polygon;
-//  4. no self-intersection (exact, triangles of different faces);
-//  5. outward orientation (positive signed volume).
-// Then coplanar edge-adjacent faces are merged into maximal planar faces (possibly with
-// holes), collinear edges are merged, and elements get their ids (see polyhedron.hpp).
+// Polyhedron construction and validation (DESIGN.md §4, kernel/README.md "Validation").
+// The constructor runs named steps, one job each, in this order; the first failure throws
+// Input_error("<name>: <defect>"), naming input elements by their 0-based position in the
+// file ("face 3", "vertex 5", "edge 1-2"):
+//   validate_indices       face sizes, index range, a vertex twice in a face, >= 4 faces
+//   validate_vertices      (weld) no two vertices at one point, every vertex used
+//   build_topology         sorted half-edges: closed, edge-manifold, consistently oriented
+//   validate_vertex_fans   one fan of corners around each vertex
+//   validate_one_shell     one connected component
+//   face_geometry          per face: nonzero area, planar, simple; normal and triangles
+//   validate_no_self_intersection   exact, triangles of different faces (box_intersection_d)
+//   validate_outward       positive signed volume
+//   merge_coplanar         maximal planar faces (edge-adjacent, same normal)
+//   build_edges            corners and maximal straight edges
+//   build_face_loops       outer loop and holes of every face
+//   classify               edge convexity, vertex incidences and kinds
+// Every step is O(n log n) in the number of face corners (sorting, binary search, union-
+// find; faces of more than 32 sides use O(k log k) polygon tests, see polygon2.cpp). An
+// inconsistency no input can cause throws Internal_error instead (a bug, not a bad file).
 #include "cstate/kernel/polyhedron.hpp"
 
 #include "cstate/kernel/error.hpp"
@@ -298,7 +304,11 @@ Face_geometry face_geometry(const std::vector<Vec3>& points, const std::vector<s
 // Step 5: no two faces meet other than along their shared edges and vertices.
 void validate_no_self_intersection(const std::vector<Vec3>& points, const Face_geometry& g, const Topology& topo,
                                    const Reporter& fail) {
-  if (auto hit = internal::find_self_intersection(points, g.triangles, g.triangle_face, topo.mesh_edges)) {
+  std::vector<std::pair<int, int>> edge_faces;
+  edge_faces.reserve(topo.mesh_edges.size());
+  for (const auto& [a, b] : topo.mesh_edges) edge_faces.emplace_back(topo.face_of(a, b), topo.face_of(b, a));
+  if (auto hit = internal::find_self_intersection(points, g.triangles, g.triangle_face, g.normals, topo.mesh_edges,
+                                                  edge_faces)) {
     int fa = g.triangle_face[sz(hit->first)], fb = g.triangle_face[sz(hit->second)];
     fail("faces " + str(std::min(fa, fb)) + " and " + str(std::max(fa, fb)) + " intersect each other (self-intersection)");
   }
@@ -353,6 +363,7 @@ Corners_and_edges build_edges(const std::vector<Vec3>& points, const Topology& t
       seg_at[sz(a)].push_back(b);
       seg_at[sz(b)].push_back(a);
     }
+  for (auto& s : seg_at) std::sort(s.begin(), s.end());
   out.vid.assign(nv, -1);
   std::vector<char> chain(nv, 0);
   for (std::size_t i = 0; i < nv; ++i) {
@@ -371,10 +382,9 @@ Corners_and_edges build_edges(const std::vector<Vec3>& points, const Topology& t
   // Walk each chain from a corner; a segment is used once (marked at both ends).
   std::vector<std::vector<char>> used(nv);
   for (std::size_t i = 0; i < nv; ++i) used[i].assign(seg_at[i].size(), 0);
-  auto mark = [&](int a, int b) {
+  auto mark = [&](int a, int b) {  // O(log degree): seg_at lists are sorted
     const auto& s = seg_at[sz(a)];
-    for (std::size_t k = 0; k < s.size(); ++k)
-      if (s[k] == b) used[sz(a)][k] = 1;
+    used[sz(a)][static_cast<std::size_t>(std::lower_bound(s.begin(), s.end(), b) - s.begin())] = 1;
   };
   for (std::size_t c = 0; c < nv; ++c) {
     if (out.vid[c] < 0) continue;

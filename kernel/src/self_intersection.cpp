@@ -7,9 +7,12 @@
 //    meets T2 or segment cd meets T1 (the intersection is a convex set containing v; its
 //    far end lies on an edge opposite v of one of them, or on an incident edge whose far
 //    end or exit point again lies on an opposite edge);
-//  * a shared mesh edge uv with apexes a and b: they overlap iff coplanar and a, b lie on
-//    the same side of uv; a shared triangulation diagonal is always an intersection.
+//  * a shared mesh edge uv of the two faces: they overlap iff the faces are coplanar with
+//    opposite normals (decided on the faces' exact primitive normals, no predicate); a
+//    shared segment that is a diagonal of either face is always an intersection.
 #include "cstate/kernel/internal/self_intersection.hpp"
+
+#include "cstate/kernel/internal/polygon2.hpp"
 
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/box_intersection_d.h>
@@ -18,6 +21,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numeric>
 
 namespace cstate::internal {
 namespace {
@@ -37,11 +41,32 @@ double up(const Rational& r) { return std::nextafter(r.get_d(), std::numeric_lim
 std::optional<std::pair<int, int>> find_self_intersection(const std::vector<Vec3>& points,
                                                           const std::vector<std::array<int, 3>>& tris,
                                                           const std::vector<int>& tri_face,
-                                                          const std::vector<std::pair<int, int>>& mesh_edges) {
+                                                          const std::vector<Vec3>& face_normals,
+                                                          const std::vector<std::pair<int, int>>& mesh_edges,
+                                                          const std::vector<std::pair<int, int>>& edge_faces) {
   auto at = [](auto& v, int i) -> decltype(auto) { return v[static_cast<std::size_t>(i)]; };
   std::vector<P3> P;
   P.reserve(points.size());
   for (const auto& p : points) P.emplace_back(K::FT(p.x), K::FT(p.y), K::FT(p.z));
+  // Outward-rounded point boxes, then triangle boxes with the axes ordered by decreasing
+  // extent of the model: box_intersection_d ends each recursion with a scan along its
+  // first axis, which is quickest along the axis that separates the boxes most (the length
+  // of a long, thin model).
+  std::vector<std::array<double, 6>> pbox(points.size());
+  double mlo[3], mhi[3];
+  for (int k = 0; k < 3; ++k) {
+    mlo[k] = std::numeric_limits<double>::infinity();
+    mhi[k] = -std::numeric_limits<double>::infinity();
+  }
+  for (std::size_t i = 0; i < points.size(); ++i)
+    for (int k = 0; k < 3; ++k) {
+      pbox[i][static_cast<std::size_t>(k)] = down(points[i][k]);
+      pbox[i][static_cast<std::size_t>(k) + 3] = up(points[i][k]);
+      mlo[k] = std::min(mlo[k], pbox[i][static_cast<std::size_t>(k)]);
+      mhi[k] = std::max(mhi[k], pbox[i][static_cast<std::size_t>(k) + 3]);
+    }
+  int axis[3] = {0, 1, 2};
+  std::sort(axis, axis + 3, [&](int a, int b) { return mhi[a] - mlo[a] > mhi[b] - mlo[b]; });
   std::vector<Box> boxes;
   boxes.reserve(tris.size());
   for (std::size_t t = 0; t < tris.size(); ++t) {
@@ -52,11 +77,73 @@ std::optional<std::pair<int, int>> find_self_intersection(const std::vector<Vec3
     }
     for (int idx : tris[t])
       for (int k = 0; k < 3; ++k) {
-        lo[k] = std::min(lo[k], down(at(points, idx)[k]));
-        hi[k] = std::max(hi[k], up(at(points, idx)[k]));
+        lo[k] = std::min(lo[k], at(pbox, idx)[static_cast<std::size_t>(axis[k])]);
+        hi[k] = std::max(hi[k], at(pbox, idx)[static_cast<std::size_t>(axis[k]) + 3]);
       }
     boxes.emplace_back(lo, hi, static_cast<int>(t));
   }
+
+  // Faces in one plane get one plane id: the normal made canonical (first nonzero
+  // component positive) and the offset n·p, compared exactly. Coplanar candidate pairs
+  // are decided in 2-D (the projection of polygon2.hpp, interval-filtered orientations):
+  // in 3-D every orientation among coplanar points is exactly zero and no filter answers.
+  const std::size_t nfaces = face_normals.size();
+  std::vector<Vec3> canonical(nfaces);
+  std::vector<Rational> offset(nfaces);
+  {
+    std::vector<int> some_point(nfaces, -1);
+    for (std::size_t t = 0; t < tris.size(); ++t)
+      if (at(some_point, at(tri_face, static_cast<int>(t))) < 0) some_point[static_cast<std::size_t>(at(tri_face, static_cast<int>(t)))] = tris[t][0];
+    for (std::size_t f = 0; f < nfaces; ++f) {
+      const Vec3& n = face_normals[f];
+      const int first = sgn(n.x) != 0 ? sgn(n.x) : (sgn(n.y) != 0 ? sgn(n.y) : sgn(n.z));
+      canonical[f] = first > 0 ? n : -n;
+      if (some_point[f] >= 0) offset[f] = dot(canonical[f], at(points, some_point[f]));
+    }
+  }
+  std::vector<int> plane_id(nfaces, -1);
+  {
+    std::vector<int> order(nfaces);
+    std::iota(order.begin(), order.end(), 0);
+    auto key_less = [&](int a, int b) {
+      if (at(canonical, a) != at(canonical, b)) return at(canonical, a) < at(canonical, b);
+      return at(offset, a) < at(offset, b);
+    };
+    std::sort(order.begin(), order.end(), key_less);
+    int id = -1;
+    for (std::size_t k = 0; k < nfaces; ++k) {
+      if (k == 0 || key_less(order[k - 1], order[k])) ++id;
+      plane_id[static_cast<std::size_t>(order[k])] = id;
+    }
+  }
+  // Closed triangle (either orientation) contains p.
+  auto in_triangle = [](const Point2& a, const Point2& b, const Point2& c, const Point2& p) {
+    const int s1 = orient2(a, b, p), s2 = orient2(b, c, p), s3 = orient2(c, a, p);
+    return !((s1 > 0 || s2 > 0 || s3 > 0) && (s1 < 0 || s2 < 0 || s3 < 0));
+  };
+  auto segment_meets_triangle = [&](const Point2& p, const Point2& q, const std::array<Point2, 3>& T) {
+    if (in_triangle(T[0], T[1], T[2], p) || in_triangle(T[0], T[1], T[2], q)) return true;
+    for (int k = 0; k < 3; ++k)
+      if (segments_intersect(p, q, T[static_cast<std::size_t>(k)], T[static_cast<std::size_t>((k + 1) % 3)])) return true;
+    return false;
+  };
+  auto coplanar_intersect = [&](int s, int t, int shared, const int* ia, const int* ib) {
+    const Projection proj(at(face_normals, at(tri_face, s)));
+    std::array<Point2, 3> A, B;
+    for (std::size_t k = 0; k < 3; ++k) {
+      A[k] = proj(at(points, at(tris, s)[k]));
+      B[k] = proj(at(points, at(tris, t)[k]));
+    }
+    if (shared == 1) {
+      const std::size_t a = static_cast<std::size_t>(ia[0]), b = static_cast<std::size_t>(ib[0]);
+      return segment_meets_triangle(A[(a + 1) % 3], A[(a + 2) % 3], B) ||
+             segment_meets_triangle(B[(b + 1) % 3], B[(b + 2) % 3], A);
+    }
+    for (std::size_t i = 0; i < 3; ++i)
+      for (std::size_t j = 0; j < 3; ++j)
+        if (segments_intersect(A[i], A[(i + 1) % 3], B[j], B[(j + 1) % 3])) return true;
+    return in_triangle(B[0], B[1], B[2], A[0]) || in_triangle(A[0], A[1], A[2], B[0]);
+  };
 
   auto tri = [&](int t) {
     const auto& v = at(tris, t);
@@ -75,6 +162,8 @@ std::optional<std::pair<int, int>> find_self_intersection(const std::vector<Vec3
           ib[shared] = j;
           ++shared;
         }
+    const bool coplanar = at(plane_id, at(tri_face, s)) == at(plane_id, at(tri_face, t));
+    if (coplanar && shared <= 1) return coplanar_intersect(s, t, shared, ia, ib);
     if (shared == 0) return CGAL::do_intersect(tri(s), tri(t));
     auto pa = [&](int i) -> const P3& { return at(P, A[static_cast<std::size_t>(i)]); };
     auto pb = [&](int j) -> const P3& { return at(P, B[static_cast<std::size_t>(j)]); };
@@ -86,15 +175,19 @@ std::optional<std::pair<int, int>> find_self_intersection(const std::vector<Vec3
     if (shared == 2) {
       std::pair<int, int> key(std::min(A[static_cast<std::size_t>(ia[0])], A[static_cast<std::size_t>(ia[1])]),
                               std::max(A[static_cast<std::size_t>(ia[0])], A[static_cast<std::size_t>(ia[1])]));
+      auto it = std::lower_bound(mesh_edges.begin(), mesh_edges.end(), key);
       // A shared diagonal: the segment lies inside one face and on the other triangle.
-      if (!std::binary_search(mesh_edges.begin(), mesh_edges.end(), key)) return true;
-      const P3& u = pa(ia[0]);
-      const P3& v = pa(ia[1]);
-      const P3& a = pa(3 - ia[0] - ia[1]);
-      const P3& b = pb(3 - ib[0] - ib[1]);
-      if (CGAL::orientation(u, v, a, b) != CGAL::COPLANAR) return false;
-      // Coplanar: they overlap iff the apexes lie on the same side of uv.
-      return CGAL::coplanar_orientation(u, v, a, b) == CGAL::POSITIVE;
+      if (it == mesh_edges.end() || *it != key) return true;
+      // uv is a mesh edge; unless it is the edge between these two faces, it is a diagonal
+      // of one of them and lies inside that face.
+      const auto& [left, right] = edge_faces[static_cast<std::size_t>(it - mesh_edges.begin())];
+      const int fs = at(tri_face, s), ft = at(tri_face, t);
+      if (!((fs == left && ft == right) || (fs == right && ft == left))) return true;
+      // The two faces of edge uv, consistently oriented: they traverse uv in opposite
+      // directions, so they overlap beyond uv iff they are coplanar with opposite normals
+      // (folded flat onto each other). Equal primitive normals: coplanar, apexes on
+      // opposite sides of uv; otherwise not coplanar.
+      return at(face_normals, fs) == -at(face_normals, ft);
     }
     return true;  // the same triangle twice
   };

@@ -1,5 +1,6 @@
 // Polyhedron elements, ids, merging and classification on hand-counted models.
 #include "cstate/kernel/error.hpp"
+#include "cstate/kernel/internal/self_intersection.hpp"
 #include "cstate/kernel/polyhedron.hpp"
 #include "cstate/kernel/pose.hpp"
 #include "test_models.hpp"
@@ -310,4 +311,46 @@ TEST(Polyhedron, LongThinRod) {
   for (int k = 0; k < 4; ++k) m.points[static_cast<std::size_t>(4 * (L / 2) + k)].y = Rational(403, 2);
   const std::string msg = message(m);
   EXPECT_NE(msg.find("intersect each other (self-intersection)"), std::string::npos) << msg;
+}
+
+// find_self_intersection on coplanar triangle pairs of different faces (decided in 2-D: in
+// 3-D every orientation among coplanar points is exactly zero). All in the plane z = 1/3,
+// face 0 = T0 = (0,0) (4,0) (0,4), CCW about +z.
+TEST(SelfIntersection, CoplanarPairs) {
+  using P2 = std::pair<Rational, Rational>;
+  auto run = [](const std::vector<P2>& t1, bool flip) {
+    std::vector<Vec3> pts;
+    for (const P2& p : std::vector<P2>{{0, 0}, {4, 0}, {0, 4}}) pts.emplace_back(p.first, p.second, Rational(1) / 3);
+    std::array<int, 3> second{0, 0, 0};
+    for (std::size_t k = 0; k < 3; ++k) {
+      // A point equal to one of T0's is shared (same index), as in a mesh.
+      int idx = -1;
+      for (std::size_t i = 0; i < pts.size(); ++i)
+        if (pts[i] == Vec3(t1[k].first, t1[k].second, Rational(1) / 3)) idx = static_cast<int>(i);
+      if (idx < 0) {
+        pts.emplace_back(t1[k].first, t1[k].second, Rational(1) / 3);
+        idx = static_cast<int>(pts.size()) - 1;
+      }
+      second[k] = idx;
+    }
+    if (flip) std::swap(second[1], second[2]);  // face 1 with the opposite normal
+    const std::vector<std::array<int, 3>> tris{{0, 1, 2}, second};
+    const std::vector<Vec3> normals{Vec3(0, 0, 1), flip ? Vec3(0, 0, -1) : Vec3(0, 0, 1)};
+    return cstate::internal::find_self_intersection(pts, tris, {0, 1}, normals, {}, {}).has_value();
+  };
+  for (bool flip : {false, true}) {
+    // No shared vertex, overlapping: (1,1) lies inside T0 (1 + 1 < 4).
+    EXPECT_TRUE(run({{1, 1}, {5, 1}, {1, 5}}, flip));
+    // No shared vertex, apart: (5,5) (9,5) (5,9) all have x + y > 4.
+    EXPECT_FALSE(run({{5, 5}, {9, 5}, {5, 9}}, flip));
+    // No shared vertex, touching at one point: (2,2) lies on T0's edge x + y = 4.
+    EXPECT_TRUE(run({{2, 2}, {5, 2}, {2, 5}}, flip));
+    // Shared vertex (0,0), the other triangle in the opposite quadrant: they meet only there.
+    EXPECT_FALSE(run({{0, 0}, {-4, 0}, {0, -4}}, flip));
+    // Shared vertex (0,0), (0,0) (4,4) (-1,4): its edge to (4,4) enters T0 (e.g. (1,1)).
+    EXPECT_TRUE(run({{0, 0}, {4, 4}, {-1, 4}}, flip));
+    // Shared vertex (0,0), sharing the direction of T0's edge along x beyond (4,0):
+    // (0,0) (8,0) (8,-1) overlaps T0's edge [0,4] x {0} along a segment.
+    EXPECT_TRUE(run({{0, 0}, {8, -1}, {8, 0}}, flip));
+  }
 }

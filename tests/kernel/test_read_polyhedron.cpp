@@ -4,6 +4,11 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+
 using cstate::Rational;
 using cstate::Vec3;
 
@@ -178,4 +183,61 @@ TEST(ReadOff, LongTokensAreQuotedShort) {
     EXPECT_LT(m.size(), 240u) << m.substr(0, 300);
     EXPECT_NE(m.find("...(2000"), std::string::npos) << m.substr(0, 300);
   }
+}
+
+// ---- Real meshes: a sample of the OFF files CGAL ships (Debian libcgal-demo puts them in
+// /usr/share/doc/libcgal-dev/data.tar.gz). Never copied into the repository: the test
+// extracts them into a temporary directory and is skipped when the package is missing. ----
+
+TEST(CgalData, SampleLoadsOrIsRefusedClearly) {
+  const std::string tarball = "/usr/share/doc/libcgal-dev/data.tar.gz";
+  if (!std::filesystem::exists(tarball)) GTEST_SKIP() << "libcgal-demo is not installed (" << tarball << ")";
+  const auto dir = std::filesystem::temp_directory_path() / ("cstate_cgal_data_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  struct Case {
+    const char* member;
+    const char* outcome;  // "load" or a substring of the refusal
+    std::size_t faces;    // merged faces when it loads
+  };
+  const Case cases[] = {
+      // A triangulated cube [-1,1]³: 12 triangles merge into 6 faces, volume 2³ = 8.
+      {"data/meshes/cube.off", "load", 6},
+      // COFF with RGBA integer vertex colours (refused as "expected 'OFF'" before).
+      {"data/meshes/cactus.off", "load", 1236},
+      // Plain OFF with an RGB face colour ".7 0 0" after each triangle: 20 triangles, 11 faces.
+      {"data/meshes/quint_tris.off", "load", 11},
+      {"data/meshes/pinion.off", "load", 1210},
+      {"data/meshes/knot.off", "load", 4160},
+      // COFF with comments, blank lines, vertex and face colours: parsed, then open.
+      {"data/meshes/mesh_with_colors.off", "the mesh is not closed", 0},
+      // Comments between the data of a mesh whose faces disagree in orientation.
+      {"data/meshes/blobby-shuffled.off", "are inconsistently oriented", 0},
+      // 7 faces announced, 8 given.
+      {"data/meshes/prim.off", "unexpected data after the last face (the counts say 11 vertices and 7 faces)", 0},
+      // The unit corner tetrahedron, every face clockwise: signed volume −1/6.
+      {"data/meshes/tetrahedron.off", "the faces are oriented inward (the signed volume -1/6 is negative)", 0},
+      {"data/meshes/boeing.off", "have the same coordinates", 0},
+      {"data/meshes/3torus.off", "is not planar", 0},
+      {"data/meshes/bull.off", "intersect each other (self-intersection)", 0},
+      {"data/points_3/kitten.off", "the mesh has no faces", 0},
+  };
+  std::string members;
+  for (const auto& c : cases) members += std::string(" ") + c.member;
+  const std::string cmd = "tar -xzf " + tarball + " -C " + dir.string() + members;
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  for (const auto& c : cases) {
+    const std::string path = (dir / c.member).string();
+    try {
+      const auto p = cstate::read_polyhedron(path);
+      EXPECT_EQ(std::string(c.outcome), "load") << c.member << " loaded";
+      EXPECT_EQ(p.faces().size(), c.faces) << c.member;
+      if (std::string(c.member) == "data/meshes/cube.off") EXPECT_EQ(p.volume(), Rational(8));
+    } catch (const cstate::Input_error& e) {
+      const std::string what = e.what();
+      EXPECT_NE(what.find(c.outcome), std::string::npos) << c.member << ": " << what;
+      EXPECT_EQ(what.rfind(path, 0), 0u) << what;  // names the file
+      EXPECT_EQ(what.find('\n'), std::string::npos);
+    }
+  }
+  std::filesystem::remove_all(dir);
 }
