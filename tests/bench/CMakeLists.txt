@@ -8,3 +8,6 @@ target_compile_definitions(cstate_bench_kernel PRIVATE CSTATE_SOURCE_DIR="${PROJ
 add_executable(cstate_bench_contact bench_contact.cpp)
 target_link_libraries(cstate_bench_contact PRIVATE cstate::contact benchmark::benchmark cstate_warnings)
 target_compile_definitions(cstate_bench_contact PRIVATE CSTATE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_executable(cstate_bench_kernel_load bench_kernel_load.cpp)
+target_link_libraries(cstate_bench_kernel_load PRIVATE cstate::kernel benchmark::benchmark cstate_warnings)
