@@ -113,3 +113,58 @@ TEST(ReadPolyhedron, FuzzedOffIsAcceptedOrRejectedCleanly) {
   EXPECT_GT(rejected, 2000);  // nearly every mutation breaks the model
   RecordProperty("accepted", accepted);
 }
+
+TEST(ReadPolyhedron, FuzzedVariantsAreAcceptedOrRejectedCleanly) {
+  // The same token-level mutations on the OFF variants: a CNOFF box whose vertices carry a
+  // normal and an RGB colour and whose faces carry RGBA colours. Junk includes other
+  // keywords, colour-like numbers and huge or long tokens. Every outcome is a load or an
+  // Input_error naming the file (never another exception, never a crash), and every
+  // message stays short (tokens are quoted by excerpts).
+  const std::string box =
+      "CNOFF\n8 6 0\n0 0 0 0 0 -1 1 0 0\n2 0 0 0 0 -1 1 0 0\n2 2 0 0 0 -1 1 0 0\n0 2 0 0 0 -1 1 0 0\n"
+      "0 0 1 0 0 1 0 1 0\n2 0 1 0 0 1 0 1 0\n2 2 1 0 0 1 0 1 0\n0 2 1 0 0 1 0 1 0\n"
+      "4 0 3 2 1 .5 .5 .5 1\n4 4 5 6 7 .5 .5 .5 1\n4 0 1 5 4 .5 .5 .5 1\n4 1 2 6 5 .5 .5 .5 1\n"
+      "4 2 3 7 6 .5 .5 .5 1\n4 3 0 4 7 .5 .5 .5 1\n";
+  std::vector<std::string> tokens;
+  {
+    std::istringstream in(box);
+    for (std::string t; in >> t;) tokens.push_back(t);
+  }
+  const std::string long_token(5000, '9');
+  const char* junk[] = {"COFF", "NOFF", "OFF", "nOFF", "4OFF", "3", "255", "0.5", "1e999999", "1e-1000", "#",
+                        "nan", "-1", "4", "999999999", "BINARY", long_token.c_str()};
+  std::mt19937_64 rng(77);
+  int accepted = 0, rejected = 0;
+  for (int round = 0; round < 2000; ++round) {
+    std::vector<std::string> t = tokens;
+    const int edits = 1 + static_cast<int>(rng() % 3);
+    for (int k = 0; k < edits; ++k) {
+      std::size_t i = rng() % t.size();
+      switch (rng() % 3) {
+        case 0: t.erase(t.begin() + static_cast<std::ptrdiff_t>(i)); break;
+        case 1: t[i] = junk[rng() % std::size(junk)]; break;
+        default: t.insert(t.begin() + static_cast<std::ptrdiff_t>(i), junk[rng() % std::size(junk)]); break;
+      }
+    }
+    std::string text;
+    std::size_t pos = 0;
+    const int per_line[] = {1, 3, 9, 9, 9, 9, 9, 9, 9, 9, 9, 9, 9, 9, 9, 9};
+    for (int n : per_line) {
+      for (int j = 0; j < n && pos < t.size(); ++j) text += t[pos++] + " ";
+      text += "\n";
+    }
+    while (pos < t.size()) text += t[pos++] + " ";
+    try {
+      cstate::parse_off(text, "fuzz.off");
+      ++accepted;
+    } catch (const cstate::Input_error& e) {
+      ++rejected;
+      const std::string what = e.what();
+      EXPECT_EQ(what.rfind("fuzz.off", 0), 0u) << what;
+      EXPECT_LT(what.size(), 250u) << what.substr(0, 300);
+    }
+  }
+  EXPECT_GT(rejected, 1500);
+  EXPECT_GT(accepted, 0);  // some mutations keep a valid file (e.g. a colour value replaced by "0.5")
+  RecordProperty("accepted", accepted);
+}
