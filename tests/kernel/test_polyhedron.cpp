@@ -248,8 +248,7 @@ TEST(Polyhedron, ManySidedFacesRejectedAsBefore) {
     auto fold = parabola(k);
     fold.emplace_back((fold[static_cast<std::size_t>(k) - 1].first + fold.back().first) / 2,
                       (fold[static_cast<std::size_t>(k) - 1].second + fold.back().second) / 2);
-    const std::string m = message(T::extrude(fold, 0, 1));
-    EXPECT_TRUE(m.find("is not a simple polygon") != std::string::npos || m.find("zero area") != std::string::npos) << m;
+    EXPECT_NE(message(T::extrude(fold, 0, 1)).find("m: face 0 is not a simple polygon"), std::string::npos) << k;
     // A vertex of the cap touching a non-adjacent edge: the extra vertex X = (k/2, k²/2)
     // inserted between P_2 and P_3 lies on the chord y = k x (the edge P_k -> P_0).
     auto touch = parabola(k);
