@@ -66,7 +66,11 @@ std::optional<std::pair<int, int>> find_self_intersection(const std::vector<Vec3
       mhi[k] = std::max(mhi[k], pbox[i][static_cast<std::size_t>(k) + 3]);
     }
   int axis[3] = {0, 1, 2};
-  std::sort(axis, axis + 3, [&](int a, int b) { return mhi[a] - mlo[a] > mhi[b] - mlo[b]; });
+  auto extent = [&](int a) {  // +inf for coordinates beyond the double range (inf - inf is NaN)
+    const double e = mhi[a] - mlo[a];
+    return std::isnan(e) ? std::numeric_limits<double>::infinity() : e;
+  };
+  std::stable_sort(axis, axis + 3, [&](int a, int b) { return extent(a) > extent(b); });
   std::vector<Box> boxes;
   boxes.reserve(tris.size());
   for (std::size_t t = 0; t < tris.size(); ++t) {

@@ -241,3 +241,27 @@ TEST(CgalData, SampleLoadsOrIsRefusedClearly) {
   }
   std::filesystem::remove_all(dir);
 }
+
+TEST(ReadOff, NumbersBeyondTheDoubleRange) {
+  // A box 10^400 x 10^400 x 10^-400 (doubles overflow and underflow; the filters of the
+  // face and self-intersection tests must fall back to exact answers, never to wrong
+  // ones). Volume 10^400 · 10^400 · 10^-400 = 10^400.
+  const std::string text =
+      "OFF\n8 6 0\n0 0 0\n1e400 0 0\n1e400 1e400 0\n0 1e400 0\n"
+      "0 0 1e-400\n1e400 0 1e-400\n1e400 1e400 1e-400\n0 1e400 1e-400\n"
+      "4 0 3 2 1\n4 4 5 6 7\n4 0 1 5 4\n4 1 2 6 5\n4 2 3 7 6\n4 3 0 4 7\n";
+  const auto p = cstate::parse_off(text);
+  Rational big(1);
+  for (int i = 0; i < 400; ++i) big *= 10;
+  EXPECT_EQ(p.volume(), big);
+  EXPECT_EQ(p.faces().size(), 6u);
+  EXPECT_TRUE(p.is_convex());
+  // The same box with its top vertex 6 pushed below the bottom (z = -10^-400): the top
+  // quad 4 5 6 7 is no longer planar. Its Newell normal (the sum of p_k × p_{k+1}) is tilted
+  // by vertex 6, so the plane through vertex 4 misses vertex 5, the first one checked.
+  std::string bad = text;
+  bad.replace(bad.find("1e400 1e400 1e-400"), 18, "1e400 1e400 -1e-400");
+  EXPECT_NE(message_of(bad).find("t.off: face 1 is not planar: vertex 5 is off the plane of the face"),
+            std::string::npos)
+      << message_of(bad);
+}
