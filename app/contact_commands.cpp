@@ -90,10 +90,8 @@ std::vector<Element_pair> parse_candidates(const std::string& text, const Polyhe
   std::stringstream in(text);
   for (std::string item; std::getline(in, item, ',');) {
     const auto colon = item.find(':');
-    if (colon == std::string::npos) {
-      if (item.size() > 60) item = item.substr(0, 57) + "...";
-      throw Input_error("candidate '" + item + "' is not a pair A:B of element ids (e.g. v0:f1)");
-    }
+    if (colon == std::string::npos)
+      throw Input_error("candidate '" + excerpt(item) + "' is not a pair A:B of element ids (e.g. v0:f1)");
     Element_pair p{parse_element_ref(item.substr(0, colon)), parse_element_ref(item.substr(colon + 1))};
     a.check(p.a);
     b.check(p.b);

@@ -60,6 +60,9 @@ int main(int argc, char** argv) {
       if (*c.sub) return c.run();
   } catch (const Input_error& e) {
     return fail(1, "error", e.what());
+  } catch (const Internal_error& e) {  // its message starts with "internal error: "
+    std::cerr << "cstate: " << one_line(e.what()) << "\n";
+    return 3;
   } catch (const std::bad_alloc&) {
     return fail(3, "internal error", "out of memory");
   } catch (const std::exception& e) {

@@ -15,4 +15,4 @@ add_library(cstate_kernel
 )
 add_library(cstate::kernel ALIAS cstate_kernel)
 target_include_directories(cstate_kernel PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(cstate_kernel PUBLIC CGAL::CGAL PRIVATE cstate_warnings)
+target_link_libraries(cstate_kernel PUBLIC CGAL::CGAL PRIVATE Boost::boost cstate_warnings)

@@ -45,7 +45,7 @@ const char* to_string(Pc_type t) { return info(t).name; }
 Pc_type parse_pc_type(std::string_view s) {
   for (const auto& i : infos)
     if (s == i.name) return i.type;
-  throw Input_error("'" + std::string(s) +
+  throw Input_error("'" + excerpt(s) +
                     "' is not a PC type (expected one of f-f, f-e, e-f, f-v, v-f, e-e-cross, e-v, v-e, v-v, e-e-touch)");
 }
 
@@ -75,13 +75,13 @@ Principal_contact parse_principal_contact(std::string_view text, const Polyhedro
   auto open = s.find('('), comma = s.find(','), close = s.find(')');
   if (open == std::string::npos || comma == std::string::npos || close == std::string::npos || !(open < comma) ||
       !(comma < close) || close + 1 != s.size() || s.find(',', comma + 1) != std::string::npos)
-    throw Input_error("'" + s + "' is not a principal contact" + expected);
+    throw Input_error("'" + excerpt(s) + "' is not a principal contact" + expected);
   Principal_contact pc;
   pc.type = parse_pc_type(trim(s.substr(0, open)));
   Element_ref ra = parse_element_ref(trim(s.substr(open + 1, comma - open - 1)));
   Element_ref rb = parse_element_ref(trim(s.substr(comma + 1, close - comma - 1)));
   if (ra.kind != a_kind(pc.type) || rb.kind != b_kind(pc.type))
-    throw Input_error("'" + s + "': a " + to_string(pc.type) + " contact relates a" +
+    throw Input_error("'" + excerpt(s) + "': a " + to_string(pc.type) + " contact relates a" +
                       (a_kind(pc.type) == Element_kind::edge ? "n edge" : (a_kind(pc.type) == Element_kind::face ? " face" : " vertex")) +
                       " of A and a" +
                       (b_kind(pc.type) == Element_kind::edge ? "n edge" : (b_kind(pc.type) == Element_kind::face ? " face" : " vertex")) +
@@ -118,13 +118,13 @@ Contact_formation parse_contact_formation(std::string_view text, const Polyhedro
   for (;;) {
     std::size_t plus = s.find('+', start);
     std::string part = trim(s.substr(start, plus == std::string::npos ? std::string::npos : plus - start));
-    if (part.empty()) throw Input_error("contact formation '" + s + "' has an empty part between '+' signs");
+    if (part.empty()) throw Input_error("contact formation '" + excerpt(s) + "' has an empty part between '+' signs");
     pcs.push_back(parse_principal_contact(part, a, b));
     if (plus == std::string::npos) break;
     start = plus + 1;
   }
   Contact_formation cf(pcs);
-  if (cf.size() != pcs.size()) throw Input_error("contact formation '" + s + "' lists a principal contact twice");
+  if (cf.size() != pcs.size()) throw Input_error("contact formation '" + excerpt(s) + "' lists a principal contact twice");
   return cf;
 }
 

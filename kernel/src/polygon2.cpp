@@ -274,23 +274,4 @@ std::vector<std::array<int, 3>> triangulate(const std::vector<Point2>& loop) {
   }
 }
 
-Location locate(const std::vector<std::vector<Point2>>& loops, const Point2& p) {
-  // Boundary first, then the crossing number of a rightward ray (half-open rule on v).
-  int winding = 0;
-  for (const auto& loop : loops) {
-    const std::size_t n = loop.size();
-    for (std::size_t i = 0; i < n; ++i) {
-      const Point2& a = loop[i];
-      const Point2& b = loop[(i + 1) % n];
-      if (on_segment(a, b, p)) return Location::boundary;
-      if (a.v <= p.v) {
-        if (b.v > p.v && orient2(a, b, p) > 0) ++winding;
-      } else {
-        if (b.v <= p.v && orient2(a, b, p) < 0) --winding;
-      }
-    }
-  }
-  return winding != 0 ? Location::inside : Location::outside;
-}
-
 }  // namespace cstate::internal

@@ -23,6 +23,8 @@
 #include "cstate/kernel/internal/polygon2.hpp"
 #include "cstate/kernel/internal/self_intersection.hpp"
 
+#include <boost/pending/disjoint_sets.hpp>
+
 #include <algorithm>
 #include <functional>
 #include <limits>
@@ -32,21 +34,18 @@
 namespace cstate {
 namespace {
 
-struct Union_find {
-  std::vector<int> parent;
-  explicit Union_find(std::size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), 0); }
-  int find(int x) {
-    while (parent[static_cast<std::size_t>(x)] != x) {
-      parent[static_cast<std::size_t>(x)] = parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(x)])];
-      x = parent[static_cast<std::size_t>(x)];
-    }
-    return x;
+// Union-find over 0..n−1 (Boost's disjoint sets, union by rank with path compression). The
+// representative of a set is arbitrary; callers that need an order use the members.
+class Union_find {
+ public:
+  explicit Union_find(std::size_t n) : sets_(n) {
+    for (std::size_t i = 0; i < n; ++i) sets_.make_set(static_cast<int>(i));
   }
-  void unite(int a, int b) {
-    a = find(a);
-    b = find(b);
-    if (a != b) parent[static_cast<std::size_t>(std::max(a, b))] = std::min(a, b);
-  }
+  int find(int x) { return sets_.find_set(x); }
+  void unite(int a, int b) { sets_.union_set(a, b); }
+
+ private:
+  boost::disjoint_sets_with_storage<> sets_;
 };
 
 std::string list_ints(const std::vector<int>& v, std::size_t max_items = 6) {
@@ -331,8 +330,8 @@ std::vector<int> merge_coplanar(const std::vector<Vec3>& normals, const Topology
     int f = topo.face_of(a, b), g = topo.face_of(b, a);
     if (normals[sz(f)] == normals[sz(g)]) groups.unite(f, g);
   }
-  // Union-find roots are the smallest member, so numbering roots in input order numbers
-  // the groups by their smallest input face.
+  // The first member of a group met in input order is its smallest input face: numbering the
+  // groups as they are met numbers them by their smallest input face.
   std::vector<int> face_of_root(nf, -1), out(nf, -1);
   int next = 0;
   for (std::size_t f = 0; f < nf; ++f) {

@@ -79,9 +79,9 @@ Pose parse_pose(std::string_view text) {
   std::vector<std::string> words;
   for (std::string w; in >> w;) words.push_back(w);
   const std::string expected = " (expected \"q=W,X,Y,Z t=X,Y,Z\")";
-  if (words.size() != 2) throw Input_error("pose '" + std::string(text) + "' must have two fields" + expected);
+  if (words.size() != 2) throw Input_error("pose '" + excerpt(text) + "' must have two fields" + expected);
   if (words[0].rfind("q=", 0) != 0 || words[1].rfind("t=", 0) != 0)
-    throw Input_error("pose '" + std::string(text) + "' must start with q= and then t=" + expected);
+    throw Input_error("pose '" + excerpt(text) + "' must start with q= and then t=" + expected);
   auto q = parse_list("q", words[0].substr(2), 4);
   auto t = parse_list("t", words[1].substr(2), 3);
   if (sgn(q[0]) == 0 && sgn(q[1]) == 0 && sgn(q[2]) == 0 && sgn(q[3]) == 0)

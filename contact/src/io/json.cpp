@@ -9,11 +9,7 @@ namespace {
 
 std::string at(std::string_view where) { return std::string(where) + ": "; }
 
-std::string shown(const nlohmann::json& j) {
-  std::string s = j.dump();
-  if (s.size() > 60) s = s.substr(0, 57) + "...";
-  return s;
-}
+std::string shown(const nlohmann::json& j) { return excerpt(j.dump()); }
 
 const nlohmann::json& member(const nlohmann::json& j, const char* key, std::string_view where) {
   if (!j.is_object()) throw Input_error(at(where) + "expected an object, got " + shown(j));

@@ -4,7 +4,8 @@
 // of its normal n (|n_k| maximal), keeping the two others in cyclic order (k+1, k+2) and
 // swapping them when n_k < 0, so that counter-clockwise about n stays counter-clockwise in
 // 2-D. Orientation signs are filtered (interval arithmetic, answer only when certain) and
-// exact otherwise. Internal: not part of the public API.
+// exact otherwise. Internal: not part of the public API. (Point location in faces is
+// contact's internal/geometry.hpp, written over the scalar type of its stages.)
 #pragma once
 
 #include "cstate/kernel/vec3.hpp"
@@ -37,17 +38,10 @@ Rational signed_area2(const std::vector<Point2>& loop);
 /// meet only at their shared vertex (no fold-back), no repeated points.
 bool is_simple(const std::vector<Point2>& loop);
 
-/// Ear-clipping triangulation of a simple polygon with positive signed area (collinear
-/// vertices allowed). Returns triangles as index triples into the loop, each CCW with
-/// positive area. Throws Precondition_error if no ear is found (non-simple input).
+/// Triangulation of a simple polygon with positive signed area (collinear vertices allowed):
+/// ear clipping, or CGAL's constrained triangulation for large faces and when no ear is
+/// left. Returns triangles as index triples into the loop, each CCW with positive area.
 std::vector<std::array<int, 3>> triangulate(const std::vector<Point2>& loop);
-
-/// Where a point lies relative to a closed segment-bounded region.
-enum class Location { outside, boundary, inside };
-
-/// Location of p with respect to the polygonal region bounded by the given loops (outer CCW,
-/// holes CW; the region is the set of points of winding number 1).
-Location locate(const std::vector<std::vector<Point2>>& loops, const Point2& p);
 
 /// true iff p lies on the closed segment [a, b].
 bool on_segment(const Point2& a, const Point2& b, const Point2& p);
