@@ -8,6 +8,7 @@
 
 #include "cstate/contact/internal/world.hpp"
 #include "cstate/kernel/error.hpp"
+#include "cstate/kernel/internal/relation_double.hpp"
 
 #include <CGAL/FPU.h>
 #include <CGAL/gmpxx.h>

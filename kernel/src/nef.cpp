@@ -8,7 +8,7 @@
 //    the exact Nef vertices, face planes and edge directions derived exactly from them).
 //    A convex body (every edge convex) is returned as one piece directly from its
 //    Polyhedron elements, without Nef.
-//  * Nef_body / nef_relation() (nef_oracle.hpp): an exact oracle that shares no code with
+//  * Nef_body / nef_relation() (internal/nef_oracle.hpp): an exact oracle that shares no code with
 //    the separating-axis test. separated iff the closed intersection A(C) ∩ B is empty;
 //    penetrating iff interior(A(C)) ∩ interior(B) is nonempty; touching otherwise.
 //    A(C) is built from the input points of A mapped exactly by Pose::apply (no Nef
@@ -16,7 +16,7 @@
 // Kernel: Epeck; with CGAL_USE_GMPXX=1 its exact type is mpq_class, read with CGAL::exact.
 #include "cstate/kernel/convex_decomposition.hpp"
 #include "cstate/kernel/error.hpp"
-#include "cstate/kernel/nef_oracle.hpp"
+#include "cstate/kernel/internal/nef_oracle.hpp"
 
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/Nef_polyhedron_3.h>
@@ -143,37 +143,58 @@ Convex_piece piece_from_convex_polyhedron(const Polyhedron& p) {
   return piece;
 }
 
+
+// "CGAL <kind> in <file>:<line>: <expression>", each part cut to ~60 characters.
+std::string describe(const CGAL::Failure_exception& e) {
+  auto cut = [](std::string s) {
+    for (char& c : s)
+      if (c == '\n' || c == '\r') c = ' ';
+    return s.size() > 60 ? s.substr(0, 57) + "..." : s;
+  };
+  std::string file = e.filename();
+  if (auto k = file.find_last_of('/'); k != std::string::npos) file = file.substr(k + 1);
+  std::string out = "CGAL check failed in " + cut(file) + ":" + std::to_string(e.line_number());
+  if (!e.expression().empty()) out += ": " + cut(e.expression());
+  if (!e.message().empty()) out += " (" + cut(e.message()) + ")";
+  return out;
+}
+
 }  // namespace
 
 std::vector<Convex_piece> convex_decomposition(const Polyhedron& p) {
   if (p.is_convex()) return {piece_from_convex_polyhedron(p)};
 
-  Nef n = nef_from_triangles(p.input_points(), p.triangles(), p.name());
-  CGAL::convex_decomposition_3(n);
-
   std::vector<Convex_piece> pieces;
-  // The first volume is the outer (unbounded) one.
-  auto vol = n.volumes_begin();
-  if (vol != n.volumes_end()) ++vol;
-  for (; vol != n.volumes_end(); ++vol) {
-    if (!vol->mark()) continue;
-    Poly poly;
-    n.convert_inner_shell_to_polyhedron(vol->shells_begin(), poly);
-    std::vector<Vec3> verts;
-    for (auto v = poly.vertices_begin(); v != poly.vertices_end(); ++v) verts.push_back(to_vec(v->point()));
-    std::vector<std::vector<Vec3>> polygons;
-    for (auto f = poly.facets_begin(); f != poly.facets_end(); ++f) {
-      std::vector<Vec3> loop;
-      auto h = f->facet_begin();
-      do {
-        loop.push_back(to_vec(h->vertex()->point()));
-      } while (++h != f->facet_begin());
-      polygons.push_back(std::move(loop));
+  try {
+    Nef n = nef_from_triangles(p.input_points(), p.triangles(), p.name());
+    CGAL::convex_decomposition_3(n);
+    // The first volume is the outer (unbounded) one.
+    auto vol = n.volumes_begin();
+    if (vol != n.volumes_end()) ++vol;
+    for (; vol != n.volumes_end(); ++vol) {
+      if (!vol->mark()) continue;
+      Poly poly;
+      n.convert_inner_shell_to_polyhedron(vol->shells_begin(), poly);
+      std::vector<Vec3> verts;
+      for (auto v = poly.vertices_begin(); v != poly.vertices_end(); ++v) verts.push_back(to_vec(v->point()));
+      std::vector<std::vector<Vec3>> polygons;
+      for (auto f = poly.facets_begin(); f != poly.facets_end(); ++f) {
+        std::vector<Vec3> loop;
+        auto h = f->facet_begin();
+        do {
+          loop.push_back(to_vec(h->vertex()->point()));
+        } while (++h != f->facet_begin());
+        polygons.push_back(std::move(loop));
+      }
+      std::vector<std::pair<Vec3, Vec3>> edges;
+      for (auto e = poly.edges_begin(); e != poly.edges_end(); ++e)
+        edges.emplace_back(to_vec(e->opposite()->vertex()->point()), to_vec(e->vertex()->point()));
+      pieces.push_back(make_piece(std::move(verts), polygons, edges));
     }
-    std::vector<std::pair<Vec3, Vec3>> edges;
-    for (auto e = poly.edges_begin(); e != poly.edges_end(); ++e)
-      edges.emplace_back(to_vec(e->opposite()->vertex()->point()), to_vec(e->vertex()->point()));
-    pieces.push_back(make_piece(std::move(verts), polygons, edges));
+  } catch (const CGAL::Failure_exception& e) {
+    // CGAL's failed checks throw (CGAL_error_behaviour THROW_EXCEPTION, the default).
+    throw Decomposition_error("model '" + p.name() + "': exact convex decomposition (CGAL convex_decomposition_3) " +
+                              "failed on this mesh: " + describe(e));
   }
   if (pieces.empty()) throw Precondition_error("model '" + p.name() + "': convex decomposition has no pieces");
   return pieces;

@@ -2,23 +2,17 @@
 // (DESIGN.md §5).
 //
 // Guarantee: relation() is exact. Every answer is decided by a filter stage that proves its
-// answer (certified doubles with a rigorous error bound, or outward-rounded intervals) or by
-// integer arithmetic (GMP mpz over common denominators). No tolerance takes part in any
-// decision: the error bounds only decide when a float answer is certain.
-// internal::relation_double() runs the same filter code as stage 1 below (Filter<double>,
-// real coordinates R x + t with R = M / |q|^2) on plain doubles and trusts it: it is NOT
-// exact and exists for benchmarks only. (Stage 2 uses its own integer-scaled code,
-// Int_filter; the double instantiation of Filter is untouched by it.)
+// answer (certified doubles with a rigorous error bound, derived in
+// proofs/relation-double-filter.md, or outward-rounded intervals) or by exact integer
+// arithmetic (checked 128-bit integers, else GMP mpz, over common denominators). No tolerance
+// takes part in any decision: the error bounds only decide when a float answer is certain.
 //
 // Method.
-//  * Body: the convex pieces of the body (convex_decomposition, once, in its own frame);
-//    per piece its vertices scaled to integers over one common denominator, its face
-//    normals and edge directions (coprime integers), their interval and double images,
-//    the range of each own face normal over the piece, and a box; a static BVH over the
-//    piece boxes.
-//  * Query (pose C of A): dual BVH traversal; a node or piece box of A is moved by C and
-//    widened by the filter stage's rigorous error (slack or outward rounding); a pair whose
-//    boxes are strictly disjoint is separated.
+//  * Body: the convex pieces of the body (convex_decomposition, once, in its own frame, on
+//    the first query: Body construction itself is cheap); per piece one Side<T> per number
+//    type (below), magnitudes for the certified stage, and a box; a Box_tree over the pieces.
+//  * Query (pose C of A): dual traversal of both box trees (A's boxes moved by C and widened
+//    by the stage's rigorous error); a pair whose boxes are disjoint is separated.
 //    Each surviving piece pair gets the separating-axis test over the candidate axes: the
 //    face normals of both pieces and the nonzero cross products of one edge direction of
 //    each. For convex polytopes P, Q these contain every facet normal of P − Q, hence
@@ -30,27 +24,39 @@
 //    penetrates, separated if every pair is separated, touching otherwise. (Interiors of
 //    the bodies meet iff the interiors of some piece pair meet: the pieces are finitely many
 //    closed sets covering each body.)
-//  * Filters, in three stages, each answering only when certain:
-//     1. certified doubles: the whole traversal and every axis in double arithmetic with a
-//        static forward error bound (γ_32 · magnitude, see kErr); settles strict separation
-//        and clear overlap; used when all inputs lie in a safe range (no overflow/underflow);
-//     2. intervals (CGAL::Interval_nt<false> under Protect_FPU_rounding) for the pairs that
-//        stage 1 left open, evaluated on INTEGERS: the same quantities as the exact stage
-//        (integer vertices over a common denominator per piece, integer axes M n_A, n_B,
-//        (M e_A) × e_B, cross-multiplied by the positive denominators; see Int_filter).
-//        Integers of at most 53 bits convert to point intervals, and every sum and product
-//        of such point intervals whose value stays below 2^53 in magnitude is exact, so when
-//        the numbers are small the projections of touching features come out as equal point
-//        intervals and the tie is certain (weak separation proven without the exact stage).
-//        Larger numbers give rounded (still rigorous) intervals and the exact stage decides;
-//        correctness never depends on the size;
-//     3. exact integers (GMP mpz over common denominators) for the axes still open.
-//    A pair proven penetrating ends the query at once; exact work starts only after all
-//    pairs have been filtered. Exact data of A's moved pieces are made lazily, once per piece
-//    per query. Relation_stats counts pairs, axis evaluations and the exact ones.
+//  * The test is written ONCE (eval_axis, run_axes) over a number-type policy:
+//     Certified_double  real coordinates in doubles, a static forward error bound per axis;
+//     Interval_policy   CGAL::Interval_nt<false> on the integers below;
+//     Exact<Int128>     checked 128-bit integers (throws on overflow);
+//     Exact<Integer>    GMP mpz;
+//     Plain_double      real coordinates in doubles, trusted (internal::relation_double,
+//                       benchmarks only, NOT exact).
+//    The integer stages share one scaling (move_side): den = |q|², M = den R, Dt = lcm of the
+//    denominators of t, T = Dt t; a vertex X / DA of A's piece moves to V / LA with
+//      V = Dt M X + den DA T,   LA = den DA Dt;
+//    B's vertices are Y / DB. Axes, positive multiples of the real ones: A's face normal
+//    n -> M n, B's n_B, edge pair (M e_A) × e_B. A range a / LA and a B range b / DB compare as
+//    a DB and b LA. On A's own axis M n, A's range is (Dt den (n·X) + DA (M n)·T) / (DA Dt)
+//    (MᵀM = den² I), so it comes from the piece's own range of n·X.
+//  * Stages, each answering only when certain, each on the axes the previous one left open:
+//     1. certified doubles over the whole traversal (when all inputs are in the certified
+//        range; otherwise the traversal and the pairs run in intervals, stage 2's arithmetic);
+//     2. intervals (CGAL::Interval_nt<false>) on the integers: integers of at most 53 bits
+//        are point intervals and every sum and product that stays below 2^53 is exact, so
+//        the equal projections of touching features give equal point intervals and the tie
+//        is proven without an exact stage; larger numbers are merely enclosed;
+//     3. exact Int128 when every integer of the pair and the pose has at most 62 bits (an
+//        overflow of an intermediate throws and passes the pair on);
+//     4. exact mpz.
+//    A pair proven penetrating ends the query at once. Relation_stats counts the work.
 #include "cstate/kernel/non_penetration.hpp"
 
+#include "cstate/kernel/convex_decomposition.hpp"
 #include "cstate/kernel/error.hpp"
+#include "cstate/kernel/internal/box_tree.hpp"
+#include "cstate/kernel/internal/int128.hpp"
+#include "cstate/kernel/internal/integer_scaling.hpp"
+#include "cstate/kernel/internal/relation_double.hpp"
 
 #include <CGAL/FPU.h>
 #include <CGAL/Interval_nt.h>
@@ -58,8 +64,12 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cmath>
 #include <cstdint>
+#include <exception>
+#include <mutex>
+#include <optional>
 #include <type_traits>
 #include <utility>
 #include <vector>
@@ -77,6 +87,9 @@ const char* to_string(Relation r) {
 
 namespace {
 
+using internal::Box3;
+using internal::Box_tree;
+using internal::Int128;
 using Interval = CGAL::Interval_nt<false>;  // requires rounding towards +inf (guard below)
 
 // The input range in which the certified double stage's error model holds (no overflow,
@@ -84,16 +97,36 @@ using Interval = CGAL::Interval_nt<false>;  // requires rounding towards +inf (g
 // inputs outside the range skip stage 1 and go to the interval and exact stages.
 constexpr double kCertifiedRangeMin = 1e-30;
 constexpr double kCertifiedRangeMax = 1e30;
-template <class NT>
-using V3 = std::array<NT, 3>;
-using IV3 = std::array<Integer, 3>;
 
-// ---- number-type helpers shared by the double and the interval instantiation ----------
+template <class T>
+using V3 = std::array<T, 3>;
+using IV3 = V3<Integer>;
 
-inline bool sure(bool b) { return b; }
-inline bool sure(CGAL::Uncertain<bool> b) { return b.inf(); }
-inline bool sure_not(bool b) { return !b; }
-inline bool sure_not(CGAL::Uncertain<bool> b) { return !b.sup(); }
+std::size_t ix(int i) { return static_cast<std::size_t>(i); }
+
+// ---- arithmetic written once over T ----------------------------------------------------
+
+template <class T>
+inline T dot3(const V3<T>& a, const V3<T>& b) {
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+template <class T>
+inline V3<T> cross3(const V3<T>& a, const V3<T>& b) {
+  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+}
+// out = a · b (mpz without temporaries).
+template <class T>
+inline void dot_into(T& out, const V3<T>& a, const V3<T>& b) {
+  out = dot3(a, b);
+}
+inline void dot_into(Integer& out, const IV3& u, const IV3& x) {
+  mpz_mul(out.get_mpz_t(), u[0].get_mpz_t(), x[0].get_mpz_t());
+  mpz_addmul(out.get_mpz_t(), u[1].get_mpz_t(), x[1].get_mpz_t());
+  mpz_addmul(out.get_mpz_t(), u[2].get_mpz_t(), x[2].get_mpz_t());
+}
+inline IV3 cross3(const IV3& e, const IV3& f) {
+  return {Integer(e[1] * f[2] - e[2] * f[1]), Integer(e[2] * f[0] - e[0] * f[2]), Integer(e[0] * f[1] - e[1] * f[0])};
+}
 
 inline double nt_min(double a, double b) { return a < b ? a : b; }
 inline double nt_max(double a, double b) { return a < b ? b : a; }
@@ -103,215 +136,154 @@ inline Interval nt_min(const Interval& a, const Interval& b) {
 inline Interval nt_max(const Interval& a, const Interval& b) {
   return Interval(std::max(a.inf(), b.inf()), std::max(a.sup(), b.sup()));
 }
-inline double lower(double a) { return a; }
-inline double upper(double a) { return a; }
-inline double lower(const Interval& a) { return a.inf(); }
-inline double upper(const Interval& a) { return a.sup(); }
-inline double nt_abs(double a) { return std::fabs(a); }
-inline Interval nt_abs(const Interval& a) { return CGAL::abs(a); }
-inline bool certainly_zero(double a) { return a == 0.0; }
-inline bool certainly_zero(const Interval& a) { return a.inf() == 0.0 && a.sup() == 0.0; }
-inline bool maybe_zero(double a) { return a == 0.0; }
-inline bool maybe_zero(const Interval& a) { return a.inf() <= 0.0 && a.sup() >= 0.0; }
-
-// Conversions (called with the default rounding mode, outside the interval guard).
-template <class NT>
-NT from_rational(const Rational& r);
-template <>
-double from_rational<double>(const Rational& r) { return r.get_d(); }
-template <class NT>
-inline NT dot3(const V3<NT>& a, const V3<NT>& b) {
-  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+inline Int128 nt_min(const Int128& a, const Int128& b) { return b < a ? b : a; }
+inline Int128 nt_max(const Int128& a, const Int128& b) { return a < b ? b : a; }
+inline void min_max_into(Integer& mn, Integer& mx, const Integer& p) {
+  if (p < mn) mn = p;
+  else if (p > mx) mx = p;
 }
-template <class NT>
-inline V3<NT> cross3(const V3<NT>& a, const V3<NT>& b) {
-  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+template <class T>
+inline void min_max_into(T& mn, T& mx, const T& p) {
+  mn = nt_min(mn, p);
+  mx = nt_max(mx, p);
 }
 
-// ---- per-body data ----------------------------------------------------------------------
-
-struct Box {
-  std::array<double, 3> lo{}, hi{};
-};
-
-inline bool strictly_disjoint(const Box& a, const Box& b) {
-  for (int i = 0; i < 3; ++i)
-    if (a.hi[static_cast<std::size_t>(i)] < b.lo[static_cast<std::size_t>(i)] ||
-        b.hi[static_cast<std::size_t>(i)] < a.lo[static_cast<std::size_t>(i)])
-      return true;
-  return false;
+// Range [mn, mx] of u · x over the points.
+template <class T>
+inline void project(const std::vector<V3<T>>& pts, const V3<T>& u, T& mn, T& mx, T& tmp) {
+  dot_into(mn, u, pts[0]);
+  mx = mn;
+  for (std::size_t k = 1; k < pts.size(); ++k) {
+    dot_into(tmp, u, pts[k]);
+    min_max_into(mn, mx, tmp);
+  }
 }
 
-// A box as centre and half extents in NT; for intervals, every point of the box is c + d
-// with |d_i| <= h_i for some c in the centre interval and h in the half-extent interval.
-template <class NT>
-struct Center_box {
-  V3<NT> center, half;
+// ---- per-piece data, one Side per number type -------------------------------------------
+
+// A convex piece in number type T: vertices over `den`, axes (face normals, edge
+// directions), and the piece's own range on each of its face normals, over `own_den`.
+// Real-coordinate sides (double) have den = own_den = 1.
+template <class T>
+struct Side {
+  std::vector<V3<T>> vertices, normals, edges;
+  std::vector<T> own_min, own_max;
+  T den = T(1), own_den = T(1);
 };
 
-template <class NT>
-struct Float_piece {
-  std::vector<V3<NT>> vertices;
-  std::vector<V3<NT>> normals;
-  std::vector<NT> own_min, own_max;  // range of normals[k] · x over the vertices
-  std::vector<V3<NT>> edges;
-};
+template <class U, class T, class F>
+Side<U> convert_side(const Side<T>& s, F&& f) {
+  Side<U> out;
+  auto v3 = [&](const V3<T>& v) { return V3<U>{f(v[0]), f(v[1]), f(v[2])}; };
+  for (const auto& v : s.vertices) out.vertices.push_back(v3(v));
+  for (const auto& v : s.normals) out.normals.push_back(v3(v));
+  for (const auto& v : s.edges) out.edges.push_back(v3(v));
+  for (const auto& x : s.own_min) out.own_min.push_back(f(x));
+  for (const auto& x : s.own_max) out.own_max.push_back(f(x));
+  out.den = f(s.den);
+  out.own_den = f(s.own_den);
+  return out;
+}
 
-struct Exact_piece {
-  std::vector<IV3> vertices;  // den * vertex, integers
-  Integer den;                // > 0
-  std::vector<IV3> normals;
-  std::vector<IV3> edges;
-};
-
-// The integers of Exact_piece as intervals for stage 2 (Int_filter): point intervals when
-// an integer has at most 53 bits, enclosures otherwise.
-struct Int_piece {
-  std::vector<V3<Interval>> vertices;      // X = den * vertex
-  std::vector<V3<Interval>> normals, edges;
-  std::vector<Interval> own_min, own_max;  // range of normals[k] · X over the vertices
-  Interval den;
-  bool ok = true;  // every input integer has at most kIntBits bits (see Int_filter)
-};
-
-// Stage 2 bound on the bits of each input integer: the deepest stage-2 expression is a
+// Interval-stage bound on the bits of each input integer: the deepest interval expression is a
 // product of 7 such integers with a few additions (< 2^(7 * 128 + 16)), so no interval
 // bound overflows to infinity (and no NaN can appear). Larger data go to the exact stage.
 constexpr std::size_t kIntBits = 128;
-
+inline bool small_int(const Integer& z) { return mpz_sizeinbase(z.get_mpz_t(), 2) <= kIntBits; }
+// An integer as an interval: a point interval when it has at most 53 bits.
 inline Interval int_interval(const Integer& z) {
-  if (mpz_sizeinbase(z.get_mpz_t(), 2) <= 53) return Interval(z.get_d());  // exact
+  if (mpz_sizeinbase(z.get_mpz_t(), 2) <= 53) return Interval(z.get_d());
   return Interval(CGAL::to_interval(z));
 }
-inline bool small_int(const Integer& z) { return mpz_sizeinbase(z.get_mpz_t(), 2) <= kIntBits; }
-inline V3<Interval> int_interval(const IV3& v) { return {int_interval(v[0]), int_interval(v[1]), int_interval(v[2])}; }
-inline bool small_int(const IV3& v) { return small_int(v[0]) && small_int(v[1]) && small_int(v[2]); }
 
 // Magnitude bounds for the certified double stage (upper bounds, exact values rounded up).
 struct Magnitudes {
   double x = 0;                  // max |coordinate| over the vertices
   std::vector<double> normal1;   // ||n||_1 per face normal
   std::vector<double> edge1;     // ||e||_1 per edge direction
-  bool ok = true;                // all data in the safe double range (no overflow/underflow)
+  bool ok = true;                // all data in the certified range (no overflow/underflow)
 };
+
+// A box as centre and half extents; for intervals, every point of the box is c + d with
+// |d_i| <= h_i for some c in the centre interval and h in the half-extent interval.
+template <class T>
+struct Center_box {
+  V3<T> center, half;
+};
+struct Center_boxes {
+  Center_box<double> d;
+  Center_box<Interval> i;
+};
+Center_boxes center_boxes(const Box3& b) {
+  Center_boxes out;
+  for (std::size_t i = 0; i < 3; ++i) {
+    out.d.center[i] = 0.5 * (b.lo[i] + b.hi[i]);
+    out.d.half[i] = 0.5 * (b.hi[i] - b.lo[i]);
+  }
+  CGAL::Protect_FPU_rounding<true> guard;
+  for (std::size_t i = 0; i < 3; ++i) {
+    Interval lo(b.lo[i]), hi(b.hi[i]);
+    out.i.center[i] = (lo + hi) * Interval(0.5);
+    out.i.half[i] = (hi - lo) * Interval(0.5);
+  }
+  return out;
+}
 
 struct Piece_data {
-  Exact_piece exact;
-  Float_piece<double> fd;
-  Int_piece ii;
+  Side<Integer> z;                   // den = lcm of the vertex denominators, own_den = den
+  std::optional<Side<Int128>> i128;  // when every integer has at most 62 bits
+  Side<Interval> iv;                 // the integers as intervals
+  bool iv_ok = true;                 // every integer has at most kIntBits bits
+  Side<double> real;                 // real coordinates, rounded to nearest
   Magnitudes mag;
-  Box box;  // own frame, outward rounded
-  Center_box<double> cb_d;
-  Center_box<Interval> cb_i;
+  Box3 box;                          // own frame, outward rounded
+  Center_boxes cb;
 };
 
-struct Bvh_node {
-  Box box;
-  Center_box<double> cb_d;
-  Center_box<Interval> cb_i;
-  double size = 0;  // sum of extents (descent heuristic)
-  int left = -1, right = -1;
-  int begin = 0, end = 0;  // range in Body::Impl::order (leaves)
-  bool leaf() const { return left < 0; }
-};
-
-template <class NT>
-const Float_piece<NT>& float_piece(const Piece_data& p);
-template <>
-const Float_piece<double>& float_piece<double>(const Piece_data& p) { return p.fd; }
-template <class NT>
-const Center_box<NT>& center_box(const Piece_data& p);
-template <>
-const Center_box<double>& center_box<double>(const Piece_data& p) { return p.cb_d; }
-template <>
-const Center_box<Interval>& center_box<Interval>(const Piece_data& p) { return p.cb_i; }
-template <class NT>
-const Center_box<NT>& center_box(const Bvh_node& p);
-template <>
-const Center_box<double>& center_box<double>(const Bvh_node& p) { return p.cb_d; }
-template <>
-const Center_box<Interval>& center_box<Interval>(const Bvh_node& p) { return p.cb_i; }
-
-IV3 to_integer_vec(const Vec3& v) {
+IV3 integral(const Vec3& v) {
   for (int i = 0; i < 3; ++i)
     if (v[i].get_den() != 1) throw Precondition_error("convex piece normal or edge direction is not integral");
   return {v.x.get_num(), v.y.get_num(), v.z.get_num()};
 }
 
-void make_center_boxes(const Box& b, Center_box<double>& d, Center_box<Interval>& iv) {
-  for (std::size_t i = 0; i < 3; ++i) {
-    d.center[i] = 0.5 * (b.lo[i] + b.hi[i]);
-    d.half[i] = 0.5 * (b.hi[i] - b.lo[i]);
-  }
-  CGAL::Protect_FPU_rounding<true> guard;
-  for (std::size_t i = 0; i < 3; ++i) {
-    Interval lo(b.lo[i]), hi(b.hi[i]);
-    iv.center[i] = (lo + hi) * Interval(0.5);
-    iv.half[i] = (hi - lo) * Interval(0.5);
-  }
-}
-
 Piece_data make_piece_data(const Convex_piece& piece) {
-  Piece_data d;
   if (piece.vertices.empty() || piece.face_normals.size() != piece.face_offsets.size())
     throw Precondition_error("malformed convex piece");
-  // Exact: common denominator of the vertex coordinates.
-  Exact_piece& e = d.exact;
-  e.den = 1;
-  for (const Vec3& v : piece.vertices)
-    for (int i = 0; i < 3; ++i) mpz_lcm(e.den.get_mpz_t(), e.den.get_mpz_t(), v[i].get_den_mpz_t());
-  for (const Vec3& v : piece.vertices) {
-    IV3 x;
-    for (int i = 0; i < 3; ++i) x[static_cast<std::size_t>(i)] = v[i].get_num() * (e.den / v[i].get_den());
-    e.vertices.push_back(std::move(x));
+  Piece_data d;
+  // Exact integers: vertices over the lcm of their denominators.
+  Side<Integer>& z = d.z;
+  z.den = internal::lcm_of_denominators(piece.vertices);
+  z.own_den = z.den;
+  for (const Vec3& v : piece.vertices) z.vertices.push_back(internal::scaled_to_integer(v, z.den));
+  for (const Vec3& n : piece.face_normals) z.normals.push_back(integral(n));
+  for (const Vec3& u : piece.edge_directions) z.edges.push_back(integral(u));
+  Integer p;
+  for (const IV3& n : z.normals) {
+    Integer mn, mx;
+    project(z.vertices, n, mn, mx, p);
+    z.own_min.push_back(mn);
+    z.own_max.push_back(mx);
   }
-  for (const Vec3& n : piece.face_normals) e.normals.push_back(to_integer_vec(n));
-  for (const Vec3& u : piece.edge_directions) e.edges.push_back(to_integer_vec(u));
-
-  auto fill = [&](auto& f, auto tag) {
-    using NT = decltype(tag);
-    for (const Vec3& v : piece.vertices)
-      f.vertices.push_back({from_rational<NT>(v.x), from_rational<NT>(v.y), from_rational<NT>(v.z)});
-    for (const Vec3& n : piece.face_normals) {
-      f.normals.push_back({from_rational<NT>(n.x), from_rational<NT>(n.y), from_rational<NT>(n.z)});
-      Rational mn = dot(n, piece.vertices[0]), mx = mn;
-      for (const Vec3& v : piece.vertices) {
-        Rational p = dot(n, v);
-        if (p < mn) mn = p;
-        if (p > mx) mx = p;
-      }
-      f.own_min.push_back(from_rational<NT>(mn));
-      f.own_max.push_back(from_rational<NT>(mx));
-    }
-    for (const Vec3& u : piece.edge_directions)
-      f.edges.push_back({from_rational<NT>(u.x), from_rational<NT>(u.y), from_rational<NT>(u.z)});
-  };
-  fill(d.fd, double());
-  // Stage 2 integers.
-  Int_piece& ii = d.ii;
-  ii.den = int_interval(e.den);
-  ii.ok = small_int(e.den);
-  for (const IV3& x : e.vertices) {
-    ii.vertices.push_back(int_interval(x));
-    ii.ok = ii.ok && small_int(x);
-  }
-  {
-    Integer p, mn, mx;
-    for (const IV3& n : e.normals) {
-      ii.normals.push_back(int_interval(n));
-      ii.ok = ii.ok && small_int(n);
-      for (std::size_t v = 0; v < e.vertices.size(); ++v) {
-        p = n[0] * e.vertices[v][0] + n[1] * e.vertices[v][1] + n[2] * e.vertices[v][2];
-        if (v == 0 || p < mn) mn = p;
-        if (v == 0 || p > mx) mx = p;
-      }
-      ii.own_min.push_back(int_interval(mn));
-      ii.own_max.push_back(int_interval(mx));
-    }
-  }
-  for (const IV3& u : e.edges) {
-    ii.edges.push_back(int_interval(u));
-    ii.ok = ii.ok && small_int(u);
+  // Int128 and interval images of the same integers.
+  bool fits = true;
+  d.i128 = convert_side<Int128>(z, [&](const Integer& x) {
+    auto r = internal::to_int128(x);
+    fits = fits && r.has_value();
+    return r.value_or(Int128(0));
+  });
+  if (!fits) d.i128.reset();
+  d.iv = convert_side<Interval>(z, [&](const Integer& x) {
+    d.iv_ok = d.iv_ok && small_int(x);
+    return int_interval(x);
+  });
+  // Real coordinates (rounded to nearest; the certified stage's error model covers it).
+  auto real = [](const Rational& r) { return r.get_d(); };
+  for (const Vec3& v : piece.vertices) d.real.vertices.push_back({real(v.x), real(v.y), real(v.z)});
+  for (const Vec3& n : piece.face_normals) d.real.normals.push_back({real(n.x), real(n.y), real(n.z)});
+  for (const Vec3& u : piece.edge_directions) d.real.edges.push_back({real(u.x), real(u.y), real(u.z)});
+  for (std::size_t k = 0; k < z.normals.size(); ++k) {
+    d.real.own_min.push_back(real(Rational(z.own_min[k]) / z.den));
+    d.real.own_max.push_back(real(Rational(z.own_max[k]) / z.den));
   }
   // Magnitudes, and whether every input is in the range where the error model of the
   // certified double stage holds (conversion relative error <= 2u, no overflow/underflow).
@@ -336,98 +308,86 @@ Piece_data make_piece_data(const Convex_piece& piece) {
   // Box, outward rounded (from the enclosing intervals).
   for (int i = 0; i < 3; ++i) {
     const auto k = static_cast<std::size_t>(i);
-    const auto b0 = CGAL::to_interval(piece.vertices[0][i]);
-    d.box.lo[k] = b0.first;
-    d.box.hi[k] = b0.second;
+    d.box.lo[k] = CGAL::to_interval(piece.vertices[0][i]).first;
+    d.box.hi[k] = CGAL::to_interval(piece.vertices[0][i]).second;
     for (const Vec3& v : piece.vertices) {
       const auto b = CGAL::to_interval(v[i]);
       d.box.lo[k] = std::min(d.box.lo[k], b.first);
       d.box.hi[k] = std::max(d.box.hi[k], b.second);
     }
   }
-  make_center_boxes(d.box, d.cb_d, d.cb_i);
+  d.cb = center_boxes(d.box);
   return d;
+}
+
+// The convex pieces of a body and what the queries need of them.
+struct Prepared {
+  std::vector<Convex_piece> pieces;
+  std::vector<Piece_data> data;
+  Box_tree tree;                       // over the piece boxes, leaves of 2
+  std::vector<Center_boxes> node_cb;   // per tree node
+  bool double_safe = true;             // every piece in the range of the certified stage
+};
+
+Prepared prepare(const Polyhedron& poly) {
+  Prepared pr;
+  pr.pieces = convex_decomposition(poly);
+  if (pr.pieces.empty()) throw Precondition_error("body '" + poly.name() + "' has no convex pieces");
+  std::vector<Box3> boxes;
+  for (const Convex_piece& piece : pr.pieces) {
+    pr.data.push_back(make_piece_data(piece));
+    boxes.push_back(pr.data.back().box);
+    pr.double_safe = pr.double_safe && pr.data.back().mag.ok;
+  }
+  pr.tree = Box_tree(std::move(boxes), 2);
+  for (const auto& n : pr.tree.nodes()) pr.node_cb.push_back(center_boxes(n.box));
+  return pr;
 }
 
 }  // namespace
 
+// The pieces are computed on first need, once (std::call_once); a failure is kept and
+// thrown again to every later caller.
 struct Body::Impl {
   Polyhedron poly;
-  std::vector<Convex_piece> pieces;
-  std::vector<Piece_data> data;
-  std::vector<Bvh_node> nodes;  // nodes[0] is the root
-  std::vector<int> order;       // piece ids in leaf order
-  bool double_safe = true;      // every piece in the range of the certified double stage
+  std::once_flag once;
+  std::exception_ptr failure;
+  std::atomic<bool> ready{false};  // set after a successful preparation
+  Prepared prepared;
 
   explicit Impl(const Polyhedron& p) : poly(p) {}
-
-  int build(int begin, int end) {
-    Bvh_node node;
-    node.begin = begin;
-    node.end = end;
-    node.box = data[static_cast<std::size_t>(order[static_cast<std::size_t>(begin)])].box;
-    for (int k = begin; k < end; ++k) {
-      const Box& b = data[static_cast<std::size_t>(order[static_cast<std::size_t>(k)])].box;
-      for (std::size_t i = 0; i < 3; ++i) {
-        node.box.lo[i] = std::min(node.box.lo[i], b.lo[i]);
-        node.box.hi[i] = std::max(node.box.hi[i], b.hi[i]);
+  const Prepared& get() {
+    std::call_once(once, [this] {
+      try {
+        prepared = prepare(poly);
+        ready.store(true, std::memory_order_release);
+      } catch (...) {
+        failure = std::current_exception();
       }
-    }
-    make_center_boxes(node.box, node.cb_d, node.cb_i);
-    for (std::size_t i = 0; i < 3; ++i) node.size += node.box.hi[i] - node.box.lo[i];
-    int id = static_cast<int>(nodes.size());
-    nodes.push_back(node);
-    if (end - begin <= 2) return id;
-    // Median split on the longest axis of the box centres.
-    std::array<double, 3> clo{}, chi{};
-    clo.fill(INFINITY);
-    chi.fill(-INFINITY);
-    auto centre = [&](int piece, std::size_t i) {
-      const Box& b = data[static_cast<std::size_t>(piece)].box;
-      return 0.5 * (b.lo[i] + b.hi[i]);
-    };
-    for (int k = begin; k < end; ++k)
-      for (std::size_t i = 0; i < 3; ++i) {
-        clo[i] = std::min(clo[i], centre(order[static_cast<std::size_t>(k)], i));
-        chi[i] = std::max(chi[i], centre(order[static_cast<std::size_t>(k)], i));
-      }
-    std::size_t axis = 0;
-    for (std::size_t i = 1; i < 3; ++i)
-      if (chi[i] - clo[i] > chi[axis] - clo[axis]) axis = i;
-    int mid = begin + (end - begin) / 2;
-    std::nth_element(order.begin() + begin, order.begin() + mid, order.begin() + end,
-                     [&](int x, int y) { return centre(x, axis) < centre(y, axis); });
-    int l = build(begin, mid);
-    int r = build(mid, end);
-    nodes[static_cast<std::size_t>(id)].left = l;
-    nodes[static_cast<std::size_t>(id)].right = r;
-    return id;
+    });
+    if (failure) std::rethrow_exception(failure);
+    return prepared;
   }
 };
 
-Body::Body(const Polyhedron& p) : impl_(std::make_unique<Impl>(p)) {
-  impl_->pieces = convex_decomposition(impl_->poly);
-  if (impl_->pieces.empty()) throw Precondition_error("body '" + p.name() + "' has no convex pieces");
-  for (const Convex_piece& piece : impl_->pieces) impl_->data.push_back(make_piece_data(piece));
-  impl_->order.resize(impl_->pieces.size());
-  for (std::size_t i = 0; i < impl_->order.size(); ++i) impl_->order[i] = static_cast<int>(i);
-  impl_->build(0, static_cast<int>(impl_->order.size()));
-  for (const Piece_data& d : impl_->data) impl_->double_safe = impl_->double_safe && d.mag.ok;
-}
+Body::Body(const Polyhedron& p) : impl_(std::make_unique<Impl>(p)) {}
 Body::~Body() = default;
 Body::Body(Body&&) noexcept = default;
 Body& Body::operator=(Body&&) noexcept = default;
 
 const Polyhedron& Body::polyhedron() const { return impl_->poly; }
-std::size_t Body::piece_count() const { return impl_->pieces.size(); }
-const std::vector<Convex_piece>& Body::pieces() const { return impl_->pieces; }
+std::size_t Body::piece_count() const { return impl_->get().pieces.size(); }
+const std::vector<Convex_piece>& Body::pieces() const { return impl_->get().pieces; }
+void Body::prepare_pieces() const { impl_->get(); }
+bool Body::pieces_ready() const { return impl_->ready.load(std::memory_order_acquire); }
 
 namespace {
 
-// ---- the filter (shared by the interval and the double instantiation) ------------------
+// ---- the separating-axis test, written once ---------------------------------------------
 
 enum class Verdict : std::uint8_t { separated, touching, penetrating, unknown };
 enum class Axis_verdict : std::uint8_t { strict, weak, overlap, unknown };
+enum class Zero : std::uint8_t { no, maybe, yes };
 
 // kind 0: face normal i of A's piece; 1: face normal i of B's piece; 2: A edge i × B edge j.
 struct Axis_ref {
@@ -435,15 +395,30 @@ struct Axis_ref {
   std::uint32_t i, j;
 };
 
+// A piece pair with axes still open, and the open axes of all such pairs.
 struct Pending_pair {
   int a, b;           // piece ids
   bool weak;          // some axis was already proven to separate weakly
-  std::size_t first;  // range in the axis list
+  std::size_t first;  // range in Open::axes
   std::size_t last;
 };
+struct Open {
+  std::vector<Axis_ref> axes;
+  std::vector<Pending_pair> pairs;
+  void clear() {
+    axes.clear();
+    pairs.clear();
+  }
+};
 
-template <class NT>
-inline Axis_verdict classify(const NT& a0, const NT& a1, const NT& b0, const NT& b1) {
+inline bool sure(bool b) { return b; }
+inline bool sure(CGAL::Uncertain<bool> b) { return b.inf(); }
+inline bool sure_not(bool b) { return !b; }
+inline bool sure_not(CGAL::Uncertain<bool> b) { return !b.sup(); }
+
+// Ranges [a0, a1] and [b0, b1] (comparisons exact, or Uncertain for intervals).
+template <class T>
+inline Axis_verdict classify(const T& a0, const T& a1, const T& b0, const T& b1) {
   auto s1 = a1 < b0;
   auto s2 = b1 < a0;
   if (sure(s1) || sure(s2)) return Axis_verdict::strict;
@@ -455,387 +430,408 @@ inline Axis_verdict classify(const NT& a0, const NT& a1, const NT& b0, const NT&
   return Axis_verdict::unknown;
 }
 
-template <class NT>
-inline void project(const std::vector<V3<NT>>& pts, const V3<NT>& u, NT& mn, NT& mx) {
-  mn = dot3(u, pts[0]);
-  mx = mn;
-  for (std::size_t k = 1; k < pts.size(); ++k) {
-    NT p = dot3(u, pts[k]);
-    mn = nt_min(mn, p);
-    mx = nt_max(mx, p);
+// One axis of A's (moved) piece against B's piece. The ranges are a / da and b / db with
+// da, db > 0; the policy compares them (and knows da = db = 1 for real coordinates).
+template <class P, class T = typename P::T>
+Axis_verdict eval_axis(P& p, const Side<T>& A, const Side<T>& B, const Axis_ref& ax) {
+  T& a0 = p.a0;
+  T& a1 = p.a1;
+  T& b0 = p.b0;
+  T& b1 = p.b1;
+  switch (ax.kind) {
+    case 0:
+      project(B.vertices, A.normals[ax.i], b0, b1, p.tmp);
+      return p.judge(ax, A.own_min[ax.i], A.own_max[ax.i], A.own_den, b0, b1, B.den);
+    case 1:
+      project(A.vertices, B.normals[ax.i], a0, a1, p.tmp);
+      return p.judge(ax, a0, a1, A.den, B.own_min[ax.i], B.own_max[ax.i], B.own_den);
+    default: {
+      const V3<T> u = cross3(A.edges[ax.i], B.edges[ax.j]);
+      switch (p.zero(u)) {
+        case Zero::yes: return Axis_verdict::overlap;  // parallel edges: not an axis
+        case Zero::maybe: return Axis_verdict::unknown;
+        case Zero::no: break;
+      }
+      project(A.vertices, u, a0, a1, p.tmp);
+      project(B.vertices, u, b0, b1, p.tmp);
+      return p.judge(ax, a0, a1, A.den, b0, b1, B.den);
+    }
   }
 }
 
-template <class NT>
-struct Moved_piece {
-  std::vector<V3<NT>> vertices, normals, edges;
-  std::vector<NT> shift;  // (R n) · t
-  Box box;
-};
-
-template <class NT>
-struct Filter_scratch {
-  std::vector<Moved_piece<NT>> moved;
-  std::vector<char> moved_ready, box_ready, node_ready;
-  std::vector<Box> node_box;
-  std::vector<std::pair<int, int>> stack;
-  std::vector<Axis_ref> axes;
-  std::vector<Pending_pair> pending;
-};
-
-// The certified double stage. Every computed projection p̃ is a +,−,× expression of depth
-// k <= 32 in inputs converted with relative error <= 2u (u = 2^-53; truncation counts as two
-// rounding factors), so |p̃ − p| <= γ_32 · p̄ (Higham, Accuracy and Stability, §3.1), where p̄
-// is the same expression on absolute values, bounded from the magnitudes: |R_ij| <= 1,
-// |x_j| <= X, |t_c| <= T, integer normals and edges by their 1-norms. kErr = 64u covers γ_32
-// with a factor of 2 for the rounding of the bound itself and of the final subtraction.
-constexpr double kErr = 64.0 * 0x1p-53;
-// Part of the rigorous error bound of stage 1 (not a tolerance): an absolute term for
-// underflow. In the certified range (nonzero inputs and |t_c| in [kCertifiedRangeMin,
-// kCertifiedRangeMax], |q|^2 < kCertifiedRangeMax) no intermediate result comes near the
-// subnormal range, so 2^-664 over-covers it.
-constexpr double kTiny = 0x1p-664;
-
-template <class NT>
-inline Axis_verdict classify_certified(const NT& a0, const NT& a1, const NT& b0, const NT& b1, double e) {
-  if (b0 - a1 > e || a0 - b1 > e) return Axis_verdict::strict;
-  if (a1 - b0 > e && b1 - a0 > e) return Axis_verdict::overlap;
-  return Axis_verdict::unknown;
-}
-
-struct Int_filter;
-Verdict int_test_pair(Int_filter& f, int pa, int pb);
-
-// NT = Interval: rigorous interval filter; its traversal boxes come from R = M / |q|^2 and t
-// as intervals, its piece pairs are tested on integers by Int_filter (stage 2).
-// NT = double, certified: doubles with the error bound above (never proves equality, so
-// exact ties go on to the interval stage).
-// NT = double, not certified: plain doubles (relation_double, not exact).
-template <class NT, bool certified = false>
-struct Filter {
-  const Body::Impl& a;
-  const Body::Impl& b;
-  std::array<V3<NT>, 3> r;  // rotation rows
-  V3<NT> t;
-  Filter_scratch<NT>& s;
-  Relation_stats& stats;
-  double t_mag = 0;  // certified: max |t_c| (upper bound)
-  bool touching = false;
-  Int_filter* ints = nullptr;  // NT = Interval: the stage-2 pair test
-
-  Axis_verdict judge(const NT& a0, const NT& a1, const NT& b0, const NT& b1, double mag) const {
-    if constexpr (certified) return classify_certified(a0, a1, b0, b1, kErr * mag + kTiny);
-    else return classify(a0, a1, b0, b1);
-  }
-
-  V3<NT> rotate(const V3<NT>& v) const { return {dot3(r[0], v), dot3(r[1], v), dot3(r[2], v)}; }
-
-  Box moved_box(const Center_box<NT>& cb) const {
-    Box out;
-    V3<NT> c = rotate(cb.center);
-    for (std::size_t i = 0; i < 3; ++i) {
-      NT c_i = c[i] + t[i];
-      NT h_i = nt_abs(r[i][0]) * cb.half[0] + nt_abs(r[i][1]) * cb.half[1] + nt_abs(r[i][2]) * cb.half[2];
-      out.lo[i] = lower(c_i - h_i);
-      out.hi[i] = upper(c_i + h_i);
-    }
-    if constexpr (certified) {
-      // The same error model as the axes: the box coordinates are +,−,× expressions of the
-      // centre and half extents (themselves rounded from the exact box) of small depth.
-      double mc = 0;
-      for (std::size_t i = 0; i < 3; ++i) mc = std::max(mc, std::fabs(cb.center[i]) + std::fabs(cb.half[i]));
-      const double slack = kErr * (4 * mc + t_mag) + kTiny;
-      for (std::size_t i = 0; i < 3; ++i) {
-        out.lo[i] -= slack;
-        out.hi[i] += slack;
-      }
-    }
-    return out;
-  }
-
-  const Box& node_box(int n) {
-    auto k = static_cast<std::size_t>(n);
-    if (!s.node_ready[k]) {
-      s.node_box[k] = moved_box(center_box<NT>(a.nodes[k]));
-      s.node_ready[k] = 1;
-    }
-    return s.node_box[k];
-  }
-  const Box& piece_box(int p) {
-    auto k = static_cast<std::size_t>(p);
-    if (!s.box_ready[k]) {
-      s.moved[k].box = moved_box(center_box<NT>(a.data[k]));
-      s.box_ready[k] = 1;
-    }
-    return s.moved[k].box;
-  }
-  const Moved_piece<NT>& moved(int p) {
-    auto k = static_cast<std::size_t>(p);
-    Moved_piece<NT>& m = s.moved[k];
-    if (!s.moved_ready[k]) {
-      const Float_piece<NT>& f = float_piece<NT>(a.data[k]);
-      m.vertices.resize(f.vertices.size());
-      for (std::size_t i = 0; i < f.vertices.size(); ++i) {
-        V3<NT> x = rotate(f.vertices[i]);
-        m.vertices[i] = {x[0] + t[0], x[1] + t[1], x[2] + t[2]};
-      }
-      m.normals.resize(f.normals.size());
-      m.shift.resize(f.normals.size());
-      for (std::size_t i = 0; i < f.normals.size(); ++i) {
-        m.normals[i] = rotate(f.normals[i]);
-        m.shift[i] = dot3(m.normals[i], t);
-      }
-      m.edges.resize(f.edges.size());
-      for (std::size_t i = 0; i < f.edges.size(); ++i) m.edges[i] = rotate(f.edges[i]);
-      s.moved_ready[k] = 1;
-    }
-    return m;
-  }
-
-  // Separating-axis test of A's piece pa (moved) against B's piece pb. The interval
-  // instantiation delegates to the integer-scaled Int_filter; the double instantiations
-  // (stage 1, relation_double) run test_pair_float.
-  Verdict test_pair(int pa, int pb) {
-    if constexpr (std::is_same_v<NT, Interval>) return int_test_pair(*ints, pa, pb);
-    else return test_pair_float(pa, pb);
-  }
-
-  Verdict test_pair_float(int pa, int pb) {
-    ++stats.piece_pairs_tested;
-    const Float_piece<NT>& fa = float_piece<NT>(a.data[static_cast<std::size_t>(pa)]);
-    const Float_piece<NT>& fb = float_piece<NT>(b.data[static_cast<std::size_t>(pb)]);
-    const Moved_piece<NT>& ma = moved(pa);
-    const Magnitudes& ga = a.data[static_cast<std::size_t>(pa)].mag;
-    const Magnitudes& gb = b.data[static_cast<std::size_t>(pb)].mag;
-    const double xa = 2 * ga.x + t_mag;  // bound on the magnitude of moved A coordinates
-    const std::size_t first = s.axes.size();
-    bool weak = false;
-    NT a0, a1, b0, b1;
-    auto settle = [&](Axis_verdict v, std::uint8_t kind, std::size_t i, std::size_t j) {
-      ++stats.axis_tests;
-      if (v == Axis_verdict::weak) weak = true;
-      else if (v == Axis_verdict::unknown)
-        s.axes.push_back({kind, static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(j)});
-      return v == Axis_verdict::strict;
-    };
-    for (std::size_t k = 0; k < ma.normals.size(); ++k) {
-      a0 = fa.own_min[k] + ma.shift[k];
-      a1 = fa.own_max[k] + ma.shift[k];
-      project(fb.vertices, ma.normals[k], b0, b1);
-      // magnitudes: own range <= |n|_1 X_A, shift <= 2|n|_1 T, B side <= 2|n|_1 X_B
-      const double m = certified ? ga.normal1[k] * (ga.x + 2 * t_mag + 2 * gb.x) : 0.0;
-      if (settle(judge(a0, a1, b0, b1, m), 0, k, 0)) {
-        s.axes.resize(first);
-        return Verdict::separated;
-      }
-    }
-    for (std::size_t k = 0; k < fb.normals.size(); ++k) {
-      project(ma.vertices, fb.normals[k], a0, a1);
-      const double m = certified ? gb.normal1[k] * (xa + gb.x) : 0.0;
-      if (settle(judge(a0, a1, fb.own_min[k], fb.own_max[k], m), 1, k, 0)) {
-        s.axes.resize(first);
-        return Verdict::separated;
-      }
-    }
-    for (std::size_t i = 0; i < ma.edges.size(); ++i) {
-      for (std::size_t j = 0; j < fb.edges.size(); ++j) {
-        V3<NT> u = cross3(ma.edges[i], fb.edges[j]);
-        if constexpr (!certified) {
-          // A computed zero proves nothing in the certified stage: there a (near) zero axis
-          // simply stays unknown (every difference is within the error bound).
-          if (certainly_zero(u[0]) && certainly_zero(u[1]) && certainly_zero(u[2])) continue;  // parallel
-          if (maybe_zero(u[0]) && maybe_zero(u[1]) && maybe_zero(u[2])) {
-            settle(Axis_verdict::unknown, 2, i, j);
-            continue;
-          }
-        }
-        project(ma.vertices, u, a0, a1);
-        project(fb.vertices, u, b0, b1);
-        const double m = certified ? 2 * ga.edge1[i] * gb.edge1[j] * (xa + gb.x) : 0.0;
-        if (settle(judge(a0, a1, b0, b1, m), 2, i, j)) {
-          s.axes.resize(first);
-          return Verdict::separated;
-        }
-      }
-    }
-    if (s.axes.size() > first) {
-      s.pending.push_back({pa, pb, weak, first, s.axes.size()});
-      return Verdict::unknown;
-    }
-    return weak ? Verdict::touching : Verdict::penetrating;
-  }
-
-  // Leaf-pair work; returns true when a pair is proven penetrating.
-  bool leaves(const Bvh_node& na, const Bvh_node& nb) {
-    for (int ka = na.begin; ka < na.end; ++ka) {
-      int pa = a.order[static_cast<std::size_t>(ka)];
-      const Box& ba = piece_box(pa);
-      for (int kb = nb.begin; kb < nb.end; ++kb) {
-        int pb = b.order[static_cast<std::size_t>(kb)];
-        if (strictly_disjoint(ba, b.data[static_cast<std::size_t>(pb)].box)) continue;
-        Verdict v = test_pair(pa, pb);
-        if (v == Verdict::penetrating) return true;
-        if (v == Verdict::touching) touching = true;
-      }
+// The axes of a pair, as generated by `axes(visit)` (visit returns true to stop), decided
+// by policy P. Open axes go to `open`; returns separated / touching / penetrating, or
+// unknown with the pair recorded in open.pairs.
+template <class P, class T, class Axes>
+Verdict run_axes(P& p, const Side<T>& A, const Side<T>& B, int pa, int pb, bool weak, Axes&& axes, Open& open,
+                 std::uint64_t& counter) {
+  const std::size_t first = open.axes.size();
+  bool separated = false;
+  axes([&](const Axis_ref& ax) {
+    ++counter;
+    switch (eval_axis(p, A, B, ax)) {
+      case Axis_verdict::strict: separated = true; return true;
+      case Axis_verdict::weak: weak = true; break;
+      case Axis_verdict::unknown: open.axes.push_back(ax); break;
+      case Axis_verdict::overlap: break;
     }
     return false;
+  });
+  if (separated) {
+    open.axes.resize(first);
+    return Verdict::separated;
   }
+  if (open.axes.size() > first) {
+    open.pairs.push_back({pa, pb, weak, first, open.axes.size()});
+    return Verdict::unknown;
+  }
+  return weak ? Verdict::touching : Verdict::penetrating;
+}
 
-  // Returns penetrating, or touching/separated with s.pending holding the undecided pairs.
-  Verdict run() {
-    s.stack.clear();
-    s.stack.emplace_back(0, 0);
-    while (!s.stack.empty()) {
-      auto [ia, ib] = s.stack.back();
-      s.stack.pop_back();
-      const Bvh_node& na = a.nodes[static_cast<std::size_t>(ia)];
-      const Bvh_node& nb = b.nodes[static_cast<std::size_t>(ib)];
-      if (strictly_disjoint(node_box(ia), nb.box)) continue;
-      if (na.leaf() && nb.leaf()) {
-        if (leaves(na, nb)) return Verdict::penetrating;
-      } else if (nb.leaf() || (!na.leaf() && na.size >= nb.size)) {
-        s.stack.emplace_back(na.right, ib);
-        s.stack.emplace_back(na.left, ib);
-      } else {
-        s.stack.emplace_back(ia, nb.right);
-        s.stack.emplace_back(ia, nb.left);
-      }
-    }
-    return touching ? Verdict::touching : Verdict::separated;
+// Every candidate axis of a pair: A's normals, B's normals, A edge × B edge.
+struct All_axes {
+  std::size_t na, nb, ea, eb;
+  template <class V>
+  void operator()(V&& visit) const {
+    for (std::uint32_t k = 0; k < na; ++k)
+      if (visit(Axis_ref{0, k, 0})) return;
+    for (std::uint32_t k = 0; k < nb; ++k)
+      if (visit(Axis_ref{1, k, 0})) return;
+    for (std::uint32_t i = 0; i < ea; ++i)
+      for (std::uint32_t j = 0; j < eb; ++j)
+        if (visit(Axis_ref{2, i, j})) return;
+  }
+};
+template <class T>
+All_axes all_axes(const Side<T>& A, const Side<T>& B) {
+  return {A.normals.size(), B.normals.size(), A.edges.size(), B.edges.size()};
+}
+// The axes a previous stage left open for a pair.
+struct Listed_axes {
+  const Axis_ref* begin;
+  const Axis_ref* end;
+  template <class V>
+  void operator()(V&& visit) const {
+    for (const Axis_ref* a = begin; a != end; ++a)
+      if (visit(*a)) return;
   }
 };
 
-template <class NT>
-void reset(Filter_scratch<NT>& s, const Body::Impl& a) {
-  const std::size_t np = a.pieces.size();
-  if (s.moved.size() < np) s.moved.resize(np);
-  s.moved_ready.assign(np, 0);
-  s.box_ready.assign(np, 0);
-  s.node_ready.assign(a.nodes.size(), 0);
-  s.node_box.resize(a.nodes.size());
-  s.axes.clear();
-  s.pending.clear();
-}
+// ---- the policies -----------------------------------------------------------------------
 
-// ---- the exact path -------------------------------------------------------------------
+// The certified double stage: see proofs/relation-double-filter.md. Every computed
+// projection p̃ is a +,−,× expression of depth k <= 32 in inputs converted with relative
+// error <= 2u (u = 2^-53), so |p̃ − p| <= γ_32 · p̄ (Higham, Accuracy and Stability, §3.1),
+// where p̄ is the same expression on absolute values, bounded from the magnitudes:
+// |R_ij| <= 1, |x_j| <= X, |t_c| <= T, integer normals and edges by their 1-norms.
+// kErr = 64u covers γ_32 with a factor of 2 for the rounding of the bound itself and of the
+// final subtraction.
+constexpr double kErr = 64.0 * 0x1p-53;
+// Part of the rigorous error bound (not a tolerance): an absolute term for underflow. In
+// the certified range no intermediate result comes near the subnormal range, so 2^-664
+// over-covers it.
+constexpr double kTiny = 0x1p-664;
 
-struct Exact_moved {
-  std::vector<IV3> vertices;  // numerators over den
-  Integer den;
-  std::vector<IV3> normals;  // M n
-  std::vector<IV3> edges;    // M e
-};
+struct Certified_double {
+  using T = double;
+  const Magnitudes* ga = nullptr;  // A's piece
+  const Magnitudes* gb = nullptr;  // B's piece
+  double t_mag = 0;                // max |t_c| (upper bound)
+  double a0 = 0, a1 = 0, b0 = 0, b1 = 0, tmp = 0;
 
-inline void dot_into(Integer& out, const IV3& u, const IV3& x) {
-  mpz_mul(out.get_mpz_t(), u[0].get_mpz_t(), x[0].get_mpz_t());
-  mpz_addmul(out.get_mpz_t(), u[1].get_mpz_t(), x[1].get_mpz_t());
-  mpz_addmul(out.get_mpz_t(), u[2].get_mpz_t(), x[2].get_mpz_t());
-}
-
-struct Exact_path {
-  const Body::Impl& a;
-  const Body::Impl& b;
-  const Pose& pose;
-  Relation_stats& stats;
-  Integer t_den;  // common denominator of t
-  IV3 t_num;      // t_den * t
-  std::vector<Exact_moved> moved;
-  std::vector<char> ready;
-  Integer tmp, p, mn_a, mx_a, mn_b, mx_b, l1, r1;
-
-  Exact_path(const Body::Impl& a_, const Body::Impl& b_, const Pose& pose_, Relation_stats& st)
-      : a(a_), b(b_), pose(pose_), stats(st), moved(a_.pieces.size()), ready(a_.pieces.size(), 0) {
-    const Vec3& t = pose.translation();
-    t_den = 1;
-    for (int i = 0; i < 3; ++i) mpz_lcm(t_den.get_mpz_t(), t_den.get_mpz_t(), t[i].get_den_mpz_t());
-    for (int i = 0; i < 3; ++i) t_num[static_cast<std::size_t>(i)] = t[i].get_num() * (t_den / t[i].get_den());
-  }
-
-  IV3 mat(const IV3& v) const {
-    const auto& m = pose.matrix().m;
-    IV3 out;
-    for (std::size_t i = 0; i < 3; ++i) dot_into(out[i], m[i], v);
-    return out;
-  }
-
-  const Exact_moved& get(int pa) {
-    auto k = static_cast<std::size_t>(pa);
-    if (!ready[k]) {
-      const Exact_piece& e = a.data[k].exact;
-      Exact_moved& m = moved[k];
-      // x' = (M X) / (D den) + T / Dt = (Dt M X + D den T) / (D den Dt)
-      Integer dd = e.den * pose.matrix().den;
-      m.den = dd * t_den;
-      m.vertices.resize(e.vertices.size());
-      IV3 shift;
-      for (std::size_t i = 0; i < 3; ++i) shift[i] = dd * t_num[i];
-      for (std::size_t v = 0; v < e.vertices.size(); ++v) {
-        IV3 x = mat(e.vertices[v]);
-        for (std::size_t i = 0; i < 3; ++i) {
-          mpz_mul(m.vertices[v][i].get_mpz_t(), x[i].get_mpz_t(), t_den.get_mpz_t());
-          mpz_add(m.vertices[v][i].get_mpz_t(), m.vertices[v][i].get_mpz_t(), shift[i].get_mpz_t());
-        }
-      }
-      m.normals.clear();
-      for (const IV3& n : e.normals) m.normals.push_back(mat(n));
-      m.edges.clear();
-      for (const IV3& u : e.edges) m.edges.push_back(mat(u));
-      ready[k] = 1;
-    }
-    return moved[k];
-  }
-
-  void range(const std::vector<IV3>& pts, const IV3& u, Integer& mn, Integer& mx) {
-    dot_into(mn, u, pts[0]);
-    mx = mn;
-    for (std::size_t k = 1; k < pts.size(); ++k) {
-      dot_into(p, u, pts[k]);
-      if (p < mn) mn = p;
-      else if (p > mx) mx = p;
-    }
-  }
-
-  Axis_verdict axis(const Exact_moved& ma, const Exact_piece& eb, const Axis_ref& ax) {
-    ++stats.exact_axis_tests;
-    ++stats.axis_tests;
-    IV3 u;
+  static Zero zero(const V3<double>&) { return Zero::no; }  // a computed zero proves nothing
+  Axis_verdict judge(const Axis_ref& ax, double x0, double x1, double, double y0, double y1, double) const {
+    // Magnitude of the exact projections (see the proof): moved A coordinates <= 2X_A + T.
+    const double xa = 2 * ga->x + t_mag;
+    double m;
     switch (ax.kind) {
-      case 0: u = ma.normals[ax.i]; break;
-      case 1: u = eb.normals[ax.i]; break;
-      default: {
-        const IV3& e = ma.edges[ax.i];
-        const IV3& f = eb.edges[ax.j];
-        u = {e[1] * f[2] - e[2] * f[1], e[2] * f[0] - e[0] * f[2], e[0] * f[1] - e[1] * f[0]};
-        if (sgn(u[0]) == 0 && sgn(u[1]) == 0 && sgn(u[2]) == 0) return Axis_verdict::overlap;  // not an axis
-      }
+      case 0: m = ga->normal1[ax.i] * (ga->x + 2 * t_mag + 2 * gb->x); break;
+      case 1: m = gb->normal1[ax.i] * (xa + gb->x); break;
+      default: m = 2 * ga->edge1[ax.i] * gb->edge1[ax.j] * (xa + gb->x);
     }
-    range(ma.vertices, u, mn_a, mx_a);  // over ma.den
-    range(eb.vertices, u, mn_b, mx_b);  // over eb.den
-    // Compare a1/La with b0/Lb and b1/Lb with a0/La (denominators positive).
-    mpz_mul(l1.get_mpz_t(), mx_a.get_mpz_t(), eb.den.get_mpz_t());
-    mpz_mul(r1.get_mpz_t(), mn_b.get_mpz_t(), ma.den.get_mpz_t());
-    int c1 = cmp(l1, r1);  // sign(a1 - b0)
+    const double e = kErr * m + kTiny;
+    if (y0 - x1 > e || x0 - y1 > e) return Axis_verdict::strict;
+    if (x1 - y0 > e && y1 - x0 > e) return Axis_verdict::overlap;
+    return Axis_verdict::unknown;
+  }
+};
+
+// Plain doubles (internal::relation_double): trusted, NOT exact.
+struct Plain_double {
+  using T = double;
+  double a0 = 0, a1 = 0, b0 = 0, b1 = 0, tmp = 0;
+  static Zero zero(const V3<double>& u) { return u[0] == 0 && u[1] == 0 && u[2] == 0 ? Zero::yes : Zero::no; }
+  static Axis_verdict judge(const Axis_ref&, double x0, double x1, double, double y0, double y1, double) {
+    return classify(x0, x1, y0, y1);
+  }
+};
+
+// Intervals on the integers (runs under Protect_FPU_rounding).
+struct Interval_policy {
+  using T = Interval;
+  Interval a0, a1, b0, b1, tmp;
+  static Zero zero(const V3<Interval>& u) {
+    auto is0 = [](const Interval& x) { return x.inf() == 0.0 && x.sup() == 0.0; };
+    auto may0 = [](const Interval& x) { return x.inf() <= 0.0 && x.sup() >= 0.0; };
+    if (is0(u[0]) && is0(u[1]) && is0(u[2])) return Zero::yes;
+    if (may0(u[0]) && may0(u[1]) && may0(u[2])) return Zero::maybe;
+    return Zero::no;
+  }
+  static Axis_verdict judge(const Axis_ref&, const Interval& x0, const Interval& x1, const Interval& da,
+                            const Interval& y0, const Interval& y1, const Interval& db) {
+    return classify(x0 * db, x1 * db, y0 * da, y1 * da);
+  }
+};
+
+// Exact integers (Int128, checked, or GMP).
+template <class I>
+struct Exact {
+  using T = I;
+  I a0, a1, b0, b1, tmp;
+  static Zero zero(const V3<I>& u) {
+    return u[0] == I(0) && u[1] == I(0) && u[2] == I(0) ? Zero::yes : Zero::no;
+  }
+  static Axis_verdict judge(const Axis_ref&, const I& x0, const I& x1, const I& da, const I& y0, const I& y1,
+                            const I& db) {
+    const I l1 = x1 * db, r1 = y0 * da;  // sign(a1 - b0)
+    if (l1 < r1) return Axis_verdict::strict;
+    const I l2 = y1 * da, r2 = x0 * db;  // sign(b1 - a0)
+    if (l2 < r2) return Axis_verdict::strict;
+    if (l1 == r1 || l2 == r2) return Axis_verdict::weak;
+    return Axis_verdict::overlap;
+  }
+};
+template <>
+struct Exact<Integer> {
+  using T = Integer;
+  Integer a0, a1, b0, b1, tmp, l, r;
+  static Zero zero(const IV3& u) { return sgn(u[0]) == 0 && sgn(u[1]) == 0 && sgn(u[2]) == 0 ? Zero::yes : Zero::no; }
+  Axis_verdict judge(const Axis_ref&, const Integer& x0, const Integer& x1, const Integer& da, const Integer& y0,
+                     const Integer& y1, const Integer& db) {
+    mpz_mul(l.get_mpz_t(), x1.get_mpz_t(), db.get_mpz_t());
+    mpz_mul(r.get_mpz_t(), y0.get_mpz_t(), da.get_mpz_t());
+    const int c1 = cmp(l, r);  // sign(a1 - b0)
     if (c1 < 0) return Axis_verdict::strict;
-    mpz_mul(l1.get_mpz_t(), mx_b.get_mpz_t(), ma.den.get_mpz_t());
-    mpz_mul(r1.get_mpz_t(), mn_a.get_mpz_t(), eb.den.get_mpz_t());
-    int c2 = cmp(l1, r1);  // sign(b1 - a0)
+    mpz_mul(l.get_mpz_t(), y1.get_mpz_t(), da.get_mpz_t());
+    mpz_mul(r.get_mpz_t(), x0.get_mpz_t(), db.get_mpz_t());
+    const int c2 = cmp(l, r);  // sign(b1 - a0)
     if (c2 < 0) return Axis_verdict::strict;
     if (c1 == 0 || c2 == 0) return Axis_verdict::weak;
     return Axis_verdict::overlap;
   }
+};
 
-  Verdict pair(const Pending_pair& pp, const std::vector<Axis_ref>& axes) {
-    const Exact_moved& ma = get(pp.a);
-    const Exact_piece& eb = b.data[static_cast<std::size_t>(pp.b)].exact;
-    bool weak = pp.weak;
-    for (std::size_t k = pp.first; k < pp.last; ++k) {
-      Axis_verdict v = axis(ma, eb, axes[k]);
-      if (v == Axis_verdict::strict) return Verdict::separated;
-      if (v == Axis_verdict::weak) weak = true;
+// ---- moving A's pieces --------------------------------------------------------------------
+
+// The pose in integers (see the top of the file): M = den R, den = |q|², Dt, T = Dt t.
+template <class T>
+struct Int_frame {
+  std::array<V3<T>, 3> m;
+  T den, dt;
+  V3<T> t;
+};
+
+template <class T>
+V3<T> mat(const Int_frame<T>& f, const V3<T>& v) {
+  return {dot3(f.m[0], v), dot3(f.m[1], v), dot3(f.m[2], v)};
+}
+
+// A's piece moved by the integer frame: V = Dt M X + den DA T over LA = den DA Dt; A's own
+// ranges on M n: Dt den (n·X) + DA (M n)·T over DA Dt.
+template <class T>
+void move_side(const Side<T>& e, const Int_frame<T>& f, Side<T>& m) {
+  const T dd = f.den * e.den;
+  m.own_den = e.den * f.dt;
+  m.den = f.den * m.own_den;
+  const V3<T> shift{dd * f.t[0], dd * f.t[1], dd * f.t[2]};
+  m.vertices.resize(e.vertices.size());
+  for (std::size_t v = 0; v < e.vertices.size(); ++v) {
+    const V3<T> x = mat(f, e.vertices[v]);
+    for (std::size_t i = 0; i < 3; ++i) m.vertices[v][i] = f.dt * x[i] + shift[i];
+  }
+  const T dtden = f.dt * f.den;
+  m.normals.resize(e.normals.size());
+  m.own_min.resize(e.normals.size());
+  m.own_max.resize(e.normals.size());
+  for (std::size_t i = 0; i < e.normals.size(); ++i) {
+    m.normals[i] = mat(f, e.normals[i]);
+    const T sh = e.den * dot3(m.normals[i], f.t);
+    m.own_min[i] = dtden * e.own_min[i] + sh;
+    m.own_max[i] = dtden * e.own_max[i] + sh;
+  }
+  m.edges.resize(e.edges.size());
+  for (std::size_t i = 0; i < e.edges.size(); ++i) m.edges[i] = mat(f, e.edges[i]);
+}
+
+// A's piece moved in real coordinates (double stages): R x + t, R n, own range + (R n)·t.
+struct Real_frame {
+  std::array<V3<double>, 3> r;
+  V3<double> t;
+};
+V3<double> rotate(const Real_frame& f, const V3<double>& v) { return {dot3(f.r[0], v), dot3(f.r[1], v), dot3(f.r[2], v)}; }
+void move_side(const Side<double>& e, const Real_frame& f, Side<double>& m) {
+  m.vertices.resize(e.vertices.size());
+  for (std::size_t v = 0; v < e.vertices.size(); ++v) {
+    const V3<double> x = rotate(f, e.vertices[v]);
+    m.vertices[v] = {x[0] + f.t[0], x[1] + f.t[1], x[2] + f.t[2]};
+  }
+  m.normals.resize(e.normals.size());
+  m.own_min.resize(e.normals.size());
+  m.own_max.resize(e.normals.size());
+  for (std::size_t i = 0; i < e.normals.size(); ++i) {
+    m.normals[i] = rotate(f, e.normals[i]);
+    const double sh = dot3(m.normals[i], f.t);
+    m.own_min[i] = e.own_min[i] + sh;
+    m.own_max[i] = e.own_max[i] + sh;
+  }
+  m.edges.resize(e.edges.size());
+  for (std::size_t i = 0; i < e.edges.size(); ++i) m.edges[i] = rotate(f, e.edges[i]);
+}
+
+// Lazily moved pieces of A, per query.
+template <class T>
+struct Moved {
+  std::vector<Side<T>> sides;
+  std::vector<char> ready;
+  void reset(std::size_t n) {
+    if (sides.size() < n) sides.resize(n);
+    ready.assign(n, 0);
+  }
+  template <class Own, class Frame>
+  const Side<T>& get(int p, const Own& own, const Frame& f) {
+    const auto k = ix(p);
+    if (!ready[k]) {
+      move_side(own, f, sides[k]);
+      ready[k] = 1;
     }
-    return weak ? Verdict::touching : Verdict::penetrating;
+    return sides[k];
   }
 };
+
+// Side of a piece in T.
+template <class T>
+const Side<T>& side(const Piece_data& d) {
+  if constexpr (std::is_same_v<T, double>) return d.real;
+  else if constexpr (std::is_same_v<T, Interval>) return d.iv;
+  else if constexpr (std::is_same_v<T, Int128>) return *d.i128;
+  else return d.z;
+}
+
+// ---- the broad phase: moved boxes of A's tree nodes and pieces --------------------------
+
+// NT = double (with `slack` the certified stage's error, 0 for plain doubles) or Interval.
+template <class NT>
+struct Box_mover {
+  std::array<V3<NT>, 3> r;
+  V3<NT> t;
+  double t_mag = 0;
+  bool certified = false;
+
+  static double lower(double a) { return a; }
+  static double upper(double a) { return a; }
+  static double lower(const Interval& a) { return a.inf(); }
+  static double upper(const Interval& a) { return a.sup(); }
+  static double nt_abs(double a) { return std::fabs(a); }
+  static Interval nt_abs(const Interval& a) { return CGAL::abs(a); }
+
+  Box3 operator()(const Center_box<NT>& cb) const {
+    Box3 out;
+    for (std::size_t i = 0; i < 3; ++i) {
+      const NT c_i = dot3(r[i], cb.center) + t[i];
+      const NT h_i = nt_abs(r[i][0]) * cb.half[0] + nt_abs(r[i][1]) * cb.half[1] + nt_abs(r[i][2]) * cb.half[2];
+      out.lo[i] = lower(c_i - h_i);
+      out.hi[i] = upper(c_i + h_i);
+    }
+    if constexpr (std::is_same_v<NT, double>) {
+      if (certified) {
+        // The same error model as the axes: the box coordinates are +,−,× expressions of
+        // the centre and half extents (themselves rounded from the exact box) of small depth.
+        double mc = 0;
+        for (std::size_t i = 0; i < 3; ++i) mc = std::max(mc, std::fabs(cb.center[i]) + std::fabs(cb.half[i]));
+        const double slack = kErr * (4 * mc + t_mag) + kTiny;
+        for (std::size_t i = 0; i < 3; ++i) {
+          out.lo[i] -= slack;
+          out.hi[i] += slack;
+        }
+      }
+    }
+    return out;
+  }
+};
+
+template <class NT>
+const Center_box<NT>& cbox(const Center_boxes& c) {
+  if constexpr (std::is_same_v<NT, double>) return c.d;
+  else return c.i;
+}
+
+struct Box_cache {
+  std::vector<Box3> node, piece;
+  std::vector<char> node_ready, piece_ready;
+  std::vector<std::pair<int, int>> stack;
+  void reset(std::size_t nodes, std::size_t pieces) {
+    node.resize(nodes);
+    piece.resize(pieces);
+    node_ready.assign(nodes, 0);
+    piece_ready.assign(pieces, 0);
+  }
+};
+
+// Traverses both trees; f(pa, pb) for each surviving piece pair, returning true to stop.
+template <class NT, class F>
+bool broad_phase(const Prepared& a, const Prepared& b, const Box_mover<NT>& mover, Box_cache& c, F&& f) {
+  c.reset(a.tree.nodes().size(), a.pieces.size());
+  auto node_box = [&](int n) -> const Box3& {
+    if (!c.node_ready[ix(n)]) {
+      c.node[ix(n)] = mover(cbox<NT>(a.node_cb[ix(n)]));
+      c.node_ready[ix(n)] = 1;
+    }
+    return c.node[ix(n)];
+  };
+  auto piece_box = [&](int p) -> const Box3& {
+    if (!c.piece_ready[ix(p)]) {
+      c.piece[ix(p)] = mover(cbox<NT>(a.data[ix(p)].cb));
+      c.piece_ready[ix(p)] = 1;
+    }
+    return c.piece[ix(p)];
+  };
+  return Box_tree::for_each_pair(a.tree, b.tree, node_box, piece_box, f, c.stack);
+}
+
+// ---- frames from the pose ---------------------------------------------------------------
+
+struct Pose_integers {
+  Integer dt;  // lcm of the denominators of t
+  IV3 t;       // dt * t
+};
+Pose_integers pose_integers(const Pose& pose) {
+  Pose_integers p;
+  const Vec3& t = pose.translation();
+  p.dt = internal::lcm_of_denominators(std::array<Rational, 3>{t.x, t.y, t.z});
+  p.t = internal::scaled_to_integer(t, p.dt);
+  return p;
+}
+
+template <class T, class F>
+Int_frame<T> int_frame(const Pose& pose, const Pose_integers& pi, F&& conv) {
+  Int_frame<T> f;
+  const Rotation_matrix& R = pose.matrix();
+  for (std::size_t i = 0; i < 3; ++i)
+    for (std::size_t j = 0; j < 3; ++j) f.m[i][j] = conv(R.m[i][j]);
+  f.den = conv(R.den);
+  f.dt = conv(pi.dt);
+  for (std::size_t i = 0; i < 3; ++i) f.t[i] = conv(pi.t[i]);
+  return f;
+}
+
+bool all_small(const Pose& pose, const Pose_integers& pi) {
+  bool ok = small_int(pose.matrix().den) && small_int(pi.dt);
+  for (std::size_t i = 0; i < 3; ++i) {
+    ok = ok && small_int(pi.t[i]);
+    for (std::size_t j = 0; j < 3; ++j) ok = ok && small_int(pose.matrix().m[i][j]);
+  }
+  return ok;
+}
 
 bool finite_pose(const Pose& pose) {
   const Rotation_matrix& m = pose.matrix();
@@ -849,191 +845,6 @@ bool finite_pose(const Pose& pose) {
   return true;
 }
 
-// All axes of a piece pair, for the (astronomically rare) poses whose numbers overflow
-// doubles: every pair is then decided exactly.
-void all_axes(const Body::Impl& a, const Body::Impl& b, int pa, int pb, std::vector<Axis_ref>& axes,
-              std::vector<Pending_pair>& pending) {
-  const Exact_piece& ea = a.data[static_cast<std::size_t>(pa)].exact;
-  const Exact_piece& eb = b.data[static_cast<std::size_t>(pb)].exact;
-  std::size_t first = axes.size();
-  for (std::uint32_t k = 0; k < ea.normals.size(); ++k) axes.push_back({0, k, 0});
-  for (std::uint32_t k = 0; k < eb.normals.size(); ++k) axes.push_back({1, k, 0});
-  for (std::uint32_t i = 0; i < ea.edges.size(); ++i)
-    for (std::uint32_t j = 0; j < eb.edges.size(); ++j) axes.push_back({2, i, j});
-  pending.push_back({pa, pb, false, first, axes.size()});
-}
-
-// ---- stage 2: intervals on integers ----------------------------------------------------
-//
-// The pose in integers: den = |q|^2, M = den R (Rotation_matrix::m), Dt = lcm of the
-// denominators of t, T = Dt t. A vertex of A's piece, integer X over the piece's
-// denominator DA, moves to
-//   R X / DA + t = V / LA,   V = Dt M X + den DA T,   LA = den DA Dt;
-// a vertex of B's piece is Y / DB. Axes, positive multiples of the real ones (enough for
-// the comparisons): A's face normal n -> M n (= den R n); B's n_B; edge pair
-// (M e_A) × e_B (= den (R e_A) × e_B). A projection a / LA and a B projection b / DB compare
-// as a DB and b LA (LA, DB > 0). On the axis M n of A's own normal n,
-//   (M n) · V / LA = (Dt den (n · X) + DA (M n) · T) / (DA Dt)     (MᵀM = den² I),
-// so A's range there is its own range of n · X, over L0 = DA Dt.
-// All of these are integers: as point intervals (inputs of at most 53 bits) every sum and
-// product whose value stays below 2^53 is exact, so equal projections give equal point
-// intervals and a tie (weak separation) is proven; larger values are merely enclosed and
-// the exact stage decides what the enclosures leave open. The same formulas as the exact
-// stage (Exact_path), evaluated in Interval_nt<false>: it runs under Protect_FPU_rounding.
-struct Int_frame {
-  std::array<V3<Interval>, 3> m;
-  Interval den, dt;
-  V3<Interval> T;
-  bool ok = true;  // every integer has at most kIntBits bits
-};
-
-Int_frame int_frame(const Pose& pose) {
-  const Rotation_matrix& R = pose.matrix();
-  const Vec3& t = pose.translation();
-  Int_frame f;
-  Integer dt = 1;
-  for (int k = 0; k < 3; ++k)
-    if (t[k].get_den() != 1) mpz_lcm(dt.get_mpz_t(), dt.get_mpz_t(), t[k].get_den_mpz_t());
-  f.dt = int_interval(dt);
-  f.den = int_interval(R.den);
-  f.ok = small_int(dt) && small_int(R.den);
-  Integer T;
-  for (std::size_t i = 0; i < 3; ++i) {
-    f.m[i] = int_interval(R.m[i]);
-    f.ok = f.ok && small_int(R.m[i]);
-    const Rational& c = t[static_cast<int>(i)];
-    mpz_divexact(T.get_mpz_t(), dt.get_mpz_t(), c.get_den_mpz_t());
-    T *= c.get_num();
-    f.T[i] = int_interval(T);
-    f.ok = f.ok && small_int(T);
-  }
-  return f;
-}
-
-struct Int_moved {
-  std::vector<V3<Interval>> vertices;      // V, over la
-  std::vector<V3<Interval>> normals;       // M n
-  std::vector<Interval> own_min, own_max;  // A's range on M n, over l0
-  std::vector<V3<Interval>> edges;         // M e
-  Interval la, l0;                         // den DA Dt, DA Dt
-};
-
-struct Int_scratch {
-  std::vector<Int_moved> moved;
-  std::vector<char> ready;
-  void reset(std::size_t np) {
-    if (moved.size() < np) moved.resize(np);
-    ready.assign(np, 0);
-  }
-};
-
-struct Int_filter {
-  const Body::Impl& a;
-  const Body::Impl& b;
-  const Int_frame& f;
-  Int_scratch& is;
-  Filter_scratch<Interval>& s;  // receives the open axes and pairs
-  Relation_stats& stats;
-
-  V3<Interval> mat(const V3<Interval>& v) const { return {dot3(f.m[0], v), dot3(f.m[1], v), dot3(f.m[2], v)}; }
-
-  const Int_moved& moved(int p) {
-    auto k = static_cast<std::size_t>(p);
-    Int_moved& m = is.moved[k];
-    if (!is.ready[k]) {
-      const Int_piece& e = a.data[k].ii;
-      const Interval dd = f.den * e.den;
-      m.l0 = e.den * f.dt;
-      m.la = f.den * m.l0;
-      const V3<Interval> shift{dd * f.T[0], dd * f.T[1], dd * f.T[2]};
-      m.vertices.resize(e.vertices.size());
-      for (std::size_t v = 0; v < e.vertices.size(); ++v) {
-        const V3<Interval> x = mat(e.vertices[v]);
-        m.vertices[v] = {f.dt * x[0] + shift[0], f.dt * x[1] + shift[1], f.dt * x[2] + shift[2]};
-      }
-      const Interval dtden = f.dt * f.den;
-      m.normals.resize(e.normals.size());
-      m.own_min.resize(e.normals.size());
-      m.own_max.resize(e.normals.size());
-      for (std::size_t i = 0; i < e.normals.size(); ++i) {
-        m.normals[i] = mat(e.normals[i]);
-        const Interval sh = e.den * dot3(m.normals[i], f.T);
-        m.own_min[i] = dtden * e.own_min[i] + sh;
-        m.own_max[i] = dtden * e.own_max[i] + sh;
-      }
-      m.edges.resize(e.edges.size());
-      for (std::size_t i = 0; i < e.edges.size(); ++i) m.edges[i] = mat(e.edges[i]);
-      is.ready[k] = 1;
-    }
-    return m;
-  }
-
-  Verdict test_pair(int pa, int pb) {
-    ++stats.piece_pairs_tested;
-    const Int_piece& ea = a.data[static_cast<std::size_t>(pa)].ii;
-    const Int_piece& eb = b.data[static_cast<std::size_t>(pb)].ii;
-    if (!(f.ok && ea.ok && eb.ok)) {  // numbers too large for safe intervals: exact
-      all_axes(a, b, pa, pb, s.axes, s.pending);
-      return Verdict::unknown;
-    }
-    const Int_moved& ma = moved(pa);
-    const std::size_t first = s.axes.size();
-    bool weak = false;
-    Interval a0, a1, b0, b1;
-    // a / la against b / DB.
-    auto judge = [&](const Interval& la) { return classify(a0 * eb.den, a1 * eb.den, b0 * la, b1 * la); };
-    auto settle = [&](Axis_verdict v, std::uint8_t kind, std::size_t i, std::size_t j) {
-      ++stats.axis_tests;
-      if (v == Axis_verdict::weak) weak = true;
-      else if (v == Axis_verdict::unknown)
-        s.axes.push_back({kind, static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(j)});
-      return v == Axis_verdict::strict;
-    };
-    for (std::size_t k = 0; k < ma.normals.size(); ++k) {
-      a0 = ma.own_min[k];
-      a1 = ma.own_max[k];
-      project(eb.vertices, ma.normals[k], b0, b1);
-      if (settle(judge(ma.l0), 0, k, 0)) {
-        s.axes.resize(first);
-        return Verdict::separated;
-      }
-    }
-    for (std::size_t k = 0; k < eb.normals.size(); ++k) {
-      project(ma.vertices, eb.normals[k], a0, a1);
-      b0 = eb.own_min[k];
-      b1 = eb.own_max[k];
-      if (settle(judge(ma.la), 1, k, 0)) {
-        s.axes.resize(first);
-        return Verdict::separated;
-      }
-    }
-    for (std::size_t i = 0; i < ma.edges.size(); ++i) {
-      for (std::size_t j = 0; j < eb.edges.size(); ++j) {
-        const V3<Interval> u = cross3(ma.edges[i], eb.edges[j]);
-        if (certainly_zero(u[0]) && certainly_zero(u[1]) && certainly_zero(u[2])) continue;  // parallel
-        if (maybe_zero(u[0]) && maybe_zero(u[1]) && maybe_zero(u[2])) {
-          settle(Axis_verdict::unknown, 2, i, j);
-          continue;
-        }
-        project(ma.vertices, u, a0, a1);
-        project(eb.vertices, u, b0, b1);
-        if (settle(judge(ma.la), 2, i, j)) {
-          s.axes.resize(first);
-          return Verdict::separated;
-        }
-      }
-    }
-    if (s.axes.size() > first) {
-      s.pending.push_back({pa, pb, weak, first, s.axes.size()});
-      return Verdict::unknown;
-    }
-    return weak ? Verdict::touching : Verdict::penetrating;
-  }
-};
-
-Verdict int_test_pair(Int_filter& f, int pa, int pb) { return f.test_pair(pa, pb); }
-
-
 bool safe_for_doubles(const Pose& pose) {
   if (!(pose.matrix().den.get_d() < kCertifiedRangeMax)) return false;  // then |M_ij| <= |q|^2 too
   for (int i = 0; i < 3; ++i) {
@@ -1045,105 +856,231 @@ bool safe_for_doubles(const Pose& pose) {
   return true;
 }
 
-// Enclosures of R = M / den and t, taken with the default rounding mode; set() runs under
-// the rounding guard.
-struct Pose_enclosure {
-  std::array<std::array<std::pair<double, double>, 3>, 3> m;
-  std::pair<double, double> den;
-  std::array<std::pair<double, double>, 3> t;
-  void set(Filter<Interval>& f) const {
-    Interval d(den);
-    for (std::size_t i = 0; i < 3; ++i) {
-      for (std::size_t j = 0; j < 3; ++j) f.r[i][j] = Interval(m[i][j]) / d;
-      f.t[i] = Interval(t[i]);
-    }
+// R = M / den and t rounded to nearest (double stages).
+Real_frame real_frame(const Pose& pose) {
+  Real_frame f;
+  const Rotation_matrix& m = pose.matrix();
+  const double den = m.den.get_d();
+  for (std::size_t i = 0; i < 3; ++i) {
+    for (std::size_t j = 0; j < 3; ++j) f.r[i][j] = m.m[i][j].get_d() / den;
+    f.t[i] = pose.translation()[static_cast<int>(i)].get_d();
   }
+  return f;
+}
+
+// Per-thread scratch of the stages.
+struct Scratch {
+  Box_cache boxes;
+  Moved<double> real;
+  Moved<Interval> iv;
+  Moved<Int128> i128;
+  Moved<Integer> z;
+  Open open1, open2, open3;
 };
 
-Pose_enclosure pose_intervals(const Pose& pose) {
-  Pose_enclosure e;
-  const Rotation_matrix& m = pose.matrix();
-  for (std::size_t i = 0; i < 3; ++i)
-    for (std::size_t j = 0; j < 3; ++j) e.m[i][j] = CGAL::to_interval(m.m[i][j]);
-  e.den = CGAL::to_interval(m.den);
-  for (std::size_t i = 0; i < 3; ++i) e.t[i] = CGAL::to_interval(pose.translation()[static_cast<int>(i)]);
-  return e;
+// Runs stage P over the pending pairs of `in`, with A's pieces moved by `frame`. Pairs still
+// open go to `out`. Returns true when a pair is proven penetrating; sets `touching`.
+template <class P, class T = typename P::T, class Frame>
+bool resolve(P& p, const Prepared& a, const Prepared& b, const Open& in, Open& out, Moved<T>& moved,
+             const Frame& frame, bool& touching, std::uint64_t& counter) {
+  for (const Pending_pair& pp : in.pairs) {
+    const Side<T>& A = moved.get(pp.a, side<T>(a.data[ix(pp.a)]), frame);
+    const Side<T>& B = side<T>(b.data[ix(pp.b)]);
+    const Verdict v = run_axes(p, A, B, pp.a, pp.b, pp.weak, Listed_axes{in.axes.data() + pp.first, in.axes.data() + pp.last},
+                               out, counter);
+    if (v == Verdict::penetrating) return true;
+    if (v == Verdict::touching) touching = true;
+  }
+  return false;
+}
+
+Listed_axes listed(const Open& o, const Pending_pair& pp) {
+  return {o.axes.data() + pp.first, o.axes.data() + pp.last};
+}
+// Copies a pending pair with its open axes from one list to another.
+void move_pair(const Open& from, const Pending_pair& pp, Open& to) {
+  const std::size_t first = to.axes.size();
+  to.axes.insert(to.axes.end(), from.axes.begin() + static_cast<std::ptrdiff_t>(pp.first),
+                 from.axes.begin() + static_cast<std::ptrdiff_t>(pp.last));
+  to.pairs.push_back({pp.a, pp.b, pp.weak, first, to.axes.size()});
 }
 
 }  // namespace
+
+// Access to a Body's pieces for relation() (friend of Body).
+struct Body_access {
+  static const Prepared& get(const Body& b) { return b.impl_->get(); }
+};
 
 Relation relation(const Body& a, const Body& b, const Pose& pose_of_a, Relation_stats* stats_out) {
   Relation_stats local;
   Relation_stats& stats = stats_out ? *stats_out : local;
   ++stats.queries;
-  const Body::Impl& ia = a.impl();
-  const Body::Impl& ib = b.impl();
+  const Prepared& pa = Body_access::get(a);
+  const Prepared& pb = Body_access::get(b);
 
-  thread_local Filter_scratch<double> dscratch;
-  thread_local Filter_scratch<Interval> scratch;
-  thread_local Int_scratch iscratch;
-  scratch.axes.clear();
-  scratch.pending.clear();
+  thread_local Scratch s;
+  s.open1.clear();
   bool touching = false;
+  const Pose_integers pi = pose_integers(pose_of_a);
+  bool interval_done = false;  // stage 1 ran in intervals on the integers (stage 2's arithmetic)
 
-  if (ia.double_safe && ib.double_safe && safe_for_doubles(pose_of_a)) {
-    // Stage 1: certified doubles over the whole BVH traversal.
-    reset(dscratch, ia);
-    Filter<double, true> f{ia, ib, {}, {}, dscratch, stats};
-    const Rotation_matrix& m = pose_of_a.matrix();
-    const double den = m.den.get_d();
-    for (std::size_t i = 0; i < 3; ++i) {
-      for (std::size_t j = 0; j < 3; ++j) f.r[i][j] = m.m[i][j].get_d() / den;
-      f.t[i] = pose_of_a.translation()[static_cast<int>(i)].get_d();
+  if (pa.double_safe && pb.double_safe && safe_for_doubles(pose_of_a)) {
+    // Stage 1: certified doubles over the whole traversal.
+    const Real_frame rf = real_frame(pose_of_a);
+    Box_mover<double> mover{rf.r, rf.t, 0, true};
+    for (std::size_t i = 0; i < 3; ++i)
       // get_d truncates (relative error < 2u), so |t_i| <= |t̃_i| (1 + 2u) <= this bound.
-      f.t_mag = std::max(f.t_mag, std::fabs(f.t[i]) * (1 + 0x1p-50));
+      mover.t_mag = std::max(mover.t_mag, std::fabs(rf.t[i]) * (1 + 0x1p-50));
+    s.real.reset(pa.pieces.size());
+    Certified_double p;
+    p.t_mag = mover.t_mag;
+    const bool pen = broad_phase(pa, pb, mover, s.boxes, [&](int ia, int ib) {
+      ++stats.piece_pairs_tested;
+      p.ga = &pa.data[ix(ia)].mag;
+      p.gb = &pb.data[ix(ib)].mag;
+      const Side<double>& A = s.real.get(ia, pa.data[ix(ia)].real, rf);
+      const Side<double>& B = pb.data[ix(ib)].real;
+      const Verdict v = run_axes(p, A, B, ia, ib, false, all_axes(A, B), s.open1, stats.axis_tests);
+      if (v == Verdict::touching) touching = true;
+      return v == Verdict::penetrating;
+    });
+    if (pen) return Relation::penetrating;
+  } else if (finite_pose(pose_of_a) && all_small(pose_of_a, pi)) {
+    // Stage 1 in intervals: the traversal boxes from R = M / den and t as intervals, the
+    // pairs on the integers (stage 2's arithmetic; pieces too large for it go on whole).
+    std::array<std::array<std::pair<double, double>, 3>, 3> me;
+    std::array<std::pair<double, double>, 3> te;
+    const auto de = CGAL::to_interval(pose_of_a.matrix().den);
+    for (std::size_t i = 0; i < 3; ++i) {
+      for (std::size_t j = 0; j < 3; ++j) me[i][j] = CGAL::to_interval(pose_of_a.matrix().m[i][j]);
+      te[i] = CGAL::to_interval(pose_of_a.translation()[static_cast<int>(i)]);
     }
-    Verdict v = f.run();
-    if (v == Verdict::penetrating) return Relation::penetrating;
-    touching = v == Verdict::touching;
-    if (!dscratch.pending.empty()) {
-      // Stage 2: the undecided pairs again, in intervals on integers.
-      const Int_frame fr = int_frame(pose_of_a);
-      iscratch.reset(ia.pieces.size());
-      CGAL::Protect_FPU_rounding<true> guard;
-      Int_filter fi{ia, ib, fr, iscratch, scratch, stats};
-      for (const Pending_pair& pp : dscratch.pending) {
-        Verdict w = fi.test_pair(pp.a, pp.b);
-        if (w == Verdict::penetrating) return Relation::penetrating;
-        if (w == Verdict::touching) touching = true;
-      }
-    }
-  } else if (finite_pose(pose_of_a)) {
-    reset(scratch, ia);
-    Pose_enclosure mi = pose_intervals(pose_of_a);
-    const Int_frame fr = int_frame(pose_of_a);
-    iscratch.reset(ia.pieces.size());
-    Verdict v;
+    const Int_frame<Interval> fr = int_frame<Interval>(pose_of_a, pi, int_interval);
+    s.iv.reset(pa.pieces.size());
+    bool pen;
     {
       CGAL::Protect_FPU_rounding<true> guard;  // rounding towards +inf for Interval_nt<false>
-      Filter<Interval> f{ia, ib, {}, {}, scratch, stats};
-      Int_filter fi{ia, ib, fr, iscratch, scratch, stats};
-      f.ints = &fi;
-      mi.set(f);
-      v = f.run();
+      Box_mover<Interval> mover;
+      for (std::size_t i = 0; i < 3; ++i) {
+        for (std::size_t j = 0; j < 3; ++j) mover.r[i][j] = Interval(me[i][j]) / Interval(de);
+        mover.t[i] = Interval(te[i]);
+      }
+      Interval_policy p;
+      pen = broad_phase(pa, pb, mover, s.boxes, [&](int ia, int ib) {
+        ++stats.piece_pairs_tested;
+        const Side<Interval>& B = pb.data[ix(ib)].iv;
+        if (!pa.data[ix(ia)].iv_ok || !pb.data[ix(ib)].iv_ok) {  // too large for intervals
+          const Side<Integer>& za = pa.data[ix(ia)].z;
+          const Side<Integer>& zb = pb.data[ix(ib)].z;
+          All_axes all = all_axes(za, zb);
+          const std::size_t first = s.open1.axes.size();
+          all([&](const Axis_ref& ax) {
+            s.open1.axes.push_back(ax);
+            return false;
+          });
+          s.open1.pairs.push_back({ia, ib, false, first, s.open1.axes.size()});
+          return false;
+        }
+        const Side<Interval>& A = s.iv.get(ia, pa.data[ix(ia)].iv, fr);
+        const Verdict v = run_axes(p, A, B, ia, ib, false, all_axes(A, B), s.open1, stats.axis_tests);
+        if (v == Verdict::touching) touching = true;
+        return v == Verdict::penetrating;
+      });
     }
-    if (v == Verdict::penetrating) return Relation::penetrating;
-    touching = v == Verdict::touching;
+    if (pen) return Relation::penetrating;
+    interval_done = true;
   } else {
-    for (std::size_t pa = 0; pa < ia.pieces.size(); ++pa)
-      for (std::size_t pb = 0; pb < ib.pieces.size(); ++pb)
-        all_axes(ia, ib, static_cast<int>(pa), static_cast<int>(pb), scratch.axes, scratch.pending);
+    // Numbers beyond doubles: every pair, every axis, exactly.
+    for (std::size_t ia = 0; ia < pa.pieces.size(); ++ia)
+      for (std::size_t ib = 0; ib < pb.pieces.size(); ++ib) {
+        All_axes all = all_axes(pa.data[ia].z, pb.data[ib].z);
+        const std::size_t first = s.open1.axes.size();
+        all([&](const Axis_ref& ax) {
+          s.open1.axes.push_back(ax);
+          return false;
+        });
+        s.open1.pairs.push_back({static_cast<int>(ia), static_cast<int>(ib), false, first, s.open1.axes.size()});
+      }
+    interval_done = true;
   }
+  if (s.open1.pairs.empty()) return touching ? Relation::touching : Relation::separated;
 
-  if (!scratch.pending.empty()) {
-    ++stats.queries_with_exact;
-    Exact_path ex(ia, ib, pose_of_a, stats);
-    for (const Pending_pair& pp : scratch.pending) {
-      Verdict v = ex.pair(pp, scratch.axes);
-      if (v == Verdict::penetrating) return Relation::penetrating;
-      if (v == Verdict::touching) touching = true;
+  // Stage 2: intervals on the integers, on the open axes only (unless stage 1 ran them).
+  Open* open = &s.open1;
+  if (!interval_done && all_small(pose_of_a, pi)) {
+    s.open2.clear();
+    const Int_frame<Interval> fr = int_frame<Interval>(pose_of_a, pi, int_interval);
+    s.iv.reset(pa.pieces.size());
+    Open& small = s.open3;  // the pairs whose pieces are small enough for intervals
+    small.clear();
+    for (const Pending_pair& pp : s.open1.pairs)
+      move_pair(s.open1, pp, pa.data[ix(pp.a)].iv_ok && pb.data[ix(pp.b)].iv_ok ? small : s.open2);
+    bool pen;
+    {
+      CGAL::Protect_FPU_rounding<true> guard;
+      Interval_policy p;
+      pen = resolve(p, pa, pb, small, s.open2, s.iv, fr, touching, stats.axis_tests);
     }
+    if (pen) return Relation::penetrating;
+    open = &s.open2;
   }
+  if (open->pairs.empty()) return touching ? Relation::touching : Relation::separated;
+  ++stats.queries_with_exact;
+
+  // Stage 3: exact in checked 128-bit integers, for pairs whose integers have <= 62 bits.
+  Open& next = open == &s.open1 ? s.open2 : s.open1;
+  next.clear();
+  std::optional<Int_frame<Int128>> f128;
+  {
+    bool fits = true;
+    Int_frame<Int128> f = int_frame<Int128>(pose_of_a, pi, [&](const Integer& z) {
+      auto r = internal::to_int128(z);
+      fits = fits && r.has_value();
+      return r.value_or(Int128(0));
+    });
+    if (fits) f128 = f;
+  }
+  if (f128) s.i128.reset(pa.pieces.size());
+  Exact<Int128> p128;
+  for (const Pending_pair& pp : open->pairs) {
+    if (f128 && pa.data[ix(pp.a)].i128 && pb.data[ix(pp.b)].i128) {
+      const std::size_t mark_axes = next.axes.size(), mark_pairs = next.pairs.size();
+      std::uint64_t count = 0;
+      try {
+        const Side<Int128>& A = s.i128.get(pp.a, *pa.data[ix(pp.a)].i128, *f128);
+        const Side<Int128>& B = *pb.data[ix(pp.b)].i128;
+        const Verdict v = run_axes(p128, A, B, pp.a, pp.b, pp.weak, listed(*open, pp), next, count);
+        stats.axis_tests += count;
+        stats.exact_axis_tests += count;
+        if (v == Verdict::penetrating) return Relation::penetrating;
+        if (v == Verdict::touching) touching = true;
+        continue;
+      } catch (const CGAL::Uncertain_conversion_exception&) {
+        // 128-bit overflow: the pair goes on to GMP with all its open axes.
+        next.axes.resize(mark_axes);
+        next.pairs.resize(mark_pairs);
+        s.i128.ready[ix(pp.a)] = 0;
+      }
+    }
+    move_pair(*open, pp, next);
+  }
+  if (next.pairs.empty()) return touching ? Relation::touching : Relation::separated;
+
+  // Stage 4: exact mpz.
+  ++stats.queries_with_gmp;
+  const Int_frame<Integer> fz = int_frame<Integer>(pose_of_a, pi, [](const Integer& z) { return z; });
+  s.z.reset(pa.pieces.size());
+  Exact<Integer> pz;
+  Open& rest = open == &s.open1 ? s.open1 : s.open2;  // the list stage 3 read, now free
+  rest.clear();
+  std::uint64_t count = 0;
+  const bool pen = resolve(pz, pa, pb, next, rest, s.z, fz, touching, count);
+  stats.axis_tests += count;
+  stats.exact_axis_tests += count;
+  stats.gmp_axis_tests += count;
+  if (pen) return Relation::penetrating;
+  if (!rest.pairs.empty()) throw Precondition_error("relation(): the exact stage left an axis open (internal)");
   return touching ? Relation::touching : Relation::separated;
 }
 
@@ -1154,22 +1091,25 @@ bool interiors_intersect(const Body& a, const Body& b, const Pose& pose_of_a) {
 namespace internal {
 
 Relation relation_double(const Body& a, const Body& b, const Pose& pose_of_a) {
-  Relation_stats stats;
-  const Body::Impl& ia = a.impl();
-  thread_local Filter_scratch<double> scratch;
-  reset(scratch, ia);
-  Filter<double> f{ia, b.impl(), {}, {}, scratch, stats};
-  const Rotation_matrix& m = pose_of_a.matrix();
-  const double den = m.den.get_d();
-  for (std::size_t i = 0; i < 3; ++i) {
-    for (std::size_t j = 0; j < 3; ++j) f.r[i][j] = m.m[i][j].get_d() / den;
-    f.t[i] = pose_of_a.translation()[static_cast<int>(i)].get_d();
-  }
-  switch (f.run()) {
-    case Verdict::penetrating: return Relation::penetrating;
-    case Verdict::separated: return Relation::separated;
-    default: return Relation::touching;  // doubles settle every axis
-  }
+  const Prepared& pa = Body_access::get(a);
+  const Prepared& pb = Body_access::get(b);
+  thread_local Scratch s;
+  s.open1.clear();
+  const Real_frame rf = real_frame(pose_of_a);
+  const Box_mover<double> mover{rf.r, rf.t, 0, false};
+  s.real.reset(pa.pieces.size());
+  Plain_double p;
+  bool touching = false;
+  std::uint64_t count = 0;
+  const bool pen = broad_phase(pa, pb, mover, s.boxes, [&](int ia, int ib) {
+    const Side<double>& A = s.real.get(ia, pa.data[ix(ia)].real, rf);
+    const Side<double>& B = pb.data[ix(ib)].real;
+    const Verdict v = run_axes(p, A, B, ia, ib, false, all_axes(A, B), s.open1, count);
+    if (v == Verdict::touching) touching = true;
+    return v == Verdict::penetrating;
+  });
+  if (pen) return Relation::penetrating;
+  return touching ? Relation::touching : Relation::separated;
 }
 
 }  // namespace internal

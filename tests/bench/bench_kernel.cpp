@@ -9,7 +9,8 @@
 // Also: Body construction (convex decomposition) and one Nef oracle query.
 //
 // Run: build-np/tests/bench/cstate_bench_kernel --benchmark_min_time=0.5
-#include "cstate/kernel/nef_oracle.hpp"
+#include "cstate/kernel/internal/nef_oracle.hpp"
+#include "cstate/kernel/internal/relation_double.hpp"
 #include "cstate/kernel/non_penetration.hpp"
 #include "cstate/kernel/read_polyhedron.hpp"
 

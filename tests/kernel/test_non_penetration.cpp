@@ -3,7 +3,7 @@
 // checked in both argument orders (A at C against B, and B at C^{-1} against A) and against
 // the Nef oracle (nef_relation), and relation_double is not consulted.
 #include "cstate/kernel/convex_decomposition.hpp"
-#include "cstate/kernel/nef_oracle.hpp"
+#include "cstate/kernel/internal/nef_oracle.hpp"
 #include "cstate/kernel/non_penetration.hpp"
 #include "cstate/kernel/read_polyhedron.hpp"
 

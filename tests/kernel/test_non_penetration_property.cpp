@@ -16,7 +16,7 @@
 // rigid motions (B's points by g, A's by h, pose' = g ∘ C ∘ h^-1, both bodies decomposed
 // again in their moved frames) and requires the same answers (all poses against relation on
 // the unmoved scene, a subset also against the oracle on the moved scene).
-#include "cstate/kernel/nef_oracle.hpp"
+#include "cstate/kernel/internal/nef_oracle.hpp"
 #include "cstate/kernel/non_penetration.hpp"
 #include "cstate/kernel/read_polyhedron.hpp"
 

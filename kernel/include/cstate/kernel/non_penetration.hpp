@@ -6,10 +6,10 @@
 //   touching    — they intersect but their interiors are disjoint,
 //   penetrating — their interiors intersect.
 // Guarantee: every answer is exact (no tolerance). Method: convex pieces of each body
-// (computed once, in the body's frame), a box broad phase over pieces (interval boxes of the
-// moved pieces), then per piece pair a separating-axis test over face normals and edge ×
-// edge directions with non-strict inequalities, evaluated with interval arithmetic first
-// and exactly (integers over a common denominator) only when the interval cannot decide.
+// (computed once, in the body's frame, on first need), a box broad phase over pieces, then
+// per piece pair a separating-axis test over face normals and edge × edge directions with
+// non-strict inequalities, evaluated in certified doubles first, then exactly in checked
+// 128-bit integers, intervals, and GMP integers only for what the earlier stages leave open.
 #pragma once
 
 #include "cstate/kernel/convex_decomposition.hpp"
@@ -25,7 +25,11 @@ enum class Relation { separated, touching, penetrating };
 const char* to_string(Relation r);
 
 /// A polyhedron prepared for non-penetration queries: its convex pieces and boxes.
-/// Construct once per model (costs one convex decomposition), then query many poses.
+/// Construction only copies the polyhedron (cheap); the convex decomposition runs once, on
+/// the first query or the first call of pieces(), piece_count() or prepare_pieces()
+/// (thread-safe: concurrent first queries compute it once). If the decomposition fails
+/// (for instance CGAL's convex_decomposition_3 on some meshes), that call and every later
+/// one throws the same Decomposition_error (convex_decomposition.hpp).
 class Body {
  public:
   explicit Body(const Polyhedron& p);
@@ -36,23 +40,28 @@ class Body {
   Body& operator=(const Body&) = delete;
 
   const Polyhedron& polyhedron() const;
+  /// Computes the pieces if not done yet.
   std::size_t piece_count() const;
   const std::vector<Convex_piece>& pieces() const;
-
-  struct Impl;
-  const Impl& impl() const { return *impl_; }
+  void prepare_pieces() const;
+  /// Whether the pieces have been computed (successfully); never computes them.
+  bool pieces_ready() const;
 
  private:
+  struct Impl;
+  friend struct Body_access;
   std::unique_ptr<Impl> impl_;
 };
 
-/// How often each path ran (accumulated over calls that are given the same object).
+/// How often each stage ran (accumulated over calls that are given the same object).
 struct Relation_stats {
   std::uint64_t queries = 0;
   std::uint64_t piece_pairs_tested = 0;   ///< pairs that survived the box broad phase
-  std::uint64_t axis_tests = 0;           ///< axis evaluations (interval or exact)
-  std::uint64_t exact_axis_tests = 0;     ///< axis evaluations the interval filter left open
-  std::uint64_t queries_with_exact = 0;   ///< queries in which the exact path ran at all
+  std::uint64_t axis_tests = 0;           ///< axis evaluations by the float filters (doubles, intervals)
+  std::uint64_t exact_axis_tests = 0;     ///< axis evaluations by the exact stages (int128 and GMP)
+  std::uint64_t gmp_axis_tests = 0;       ///< of those, by GMP
+  std::uint64_t queries_with_exact = 0;   ///< queries in which an exact stage ran at all
+  std::uint64_t queries_with_gmp = 0;     ///< queries in which the GMP stage ran
 };
 
 /// The exact relation of A placed by pose_of_a against B.
@@ -60,11 +69,5 @@ Relation relation(const Body& a, const Body& b, const Pose& pose_of_a, Relation_
 
 /// relation(...) == Relation::penetrating.
 bool interiors_intersect(const Body& a, const Body& b, const Pose& pose_of_a);
-
-namespace internal {
-/// The same algorithm evaluated in plain double arithmetic, without filter or exact
-/// fallback. NOT exact: for benchmarks (the cost of exactness) only.
-Relation relation_double(const Body& a, const Body& b, const Pose& pose_of_a);
-}  // namespace internal
 
 }  // namespace cstate

@@ -8,6 +8,7 @@
 // Internal to contact/. Points are in the world (B) frame.
 #pragma once
 
+#include "cstate/kernel/internal/int128.hpp"
 #include "cstate/kernel/number.hpp"
 
 #include <CGAL/gmpxx.h>  // CGAL traits of mpq_class before any use
@@ -22,36 +23,7 @@ namespace cstate::internal {
 
 using Interval = CGAL::Interval_nt<false>;
 
-/// Exact integers in 128 bits with checked operations: a cheap exact stage between the
-/// interval filter and GMP. An overflow throws CGAL::Uncertain_conversion_exception, like
-/// an uncertain interval sign, and the caller falls back to mpz.
-struct Int128 {
-  __int128 v = 0;
-  Int128() = default;
-  Int128(int x) : v(x) {}  // NOLINT: literals T(0), T(1), T(2) in the generic code
-  static Int128 raw(__int128 x) {
-    Int128 r;
-    r.v = x;
-    return r;
-  }
-};
-[[noreturn]] inline void int128_overflow() { throw CGAL::Uncertain_conversion_exception("128-bit overflow"); }
-inline Int128 operator+(const Int128& a, const Int128& b) {
-  __int128 r;
-  if (__builtin_add_overflow(a.v, b.v, &r)) int128_overflow();
-  return Int128::raw(r);
-}
-inline Int128 operator-(const Int128& a, const Int128& b) {
-  __int128 r;
-  if (__builtin_sub_overflow(a.v, b.v, &r)) int128_overflow();
-  return Int128::raw(r);
-}
-inline Int128 operator-(const Int128& a) { return Int128(0) - a; }
-inline Int128 operator*(const Int128& a, const Int128& b) {
-  __int128 r;
-  if (__builtin_mul_overflow(a.v, b.v, &r)) int128_overflow();
-  return Int128::raw(r);
-}
+// Int128 (checked 128-bit integers) lives in the kernel: cstate/kernel/internal/int128.hpp.
 inline double approx(const Int128& x) { return static_cast<double>(x.v); }
 inline double approx(const Integer& x) { return x.get_d(); }
 inline double approx(const Interval& x) { return CGAL::to_double(x); }

@@ -31,7 +31,7 @@ T from_integer(const Integer& z) {
     return z;
   } else if constexpr (std::is_same_v<T, Int128>) {
     if (mpz_sizeinbase(z.get_mpz_t(), 2) > 62) int128_overflow();
-    return Int128::raw(static_cast<__int128>(z.get_si()));
+    return Int128::raw(static_cast<int128_t>(z.get_si()));
   } else {
     if (mpz_sizeinbase(z.get_mpz_t(), 2) <= 53) return T(z.get_d());
     if constexpr (std::is_same_v<T, double>) return z.get_d();

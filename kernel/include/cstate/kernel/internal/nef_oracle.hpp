@@ -1,4 +1,4 @@
-// cstate/kernel/nef_oracle.hpp — an independent exact oracle for relation(), built on CGAL
+// cstate/kernel/internal/nef_oracle.hpp — an independent exact oracle for relation(), built on CGAL
 // Nef_polyhedron_3 boolean operations (slow: milliseconds per query). Used by the tests and
 // by later cross-checks (it shares no code with the separating-axis test except the
 // validated input meshes and Pose::apply).
@@ -11,6 +11,8 @@
 #include <memory>
 
 namespace cstate {
+
+// Internal: for tests and cross-checks (not part of the public kernel API).
 
 /// A polyhedron converted to a Nef polyhedron once (for B, which does not move).
 class Nef_body {
