@@ -8,7 +8,7 @@
 
 #include "cstate/contact/internal/world.hpp"
 #include "cstate/kernel/error.hpp"
-#include "cstate/kernel/internal/relation_double.hpp"
+#include "cstate/kernel/internal/relation_builds.hpp"
 
 #include <CGAL/FPU.h>
 #include <CGAL/gmpxx.h>

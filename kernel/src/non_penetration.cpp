@@ -40,13 +40,13 @@
 //    (MᵀM = den² I), so it comes from the piece's own range of n·X.
 //  * Stages, each answering only when certain, each on the axes the previous one left open:
 //     1. certified doubles over the whole traversal (when all inputs are in the certified
-//        range; otherwise the traversal and the pairs run in intervals, stage 2's arithmetic);
-//     2. intervals (CGAL::Interval_nt<false>) on the integers: integers of at most 53 bits
+//        range; otherwise the traversal and the pairs run in intervals, stage 3's arithmetic);
+//     2. exact Int128 when every integer of the pair and the pose has at most 62 bits (the
+//        common case; an overflow of an intermediate throws and passes the pair on);
+//     3. intervals (CGAL::Interval_nt<false>) on the integers: integers of at most 53 bits
 //        are point intervals and every sum and product that stays below 2^53 is exact, so
-//        the equal projections of touching features give equal point intervals and the tie
-//        is proven without an exact stage; larger numbers are merely enclosed;
-//     3. exact Int128 when every integer of the pair and the pose has at most 62 bits (an
-//        overflow of an intermediate throws and passes the pair on);
+//        the equal projections of touching features give equal point intervals and a tie is
+//        proven without GMP; larger numbers are merely enclosed;
 //     4. exact mpz.
 //    A pair proven penetrating ends the query at once. Relation_stats counts the work.
 #include "cstate/kernel/non_penetration.hpp"
@@ -56,7 +56,7 @@
 #include "cstate/kernel/internal/box_tree.hpp"
 #include "cstate/kernel/internal/int128.hpp"
 #include "cstate/kernel/internal/integer_scaling.hpp"
-#include "cstate/kernel/internal/relation_double.hpp"
+#include "cstate/kernel/internal/relation_builds.hpp"
 
 #include <CGAL/FPU.h>
 #include <CGAL/Interval_nt.h>
@@ -69,6 +69,7 @@
 #include <cstdint>
 #include <exception>
 #include <mutex>
+#include <numeric>
 #include <optional>
 #include <type_traits>
 #include <utility>
@@ -107,16 +108,16 @@ std::size_t ix(int i) { return static_cast<std::size_t>(i); }
 // ---- arithmetic written once over T ----------------------------------------------------
 
 template <class T>
-inline T dot3(const V3<T>& a, const V3<T>& b) {
+[[gnu::always_inline]] inline T dot3(const V3<T>& a, const V3<T>& b) {
   return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
 }
 template <class T>
-inline V3<T> cross3(const V3<T>& a, const V3<T>& b) {
+[[gnu::always_inline]] inline V3<T> cross3(const V3<T>& a, const V3<T>& b) {
   return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
 }
 // out = a · b (mpz without temporaries).
 template <class T>
-inline void dot_into(T& out, const V3<T>& a, const V3<T>& b) {
+[[gnu::always_inline]] inline void dot_into(T& out, const V3<T>& a, const V3<T>& b) {
   out = dot3(a, b);
 }
 inline void dot_into(Integer& out, const IV3& u, const IV3& x) {
@@ -143,14 +144,15 @@ inline void min_max_into(Integer& mn, Integer& mx, const Integer& p) {
   else if (p > mx) mx = p;
 }
 template <class T>
-inline void min_max_into(T& mn, T& mx, const T& p) {
+[[gnu::always_inline]] inline void min_max_into(T& mn, T& mx, const T& p) {
   mn = nt_min(mn, p);
   mx = nt_max(mx, p);
 }
 
-// Range [mn, mx] of u · x over the points.
+// Range [mn, mx] of u · x over the points. (Inlined: it is the inner loop of every stage.)
+#define CSTATE_INLINE [[gnu::always_inline]] inline
 template <class T>
-inline void project(const std::vector<V3<T>>& pts, const V3<T>& u, T& mn, T& mx, T& tmp) {
+CSTATE_INLINE void project(const std::vector<V3<T>>& pts, const V3<T>& u, T& mn, T& mx, T& tmp) {
   dot_into(mn, u, pts[0]);
   mx = mn;
   for (std::size_t k = 1; k < pts.size(); ++k) {
@@ -432,19 +434,29 @@ inline Axis_verdict classify(const T& a0, const T& a1, const T& b0, const T& b1)
 
 // One axis of A's (moved) piece against B's piece. The ranges are a / da and b / db with
 // da, db > 0; the policy compares them (and knows da = db = 1 for real coordinates).
+// Registers of eval_axis: locals for machine number types (so that the compiler keeps them
+// in registers), the policy's preallocated members for mpz (no allocation per axis).
 template <class P, class T = typename P::T>
-Axis_verdict eval_axis(P& p, const Side<T>& A, const Side<T>& B, const Axis_ref& ax) {
-  T& a0 = p.a0;
-  T& a1 = p.a1;
-  T& b0 = p.b0;
-  T& b1 = p.b1;
+struct Registers {
+  T a0, a1, b0, b1, tmp;
+  explicit Registers(P&) {}
+};
+template <class P>
+struct Registers<P, Integer> {
+  Integer &a0, &a1, &b0, &b1, &tmp;
+  explicit Registers(P& p) : a0(p.a0), a1(p.a1), b0(p.b0), b1(p.b1), tmp(p.tmp) {}
+};
+
+template <class P, class T = typename P::T>
+CSTATE_INLINE Axis_verdict eval_axis(P& p, const Side<T>& A, const Side<T>& B, const Axis_ref& ax) {
+  Registers<P> r(p);
   switch (ax.kind) {
     case 0:
-      project(B.vertices, A.normals[ax.i], b0, b1, p.tmp);
-      return p.judge(ax, A.own_min[ax.i], A.own_max[ax.i], A.own_den, b0, b1, B.den);
+      project(B.vertices, A.normals[ax.i], r.b0, r.b1, r.tmp);
+      return p.judge(ax, A.own_min[ax.i], A.own_max[ax.i], A.own_den, r.b0, r.b1, B.den);
     case 1:
-      project(A.vertices, B.normals[ax.i], a0, a1, p.tmp);
-      return p.judge(ax, a0, a1, A.den, B.own_min[ax.i], B.own_max[ax.i], B.own_den);
+      project(A.vertices, B.normals[ax.i], r.a0, r.a1, r.tmp);
+      return p.judge(ax, r.a0, r.a1, A.den, B.own_min[ax.i], B.own_max[ax.i], B.own_den);
     default: {
       const V3<T> u = cross3(A.edges[ax.i], B.edges[ax.j]);
       switch (p.zero(u)) {
@@ -452,9 +464,9 @@ Axis_verdict eval_axis(P& p, const Side<T>& A, const Side<T>& B, const Axis_ref&
         case Zero::maybe: return Axis_verdict::unknown;
         case Zero::no: break;
       }
-      project(A.vertices, u, a0, a1, p.tmp);
-      project(B.vertices, u, b0, b1, p.tmp);
-      return p.judge(ax, a0, a1, A.den, b0, b1, B.den);
+      project(A.vertices, u, r.a0, r.a1, r.tmp);
+      project(B.vertices, u, r.b0, r.b1, r.tmp);
+      return p.judge(ax, r.a0, r.a1, A.den, r.b0, r.b1, B.den);
     }
   }
 }
@@ -537,7 +549,6 @@ struct Certified_double {
   const Magnitudes* ga = nullptr;  // A's piece
   const Magnitudes* gb = nullptr;  // B's piece
   double t_mag = 0;                // max |t_c| (upper bound)
-  double a0 = 0, a1 = 0, b0 = 0, b1 = 0, tmp = 0;
 
   static Zero zero(const V3<double>&) { return Zero::no; }  // a computed zero proves nothing
   Axis_verdict judge(const Axis_ref& ax, double x0, double x1, double, double y0, double y1, double) const {
@@ -559,7 +570,6 @@ struct Certified_double {
 // Plain doubles (internal::relation_double): trusted, NOT exact.
 struct Plain_double {
   using T = double;
-  double a0 = 0, a1 = 0, b0 = 0, b1 = 0, tmp = 0;
   static Zero zero(const V3<double>& u) { return u[0] == 0 && u[1] == 0 && u[2] == 0 ? Zero::yes : Zero::no; }
   static Axis_verdict judge(const Axis_ref&, double x0, double x1, double, double y0, double y1, double) {
     return classify(x0, x1, y0, y1);
@@ -569,7 +579,6 @@ struct Plain_double {
 // Intervals on the integers (runs under Protect_FPU_rounding).
 struct Interval_policy {
   using T = Interval;
-  Interval a0, a1, b0, b1, tmp;
   static Zero zero(const V3<Interval>& u) {
     auto is0 = [](const Interval& x) { return x.inf() == 0.0 && x.sup() == 0.0; };
     auto may0 = [](const Interval& x) { return x.inf() <= 0.0 && x.sup() >= 0.0; };
@@ -587,7 +596,6 @@ struct Interval_policy {
 template <class I>
 struct Exact {
   using T = I;
-  I a0, a1, b0, b1, tmp;
   static Zero zero(const V3<I>& u) {
     return u[0] == I(0) && u[1] == I(0) && u[2] == I(0) ? Zero::yes : Zero::no;
   }
@@ -824,6 +832,56 @@ Int_frame<T> int_frame(const Pose& pose, const Pose_integers& pi, F&& conv) {
   return f;
 }
 
+// The same integers when every one has at most 62 bits (the common case), without GMP
+// arithmetic: M, den from the rotation, Dt by a 64-bit lcm, T = Dt t.
+struct Small_pose {
+  std::array<std::array<std::int64_t, 3>, 3> m;
+  std::int64_t den, dt;
+  std::array<std::int64_t, 3> t;
+};
+constexpr std::int64_t kSmall = std::int64_t(1) << 62;
+bool small64(const Integer& z, std::int64_t& out) {
+  if (!mpz_fits_slong_p(z.get_mpz_t())) return false;
+  out = z.get_si();
+  return out < kSmall && out > -kSmall;
+}
+std::optional<Small_pose> small_pose(const Pose& pose) {
+  Small_pose sp;
+  const Rotation_matrix& R = pose.matrix();
+  if (!small64(R.den, sp.den)) return std::nullopt;
+  for (std::size_t i = 0; i < 3; ++i)
+    for (std::size_t j = 0; j < 3; ++j)
+      if (!small64(R.m[i][j], sp.m[i][j])) return std::nullopt;
+  std::array<std::int64_t, 3> num{}, den{};
+  sp.dt = 1;
+  for (std::size_t i = 0; i < 3; ++i) {
+    const Rational& c = pose.translation()[static_cast<int>(i)];
+    if (!small64(c.get_num(), num[i]) || !small64(c.get_den(), den[i])) return std::nullopt;
+    const std::int64_t g = std::gcd(sp.dt, den[i]);
+    if (__builtin_mul_overflow(sp.dt / g, den[i], &sp.dt) || sp.dt >= kSmall) return std::nullopt;
+  }
+  for (std::size_t i = 0; i < 3; ++i)
+    if (__builtin_mul_overflow(sp.dt / den[i], num[i], &sp.t[i]) || sp.t[i] >= kSmall || sp.t[i] <= -kSmall)
+      return std::nullopt;
+  return sp;
+}
+template <class T, class F>
+Int_frame<T> int_frame(const Small_pose& sp, F&& conv) {
+  Int_frame<T> f;
+  for (std::size_t i = 0; i < 3; ++i)
+    for (std::size_t j = 0; j < 3; ++j) f.m[i][j] = conv(sp.m[i][j]);
+  f.den = conv(sp.den);
+  f.dt = conv(sp.dt);
+  for (std::size_t i = 0; i < 3; ++i) f.t[i] = conv(sp.t[i]);
+  return f;
+}
+// An int64 of at most 62 bits as an interval (a point interval up to 53 bits).
+Interval int_interval64(std::int64_t x) {
+  const std::int64_t lim = std::int64_t(1) << 53;
+  if (x < lim && x > -lim) return Interval(static_cast<double>(x));
+  return int_interval(Integer(static_cast<long>(x)));
+}
+
 bool all_small(const Pose& pose, const Pose_integers& pi) {
   bool ok = small_int(pose.matrix().den) && small_int(pi.dt);
   for (std::size_t i = 0; i < 3; ++i) {
@@ -922,7 +980,27 @@ Relation relation(const Body& a, const Body& b, const Pose& pose_of_a, Relation_
   thread_local Scratch s;
   s.open1.clear();
   bool touching = false;
-  const Pose_integers pi = pose_integers(pose_of_a);
+  // The pose in integers, made on first need (the double stage decides most queries):
+  // in 64 bits when it fits (`small`), in GMP otherwise or for the GMP stage.
+  std::optional<Pose_integers> pi_store;
+  auto ints = [&]() -> const Pose_integers& {
+    if (!pi_store) pi_store = pose_integers(pose_of_a);
+    return *pi_store;
+  };
+  bool small_done = false;
+  std::optional<Small_pose> small_store;
+  auto small = [&]() -> const std::optional<Small_pose>& {
+    if (!small_done) {
+      small_store = small_pose(pose_of_a);
+      small_done = true;
+    }
+    return small_store;
+  };
+  auto fits_intervals = [&] { return small().has_value() || all_small(pose_of_a, ints()); };
+  auto interval_frame = [&] {
+    if (small()) return int_frame<Interval>(*small(), int_interval64);
+    return int_frame<Interval>(pose_of_a, ints(), int_interval);
+  };
   bool interval_done = false;  // stage 1 ran in intervals on the integers (stage 2's arithmetic)
 
   if (pa.double_safe && pb.double_safe && safe_for_doubles(pose_of_a)) {
@@ -946,9 +1024,9 @@ Relation relation(const Body& a, const Body& b, const Pose& pose_of_a, Relation_
       return v == Verdict::penetrating;
     });
     if (pen) return Relation::penetrating;
-  } else if (finite_pose(pose_of_a) && all_small(pose_of_a, pi)) {
+  } else if (finite_pose(pose_of_a) && fits_intervals()) {
     // Stage 1 in intervals: the traversal boxes from R = M / den and t as intervals, the
-    // pairs on the integers (stage 2's arithmetic; pieces too large for it go on whole).
+    // pairs on the integers (stage 3's arithmetic; pieces too large for it go on whole).
     std::array<std::array<std::pair<double, double>, 3>, 3> me;
     std::array<std::pair<double, double>, 3> te;
     const auto de = CGAL::to_interval(pose_of_a.matrix().den);
@@ -956,7 +1034,7 @@ Relation relation(const Body& a, const Body& b, const Pose& pose_of_a, Relation_
       for (std::size_t j = 0; j < 3; ++j) me[i][j] = CGAL::to_interval(pose_of_a.matrix().m[i][j]);
       te[i] = CGAL::to_interval(pose_of_a.translation()[static_cast<int>(i)]);
     }
-    const Int_frame<Interval> fr = int_frame<Interval>(pose_of_a, pi, int_interval);
+    const Int_frame<Interval> fr = interval_frame();
     s.iv.reset(pa.pieces.size());
     bool pen;
     {
@@ -1006,81 +1084,85 @@ Relation relation(const Body& a, const Body& b, const Pose& pose_of_a, Relation_
   }
   if (s.open1.pairs.empty()) return touching ? Relation::touching : Relation::separated;
 
-  // Stage 2: intervals on the integers, on the open axes only (unless stage 1 ran them).
-  Open* open = &s.open1;
-  if (!interval_done && all_small(pose_of_a, pi)) {
-    s.open2.clear();
-    const Int_frame<Interval> fr = int_frame<Interval>(pose_of_a, pi, int_interval);
+  // Stage 2: exact in checked 128-bit integers, for pairs whose integers (and the pose's)
+  // have <= 62 bits; an overflow passes the pair on with its open axes.
+  Open* in = &s.open1;
+  Open* out = &s.open2;
+  auto done = [&] { return in->pairs.empty(); };
+  bool exact_counted = false;  // queries_with_exact already counts this query
+  if (small()) {
+    out->clear();
+    const Int_frame<Int128> f128 = int_frame<Int128>(*small(), [](std::int64_t x) { return Int128::raw(x); });
+    s.i128.reset(pa.pieces.size());
+    Exact<Int128> p128;
+    bool ran = false;
+    for (const Pending_pair& pp : in->pairs) {
+      if (pa.data[ix(pp.a)].i128 && pb.data[ix(pp.b)].i128) {
+        const std::size_t mark_axes = out->axes.size(), mark_pairs = out->pairs.size();
+        std::uint64_t count = 0;
+        ran = true;
+        try {
+          const Side<Int128>& A = s.i128.get(pp.a, *pa.data[ix(pp.a)].i128, f128);
+          const Side<Int128>& B = *pb.data[ix(pp.b)].i128;
+          const Verdict v = run_axes(p128, A, B, pp.a, pp.b, pp.weak, listed(*in, pp), *out, count);
+          stats.axis_tests += count;
+          stats.exact_axis_tests += count;
+          if (v == Verdict::penetrating) {
+            ++stats.queries_with_exact;
+            return Relation::penetrating;
+          }
+          if (v == Verdict::touching) touching = true;
+          continue;
+        } catch (const CGAL::Uncertain_conversion_exception&) {
+          out->axes.resize(mark_axes);  // 128-bit overflow
+          out->pairs.resize(mark_pairs);
+          s.i128.ready[ix(pp.a)] = 0;
+        }
+      }
+      move_pair(*in, pp, *out);
+    }
+    if (ran) {
+      ++stats.queries_with_exact;
+      exact_counted = true;
+    }
+    std::swap(in, out);
+    if (done()) return touching ? Relation::touching : Relation::separated;
+  }
+
+  // Stage 3: intervals on the integers, on the open axes (unless stage 1 ran them).
+  if (!interval_done && fits_intervals()) {
+    out->clear();
+    const Int_frame<Interval> fr = interval_frame();
     s.iv.reset(pa.pieces.size());
-    Open& small = s.open3;  // the pairs whose pieces are small enough for intervals
-    small.clear();
-    for (const Pending_pair& pp : s.open1.pairs)
-      move_pair(s.open1, pp, pa.data[ix(pp.a)].iv_ok && pb.data[ix(pp.b)].iv_ok ? small : s.open2);
+    Open& fit = s.open3;  // the pairs whose pieces are small enough for intervals
+    fit.clear();
+    for (const Pending_pair& pp : in->pairs)
+      move_pair(*in, pp, pa.data[ix(pp.a)].iv_ok && pb.data[ix(pp.b)].iv_ok ? fit : *out);
     bool pen;
     {
       CGAL::Protect_FPU_rounding<true> guard;
       Interval_policy p;
-      pen = resolve(p, pa, pb, small, s.open2, s.iv, fr, touching, stats.axis_tests);
+      pen = resolve(p, pa, pb, fit, *out, s.iv, fr, touching, stats.axis_tests);
     }
     if (pen) return Relation::penetrating;
-    open = &s.open2;
+    std::swap(in, out);
+    if (done()) return touching ? Relation::touching : Relation::separated;
   }
-  if (open->pairs.empty()) return touching ? Relation::touching : Relation::separated;
-  ++stats.queries_with_exact;
-
-  // Stage 3: exact in checked 128-bit integers, for pairs whose integers have <= 62 bits.
-  Open& next = open == &s.open1 ? s.open2 : s.open1;
-  next.clear();
-  std::optional<Int_frame<Int128>> f128;
-  {
-    bool fits = true;
-    Int_frame<Int128> f = int_frame<Int128>(pose_of_a, pi, [&](const Integer& z) {
-      auto r = internal::to_int128(z);
-      fits = fits && r.has_value();
-      return r.value_or(Int128(0));
-    });
-    if (fits) f128 = f;
-  }
-  if (f128) s.i128.reset(pa.pieces.size());
-  Exact<Int128> p128;
-  for (const Pending_pair& pp : open->pairs) {
-    if (f128 && pa.data[ix(pp.a)].i128 && pb.data[ix(pp.b)].i128) {
-      const std::size_t mark_axes = next.axes.size(), mark_pairs = next.pairs.size();
-      std::uint64_t count = 0;
-      try {
-        const Side<Int128>& A = s.i128.get(pp.a, *pa.data[ix(pp.a)].i128, *f128);
-        const Side<Int128>& B = *pb.data[ix(pp.b)].i128;
-        const Verdict v = run_axes(p128, A, B, pp.a, pp.b, pp.weak, listed(*open, pp), next, count);
-        stats.axis_tests += count;
-        stats.exact_axis_tests += count;
-        if (v == Verdict::penetrating) return Relation::penetrating;
-        if (v == Verdict::touching) touching = true;
-        continue;
-      } catch (const CGAL::Uncertain_conversion_exception&) {
-        // 128-bit overflow: the pair goes on to GMP with all its open axes.
-        next.axes.resize(mark_axes);
-        next.pairs.resize(mark_pairs);
-        s.i128.ready[ix(pp.a)] = 0;
-      }
-    }
-    move_pair(*open, pp, next);
-  }
-  if (next.pairs.empty()) return touching ? Relation::touching : Relation::separated;
 
   // Stage 4: exact mpz.
+  if (!exact_counted) ++stats.queries_with_exact;
   ++stats.queries_with_gmp;
-  const Int_frame<Integer> fz = int_frame<Integer>(pose_of_a, pi, [](const Integer& z) { return z; });
+  out->clear();
+  const Int_frame<Integer> fz = int_frame<Integer>(pose_of_a, ints(), [](const Integer& z) { return z; });
   s.z.reset(pa.pieces.size());
   Exact<Integer> pz;
-  Open& rest = open == &s.open1 ? s.open1 : s.open2;  // the list stage 3 read, now free
-  rest.clear();
   std::uint64_t count = 0;
-  const bool pen = resolve(pz, pa, pb, next, rest, s.z, fz, touching, count);
+  const bool pen = resolve(pz, pa, pb, *in, *out, s.z, fz, touching, count);
   stats.axis_tests += count;
   stats.exact_axis_tests += count;
   stats.gmp_axis_tests += count;
   if (pen) return Relation::penetrating;
-  if (!rest.pairs.empty()) throw Precondition_error("relation(): the exact stage left an axis open (internal)");
+  if (!out->pairs.empty()) throw Precondition_error("relation(): the exact stage left an axis open (internal)");
   return touching ? Relation::touching : Relation::separated;
 }
 
@@ -1109,6 +1191,30 @@ Relation relation_double(const Body& a, const Body& b, const Pose& pose_of_a) {
     return v == Verdict::penetrating;
   });
   if (pen) return Relation::penetrating;
+  return touching ? Relation::touching : Relation::separated;
+}
+
+Relation relation_exact(const Body& a, const Body& b, const Pose& pose_of_a) {
+  const Prepared& pa = Body_access::get(a);
+  const Prepared& pb = Body_access::get(b);
+  Open all, rest;
+  for (std::size_t ia = 0; ia < pa.pieces.size(); ++ia)
+    for (std::size_t ib = 0; ib < pb.pieces.size(); ++ib) {
+      const std::size_t first = all.axes.size();
+      all_axes(pa.data[ia].z, pb.data[ib].z)([&](const Axis_ref& ax) {
+        all.axes.push_back(ax);
+        return false;
+      });
+      all.pairs.push_back({static_cast<int>(ia), static_cast<int>(ib), false, first, all.axes.size()});
+    }
+  const Int_frame<Integer> fz = int_frame<Integer>(pose_of_a, pose_integers(pose_of_a), [](const Integer& z) { return z; });
+  Moved<Integer> moved;
+  moved.reset(pa.pieces.size());
+  Exact<Integer> pz;
+  bool touching = false;
+  std::uint64_t count = 0;
+  if (resolve(pz, pa, pb, all, rest, moved, fz, touching, count)) return Relation::penetrating;
+  if (!rest.pairs.empty()) throw Precondition_error("relation_exact(): an axis left open (internal)");
   return touching ? Relation::touching : Relation::separated;
 }
 

@@ -6,16 +6,19 @@
 // touching poses (A's extreme vertex along a face normal of B put exactly in that face plane,
 // or a point of A put exactly on a point of B). Counters: fraction of queries that ran the
 // exact path, fraction of exact axis tests, piece pairs per query, and the answer mix.
-// Also: Body construction (convex decomposition) and one Nef oracle query.
+// Also: Body construction (convex decomposition, and the lazy construction alone), one Nef
+// oracle query, and reading + decomposing closed meshes from CGAL's data (bm_cgal_mesh).
 //
 // Run: build-np/tests/bench/cstate_bench_kernel --benchmark_min_time=0.5
 #include "cstate/kernel/internal/nef_oracle.hpp"
-#include "cstate/kernel/internal/relation_double.hpp"
+#include "cstate/kernel/internal/relation_builds.hpp"
 #include "cstate/kernel/non_penetration.hpp"
 #include "cstate/kernel/read_polyhedron.hpp"
 
 #include <benchmark/benchmark.h>
 
+#include <chrono>
+#include <cstdlib>
 #include <map>
 #include <memory>
 #include <random>
@@ -176,7 +179,9 @@ void bm_relation(benchmark::State& state) {
     if (++k == ps.size()) k = 0;
   }
   const double q = static_cast<double>(stats.queries);
+  // exact: an exact stage (128-bit or GMP) ran; gmp: the GMP stage ran.
   state.counters["exact_query_frac"] = static_cast<double>(stats.queries_with_exact) / q;
+  state.counters["gmp_query_frac"] = static_cast<double>(stats.queries_with_gmp) / q;
   state.counters["exact_axis_frac"] =
       stats.axis_tests ? static_cast<double>(stats.exact_axis_tests) / static_cast<double>(stats.axis_tests) : 0.0;
   state.counters["pairs_per_query"] = static_cast<double>(stats.piece_pairs_tested) / q;
@@ -212,11 +217,61 @@ void bm_body_construction(benchmark::State& state) {
   std::size_t pieces = 0;
   for (auto _ : state) {
     Body b(p);
-    pieces = b.piece_count();
+    pieces = b.piece_count();  // the decomposition runs here (Body is lazy)
     benchmark::DoNotOptimize(pieces);
   }
   state.counters["pieces"] = static_cast<double>(pieces);
   state.counters["faces"] = static_cast<double>(p.faces().size());
+  state.SetLabel(name);
+}
+
+// Body construction alone (what inspection pays): the pieces are not computed.
+void bm_body_lazy(benchmark::State& state) {
+  Polyhedron p = cstate::read_polyhedron(model_path("comb"));
+  for (auto _ : state) {
+    Body b(p);
+    benchmark::DoNotOptimize(b.pieces_ready());
+  }
+  state.SetLabel("comb, pieces not computed");
+}
+
+// Closed meshes that CGAL ships (Debian libcgal-demo, data.tar.gz extracted to a directory
+// named by CSTATE_CGAL_MESHES, e.g. /tmp/cgaldata/data/meshes; skipped when unset): reading
+// and validating the file, then the convex decomposition (first query), separately.
+const char* cgal_meshes[] = {"pinion", "handle", "hand", "knot"};
+
+void bm_cgal_mesh(benchmark::State& state) {
+  const char* dir = std::getenv("CSTATE_CGAL_MESHES");
+  const char* name = cgal_meshes[state.range(0)];
+  if (!dir) {
+    state.SkipWithError("CSTATE_CGAL_MESHES not set");
+    for (auto _ : state) {
+    }
+    return;
+  }
+  const std::string path = std::string(dir) + "/" + name + ".off";
+  double read_s = 0, decompose_s = 0;
+  std::size_t pieces = 0, faces = 0;
+  for (auto _ : state) {
+    auto t0 = std::chrono::steady_clock::now();
+    Polyhedron p = cstate::read_polyhedron(path);
+    auto t1 = std::chrono::steady_clock::now();
+    Body b(p);
+    try {
+      pieces = b.piece_count();
+    } catch (const std::exception& e) {
+      state.SkipWithError(e.what());
+    }
+    auto t2 = std::chrono::steady_clock::now();
+    read_s += std::chrono::duration<double>(t1 - t0).count();
+    decompose_s += std::chrono::duration<double>(t2 - t1).count();
+    faces = p.faces().size();
+  }
+  const double n = static_cast<double>(state.iterations());
+  state.counters["read_s"] = read_s / n;
+  state.counters["decompose_s"] = decompose_s / n;
+  state.counters["pieces"] = static_cast<double>(pieces);
+  state.counters["faces"] = static_cast<double>(faces);
   state.SetLabel(name);
 }
 
@@ -238,6 +293,8 @@ void bm_nef_oracle(benchmark::State& state) {
 BENCHMARK(bm_relation)->DenseRange(0, 3)->Unit(benchmark::kMicrosecond);
 BENCHMARK(bm_relation_double)->DenseRange(0, 3)->Unit(benchmark::kMicrosecond);
 BENCHMARK(bm_body_construction)->DenseRange(0, 4)->Unit(benchmark::kMillisecond);
+BENCHMARK(bm_body_lazy)->Unit(benchmark::kMicrosecond);
 BENCHMARK(bm_nef_oracle)->Unit(benchmark::kMillisecond);
+BENCHMARK(bm_cgal_mesh)->DenseRange(0, 3)->Iterations(1)->Unit(benchmark::kSecond);
 
 BENCHMARK_MAIN();

@@ -3,3 +3,4 @@ cstate_add_test(test_kernel_polyhedron test_polyhedron.cpp test_read_polyhedron.
 cstate_add_test(test_kernel_malformed test_malformed.cpp LIBS cstate::kernel)
 cstate_add_test(test_kernel_non_penetration test_non_penetration.cpp LIBS cstate::kernel)
 cstate_add_test(test_kernel_non_penetration_property test_non_penetration_property.cpp LIBS cstate::kernel)
+cstate_add_test(test_kernel_non_penetration_adversarial test_non_penetration_adversarial.cpp LIBS cstate::kernel)

@@ -342,22 +342,31 @@ TEST(NonPenetration, StatsCountPaths) {
   cstate::relation(cube.body, box.body, Pose(Quaternion(5, 1, 2, 3), Vec3(10, 0, 0)), &st);
   EXPECT_EQ(st.queries, 1u);
   EXPECT_EQ(st.queries_with_exact, 0u);
-  // Exact contact with a rational rotation (|q|² = 5): the interval stage works on integers
-  // over a common denominator, which stay far below 2^53 here, so it proves the tie itself.
+  // Exact contact with a rational rotation (|q|² = 5): the doubles cannot prove a tie; the
+  // integers over a common denominator have far fewer than 62 bits here, so the checked
+  // 128-bit stage proves it and GMP never runs. (Before the 128-bit stage, the interval
+  // stage proved this tie: no GMP either way.)
   EXPECT_EQ(cstate::relation(cube.body, box.body, Pose(Quaternion(2, 1, 0, 0), Vec3(0, 1, 1)), &st),
             cstate::Relation::touching);
   EXPECT_EQ(st.queries, 2u);
   EXPECT_GE(st.piece_pairs_tested, 1u);
-  EXPECT_EQ(st.queries_with_exact, 0u);
+  EXPECT_EQ(st.queries_with_gmp, 0u);
+  EXPECT_EQ(st.queries_with_exact, 1u);
+  EXPECT_EQ(st.gmp_axis_tests, 0u);
+  EXPECT_GE(st.exact_axis_tests, 1u);
   // The same contact slid by 1/3^40 along it (x): the common denominator has the odd factor
-  // 3^40 > 2^53, the intervals are rounded, and the mpz stage decides the tie.
+  // 3^40 > 2^62 (no 128-bit stage) and > 2^53 (the intervals are rounded), so the mpz stage
+  // decides the tie.
   mpz_class three40;
   mpz_ui_pow_ui(three40.get_mpz_t(), 3, 40);
   EXPECT_EQ(cstate::relation(cube.body, box.body,
                              Pose(Quaternion(2, 1, 0, 0), Vec3(Rational(1) / Rational(three40), 1, 1)), &st),
             cstate::Relation::touching);
-  EXPECT_EQ(st.queries_with_exact, 1u);
+  EXPECT_EQ(st.queries_with_gmp, 1u);
+  EXPECT_EQ(st.queries_with_exact, 2u);
+  EXPECT_GE(st.gmp_axis_tests, 1u);
   EXPECT_GE(st.axis_tests, st.exact_axis_tests);
+  EXPECT_GE(st.exact_axis_tests, st.gmp_axis_tests);
 }
 
 }  // namespace

@@ -9,7 +9,7 @@
 // (computed once, in the body's frame, on first need), a box broad phase over pieces, then
 // per piece pair a separating-axis test over face normals and edge × edge directions with
 // non-strict inequalities, evaluated in certified doubles first, then exactly in checked
-// 128-bit integers, intervals, and GMP integers only for what the earlier stages leave open.
+// 128-bit integers, then in intervals and GMP integers only for what is still open.
 #pragma once
 
 #include "cstate/kernel/convex_decomposition.hpp"
@@ -54,13 +54,16 @@ class Body {
 };
 
 /// How often each stage ran (accumulated over calls that are given the same object).
+/// Stages: certified doubles, then exact checked 128-bit integers, then intervals on the
+/// integers, then exact GMP integers, each on what the previous left open. "Exact" counts
+/// the two exact stages (128-bit and GMP) together.
 struct Relation_stats {
   std::uint64_t queries = 0;
   std::uint64_t piece_pairs_tested = 0;   ///< pairs that survived the box broad phase
-  std::uint64_t axis_tests = 0;           ///< axis evaluations by the float filters (doubles, intervals)
-  std::uint64_t exact_axis_tests = 0;     ///< axis evaluations by the exact stages (int128 and GMP)
-  std::uint64_t gmp_axis_tests = 0;       ///< of those, by GMP
-  std::uint64_t queries_with_exact = 0;   ///< queries in which an exact stage ran at all
+  std::uint64_t axis_tests = 0;           ///< axis evaluations, all stages
+  std::uint64_t exact_axis_tests = 0;     ///< axis evaluations by the exact stages (128-bit, GMP)
+  std::uint64_t gmp_axis_tests = 0;       ///< of those, by the GMP stage
+  std::uint64_t queries_with_exact = 0;   ///< queries in which an exact stage ran
   std::uint64_t queries_with_gmp = 0;     ///< queries in which the GMP stage ran
 };
 
