@@ -231,8 +231,29 @@ Center_boxes center_boxes(const Box3& b) {
   return out;
 }
 
+// Bit lengths (upper bounds of log2 |value| + 1) of a piece's integers: max |X_j|, den,
+// max ‖n‖₁, max ‖e‖₁, max |own range bound|. They bound every intermediate of the integer
+// evaluation (see exact_in_doubles).
+struct Bits {
+  int x = 0, den = 0, n = 0, e = 0, own = 0;
+  void join(const Bits& o) {
+    x = std::max(x, o.x);
+    den = std::max(den, o.den);
+    n = std::max(n, o.n);
+    e = std::max(e, o.e);
+    own = std::max(own, o.own);
+  }
+};
+int bits(const Integer& z) { return sgn(z) == 0 ? 0 : static_cast<int>(mpz_sizeinbase(z.get_mpz_t(), 2)); }
+int bits(std::int64_t z) {
+  const auto a = static_cast<std::uint64_t>(z < 0 ? -z : z);
+  return a == 0 ? 0 : 64 - __builtin_clzll(a);
+}
+
 struct Piece_data {
   Side<Integer> z;                   // den = lcm of the vertex denominators, own_den = den
+  Bits bits;                         // of z
+  std::optional<Side<double>> d53;   // z in doubles, when every integer has at most 53 bits
   std::optional<Side<Int128>> i128;  // when every integer has at most 62 bits
   Side<Interval> iv;                 // the integers as intervals
   bool iv_ok = true;                 // every integer has at most kIntBits bits
@@ -274,6 +295,20 @@ Piece_data make_piece_data(const Convex_piece& piece) {
     return r.value_or(Int128(0));
   });
   if (!fits) d.i128.reset();
+  bool fits53 = true;
+  d.d53 = convert_side<double>(z, [&](const Integer& x) {
+    fits53 = fits53 && bits(x) <= 53;
+    return x.get_d();
+  });
+  if (!fits53) d.d53.reset();
+  d.bits.den = bits(z.den);
+  for (const IV3& v : z.vertices)
+    for (const Integer& c : v) d.bits.x = std::max(d.bits.x, bits(c));
+  auto l1_bits = [](const IV3& v) { return bits(Integer(abs(v[0]) + abs(v[1]) + abs(v[2]))); };
+  for (const IV3& n : z.normals) d.bits.n = std::max(d.bits.n, l1_bits(n));
+  for (const IV3& u : z.edges) d.bits.e = std::max(d.bits.e, l1_bits(u));
+  for (std::size_t k = 0; k < z.own_min.size(); ++k)
+    d.bits.own = std::max({d.bits.own, bits(z.own_min[k]), bits(z.own_max[k])});
   d.iv = convert_side<Interval>(z, [&](const Integer& x) {
     d.iv_ok = d.iv_ok && small_int(x);
     return int_interval(x);
@@ -329,6 +364,8 @@ struct Prepared {
   Box_tree tree;                       // over the piece boxes, leaves of 2
   std::vector<Center_boxes> node_cb;   // per tree node
   bool double_safe = true;             // every piece in the range of the certified stage
+  bool all_d53 = true;                 // every piece has its d53 side
+  Bits bits;                           // joined over the pieces
 };
 
 Prepared prepare(const Polyhedron& poly) {
@@ -340,6 +377,8 @@ Prepared prepare(const Polyhedron& poly) {
     pr.data.push_back(make_piece_data(piece));
     boxes.push_back(pr.data.back().box);
     pr.double_safe = pr.double_safe && pr.data.back().mag.ok;
+    pr.all_d53 = pr.all_d53 && pr.data.back().d53.has_value();
+    pr.bits.join(pr.data.back().bits);
   }
   pr.tree = Box_tree(std::move(boxes), 2);
   for (const auto& n : pr.tree.nodes()) pr.node_cb.push_back(center_boxes(n.box));
@@ -840,10 +879,20 @@ struct Small_pose {
   std::array<std::int64_t, 3> t;
 };
 constexpr std::int64_t kSmall = std::int64_t(1) << 62;
+// z in (−2^62, 2^62), read from its one limb (GMP's documented mpz layout; no call).
 bool small64(const Integer& z, std::int64_t& out) {
-  if (!mpz_fits_slong_p(z.get_mpz_t())) return false;
-  out = z.get_si();
-  return out < kSmall && out > -kSmall;
+  static_assert(sizeof(mp_limb_t) == 8, "64-bit limbs");
+  const __mpz_struct* p = z.get_mpz_t();
+  const int n = p->_mp_size;
+  if (n == 0) {
+    out = 0;
+    return true;
+  }
+  if (n > 1 || n < -1) return false;
+  const mp_limb_t l = p->_mp_d[0];
+  if (l >= static_cast<mp_limb_t>(kSmall)) return false;
+  out = n > 0 ? static_cast<std::int64_t>(l) : -static_cast<std::int64_t>(l);
+  return true;
 }
 std::optional<Small_pose> small_pose(const Pose& pose) {
   Small_pose sp;
@@ -875,6 +924,39 @@ Int_frame<T> int_frame(const Small_pose& sp, F&& conv) {
   for (std::size_t i = 0; i < 3; ++i) f.t[i] = conv(sp.t[i]);
   return f;
 }
+// Whether every intermediate of the integer evaluation (move_side, eval_axis, Exact::judge)
+// for pieces of A and B with these bit lengths, at this pose, has magnitude < 2^53, so that
+// plain double arithmetic on the integers is exact (every value an integer representable in
+// a double: no rounding happens). Bits add under ×, and a sum of k terms gains ceil(log2 k):
+//   (M X)_i        <= max|M| · 3 max|X|            bM + bX + 2
+//   V              = Dt M X + den DA T             max(bdt + bMX, bden + bDA + bT) + 1
+//   (M n)_i        <= max|M| ‖n‖₁                  bM + bN        (M e likewise)
+//   la, l0         = den DA Dt, DA Dt
+//   A's own range  = Dt den own + DA (M n)·T       max(bdt + bden + bOwn, bDA + bMn + bT + 2) + 1
+//   u = (M e_A) × e_B, |u_i| <= 2 max|M e_A| ‖e_B‖₁   bM + bE_A + bE_B + 1
+//   projections    a · b over 3 terms              sum + 2; the judge multiplies by a denominator.
+bool exact_in_doubles(const Bits& A, const Bits& B, const Small_pose& sp) {
+  int bM = 0, bT = 0;
+  for (std::size_t i = 0; i < 3; ++i) {
+    bT = std::max(bT, bits(sp.t[i]));
+    for (std::size_t j = 0; j < 3; ++j) bM = std::max(bM, bits(sp.m[i][j]));
+  }
+  const int bden = bits(sp.den), bdt = bits(sp.dt);
+  const int bMX = bM + A.x + 2;
+  const int bV = std::max(bdt + bMX, bden + A.den + bT) + 1;
+  const int bMn = bM + A.n, bMe = bM + A.e;
+  const int bLa = bden + A.den + bdt, bL0 = A.den + bdt;
+  const int bOwnA = std::max(bdt + bden + A.own, A.den + bMn + bT + 2) + 1;
+  const int bu = bMe + B.e + 1;
+  const int worst = std::max({
+      bV, bOwnA, bLa, bu,
+      bOwnA + B.den, bMn + B.x + 2 + bL0,        // kind 0: A's own axis
+      B.n + bV + 2 + B.den, B.own + bLa,         // kind 1: B's face normal
+      bu + bV + 2 + B.den, bu + B.x + 2 + bLa,   // kind 2: edge × edge
+  });
+  return worst <= 53;
+}
+
 // An int64 of at most 62 bits as an interval (a point interval up to 53 bits).
 Interval int_interval64(std::int64_t x) {
   const std::int64_t lim = std::int64_t(1) << 53;
@@ -932,6 +1014,7 @@ struct Scratch {
   Moved<double> real;
   Moved<Interval> iv;
   Moved<Int128> i128;
+  Moved<double> d53;
   Moved<Integer> z;
   Open open1, open2, open3;
 };
@@ -1090,6 +1173,31 @@ Relation relation(const Body& a, const Body& b, const Pose& pose_of_a, Relation_
   Open* out = &s.open2;
   auto done = [&] { return in->pairs.empty(); };
   bool exact_counted = false;  // queries_with_exact already counts this query
+  if (small() && pa.all_d53 && pb.all_d53 && exact_in_doubles(pa.bits, pb.bits, *small())) {
+    // Stage 2 in doubles: the same integers, every intermediate below 2^53, so exact.
+    out->clear();
+    const Int_frame<double> fd = int_frame<double>(*small(), [](std::int64_t x) { return static_cast<double>(x); });
+    s.d53.reset(pa.pieces.size());
+    Exact<double> pd;
+    std::uint64_t count = 0;
+    for (const Pending_pair& pp : in->pairs) {
+      const Side<double>& A = s.d53.get(pp.a, *pa.data[ix(pp.a)].d53, fd);
+      const Side<double>& B = *pb.data[ix(pp.b)].d53;
+      const Verdict v = run_axes(pd, A, B, pp.a, pp.b, pp.weak, listed(*in, pp), *out, count);
+      if (v == Verdict::penetrating) {
+        stats.axis_tests += count;
+        stats.exact_axis_tests += count;
+        ++stats.queries_with_exact;
+        return Relation::penetrating;
+      }
+      if (v == Verdict::touching) touching = true;
+    }
+    stats.axis_tests += count;
+    stats.exact_axis_tests += count;
+    ++stats.queries_with_exact;
+    if (!out->pairs.empty()) throw Precondition_error("relation(): the exact stage left an axis open (internal)");
+    return touching ? Relation::touching : Relation::separated;
+  }
   if (small()) {
     out->clear();
     const Int_frame<Int128> f128 = int_frame<Int128>(*small(), [](std::int64_t x) { return Int128::raw(x); });

@@ -9,9 +9,13 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdlib>
+#include <filesystem>
 #include <map>
 #include <memory>
 #include <string>
+#include <thread>
+#include <vector>
 
 namespace {
 
@@ -367,6 +371,67 @@ TEST(NonPenetration, StatsCountPaths) {
   EXPECT_GE(st.gmp_axis_tests, 1u);
   EXPECT_GE(st.axis_tests, st.exact_axis_tests);
   EXPECT_GE(st.exact_axis_tests, st.gmp_axis_tests);
+}
+
+// Body is lazy: construction computes no pieces; the first query does, once, also when
+// several threads query at the same time. The L-block (two convex pieces, a concave edge)
+// needs the Nef decomposition; the answers are the ones derived in LBlockAgainstItself...
+// here only: the L-block against itself at the identity shares its whole interior
+// (penetrating), and translated by (3, 0, 0) the L (x in [0, 2]) and its copy (x in [3, 5])
+// are separated.
+TEST(NonPenetration, BodyDecomposesLazilyOnceAcrossThreads) {
+  const Polyhedron l = cstate::read_polyhedron(model_path("l_block"));
+  const Body a(l), b(l);
+  EXPECT_FALSE(a.pieces_ready());
+  EXPECT_FALSE(b.pieces_ready());
+  std::vector<Relation> got(8);
+  std::vector<std::thread> threads;
+  for (std::size_t i = 0; i < got.size(); ++i)
+    threads.emplace_back([&, i] {
+      got[i] = cstate::relation(a, b, i % 2 ? Pose(Quaternion(1, 0, 0, 0), Vec3(3, 0, 0)) : Pose());
+    });
+  for (auto& t : threads) t.join();
+  for (std::size_t i = 0; i < got.size(); ++i)
+    EXPECT_EQ(str(got[i]), str(i % 2 ? Relation::separated : Relation::penetrating)) << i;
+  EXPECT_TRUE(a.pieces_ready());
+  EXPECT_TRUE(b.pieces_ready());
+  EXPECT_EQ(a.piece_count(), 2u);  // the L splits into two boxes along its concave edge
+  const Body c(l);
+  EXPECT_EQ(c.piece_count(), 2u);  // piece_count() computes them too
+  EXPECT_TRUE(c.pieces_ready());
+}
+
+// fandisk.off (CGAL's data, Debian libcgal-demo; a closed CAD mesh of 12,946 triangles) is a
+// valid polyhedron on which CGAL 5.5's convex_decomposition_3 fails its own check "wrong
+// handle" in SM_walls.h. That must reach the caller as a Decomposition_error naming the
+// model and the CGAL check (not a CGAL assertion, not a crash), at the first query, and
+// again at every later one; loading the body does not pay for it. Skipped when the package
+// is not installed. (Takes ~30 s: the Nef construction of 13k triangles.)
+TEST(NonPenetration, FandiskDecompositionFailureIsAClearError) {
+  const std::string archive = "/usr/share/doc/libcgal-demo/data.tar.gz";
+  if (!std::filesystem::exists(archive)) GTEST_SKIP() << "libcgal-demo not installed";
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "cstate_test_fandisk";
+  std::filesystem::create_directories(dir);
+  const std::string cmd = "tar -xzf " + archive + " -C " + dir.string() + " data/meshes/fandisk.off";
+  ASSERT_EQ(std::system(cmd.c_str()), 0);
+  const Polyhedron p = cstate::read_polyhedron((dir / "data/meshes/fandisk.off").string());
+  const Body body(p);
+  EXPECT_FALSE(body.pieces_ready());
+  for (int attempt = 0; attempt < 2; ++attempt) {
+    try {
+      (void)cstate::relation(body, body, Pose());
+      ADD_FAILURE() << "expected a Decomposition_error";
+    } catch (const cstate::Decomposition_error& e) {
+      const std::string m = e.what();
+      EXPECT_NE(m.find("fandisk.off"), std::string::npos) << m;
+      EXPECT_NE(m.find("convex_decomposition_3"), std::string::npos) << m;
+      EXPECT_NE(m.find("SM_walls.h"), std::string::npos) << m;
+      EXPECT_NE(m.find("wrong handle"), std::string::npos) << m;
+      EXPECT_EQ(m.find('\n'), std::string::npos) << m;  // one line
+    }
+  }
+  EXPECT_FALSE(body.pieces_ready());
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace
