@@ -4,7 +4,7 @@
 // Guarantee: relation() is exact. Every answer is decided by a filter stage that proves its
 // answer (certified doubles with a rigorous error bound, derived in
 // proofs/relation-double-filter.md, or outward-rounded intervals) or by exact integer
-// arithmetic (checked 128-bit integers, else GMP mpz, over common denominators). No tolerance
+// arithmetic over common denominators (doubles below 2^53, checked 128-bit integers, GMP). No tolerance
 // takes part in any decision: the error bounds only decide when a float answer is certain.
 //
 // Method.
@@ -41,8 +41,10 @@
 //  * Stages, each answering only when certain, each on the axes the previous one left open:
 //     1. certified doubles over the whole traversal (when all inputs are in the certified
 //        range; otherwise the traversal and the pairs run in intervals, stage 3's arithmetic);
-//     2. exact Int128 when every integer of the pair and the pose has at most 62 bits (the
-//        common case; an overflow of an intermediate throws and passes the pair on);
+//     2. exact integers: in plain doubles when a static bit bound (exact_in_doubles)
+//        proves every intermediate an integer below 2^53 (the common case); else checked
+//        Int128 when every integer of the pair and the pose has at most 62 bits (an
+//        overflow of an intermediate throws and passes the pair on);
 //     3. intervals (CGAL::Interval_nt<false>) on the integers: integers of at most 53 bits
 //        are point intervals and every sum and product that stays below 2^53 is exact, so
 //        the equal projections of touching features give equal point intervals and a tie is
