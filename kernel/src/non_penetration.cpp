@@ -1086,7 +1086,7 @@ Relation relation(const Body& a, const Body& b, const Pose& pose_of_a, Relation_
     if (small()) return int_frame<Interval>(*small(), int_interval64);
     return int_frame<Interval>(pose_of_a, ints(), int_interval);
   };
-  bool interval_done = false;  // stage 1 ran in intervals on the integers (stage 2's arithmetic)
+  bool interval_done = false;  // stage 1 ran in intervals on the integers (stage 3's arithmetic)
 
   if (pa.double_safe && pb.double_safe && safe_for_doubles(pose_of_a)) {
     // Stage 1: certified doubles over the whole traversal.
@@ -1169,8 +1169,9 @@ Relation relation(const Body& a, const Body& b, const Pose& pose_of_a, Relation_
   }
   if (s.open1.pairs.empty()) return touching ? Relation::touching : Relation::separated;
 
-  // Stage 2: exact in checked 128-bit integers, for pairs whose integers (and the pose's)
-  // have <= 62 bits; an overflow passes the pair on with its open axes.
+  // Stage 2: exact integers, in doubles when the bit bound allows (then it decides every
+  // open axis), else in checked 128-bit integers for pairs whose integers (and the pose's)
+  // have <= 62 bits (an overflow passes the pair on with its open axes).
   Open* in = &s.open1;
   Open* out = &s.open2;
   auto done = [&] { return in->pairs.empty(); };
