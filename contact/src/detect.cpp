@@ -10,6 +10,7 @@
 #include "cstate/contact/internal/detect_internal.hpp"
 #include "cstate/contact/internal/world.hpp"
 #include "cstate/kernel/error.hpp"
+#include "cstate/kernel/internal/relation_builds.hpp"
 
 #include <CGAL/FPU.h>
 #include <CGAL/gmpxx.h>

@@ -3,15 +3,19 @@
 // checked in both argument orders (A at C against B, and B at C^{-1} against A) and against
 // the Nef oracle (nef_relation), and relation_double is not consulted.
 #include "cstate/kernel/convex_decomposition.hpp"
-#include "cstate/kernel/nef_oracle.hpp"
+#include "cstate/kernel/internal/nef_oracle.hpp"
 #include "cstate/kernel/non_penetration.hpp"
 #include "cstate/kernel/read_polyhedron.hpp"
 
 #include <gtest/gtest.h>
 
+#include <cstdlib>
+#include <filesystem>
 #include <map>
 #include <memory>
 #include <string>
+#include <thread>
+#include <vector>
 
 namespace {
 
@@ -342,22 +346,92 @@ TEST(NonPenetration, StatsCountPaths) {
   cstate::relation(cube.body, box.body, Pose(Quaternion(5, 1, 2, 3), Vec3(10, 0, 0)), &st);
   EXPECT_EQ(st.queries, 1u);
   EXPECT_EQ(st.queries_with_exact, 0u);
-  // Exact contact with a rational rotation (|q|² = 5): the interval stage works on integers
-  // over a common denominator, which stay far below 2^53 here, so it proves the tie itself.
+  // Exact contact with a rational rotation (|q|² = 5): the doubles cannot prove a tie; the
+  // integers over a common denominator have far fewer than 62 bits here, so the checked
+  // 128-bit stage proves it and GMP never runs. (Before the 128-bit stage, the interval
+  // stage proved this tie: no GMP either way.)
   EXPECT_EQ(cstate::relation(cube.body, box.body, Pose(Quaternion(2, 1, 0, 0), Vec3(0, 1, 1)), &st),
             cstate::Relation::touching);
   EXPECT_EQ(st.queries, 2u);
   EXPECT_GE(st.piece_pairs_tested, 1u);
-  EXPECT_EQ(st.queries_with_exact, 0u);
+  EXPECT_EQ(st.queries_with_gmp, 0u);
+  EXPECT_EQ(st.queries_with_exact, 1u);
+  EXPECT_EQ(st.gmp_axis_tests, 0u);
+  EXPECT_GE(st.exact_axis_tests, 1u);
   // The same contact slid by 1/3^40 along it (x): the common denominator has the odd factor
-  // 3^40 > 2^53, the intervals are rounded, and the mpz stage decides the tie.
+  // 3^40 > 2^62 (no 128-bit stage) and > 2^53 (the intervals are rounded), so the mpz stage
+  // decides the tie.
   mpz_class three40;
   mpz_ui_pow_ui(three40.get_mpz_t(), 3, 40);
   EXPECT_EQ(cstate::relation(cube.body, box.body,
                              Pose(Quaternion(2, 1, 0, 0), Vec3(Rational(1) / Rational(three40), 1, 1)), &st),
             cstate::Relation::touching);
-  EXPECT_EQ(st.queries_with_exact, 1u);
+  EXPECT_EQ(st.queries_with_gmp, 1u);
+  EXPECT_EQ(st.queries_with_exact, 2u);
+  EXPECT_GE(st.gmp_axis_tests, 1u);
   EXPECT_GE(st.axis_tests, st.exact_axis_tests);
+  EXPECT_GE(st.exact_axis_tests, st.gmp_axis_tests);
+}
+
+// Body is lazy: construction computes no pieces; the first query does, once, also when
+// several threads query at the same time. The L-block (two convex pieces, a concave edge)
+// needs the Nef decomposition; the answers are the ones derived in LBlockAgainstItself...
+// here only: the L-block against itself at the identity shares its whole interior
+// (penetrating), and translated by (3, 0, 0) the L (x in [0, 2]) and its copy (x in [3, 5])
+// are separated.
+TEST(NonPenetration, BodyDecomposesLazilyOnceAcrossThreads) {
+  const Polyhedron l = cstate::read_polyhedron(model_path("l_block"));
+  const Body a(l), b(l);
+  EXPECT_FALSE(a.pieces_ready());
+  EXPECT_FALSE(b.pieces_ready());
+  std::vector<Relation> got(8);
+  std::vector<std::thread> threads;
+  for (std::size_t i = 0; i < got.size(); ++i)
+    threads.emplace_back([&, i] {
+      got[i] = cstate::relation(a, b, i % 2 ? Pose(Quaternion(1, 0, 0, 0), Vec3(3, 0, 0)) : Pose());
+    });
+  for (auto& t : threads) t.join();
+  for (std::size_t i = 0; i < got.size(); ++i)
+    EXPECT_EQ(str(got[i]), str(i % 2 ? Relation::separated : Relation::penetrating)) << i;
+  EXPECT_TRUE(a.pieces_ready());
+  EXPECT_TRUE(b.pieces_ready());
+  EXPECT_EQ(a.piece_count(), 2u);  // the L splits into two boxes along its concave edge
+  const Body c(l);
+  EXPECT_EQ(c.piece_count(), 2u);  // piece_count() computes them too
+  EXPECT_TRUE(c.pieces_ready());
+}
+
+// fandisk.off (CGAL's data, Debian libcgal-demo; a closed CAD mesh of 12,946 triangles) is a
+// valid polyhedron on which CGAL 5.5's convex_decomposition_3 fails its own check "wrong
+// handle" in SM_walls.h. That must reach the caller as a Decomposition_error naming the
+// model and the CGAL check (not a CGAL assertion, not a crash), at the first query, and
+// again at every later one; loading the body does not pay for it. Skipped when the package
+// is not installed. (Takes ~30 s: the Nef construction of 13k triangles.)
+TEST(NonPenetration, FandiskDecompositionFailureIsAClearError) {
+  const std::string archive = "/usr/share/doc/libcgal-demo/data.tar.gz";
+  if (!std::filesystem::exists(archive)) GTEST_SKIP() << "libcgal-demo not installed";
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "cstate_test_fandisk";
+  std::filesystem::create_directories(dir);
+  const std::string cmd = "tar -xzf " + archive + " -C " + dir.string() + " data/meshes/fandisk.off";
+  ASSERT_EQ(std::system(cmd.c_str()), 0);
+  const Polyhedron p = cstate::read_polyhedron((dir / "data/meshes/fandisk.off").string());
+  const Body body(p);
+  EXPECT_FALSE(body.pieces_ready());
+  for (int attempt = 0; attempt < 2; ++attempt) {
+    try {
+      (void)cstate::relation(body, body, Pose());
+      ADD_FAILURE() << "expected a Decomposition_error";
+    } catch (const cstate::Decomposition_error& e) {
+      const std::string m = e.what();
+      EXPECT_NE(m.find("fandisk.off"), std::string::npos) << m;
+      EXPECT_NE(m.find("convex_decomposition_3"), std::string::npos) << m;
+      EXPECT_NE(m.find("SM_walls.h"), std::string::npos) << m;
+      EXPECT_NE(m.find("wrong handle"), std::string::npos) << m;
+      EXPECT_EQ(m.find('\n'), std::string::npos) << m;  // one line
+    }
+  }
+  EXPECT_FALSE(body.pieces_ready());
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace
