@@ -3,7 +3,6 @@
 add_library(cstate_kernel
   src/number.cpp
   src/vec3.cpp
-  src/scaling.cpp
   src/rotation.cpp
   src/pose.cpp
   src/polyhedron.cpp

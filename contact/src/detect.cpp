@@ -9,6 +9,7 @@
 
 #include "cstate/contact/internal/detect_internal.hpp"
 #include "cstate/contact/internal/world.hpp"
+#include "cstate/kernel/internal/box_tree.hpp"
 #include "cstate/kernel/error.hpp"
 #include "cstate/kernel/internal/relation_builds.hpp"
 
@@ -53,7 +54,8 @@ int projection_axis(double nx, double ny, double nz) {
 namespace {
 
 P3<Integer> scaled(const Vec3& p, const Integer& L) {
-  return {scaled_numerator(p.x, L), scaled_numerator(p.y, L), scaled_numerator(p.z, L)};
+  const auto c = scaled_to_integer(p, L);
+  return {c[0], c[1], c[2]};
 }
 
 }  // namespace
@@ -62,7 +64,8 @@ Body_integers body_integers(const Polyhedron& p, const std::vector<Vec3>& interi
   Body_integers bi;
   std::vector<Vec3> pts;
   for (const auto& v : p.vertices()) pts.push_back(v.point);
-  bi.L = lcm(lcm_of_denominators(interiors), lcm_of_denominators(pts));
+  bi.L = lcm_of_denominators(pts);
+  for (const auto& x : interiors) lcm_into(bi.L, x);
   for (const auto& x : pts) bi.vertices.push_back(scaled(x, bi.L));
   for (const auto& x : interiors) bi.interiors.push_back(scaled(x, bi.L));
   for (const auto& f : p.faces()) bi.normals.push_back(scaled(f.normal, Integer(1)));
@@ -80,15 +83,9 @@ using internal::World;
 
 std::size_t ix(int i) { return static_cast<std::size_t>(i); }
 
-struct Box {
-  double lo[3], hi[3];
-};
-
-bool overlap(const Box& a, const Box& b) {
-  for (int k = 0; k < 3; ++k)
-    if (a.hi[k] < b.lo[k] || b.hi[k] < a.lo[k]) return false;
-  return true;
-}
+using Box = internal::Box3;
+using internal::Box_tree;
+using internal::join;
 
 double lo_of(const Interval& x) { return x.inf(); }
 double hi_of(const Interval& x) { return x.sup(); }
@@ -109,13 +106,6 @@ void element_boxes(const Polyhedron& p, const World<T>& w, const T& D, std::vect
       b.hi[k] = hi_of(x);
     }
     return b;
-  };
-  auto join = [](Box a, const Box& b) {
-    for (int k = 0; k < 3; ++k) {
-      a.lo[k] = std::min(a.lo[k], b.lo[k]);
-      a.hi[k] = std::max(a.hi[k], b.hi[k]);
-    }
-    return a;
   };
   for (std::size_t v = 0; v < p.vertices().size(); ++v) out.push_back(of_vertex(static_cast<int>(v)));
   for (const auto& e : p.edges()) out.push_back(join(out[ix(e.vertices[0])], out[ix(e.vertices[1])]));
@@ -138,74 +128,6 @@ std::vector<Elem> element_list(const Polyhedron& p) {
   for (std::size_t i = 0; i < p.faces().size(); ++i) out.push_back({Element_kind::face, static_cast<int>(i)});
   return out;
 }
-
-// A static box tree (median split on the longest axis, leaves of up to 4 items).
-class Box_tree {
- public:
-  Box_tree() = default;
-  explicit Box_tree(std::vector<Box> boxes) : boxes_(std::move(boxes)), items_(boxes_.size()) {
-    std::iota(items_.begin(), items_.end(), 0);
-    if (!items_.empty()) build(0, static_cast<int>(items_.size()));
-  }
-  template <class F>
-  void query(const Box& q, F&& f) const {
-    if (nodes_.empty()) return;
-    int stack[64];
-    int top = 0;
-    stack[top++] = 0;
-    while (top) {
-      const Node& n = nodes_[ix(stack[--top])];
-      if (!overlap(n.box, q)) continue;
-      if (n.left < 0) {
-        for (int k = n.begin; k < n.end; ++k)
-          if (overlap(boxes_[ix(items_[ix(k)])], q)) f(items_[ix(k)]);
-      } else {
-        stack[top++] = n.left;
-        stack[top++] = n.right;
-      }
-    }
-  }
-
- private:
-  struct Node {
-    Box box;
-    int left = -1, right = -1, begin = 0, end = 0;
-  };
-  int build(int begin, int end) {
-    Node n;
-    n.begin = begin;
-    n.end = end;
-    n.box = boxes_[ix(items_[ix(begin)])];
-    for (int k = begin; k < end; ++k)
-      for (int a = 0; a < 3; ++a) {
-        n.box.lo[a] = std::min(n.box.lo[a], boxes_[ix(items_[ix(k)])].lo[a]);
-        n.box.hi[a] = std::max(n.box.hi[a], boxes_[ix(items_[ix(k)])].hi[a]);
-      }
-    const int id = static_cast<int>(nodes_.size());
-    nodes_.push_back(n);
-    if (end - begin > 4) {
-      int axis = 0;
-      double ext = -1;
-      for (int a = 0; a < 3; ++a)
-        if (n.box.hi[a] - n.box.lo[a] > ext) {
-          ext = n.box.hi[a] - n.box.lo[a];
-          axis = a;
-        }
-      const int mid = (begin + end) / 2;
-      std::nth_element(items_.begin() + begin, items_.begin() + mid, items_.begin() + end, [&](int x, int y) {
-        return boxes_[ix(x)].lo[axis] + boxes_[ix(x)].hi[axis] < boxes_[ix(y)].lo[axis] + boxes_[ix(y)].hi[axis];
-      });
-      const int l = build(begin, mid);
-      const int r = build(mid, end);
-      nodes_[ix(id)].left = l;
-      nodes_[ix(id)].right = r;
-    }
-    return id;
-  }
-  std::vector<Box> boxes_;
-  std::vector<int> items_;
-  std::vector<Node> nodes_;
-};
 
 // The incidence test of one element pair, written once over T.
 template <class T, class WA, class WB>
@@ -429,13 +351,6 @@ void element_boxes_128(const Polyhedron& p, const World<internal::Int128>& w, co
     }
     out.push_back(b);
   }
-  auto join = [](Box a, const Box& b) {
-    for (int k = 0; k < 3; ++k) {
-      a.lo[k] = std::min(a.lo[k], b.lo[k]);
-      a.hi[k] = std::max(a.hi[k], b.hi[k]);
-    }
-    return a;
-  };
   for (const auto& e : p.edges()) out.push_back(join(out[ix(e.vertices[0])], out[ix(e.vertices[1])]));
   for (const auto& f : p.faces()) {
     Box b = out[ix(f.loops[0][0])];

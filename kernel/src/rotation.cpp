@@ -2,7 +2,7 @@
 #include "cstate/kernel/rotation.hpp"
 
 #include "cstate/kernel/error.hpp"
-#include "cstate/kernel/scaling.hpp"
+#include "cstate/kernel/internal/integer_scaling.hpp"
 
 namespace cstate {
 
@@ -15,10 +15,11 @@ Quaternion::Quaternion(Integer w, Integer x, Integer y, Integer z)
 
 Quaternion Quaternion::from_rationals(const Rational& w, const Rational& x, const Rational& y,
                                       const Rational& z) {
-  const Integer l = lcm_of_denominators({&w, &x, &y, &z});
   const Rational* r[4] = {&w, &x, &y, &z};
+  Integer l = 1;
+  for (const Rational* p : r) internal::lcm_into(l, *p);
   Integer c[4];
-  for (int i = 0; i < 4; ++i) c[i] = scaled_numerator(*r[i], l);
+  for (int i = 0; i < 4; ++i) c[i] = internal::scaled_to_integer(*r[i], l);
   return Quaternion(c[0], c[1], c[2], c[3]);
 }
 

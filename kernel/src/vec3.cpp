@@ -1,17 +1,17 @@
 #include "cstate/kernel/vec3.hpp"
 
-#include "cstate/kernel/scaling.hpp"
+#include "cstate/kernel/internal/integer_scaling.hpp"
 
 namespace cstate {
 
 Vec3 primitive_direction(const Vec3& v) {
   if (v.is_zero()) return v;
   // Common denominator, then divide by the gcd of the numerators.
-  const Integer l = lcm_of_denominators(v);
+  const Integer l = internal::lcm_of_denominators(v);
   Integer c[3];
   Integer g = 0;
   for (int i = 0; i < 3; ++i) {
-    c[i] = scaled_numerator(v[i], l);
+    c[i] = internal::scaled_to_integer(v[i], l);
     mpz_gcd(g.get_mpz_t(), g.get_mpz_t(), c[i].get_mpz_t());
   }
   return {Rational(c[0] / g), Rational(c[1] / g), Rational(c[2] / g)};

@@ -7,7 +7,7 @@
 #include "cstate/kernel/error.hpp"
 #include "cstate/kernel/polyhedron.hpp"
 #include "cstate/kernel/pose.hpp"
-#include "cstate/kernel/scaling.hpp"
+#include "cstate/kernel/internal/integer_scaling.hpp"
 
 #include <array>
 #include <optional>
@@ -121,7 +121,7 @@ Query_frame_t<T> query_frame_in(const Body_integers& a, const Body_integers& b, 
       q.a.Mi[r][c] = lt * q.a.Mn[r][c];
       q.b.Mn[r][c] = q.b.Mi[r][c] = T(r == c ? 1 : 0);
     }
-    q.a.Ti[r] = den * la * from_integer<T>(scaled_numerator(t[static_cast<int>(r)], Lt));
+    q.a.Ti[r] = den * la * from_integer<T>(scaled_to_integer(t[static_cast<int>(r)], Lt));
     q.b.Ti[r] = T(0);
   }
   q.a.s = lb;

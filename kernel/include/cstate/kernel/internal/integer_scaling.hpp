@@ -34,6 +34,13 @@ Integer lcm_of_denominators(const Range& range) {
   return L;
 }
 
+/// The lcm of the denominators of one vector's coordinates.
+inline Integer lcm_of_denominators(const Vec3& v) {
+  Integer L = 1;
+  lcm_into(L, v);
+  return L;
+}
+
 /// r · L as an integer. Precondition: den(r) divides L.
 inline Integer scaled_to_integer(const Rational& r, const Integer& L) {
   Integer out;
