@@ -476,7 +476,7 @@ Detect_result formation(const Polyhedron& pa, const WA& world_a, const Polyhedro
                         const std::vector<Principal_contact>& pairs, const Pose& pose) {
   auto pcs = principal(pa, pb, concave_rule<T>(pa, world_a, pb, world_b, principal(pa, pb, pairs)));
   if (pcs.empty() && !std::is_same_v<T, double>)  // the double build may be wrong: no check
-    throw std::logic_error("detect: the bodies touch but no element pair touches (please report this pose: " +
+    throw Internal_error("detect: the bodies touch but no element pair touches (please report this pose: " +
                            to_string(pose) + ")");
   return Detect_result{Detect_status::contact, Contact_formation(std::move(pcs))};
 }

@@ -62,16 +62,16 @@ Nef nef_from_triangles(const std::vector<Vec3>& points, const std::vector<std::a
     const auto& tr = tris[t];
     for (int k = 0; k < 3; ++k) {
       if (tr[static_cast<std::size_t>(k)] < 0 || static_cast<std::size_t>(tr[static_cast<std::size_t>(k)]) >= points.size())
-        throw Precondition_error("model '" + name + "': triangle " + std::to_string(t) + " has a bad vertex index");
+        throw Internal_error("model '" + name + "': triangle " + std::to_string(t) + " has a bad vertex index");
     }
     auto f = m.add_face(vi[static_cast<std::size_t>(tr[0])], vi[static_cast<std::size_t>(tr[1])],
                         vi[static_cast<std::size_t>(tr[2])]);
     if (f == Mesh::null_face())
-      throw Precondition_error("model '" + name + "': triangle " + std::to_string(t) +
+      throw Internal_error("model '" + name + "': triangle " + std::to_string(t) +
                                " cannot be added to a manifold surface (not a validated polyhedron?)");
   }
   Nef n(m);
-  if (n.is_empty()) throw Precondition_error("model '" + name + "': Nef polyhedron of the surface is empty");
+  if (n.is_empty()) throw Internal_error("model '" + name + "': Nef polyhedron of the surface is empty");
   return n;
 }
 
@@ -87,7 +87,7 @@ Convex_piece make_piece(std::vector<Vec3> verts, const std::vector<std::vector<V
   Convex_piece piece;
   std::sort(verts.begin(), verts.end());
   verts.erase(std::unique(verts.begin(), verts.end()), verts.end());
-  if (verts.size() < 4) throw Precondition_error("convex piece with fewer than 4 vertices");
+  if (verts.size() < 4) throw Internal_error("convex piece with fewer than 4 vertices");
   Vec3 c;
   for (const Vec3& v : verts) c += v;
   c = c / Rational(static_cast<long>(verts.size()));
@@ -97,11 +97,11 @@ Convex_piece make_piece(std::vector<Vec3> verts, const std::vector<std::vector<V
     // Newell normal: exact for a planar polygon (2 * area * unit normal).
     Vec3 n;
     for (std::size_t i = 0; i < poly.size(); ++i) n += cross(poly[i], poly[(i + 1) % poly.size()]);
-    if (n.is_zero()) throw Precondition_error("convex piece has a face of zero area");
+    if (n.is_zero()) throw Internal_error("convex piece has a face of zero area");
     n = primitive_direction(n);
     Rational off = dot(n, poly[0]);
     int side = sgn(dot(n, c) - off);
-    if (side == 0) throw Precondition_error("convex piece is flat (centroid on a face plane)");
+    if (side == 0) throw Internal_error("convex piece is flat (centroid on a face plane)");
     if (side > 0) {
       n = -n;
       off = -off;
@@ -122,7 +122,7 @@ Convex_piece make_piece(std::vector<Vec3> verts, const std::vector<std::vector<V
   for (const Vec3& v : verts)
     for (std::size_t k = 0; k < piece.face_normals.size(); ++k)
       if (dot(piece.face_normals[k], v) > piece.face_offsets[k])
-        throw Precondition_error("convex decomposition produced a non-convex piece");
+        throw Internal_error("convex decomposition produced a non-convex piece");
   piece.vertices = std::move(verts);
   return piece;
 }
@@ -196,7 +196,7 @@ std::vector<Convex_piece> convex_decomposition(const Polyhedron& p) {
     throw Decomposition_error("model '" + p.name() + "': exact convex decomposition (CGAL convex_decomposition_3) " +
                               "failed on this mesh: " + describe(e));
   }
-  if (pieces.empty()) throw Precondition_error("model '" + p.name() + "': convex decomposition has no pieces");
+  if (pieces.empty()) throw Internal_error("model '" + p.name() + "': convex decomposition has no pieces");
   return pieces;
 }
 

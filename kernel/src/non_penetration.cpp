@@ -267,13 +267,13 @@ struct Piece_data {
 
 IV3 integral(const Vec3& v) {
   for (int i = 0; i < 3; ++i)
-    if (v[i].get_den() != 1) throw Precondition_error("convex piece normal or edge direction is not integral");
+    if (v[i].get_den() != 1) throw Internal_error("convex piece normal or edge direction is not integral");
   return {v.x.get_num(), v.y.get_num(), v.z.get_num()};
 }
 
 Piece_data make_piece_data(const Convex_piece& piece) {
   if (piece.vertices.empty() || piece.face_normals.size() != piece.face_offsets.size())
-    throw Precondition_error("malformed convex piece");
+    throw Internal_error("malformed convex piece");
   Piece_data d;
   // Exact integers: vertices over the lcm of their denominators.
   Side<Integer>& z = d.z;
@@ -373,7 +373,7 @@ struct Prepared {
 Prepared prepare(const Polyhedron& poly) {
   Prepared pr;
   pr.pieces = convex_decomposition(poly);
-  if (pr.pieces.empty()) throw Precondition_error("body '" + poly.name() + "' has no convex pieces");
+  if (pr.pieces.empty()) throw Internal_error("body '" + poly.name() + "' has no convex pieces");
   std::vector<Box3> boxes;
   for (const Convex_piece& piece : pr.pieces) {
     pr.data.push_back(make_piece_data(piece));
@@ -1198,7 +1198,7 @@ Relation relation(const Body& a, const Body& b, const Pose& pose_of_a, Relation_
     stats.axis_tests += count;
     stats.exact_axis_tests += count;
     ++stats.queries_with_exact;
-    if (!out->pairs.empty()) throw Precondition_error("relation(): the exact stage left an axis open (internal)");
+    if (!out->pairs.empty()) throw Internal_error("relation(): the exact stage left an axis open");
     return touching ? Relation::touching : Relation::separated;
   }
   if (small()) {
@@ -1273,7 +1273,7 @@ Relation relation(const Body& a, const Body& b, const Pose& pose_of_a, Relation_
   stats.exact_axis_tests += count;
   stats.gmp_axis_tests += count;
   if (pen) return Relation::penetrating;
-  if (!out->pairs.empty()) throw Precondition_error("relation(): the exact stage left an axis open (internal)");
+  if (!out->pairs.empty()) throw Internal_error("relation(): the exact stage left an axis open");
   return touching ? Relation::touching : Relation::separated;
 }
 
@@ -1325,7 +1325,7 @@ Relation relation_exact(const Body& a, const Body& b, const Pose& pose_of_a) {
   bool touching = false;
   std::uint64_t count = 0;
   if (resolve(pz, pa, pb, all, rest, moved, fz, touching, count)) return Relation::penetrating;
-  if (!rest.pairs.empty()) throw Precondition_error("relation_exact(): an axis left open (internal)");
+  if (!rest.pairs.empty()) throw Internal_error("relation_exact(): an axis left open");
   return touching ? Relation::touching : Relation::separated;
 }
 

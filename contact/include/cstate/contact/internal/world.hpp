@@ -158,7 +158,7 @@ int nonzero_axis(const P3<T>& n) {
   if (sign_of(n[proposed]) != 0) return proposed;
   for (int k = 0; k < 3; ++k)
     if (sign_of(n[k]) != 0) return k;
-  throw Precondition_error("nonzero_axis: the zero normal has no projection axis");
+  throw Internal_error("nonzero_axis: the zero normal has no projection axis");
 }
 
 /// Fills g from world vertices `w.vertex(i)`, a world normal and interior point, reusing
