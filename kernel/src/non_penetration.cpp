@@ -881,19 +881,19 @@ struct Small_pose {
   std::array<std::int64_t, 3> t;
 };
 constexpr std::int64_t kSmall = std::int64_t(1) << 62;
-// z in (−2^62, 2^62), read from its one limb (GMP's documented mpz layout; no call).
+// z in (−2^62, 2^62), read from its one limb (GMP's public limb interface).
 bool small64(const Integer& z, std::int64_t& out) {
   static_assert(sizeof(mp_limb_t) == 8, "64-bit limbs");
-  const __mpz_struct* p = z.get_mpz_t();
-  const int n = p->_mp_size;
-  if (n == 0) {
+  const mpz_srcptr p = z.get_mpz_t();
+  const int sign = mpz_sgn(p);
+  if (sign == 0) {
     out = 0;
     return true;
   }
-  if (n > 1 || n < -1) return false;
-  const mp_limb_t l = p->_mp_d[0];
+  if (mpz_size(p) > 1) return false;
+  const mp_limb_t l = mpz_getlimbn(p, 0);
   if (l >= static_cast<mp_limb_t>(kSmall)) return false;
-  out = n > 0 ? static_cast<std::int64_t>(l) : -static_cast<std::int64_t>(l);
+  out = sign > 0 ? static_cast<std::int64_t>(l) : -static_cast<std::int64_t>(l);
   return true;
 }
 std::optional<Small_pose> small_pose(const Pose& pose) {

@@ -70,38 +70,45 @@ TEST(ReadPolyhedron, FileLevelErrors) {
   EXPECT_NE(message(dir).find("unknown model format"), std::string::npos);
 }
 
+// One token-level mutation of a model text: 1–3 tokens erased, replaced by junk or with junk
+// inserted, then laid out again per_line tokens a line (the rest on the last line).
+std::string mutated(const std::string& model, const std::vector<std::string>& junk, const std::vector<int>& per_line,
+                    std::mt19937_64& rng) {
+  std::vector<std::string> t;
+  {
+    std::istringstream in(model);
+    for (std::string w; in >> w;) t.push_back(w);
+  }
+  const int edits = 1 + static_cast<int>(rng() % 3);
+  for (int k = 0; k < edits; ++k) {
+    std::size_t i = rng() % t.size();
+    switch (rng() % 3) {
+      case 0: t.erase(t.begin() + static_cast<std::ptrdiff_t>(i)); break;
+      case 1: t[i] = junk[rng() % junk.size()]; break;
+      default: t.insert(t.begin() + static_cast<std::ptrdiff_t>(i), junk[rng() % junk.size()]); break;
+    }
+  }
+  std::string text;
+  std::size_t pos = 0;
+  for (int n : per_line) {
+    for (int j = 0; j < n && pos < t.size(); ++j) text += t[pos++] + " ";
+    text += "\n";
+  }
+  while (pos < t.size()) text += t[pos++] + " ";
+  return text;
+}
+
 TEST(ReadPolyhedron, FuzzedOffIsAcceptedOrRejectedCleanly) {
   const std::string box =
       "OFF\n8 6 0\n0 0 0\n2 0 0\n2 2 0\n0 2 0\n0 0 1\n2 0 1\n2 2 1\n0 2 1\n"
       "4 0 3 2 1\n4 4 5 6 7\n4 0 1 5 4\n4 1 2 6 5\n4 2 3 7 6\n4 3 0 4 7\n";
-  std::vector<std::string> tokens;
-  {
-    std::istringstream in(box);
-    for (std::string t; in >> t;) tokens.push_back(t);
-  }
-  const char* junk[] = {"-1", "9", "1/0", "nan", "0.5", "1e3", "#", "x", "", "4", "3", "OFF", "99999999999", "-0", "1/3"};
+  const std::vector<std::string> junk = {"-1", "9",  "1/0", "nan", "0.5", "1e3",         "#", "x",
+                                        "",   "4",  "3",   "OFF", "99999999999", "-0", "1/3"};
   std::mt19937_64 rng(2024);
   int accepted = 0, rejected = 0;
   for (int round = 0; round < 3000; ++round) {
-    std::vector<std::string> t = tokens;
-    const int edits = 1 + static_cast<int>(rng() % 3);
-    for (int k = 0; k < edits; ++k) {
-      std::size_t i = rng() % t.size();
-      switch (rng() % 3) {
-        case 0: t.erase(t.begin() + static_cast<std::ptrdiff_t>(i)); break;
-        case 1: t[i] = junk[rng() % std::size(junk)]; break;
-        default: t.insert(t.begin() + static_cast<std::ptrdiff_t>(i), junk[rng() % std::size(junk)]); break;
-      }
-    }
     // Keep the line structure of the original: header, counts, 8 vertices, 6 faces.
-    std::string text;
-    std::size_t pos = 0;
-    const int per_line[] = {1, 3, 3, 3, 3, 3, 3, 3, 3, 3, 5, 5, 5, 5, 5, 5};
-    for (int n : per_line) {
-      for (int j = 0; j < n && pos < t.size(); ++j) text += t[pos++] + " ";
-      text += "\n";
-    }
-    while (pos < t.size()) text += t[pos++] + " ";
+    const std::string text = mutated(box, junk, {1, 3, 3, 3, 3, 3, 3, 3, 3, 3, 5, 5, 5, 5, 5, 5}, rng);
     try {
       cstate::parse_off(text, "fuzz.off");
       ++accepted;
@@ -125,35 +132,13 @@ TEST(ReadPolyhedron, FuzzedVariantsAreAcceptedOrRejectedCleanly) {
       "0 0 1 0 0 1 0 1 0\n2 0 1 0 0 1 0 1 0\n2 2 1 0 0 1 0 1 0\n0 2 1 0 0 1 0 1 0\n"
       "4 0 3 2 1 .5 .5 .5 1\n4 4 5 6 7 .5 .5 .5 1\n4 0 1 5 4 .5 .5 .5 1\n4 1 2 6 5 .5 .5 .5 1\n"
       "4 2 3 7 6 .5 .5 .5 1\n4 3 0 4 7 .5 .5 .5 1\n";
-  std::vector<std::string> tokens;
-  {
-    std::istringstream in(box);
-    for (std::string t; in >> t;) tokens.push_back(t);
-  }
   const std::string long_token(5000, '9');
-  const char* junk[] = {"COFF", "NOFF", "OFF", "nOFF", "4OFF", "3", "255", "0.5", "1e999999", "1e-1000", "#",
-                        "nan", "-1", "4", "999999999", "BINARY", long_token.c_str()};
+  const std::vector<std::string> junk = {"COFF", "NOFF", "OFF", "nOFF", "4OFF",    "3",      "255",     "0.5", "1e999999",
+                                        "1e-1000", "#",  "nan", "-1",   "4",    "999999999", "BINARY", long_token};
   std::mt19937_64 rng(77);
   int accepted = 0, rejected = 0;
   for (int round = 0; round < 2000; ++round) {
-    std::vector<std::string> t = tokens;
-    const int edits = 1 + static_cast<int>(rng() % 3);
-    for (int k = 0; k < edits; ++k) {
-      std::size_t i = rng() % t.size();
-      switch (rng() % 3) {
-        case 0: t.erase(t.begin() + static_cast<std::ptrdiff_t>(i)); break;
-        case 1: t[i] = junk[rng() % std::size(junk)]; break;
-        default: t.insert(t.begin() + static_cast<std::ptrdiff_t>(i), junk[rng() % std::size(junk)]); break;
-      }
-    }
-    std::string text;
-    std::size_t pos = 0;
-    const int per_line[] = {1, 3, 9, 9, 9, 9, 9, 9, 9, 9, 9, 9, 9, 9, 9, 9};
-    for (int n : per_line) {
-      for (int j = 0; j < n && pos < t.size(); ++j) text += t[pos++] + " ";
-      text += "\n";
-    }
-    while (pos < t.size()) text += t[pos++] + " ";
+    const std::string text = mutated(box, junk, {1, 3, 9, 9, 9, 9, 9, 9, 9, 9, 9, 9, 9, 9, 9, 9}, rng);
     try {
       cstate::parse_off(text, "fuzz.off");
       ++accepted;
