@@ -12,7 +12,6 @@
 #include <CLI/CLI.hpp>
 
 #include <functional>
-#include <memory>
 #include <string>
 #include <vector>
 
@@ -36,11 +35,5 @@ void add_pose(CLI::App* sub, std::string& pose_text, const std::string& what = "
 
 /// Writes the whole output to stdout at once.
 void emit(const std::string& text);
-
-/// Options of one subcommand, kept alive for its run().
-template <class T>
-std::shared_ptr<T> options() {
-  return std::make_shared<T>();
-}
 
 }  // namespace cstate::cli

@@ -13,6 +13,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <memory>
 #include <sstream>
 
 namespace cstate::cli {
@@ -152,7 +153,7 @@ int run_dof(const Pair_options& o) {
 
 void add_contact_commands(CLI::App& app, Registry& out) {
   {
-    auto o = options<Pair_options>();
+    auto o = std::make_shared<Pair_options>();
     auto* det = app.add_subcommand("detect", "Exact contact formation (principal contacts) of A at a pose against B");
     add_models(det, o->a, o->b);
     add_pose(det, o->pose);
@@ -160,7 +161,7 @@ void add_contact_commands(CLI::App& app, Registry& out) {
     out.push_back({det, [o] { return run_detect(*o); }});
   }
   {
-    auto o = options<Pair_options>();
+    auto o = std::make_shared<Pair_options>();
     auto* lcn = app.add_subcommand("lcn", "The less-constrained-neighbour CFs of a CF (topology, Xiao & Ji 2.2)");
     add_models(lcn, o->a, o->b);
     lcn->add_option("--cf", o->cf, "CF text, e.g. \"f-f(f0,f5) + e-f(e3,f2)\"")->required();
@@ -169,7 +170,7 @@ void add_contact_commands(CLI::App& app, Registry& out) {
     out.push_back({lcn, [o] { return run_lcn(*o); }});
   }
   {
-    auto o = options<Pair_options>();
+    auto o = std::make_shared<Pair_options>();
     auto* mcn = app.add_subcommand("mcn", "The more-constrained-neighbour CFs of a CF made of candidate element pairs");
     add_models(mcn, o->a, o->b);
     mcn->add_option("--cf", o->cf, "CF text; \"none\" (free space) gives the single PCs of the candidates")->required();
@@ -181,7 +182,7 @@ void add_contact_commands(CLI::App& app, Registry& out) {
     out.push_back({mcn, [o] { return run_mcn(*o); }});
   }
   {
-    auto o = options<Pair_options>();
+    auto o = std::make_shared<Pair_options>();
     auto* d = app.add_subcommand("dof", "DOF and rotation axes of a CF at a pose where it holds");
     add_models(d, o->a, o->b);
     d->add_option("--cf", o->cf, "CF text; it must hold at the pose")->required();

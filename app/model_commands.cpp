@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include <optional>
+#include <memory>
 #include <sstream>
 
 namespace cstate::cli {
@@ -145,7 +146,7 @@ int run_penetrates(const Penetrates_options& o) {
 }  // namespace
 
 void add_model_commands(CLI::App& app, Registry& out) {
-  auto in = options<Inspect_options>();
+  auto in = std::make_shared<Inspect_options>();
   auto* inspect = app.add_subcommand("inspect", "Validate a model (OFF/OBJ) and print its element counts");
   inspect->add_option("MODEL", in->model, "Model file (.off or .obj)")->required();
   inspect->add_flag("--json", in->json, "Print one JSON object");
@@ -153,7 +154,7 @@ void add_model_commands(CLI::App& app, Registry& out) {
   inspect->add_flag("--pieces", in->pieces, "Also compute the exact convex decomposition and count its pieces");
   out.push_back({inspect, [in] { return run_inspect(*in); }});
 
-  auto pe = options<Penetrates_options>();
+  auto pe = std::make_shared<Penetrates_options>();
   auto* pen = app.add_subcommand("penetrates", "Exact relation (separated/touching/penetrating) of A at a pose and B");
   add_models(pen, pe->a, pe->b);
   add_pose(pen, pe->pose);

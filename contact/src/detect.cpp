@@ -192,10 +192,7 @@ std::optional<Pc_type> touch(const Polyhedron& pa, const WA& wa, Elem ea, const 
 // f(r) for r itself and then for each of its cofaces; true as soon as one call is.
 template <class F>
 bool any_self_or_coface(const Polyhedron& p, const Element_ref& r, F&& f) {
-  if (f(r)) return true;
-  for (const Element_ref& c : p.cofaces(r))
-    if (f(c)) return true;
-  return false;
+  return f(r) || p.any_coface(r, f);
 }
 
 // Principal rule: drop a pair when another pair of the set consists of the same or

@@ -98,7 +98,7 @@ using Interval = CGAL::Interval_nt<false>;  // requires rounding towards +inf (g
 // The input range in which the certified double stage's error model holds (no overflow,
 // no underflow). These bounds decide only which filter stage may run, never an answer:
 // inputs outside the range skip stage 1 and go to the interval and exact stages.
-constexpr double kCertifiedRangeMin = 1e-30;
+constexpr double kCertifiedRangeMin = 1e-30;  // a filter gate (which stage runs), not a tolerance
 constexpr double kCertifiedRangeMax = 1e30;
 
 template <class T>

@@ -611,15 +611,10 @@ std::vector<Element_ref> Polyhedron::boundary(const Element_ref& r) const {
 
 std::vector<Element_ref> Polyhedron::cofaces(const Element_ref& r) const {
   std::vector<Element_ref> out;
-  if (r.kind == Element_kind::vertex) {
-    const Vertex& v = vertex(r.index);
-    out.reserve(v.edges.size() + v.faces.size());
-    for (int e : v.edges) out.push_back({Element_kind::edge, e});
-    for (int f : v.faces) out.push_back({Element_kind::face, f});
-  } else if (r.kind == Element_kind::edge) {
-    out.push_back({Element_kind::face, edge(r.index).face_left});
-    out.push_back({Element_kind::face, edge(r.index).face_right});
-  }
+  any_coface(r, [&](const Element_ref& c) {
+    out.push_back(c);
+    return false;
+  });
   return out;
 }
 

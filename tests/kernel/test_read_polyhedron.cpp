@@ -231,7 +231,9 @@ TEST(CgalData, SampleLoadsOrIsRefusedClearly) {
       const auto p = cstate::read_polyhedron(path);
       EXPECT_EQ(std::string(c.outcome), "load") << c.member << " loaded";
       EXPECT_EQ(p.faces().size(), c.faces) << c.member;
-      if (std::string(c.member) == "data/meshes/cube.off") EXPECT_EQ(p.volume(), Rational(8));
+      if (std::string(c.member) == "data/meshes/cube.off") {
+        EXPECT_EQ(p.volume(), Rational(8));
+      }
     } catch (const cstate::Input_error& e) {
       const std::string what = e.what();
       EXPECT_NE(what.find(c.outcome), std::string::npos) << c.member << ": " << what;

@@ -117,7 +117,9 @@ TEST(SelfIntersectionProperty, AgreesWithPolygonMeshProcessing) {
       }
       cstate_intersects = what.find("intersect each other (self-intersection)") != std::string::npos;
       // Otherwise only "oriented inward" can follow the self-intersection step.
-      if (!cstate_intersects) EXPECT_NE(what.find("oriented inward"), std::string::npos) << what;
+      if (!cstate_intersects) {
+        EXPECT_NE(what.find("oriented inward"), std::string::npos) << what;
+      }
     }
     const bool pmp = pmp_self_intersects(s);
     EXPECT_EQ(cstate_intersects, pmp) << "round " << round;

@@ -134,6 +134,22 @@ class Polyhedron {
   /// The elements that have r in their boundary (its cofaces): a vertex's edges, then its
   /// faces; an edge's left face, then its right face; nothing for a face.
   std::vector<Element_ref> cofaces(const Element_ref& r) const;
+  /// f(c) for the cofaces c of r in the order of cofaces(), without allocating; true as soon
+  /// as one call returns true.
+  template <class F>
+  bool any_coface(const Element_ref& r, F&& f) const {
+    if (r.kind == Element_kind::vertex) {
+      const Vertex& v = vertex(r.index);
+      for (int e : v.edges)
+        if (f(Element_ref{Element_kind::edge, e})) return true;
+      for (int g : v.faces)
+        if (f(Element_ref{Element_kind::face, g})) return true;
+    } else if (r.kind == Element_kind::edge) {
+      const Edge& e = edge(r.index);
+      return f(Element_ref{Element_kind::face, e.face_left}) || f(Element_ref{Element_kind::face, e.face_right});
+    }
+    return false;
+  }
   /// The faces incident to a vertex or an edge (sorted); {r} itself for a face.
   std::vector<int> incident_faces(const Element_ref& r) const;
   /// A convex edge, a convex vertex, or any face (a face is flat, never non-convex). The
