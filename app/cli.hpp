@@ -27,6 +27,7 @@ using Registry = std::vector<Command>;
 /// Command groups (one file each).
 void add_model_commands(CLI::App& app, Registry& out);    // inspect, penetrates
 void add_contact_commands(CLI::App& app, Registry& out);  // detect, lcn, mcn, dof
+void add_motion_commands(CLI::App& app, Registry& out);   // certify, events, relax, sample, connect
 
 /// The two model positionals every pair command takes.
 void add_models(CLI::App* sub, std::string& a_path, std::string& b_path);

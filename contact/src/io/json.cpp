@@ -96,4 +96,117 @@ Contact_formation contact_formation_from_json(const nlohmann::json& j, std::stri
   return cf;
 }
 
+nlohmann::json to_json(const Contact_path& path) {
+  nlohmann::json segs = nlohmann::json::array();
+  for (const auto& seg : path.segments) {
+    nlohmann::json t = nlohmann::json::array();
+    for (const auto& n : seg.t) {
+      nlohmann::json c = nlohmann::json::array();
+      for (const auto& x : n) c.push_back(to_string(x));
+      t.push_back(c);
+    }
+    nlohmann::json j = {{"axis", to_json(seg.axis)}, {"end", to_string(seg.length)}, {"t", t}, {"cf", to_json(seg.cf)}};
+    if (seg.end_cf && *seg.end_cf != seg.cf) j["end_cf"] = to_json(*seg.end_cf);
+    if (seg.reversed) j["reversed"] = true;
+    segs.push_back(j);
+  }
+  return {{"format", "cstate-path/1"},
+          {"start", {{"pose", to_json(path.start)}, {"cf", to_json(path.start_cf)}}},
+          {"segments", segs}};
+}
+
+Contact_path contact_path_from_json(const nlohmann::json& j0, std::string_view where, const Polyhedron* a,
+                                    const Polyhedron* b) {
+  std::string w(where);
+  const nlohmann::json* jp = &j0;
+  if (j0.is_object() && !j0.contains("format") && j0.contains("path")) {
+    jp = &j0["path"];
+    w += ".path";
+  }
+  const nlohmann::json& j = *jp;
+  const std::string format = text_of(member(j, "format", w), w + ".format");
+  if (format != "cstate-path/1")
+    throw Input_error(at(w + ".format") + "expected \"cstate-path/1\", got " + shown(j["format"]));
+  Contact_path path;
+  const nlohmann::json& start = member(j, "start", w);
+  path.start = pose_from_json(member(start, "pose", w + ".start"), w + ".start.pose");
+  path.start_cf = contact_formation_from_json(member(start, "cf", w + ".start"), w + ".start.cf", a, b);
+  const nlohmann::json& segs = member(j, "segments", w);
+  if (!segs.is_array()) throw Input_error(at(w + ".segments") + "expected an array, got " + shown(segs));
+  for (std::size_t k = 0; k < segs.size(); ++k) {
+    const std::string ws = w + ".segments[" + std::to_string(k) + "]";
+    const nlohmann::json& js = segs[k];
+    Path_segment seg;
+    seg.axis = vec3_from_json(member(js, "axis", ws), ws + ".axis");
+    seg.length = rational_from_json(member(js, "end", ws), ws + ".end");
+    if (sgn(seg.length) <= 0) throw Input_error(at(ws + ".end") + "the segment's end S must be > 0, got " + to_string(seg.length));
+    const nlohmann::json& t = member(js, "t", ws);
+    if (!t.is_array() || t.size() != 3)
+      throw Input_error(at(ws + ".t") + "expected 3 coefficient arrays (one per coordinate), got " + shown(t));
+    for (std::size_t i = 0; i < 3; ++i) {
+      const std::string wt = ws + ".t[" + std::to_string(i) + "]";
+      if (!t[i].is_array() || t[i].empty())
+        throw Input_error(at(wt) + "expected a nonempty array of coefficients, got " + shown(t[i]));
+      for (std::size_t c = 0; c < t[i].size(); ++c)
+        seg.t[i].push_back(rational_from_json(t[i][c], wt + "[" + std::to_string(c) + "]"));
+    }
+    seg.cf = contact_formation_from_json(member(js, "cf", ws), ws + ".cf", a, b);
+    if (js.contains("end_cf")) seg.end_cf = contact_formation_from_json(js["end_cf"], ws + ".end_cf", a, b);
+    if (js.contains("reversed")) {
+      if (!js["reversed"].is_boolean()) throw Input_error(at(ws + ".reversed") + "expected true or false, got " + shown(js["reversed"]));
+      seg.reversed = js["reversed"].get<bool>();
+    }
+    path.segments.push_back(std::move(seg));
+  }
+  return path;
+}
+
+nlohmann::json to_json(const Real_root& sigma) {
+  if (sigma.is_rational()) return {{"exact", to_string(sigma.rational())}};
+  nlohmann::json c = nlohmann::json::array();
+  for (const auto& x : sigma.polynomial().coefficients()) c.push_back(x.get_str());
+  return {{"root_of", c}, {"interval", {to_string(sigma.lo()), to_string(sigma.hi())}}, {"approx", sigma.to_double()}};
+}
+
+nlohmann::json to_json(const Path_state& state) {
+  nlohmann::json j = {{"status", to_string(state.status)}};
+  if (state.status == Detect_status::contact) {
+    j["cf"] = to_json(state.cf);
+    j["text"] = to_string(state.cf);
+  }
+  return j;
+}
+
+nlohmann::json to_json(const Path_violation& v) {
+  nlohmann::json j = {{"segment", v.segment},
+                      {"kind", to_string(v.kind)},
+                      {"instant", v.instant},
+                      {"sigma", to_json(v.where)},
+                      {"claimed", to_json(v.claimed)},
+                      {"found", to_json(v.found)},
+                      {"message", v.message}};
+  if (!v.cell.instant) j["cell"] = {{"from", to_json(v.cell.from)}, {"to", to_json(v.cell.to)}};
+  nlohmann::json gained = nlohmann::json::array(), lost = nlohmann::json::array();
+  for (const auto& pc : v.gained) gained.push_back(to_json(pc));
+  for (const auto& pc : v.lost) lost.push_back(to_json(pc));
+  j["gained"] = gained;
+  j["lost"] = lost;
+  return j;
+}
+
+nlohmann::json to_json(const Path_event& e) {
+  nlohmann::json j = to_json(e.state);
+  j["instant"] = e.instant;
+  j["from"] = {{"segment", e.from_segment}, {"sigma", to_json(e.from)}};
+  j["to"] = {{"segment", e.to_segment}, {"sigma", to_json(e.to)}};
+  return j;
+}
+
+nlohmann::json to_json(const Certify_stats& s) {
+  return {{"segments", s.segments},       {"cells", s.cells},
+          {"candidate_pairs", s.candidate_pairs}, {"polynomials", s.polynomials},
+          {"polynomials_with_roots", s.polynomials_with_roots}, {"roots", s.roots},
+          {"algebraic_instants", s.algebraic_instants}};
+}
+
 }  // namespace cstate

@@ -5,6 +5,7 @@
 
 #include "cstate/contact/detect.hpp"
 #include "cstate/contact/internal/world.hpp"
+#include "cstate/kernel/internal/box_tree.hpp"
 
 #include <vector>
 
@@ -15,6 +16,9 @@ struct Contact_body_access {
   static const Contact_body::Impl& impl(const Contact_body& b) { return *b.impl_; }
   /// The body's coordinates as integers over one denominator (world.hpp).
   static const Body_integers& integers(const Contact_body& b);
+  /// The box tree over the body's elements in its own frame (items in element_list order:
+  /// vertices, edges, faces).
+  static const Box_tree& element_tree(const Contact_body& b);
 };
 
 /// Every touching element pair (before the principal and concave rules), for tests and

@@ -1,0 +1,93 @@
+// cstate/contact/path.hpp — motion paths of A (DESIGN.md §8; JSON form "cstate-path/1" in
+// contact/README.md, "Paths", and io/json.hpp).
+//
+// A path is a start pose with its claimed CF and a list of segments. Segment k starts at
+// pose (q_k, t_k): the start pose, or where segment k − 1 ended. For σ in [0, S], S > 0:
+//   q(σ) = (1, σ·a) ⊗ q_base          (Hamilton product; a = 0 keeps the rotation),
+//   t(σ) = N(σ) / (1 + σ²|a|²),        N_i(σ) = Σ_j c_ij σ^j,
+// with q_base = q_k and N(0) = t_k for a forward segment, traversed from σ = 0 to S; and
+// q_base = (1, −S·a) ⊗ q_k and N(S) / (1 + S²|a|²) = t_k for a reversed one, traversed from
+// σ = S down to 0. `cf` is claimed for every σ in the open interval (0, S), `end_cf` at the
+// end of the traversal (σ = S forward, σ = 0 reversed). Flipping `reversed` on the same
+// data traverses the same curve backwards, so reversing a path is exact (reversed()).
+//
+// Every pose on a segment is exact: rational σ gives a rational quaternion and translation.
+#pragma once
+
+#include "cstate/contact/principal_contact.hpp"
+#include "cstate/kernel/pose.hpp"
+
+#include <array>
+#include <optional>
+#include <vector>
+
+namespace cstate {
+
+struct Path_segment {
+  Vec3 axis;                               ///< a; the zero vector keeps the rotation
+  Rational length = 1;                     ///< S > 0
+  std::array<std::vector<Rational>, 3> t;  ///< N_i(σ) = Σ_j t[i][j] σ^j (each nonempty)
+  Contact_formation cf;                    ///< claimed on (0, S)
+  std::optional<Contact_formation> end_cf; ///< at the end of the traversal; none: `cf`
+  bool reversed = false;
+
+  /// The CF claimed at the end of the traversal.
+  const Contact_formation& final_cf() const { return end_cf ? *end_cf : cf; }
+};
+
+struct Contact_path {
+  Pose start;
+  Contact_formation start_cf;  ///< claimed at the start pose
+  std::vector<Path_segment> segments;
+};
+
+/// The curve of a segment as traversed from a given pose: q(σ) = (1, σa) ⊗ base and t(σ).
+struct Segment_curve {
+  Quaternion base;
+  Vec3 axis;
+  std::array<std::vector<Rational>, 3> t;
+  Rational length;
+  bool reversed = false;
+
+  /// The pose at parameter σ (any rational; the segment is σ in [0, length]).
+  Pose at(const Rational& sigma) const;
+  /// σ where the traversal starts / ends (0 and S, or S and 0 when reversed).
+  Rational start_parameter() const { return reversed ? length : Rational(0); }
+  Rational end_parameter() const { return reversed ? Rational(0) : length; }
+};
+
+/// The curve of `seg` traversed from `from`. Throws Input_error when S ≤ 0 or a numerator
+/// is empty.
+Segment_curve curve_from(const Pose& from, const Path_segment& seg);
+
+/// The pose where the curve of `seg`, traversed from `from`, starts: `from` itself when the
+/// segment is continuous; compare with `from` to find a discontinuity.
+Pose traversal_start(const Pose& from, const Path_segment& seg);
+/// The pose where it ends.
+Pose traversal_end(const Pose& from, const Path_segment& seg);
+
+/// The poses where each segment starts: poses[k] is segment k's (q_k, t_k); poses[n] is the
+/// end of the path. Segment k's start is the end of segment k − 1's curve.
+std::vector<Pose> segment_start_poses(const Contact_path& path);
+
+/// The same motion backwards: starts where `path` ends, with the CF claimed there, each
+/// segment in reverse order and with its flag flipped; segment k's new end CF is the CF
+/// claimed where the original segment k started. Exact.
+Contact_path reversed(const Contact_path& path);
+
+// ---- segment builders (all exact) ------------------------------------------------------
+
+/// Rotation about the line through p with direction a, from pose `from`, for σ in [0, S]:
+/// N(σ) = M(σ)(t_k − p) + (1 + σ²|a|²) p, M the numerator matrix of R(1, σa), so
+/// tan(θ/2) = σ|a|. Throws Input_error if a is zero or S ≤ 0.
+Path_segment rotation_segment(const Pose& from, const Vec3& p, const Vec3& a, const Rational& S,
+                              Contact_formation cf, std::optional<Contact_formation> end_cf = std::nullopt);
+/// Translation t(σ) = t_k + σ d for σ in [0, S] (rotation kept).
+Path_segment translation_segment(const Pose& from, const Vec3& d, const Rational& S, Contact_formation cf,
+                                 std::optional<Contact_formation> end_cf = std::nullopt);
+/// A rotation about the line through p with direction a combined with a translation σ·d
+/// (a screw when d ∥ a): N(σ) = M(σ)(t_k − p) + (1 + σ²|a|²)(p + σ d).
+Path_segment screw_segment(const Pose& from, const Vec3& p, const Vec3& a, const Vec3& d, const Rational& S,
+                           Contact_formation cf, std::optional<Contact_formation> end_cf = std::nullopt);
+
+}  // namespace cstate

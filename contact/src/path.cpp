@@ -1,0 +1,155 @@
+// Motion paths (see path.hpp): exact evaluation of segments, reversal, builders.
+#include "cstate/contact/path.hpp"
+
+#include "cstate/kernel/error.hpp"
+
+#include <algorithm>
+#include <utility>
+
+namespace cstate {
+namespace {
+
+using Coeffs = std::vector<Rational>;
+
+Rational eval(const Coeffs& c, const Rational& s) {
+  Rational v = 0;
+  for (auto it = c.rbegin(); it != c.rend(); ++it) v = v * s + *it;
+  return v;
+}
+
+Coeffs add(Coeffs a, const Coeffs& b) {
+  if (a.size() < b.size()) a.resize(b.size(), Rational(0));
+  for (std::size_t i = 0; i < b.size(); ++i) a[i] += b[i];
+  return a;
+}
+Coeffs mul(const Coeffs& a, const Coeffs& b) {
+  Coeffs c(a.size() + b.size() - 1, Rational(0));
+  for (std::size_t i = 0; i < a.size(); ++i)
+    for (std::size_t j = 0; j < b.size(); ++j) c[i + j] += a[i] * b[j];
+  return c;
+}
+Coeffs scaled(Coeffs a, const Rational& s) {
+  for (auto& x : a) x *= s;
+  return a;
+}
+// Drops trailing zero coefficients, keeping at least one.
+Coeffs trimmed(Coeffs a) {
+  while (a.size() > 1 && sgn(a.back()) == 0) a.pop_back();
+  return a;
+}
+
+// (1, s a) as a quaternion.
+Quaternion unit_step(const Vec3& a, const Rational& s) {
+  return Quaternion::from_rationals(Rational(1), s * a.x, s * a.y, s * a.z);
+}
+
+void check_segment(const Path_segment& seg) {
+  if (sgn(seg.length) <= 0) throw Input_error("segment length S must be > 0, got " + to_string(seg.length));
+  for (const auto& c : seg.t)
+    if (c.empty()) throw Input_error("segment translation numerator has no coefficients");
+}
+
+// Numerator matrix M(σ) of R(1, σa), entries as coefficient vectors in σ.
+std::array<std::array<Coeffs, 3>, 3> rotation_numerator(const Vec3& a) {
+  const Rational &x = a.x, &y = a.y, &z = a.z;
+  std::array<std::array<Coeffs, 3>, 3> m;
+  m[0][0] = {1, 0, x * x - y * y - z * z};
+  m[0][1] = {0, -2 * z, 2 * x * y};
+  m[0][2] = {0, 2 * y, 2 * x * z};
+  m[1][0] = {0, 2 * z, 2 * x * y};
+  m[1][1] = {1, 0, -x * x + y * y - z * z};
+  m[1][2] = {0, -2 * x, 2 * y * z};
+  m[2][0] = {0, -2 * y, 2 * x * z};
+  m[2][1] = {0, 2 * x, 2 * y * z};
+  m[2][2] = {1, 0, -x * x - y * y + z * z};
+  return m;
+}
+
+}  // namespace
+
+Pose Segment_curve::at(const Rational& sigma) const {
+  const Quaternion q = axis.is_zero() ? base : unit_step(axis, sigma) * base;
+  const Rational den = 1 + sigma * sigma * dot(axis, axis);
+  return Pose(q, Vec3(eval(t[0], sigma) / den, eval(t[1], sigma) / den, eval(t[2], sigma) / den));
+}
+
+Segment_curve curve_from(const Pose& from, const Path_segment& seg) {
+  check_segment(seg);
+  Segment_curve c;
+  c.axis = seg.axis;
+  c.t = seg.t;
+  c.length = seg.length;
+  c.reversed = seg.reversed;
+  c.base = (seg.reversed && !seg.axis.is_zero()) ? unit_step(seg.axis, -seg.length) * from.rotation() : from.rotation();
+  return c;
+}
+
+Pose traversal_start(const Pose& from, const Path_segment& seg) {
+  const Segment_curve c = curve_from(from, seg);
+  return c.at(c.start_parameter());
+}
+
+Pose traversal_end(const Pose& from, const Path_segment& seg) {
+  const Segment_curve c = curve_from(from, seg);
+  return c.at(c.end_parameter());
+}
+
+std::vector<Pose> segment_start_poses(const Contact_path& path) {
+  std::vector<Pose> out{path.start};
+  for (const auto& seg : path.segments) out.push_back(traversal_end(out.back(), seg));
+  return out;
+}
+
+Contact_path reversed(const Contact_path& path) {
+  const std::vector<Pose> poses = segment_start_poses(path);
+  Contact_path r;
+  r.start = poses.back();
+  r.start_cf = path.segments.empty() ? path.start_cf : path.segments.back().final_cf();
+  for (std::size_t k = path.segments.size(); k-- > 0;) {
+    Path_segment s = path.segments[k];
+    s.reversed = !s.reversed;
+    s.end_cf = k == 0 ? path.start_cf : path.segments[k - 1].final_cf();
+    if (*s.end_cf == s.cf) s.end_cf.reset();
+    r.segments.push_back(std::move(s));
+  }
+  return r;
+}
+
+Path_segment screw_segment(const Pose& from, const Vec3& p, const Vec3& a, const Vec3& d, const Rational& S,
+                           Contact_formation cf, std::optional<Contact_formation> end_cf) {
+  if (a.is_zero()) throw Input_error("rotation axis must be nonzero");
+  if (sgn(S) <= 0) throw Input_error("segment length S must be > 0, got " + to_string(S));
+  const auto M = rotation_numerator(a);
+  const Vec3 r = from.translation() - p;
+  const Coeffs den{1, 0, dot(a, a)};
+  Path_segment seg;
+  seg.axis = a;
+  seg.length = S;
+  for (int i = 0; i < 3; ++i) {
+    Coeffs n{0};
+    for (int j = 0; j < 3; ++j) n = add(std::move(n), scaled(M[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)], r[j]));
+    n = add(std::move(n), mul(den, Coeffs{p[i], d[i]}));
+    seg.t[static_cast<std::size_t>(i)] = trimmed(std::move(n));
+  }
+  seg.cf = std::move(cf);
+  if (end_cf && *end_cf != seg.cf) seg.end_cf = std::move(end_cf);
+  return seg;
+}
+
+Path_segment rotation_segment(const Pose& from, const Vec3& p, const Vec3& a, const Rational& S, Contact_formation cf,
+                              std::optional<Contact_formation> end_cf) {
+  return screw_segment(from, p, a, Vec3(), S, std::move(cf), std::move(end_cf));
+}
+
+Path_segment translation_segment(const Pose& from, const Vec3& d, const Rational& S, Contact_formation cf,
+                                 std::optional<Contact_formation> end_cf) {
+  if (sgn(S) <= 0) throw Input_error("segment length S must be > 0, got " + to_string(S));
+  Path_segment seg;
+  seg.length = S;
+  for (int i = 0; i < 3; ++i) seg.t[static_cast<std::size_t>(i)] = trimmed(Coeffs{from.translation()[i], d[i]});
+  seg.cf = std::move(cf);
+  if (end_cf && *end_cf != seg.cf) seg.end_cf = std::move(end_cf);
+  return seg;
+}
+
+}  // namespace cstate
