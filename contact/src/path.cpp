@@ -115,6 +115,26 @@ Contact_path reversed(const Contact_path& path) {
   return r;
 }
 
+Contact_path moved(const Contact_path& path, const Pose& g) {
+  Contact_path out = path;
+  out.start = g.compose(path.start);
+  for (auto& seg : out.segments) {
+    const Vec3 a = seg.axis;
+    seg.axis = g.apply_to_vector(a);
+    const Coeffs den{1, 0, dot(a, a)};
+    std::array<Coeffs, 3> n;
+    for (int i = 0; i < 3; ++i) {
+      Coeffs c{0};
+      for (int j = 0; j < 3; ++j)
+        c = add(std::move(c), scaled(seg.t[static_cast<std::size_t>(j)], g.matrix().entry(i, j)));
+      c = add(std::move(c), scaled(den, g.translation()[i]));
+      n[static_cast<std::size_t>(i)] = trimmed(std::move(c));
+    }
+    seg.t = std::move(n);
+  }
+  return out;
+}
+
 Path_segment screw_segment(const Pose& from, const Vec3& p, const Vec3& a, const Vec3& d, const Rational& S,
                            Contact_formation cf, std::optional<Contact_formation> end_cf) {
   if (a.is_zero()) throw Input_error("rotation axis must be nonzero");

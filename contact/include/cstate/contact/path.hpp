@@ -75,6 +75,11 @@ std::vector<Pose> segment_start_poses(const Contact_path& path);
 /// claimed where the original segment k started. Exact.
 Contact_path reversed(const Contact_path& path);
 
+/// The path of the whole scene moved by the rigid motion g (B moved by g as well): every
+/// pose p becomes g ∘ p; segment axes become R_g a and numerators R_g N(σ) + (1 + σ²|a|²) t_g.
+/// Element ids and CFs are unchanged. Exact.
+Contact_path moved(const Contact_path& path, const Pose& g);
+
 // ---- segment builders (all exact) ------------------------------------------------------
 
 /// Rotation about the line through p with direction a, from pose `from`, for σ in [0, S]:

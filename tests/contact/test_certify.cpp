@@ -1,0 +1,324 @@
+// Exact certification of paths (certify.hpp) on scenes whose answers are derived by hand.
+//
+// The scene: A = the unit cube [0,1]³, B = the table [−5,5]² × [−1,0] (top face z = 0).
+// At the identity pose the cube's bottom face z = 0 lies on the table: f-f.
+#include "cstate/contact/certify.hpp"
+
+#include "constraint_scenes.hpp"
+#include "cstate/contact/detect.hpp"
+#include "cstate/contact/path.hpp"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+namespace cstate::test {
+namespace {
+
+using ct::edge_between;
+using ct::face_with;
+using ct::vertex_at;
+
+struct Table_scene {
+  Polyhedron cube = make(box(0, 0, 0, 1, 1, 1), "cube");
+  Polyhedron table = make(box(-5, -5, -1, 5, 5, 0), "table");
+  int bottom = face_with(cube, Vec3(0, 0, -1), 0);   // cube face z = 0
+  int side_x1 = face_with(cube, Vec3(1, 0, 0), 1);   // cube face x = 1
+  int side_y0 = face_with(cube, Vec3(0, -1, 0), 0);  // cube face y = 0
+  int edge_x1 = edge_between(cube, Vec3(1, 0, 0), Vec3(1, 1, 0));  // bottom edge x = 1
+  int vertex_100 = vertex_at(cube, Vec3(1, 0, 0));
+  int top = face_with(table, Vec3(0, 0, 1), 0);       // table face z = 0
+  int table_edge_x5 = edge_between(table, Vec3(5, -5, 0), Vec3(5, 5, 0));
+
+  Contact_formation cf(std::vector<Principal_contact> pcs) const { return Contact_formation(std::move(pcs)); }
+  Contact_formation flat() const { return cf({{Pc_type::f_f, bottom, top}}); }
+  Contact_formation on_edge() const { return cf({{Pc_type::e_f, edge_x1, top}}); }
+  Contact_formation on_vertex() const { return cf({{Pc_type::v_f, vertex_100, top}}); }
+};
+
+Certify_result run(const Polyhedron& a, const Polyhedron& b, const Contact_path& p) {
+  const Contact_body A(a), B(b);
+  return certify(A, B, p);
+}
+
+// Rotation of the flat cube about its bottom edge x = 1, z = 0 (axis +y through (1,0,0)):
+// tan(θ/2) = σ, so the cube tilts up on that edge (e-f) for σ in (0, 1) and its face x = 1
+// lands on the table at σ = 1 (θ = 90°: R_y(90°)·(1,0,0) = (0,0,−1)).
+Contact_path tilt(const Table_scene& s, const Rational& S, const Contact_formation& claim,
+                  std::optional<Contact_formation> end = std::nullopt) {
+  Contact_path p;
+  p.start = Pose();
+  p.start_cf = s.flat();
+  p.segments.push_back(rotation_segment(p.start, Vec3(1, 0, 0), Vec3(0, 1, 0), S, claim, std::move(end)));
+  return p;
+}
+
+TEST(Certify, TiltAboutABottomEdgeCertifiesBelowAQuarterTurn) {
+  const Table_scene s;
+  for (const Rational& S : {Rational(1, 2), Rational(9, 10), Rational(999, 1000)}) {
+    const auto r = run(s.cube, s.table, tilt(s, S, s.on_edge()));
+    EXPECT_TRUE(r.certified) << S << ": " << (r.violation ? r.violation->message : "");
+  }
+}
+
+TEST(Certify, TiltRejectedAtAQuarterTurnWhereTheSideFaceLands) {
+  const Table_scene s;
+  const auto r = run(s.cube, s.table, tilt(s, Rational(1), s.on_edge()));
+  ASSERT_FALSE(r.certified);
+  const Path_violation& v = *r.violation;
+  EXPECT_EQ(v.kind, Violation_kind::wrong_end_cf);
+  EXPECT_TRUE(v.instant);
+  ASSERT_TRUE(v.where.is_rational());
+  EXPECT_EQ(v.where.rational(), 1);
+  EXPECT_EQ(v.found.cf, s.cf({{Pc_type::f_f, s.side_x1, s.top}}));
+  // Claiming the f-f of the side face at the end certifies.
+  EXPECT_TRUE(run(s.cube, s.table, tilt(s, Rational(1), s.on_edge(), s.cf({{Pc_type::f_f, s.side_x1, s.top}}))).certified);
+}
+
+TEST(Certify, TiltPastAQuarterTurnFindsTheLandingInsideTheSegment) {
+  const Table_scene s;
+  const auto r = run(s.cube, s.table, tilt(s, Rational(2), s.on_edge()));
+  ASSERT_FALSE(r.certified);
+  const Path_violation& v = *r.violation;
+  EXPECT_EQ(v.kind, Violation_kind::new_contact);
+  EXPECT_TRUE(v.instant);
+  ASSERT_TRUE(v.where.is_rational());
+  EXPECT_EQ(v.where.rational(), 1);
+  ASSERT_EQ(v.gained.size(), 1u);
+  EXPECT_EQ(v.gained[0], (Principal_contact{Pc_type::f_f, s.side_x1, s.top}));
+
+  // Events: f-f at 0, e-f on (0, 1), f-f of the side at 1, then the cube rotates into the
+  // table (beyond 90° the face x = 1 turns below z = 0): penetrating on (1, 2].
+  const Contact_body A(s.cube), B(s.table);
+  const auto ev = path_events(A, B, tilt(s, Rational(2), s.on_edge()));
+  ASSERT_EQ(ev.size(), 4u);
+  EXPECT_EQ(ev[0].state.cf, s.flat());
+  EXPECT_TRUE(ev[0].instant);
+  EXPECT_EQ(ev[1].state.cf, s.on_edge());
+  EXPECT_FALSE(ev[1].instant);
+  EXPECT_EQ(ev[2].state.cf, s.cf({{Pc_type::f_f, s.side_x1, s.top}}));
+  EXPECT_TRUE(ev[2].instant);
+  EXPECT_EQ(ev[3].state.status, Detect_status::penetrating);
+  ASSERT_TRUE(ev[3].to.is_rational());
+  EXPECT_EQ(ev[3].to.rational(), 2);
+}
+
+// The e-f pose of the tilt at σ = 1/2: q = (1, 0, 1/2, 0) ∼ (2, 0, 1, 0), |q|² = 5, and
+// t = N(1/2)/(1 + 1/4) with N(σ) = (2σ², 0, 2σ): t = (2/5, 0, 4/5). The cube vertex (1,0,0)
+// stays at the world point (1,0,0) (R·(1,0,0) = (3/5, 0, −4/5)).
+Pose tilted() { return Pose(Quaternion(2, 0, 1, 0), Vec3(Rational(2, 5), 0, Rational(4, 5))); }
+
+TEST(Certify, EdgeFaceToVertexFaceByRotatingAboutTheHorizontalThroughTheVertex) {
+  // Rotation about +x through (1,0,0): world height z' = y sin φ + z cos φ relative to the
+  // axis. Every cube point has y ≥ 0 and z ≥ 0 after the tilt, so z' > 0 for φ in (0, 90°)
+  // except at the one point with y = z = 0: the vertex (1,0,0). v-f for σ in (0, 1).
+  const Table_scene s;
+  Contact_path p;
+  p.start = tilted();
+  p.start_cf = s.on_edge();
+  p.segments.push_back(rotation_segment(p.start, Vec3(1, 0, 0), Vec3(1, 0, 0), Rational(1, 2), s.on_vertex()));
+  const auto r = run(s.cube, s.table, p);
+  EXPECT_TRUE(r.certified) << (r.violation ? r.violation->message : "");
+  // At σ = 1 (φ = 90°) the cube face y = 0 lands: z' = y ≥ 0 with equality on that face.
+  p.segments[0] = rotation_segment(p.start, Vec3(1, 0, 0), Vec3(1, 0, 0), Rational(1), s.on_vertex());
+  const auto r1 = run(s.cube, s.table, p);
+  ASSERT_FALSE(r1.certified);
+  EXPECT_EQ(r1.violation->kind, Violation_kind::wrong_end_cf);
+  EXPECT_EQ(r1.violation->found.cf, s.cf({{Pc_type::f_f, s.side_y0, s.top}}));
+}
+
+TEST(Certify, VertexFaceSlidesToVertexEdgeAtTheTableEdge) {
+  // From the v-f pose (tilt at σ = 1/2, then the x-rotation at σ = 1/2), the vertex sits at
+  // the world point (1,0,0) and every other cube point is above z = 0. Translating by
+  // σ·(1,0,0) keeps v-f until the vertex reaches the table edge x = 5 at σ = 4: v-e there.
+  const Table_scene s;
+  Contact_path p;
+  p.start = tilted();
+  p.start_cf = s.on_edge();
+  p.segments.push_back(rotation_segment(p.start, Vec3(1, 0, 0), Vec3(1, 0, 0), Rational(1, 2), s.on_vertex()));
+  const Pose vf = traversal_end(p.start, p.segments[0]);
+  ASSERT_EQ(vf.apply(Vec3(1, 0, 0)), Vec3(1, 0, 0));
+  p.segments.push_back(translation_segment(vf, Vec3(1, 0, 0), Rational(4), s.on_vertex(),
+                                           s.cf({{Pc_type::v_e, s.vertex_100, s.table_edge_x5}})));
+  const auto r = run(s.cube, s.table, p);
+  EXPECT_TRUE(r.certified) << (r.violation ? r.violation->message : "");
+  // Claiming v-f at the end is wrong: the exact end is v-e.
+  p.segments[1].end_cf.reset();
+  const auto r2 = run(s.cube, s.table, p);
+  ASSERT_FALSE(r2.certified);
+  EXPECT_EQ(r2.violation->segment, 1u);
+  EXPECT_EQ(r2.violation->kind, Violation_kind::wrong_end_cf);
+}
+
+// A translation t(σ) = (0, 0, z(σ)) of the cube (a = 0, N = t): the cube's bottom is at height
+// z(σ); it touches the table exactly where z = 0 and penetrates where z < 0.
+Contact_path vertical(std::vector<Rational> z, const Rational& S, const Contact_formation& claim) {
+  Contact_path p;
+  Path_segment seg;
+  seg.length = S;
+  seg.t = {std::vector<Rational>{0}, std::vector<Rational>{0}, z};
+  seg.cf = claim;
+  p.start = Pose(Quaternion(), Vec3(0, 0, z[0]));
+  p.start_cf = {};
+  p.segments.push_back(seg);
+  return p;
+}
+
+TEST(Certify, NewContactMidSegment) {
+  // z(σ) = 1 − 2σ: the bottom reaches the table at σ = 1/2 exactly.
+  const Table_scene s;
+  const auto r = run(s.cube, s.table, vertical({1, -2}, Rational(1), {}));
+  ASSERT_FALSE(r.certified);
+  EXPECT_EQ(r.violation->kind, Violation_kind::new_contact);
+  EXPECT_TRUE(r.violation->instant);
+  ASSERT_TRUE(r.violation->where.is_rational());
+  EXPECT_EQ(r.violation->where.rational(), Rational(1, 2));
+  EXPECT_EQ(r.violation->found.cf, s.flat());
+}
+
+TEST(Certify, GrazingTouchAtADoubleRoot) {
+  // z(σ) = (σ − 1/2)² = 1/4 − σ + σ²: positive except at σ = 1/2 (a double root), where the
+  // cube touches the table for one instant. Separated claimed on (0, 1): rejected there.
+  const Table_scene s;
+  const auto r = run(s.cube, s.table, vertical({Rational(1, 4), -1, 1}, Rational(1), {}));
+  ASSERT_FALSE(r.certified);
+  EXPECT_EQ(r.violation->kind, Violation_kind::new_contact);
+  EXPECT_TRUE(r.violation->instant);
+  ASSERT_TRUE(r.violation->where.is_rational());
+  EXPECT_EQ(r.violation->where.rational(), Rational(1, 2));
+  EXPECT_EQ(r.violation->found.cf, s.flat());
+  // Before and after the instant the cube is separated: the events are separated, the
+  // touch, separated again.
+  const Contact_body A(s.cube), B(s.table);
+  const auto ev = path_events(A, B, vertical({Rational(1, 4), -1, 1}, Rational(1), {}));
+  ASSERT_EQ(ev.size(), 3u);
+  EXPECT_EQ(ev[0].state.status, Detect_status::separated);
+  EXPECT_TRUE(ev[1].instant);
+  EXPECT_EQ(ev[1].state.cf, s.flat());
+  EXPECT_EQ(ev[2].state.status, Detect_status::separated);
+}
+
+TEST(Certify, GrazingTouchAtAnIrrationalInstant) {
+  // z(σ) = (σ² − 1/2)² = 1/4 − σ² + σ⁴ vanishes only at σ = 1/√2 ≈ 0.70711 in (0, 1): an
+  // irrational instant, decided as a root of 2σ² − 1 with the signs of the rules taken there.
+  const Table_scene s;
+  const auto r = run(s.cube, s.table, vertical({Rational(1, 4), 0, -1, 0, 1}, Rational(1), {}));
+  ASSERT_FALSE(r.certified);
+  const Path_violation& v = *r.violation;
+  EXPECT_EQ(v.kind, Violation_kind::new_contact);
+  EXPECT_TRUE(v.instant);
+  EXPECT_FALSE(v.where.is_rational());
+  Real_root w = v.where;
+  EXPECT_GT(compare(w, Rational(7071, 10000)), 0);
+  EXPECT_LT(compare(w, Rational(7072, 10000)), 0);
+  EXPECT_EQ(sign_at(Polynomial({Integer(-1), Integer(0), Integer(2)}), w), 0);  // 2σ² − 1 = 0
+  EXPECT_EQ(v.found.cf, s.flat());
+}
+
+TEST(Certify, DipIntoPenetrationBetweenSeparatedSamples) {
+  // z(σ) = (σ − 1/2)² − 1/100: z(0) = z(1) = 6/25 > 0 (both ends separated), z < 0 on
+  // (2/5, 3/5). The first bad σ is the touch at 2/5, then penetration.
+  const Table_scene s;
+  const std::vector<Rational> z{Rational(1, 4) - Rational(1, 100), -1, 1};
+  const auto r = run(s.cube, s.table, vertical(z, Rational(1), {}));
+  ASSERT_FALSE(r.certified);
+  EXPECT_EQ(r.violation->kind, Violation_kind::new_contact);
+  ASSERT_TRUE(r.violation->where.is_rational());
+  EXPECT_EQ(r.violation->where.rational(), Rational(2, 5));
+  const Contact_body A(s.cube), B(s.table);
+  const auto ev = path_events(A, B, vertical(z, Rational(1), {}));
+  ASSERT_EQ(ev.size(), 5u);
+  EXPECT_EQ(ev[2].state.status, Detect_status::penetrating);
+  ASSERT_TRUE(ev[2].from.is_rational() && ev[2].to.is_rational());
+  EXPECT_EQ(ev[2].from.rational(), Rational(2, 5));
+  EXPECT_EQ(ev[2].to.rational(), Rational(3, 5));
+}
+
+TEST(Certify, DiscontinuousPathIsRejected) {
+  // The segment's numerator starts at height 2, the start pose is at height 1.
+  const Table_scene s;
+  Contact_path p = vertical({2, 1}, Rational(1), {});
+  p.start = Pose(Quaternion(), Vec3(0, 0, 1));
+  const auto r = run(s.cube, s.table, p);
+  ASSERT_FALSE(r.certified);
+  EXPECT_EQ(r.violation->kind, Violation_kind::discontinuity);
+  EXPECT_EQ(r.violation->segment, 0u);
+}
+
+TEST(Certify, WrongStartCf) {
+  const Table_scene s;
+  Contact_path p = tilt(s, Rational(1, 2), s.on_edge());
+  p.start_cf = s.on_edge();  // the identity pose is f-f
+  const auto r = run(s.cube, s.table, p);
+  ASSERT_FALSE(r.certified);
+  EXPECT_EQ(r.violation->kind, Violation_kind::wrong_start_cf);
+}
+
+TEST(Certify, SlidingOffTheTableLosesTheFaceContact) {
+  // Translating the flat cube by σ·(1,0,0): its bottom [σ, σ+1] overlaps the table top
+  // (x ≤ 5) in positive area for σ < 5; at σ = 5 only the bottom edge x = 5 of the cube lies
+  // on the table edge (e-e-touch), and beyond it the cube is beside the table (separated).
+  const Table_scene s;
+  Contact_path p;
+  p.start_cf = s.flat();
+  p.segments.push_back(translation_segment(p.start, Vec3(1, 0, 0), Rational(6), s.flat()));
+  const auto r = run(s.cube, s.table, p);
+  ASSERT_FALSE(r.certified);
+  EXPECT_EQ(r.violation->kind, Violation_kind::new_contact);
+  ASSERT_TRUE(r.violation->where.is_rational());
+  EXPECT_EQ(r.violation->where.rational(), 5);
+  const int cube_edge = edge_between(s.cube, Vec3(0, 0, 0), Vec3(0, 1, 0));
+  EXPECT_EQ(r.violation->found.cf, s.cf({{Pc_type::e_e_touch, cube_edge, s.table_edge_x5}}));
+  EXPECT_EQ(r.violation->lost, std::vector<Principal_contact>{(Principal_contact{Pc_type::f_f, s.bottom, s.top})});
+}
+
+TEST(Certify, ReversedRelaxationIsAMakingContactMotion) {
+  // The tilt up to σ = 1/2, reversed: from the e-f pose back down to f-f.
+  const Table_scene s;
+  const Contact_path up = tilt(s, Rational(1, 2), s.on_edge());
+  const Contact_path down = reversed(up);
+  EXPECT_EQ(down.start, tilted());
+  EXPECT_EQ(down.start_cf, s.on_edge());
+  ASSERT_EQ(down.segments.size(), 1u);
+  EXPECT_TRUE(down.segments[0].reversed);
+  EXPECT_EQ(down.segments[0].final_cf(), s.flat());
+  EXPECT_EQ(traversal_end(down.start, down.segments[0]), Pose());
+  const auto r = run(s.cube, s.table, down);
+  EXPECT_TRUE(r.certified) << (r.violation ? r.violation->message : "");
+  // Reversing twice gives the path back.
+  const Contact_path again = reversed(down);
+  EXPECT_EQ(again.start, up.start);
+  EXPECT_FALSE(again.segments[0].reversed);
+  EXPECT_TRUE(run(s.cube, s.table, again).certified);
+}
+
+TEST(Certify, ScenesUnderRandomRigidMotionsGiveTheSameAnswers) {
+  // Moving the whole scene by a rational rigid motion g (B's points by g, every pose p by
+  // g ∘ p) changes no incidence: the verdict, the violation kind and σ are the same.
+  const Table_scene s;
+  const std::vector<Contact_path> paths{tilt(s, Rational(1, 2), s.on_edge()), tilt(s, Rational(2), s.on_edge()),
+                                        vertical({Rational(1, 4), -1, 1}, Rational(1), {}),
+                                        vertical({Rational(1, 4), 0, -1, 0, 1}, Rational(1), {}),
+                                        reversed(tilt(s, Rational(1, 2), s.on_edge()))};
+  std::mt19937 rng(7);
+  const Contact_body A(s.cube), B(s.table);
+  std::vector<Certify_result> base;
+  for (const auto& p : paths) base.push_back(certify(A, B, p));
+  for (int trial = 0; trial < 3; ++trial) {
+    const Pose g = ct::random_motion(rng);
+    const Contact_body Bg(make(ct::moved(box(-5, -5, -1, 5, 5, 0), g), "table"));
+    for (std::size_t i = 0; i < paths.size(); ++i) {
+      const Certify_result r = certify(A, Bg, moved(paths[i], g));
+      ASSERT_EQ(r.certified, base[i].certified) << "path " << i << " motion " << to_string(g);
+      if (!r.certified) {
+        EXPECT_EQ(r.violation->kind, base[i].violation->kind);
+        Real_root w = r.violation->where, w0 = base[i].violation->where;
+        EXPECT_EQ(compare(w, w0), 0);
+        EXPECT_EQ(r.violation->found, base[i].violation->found);
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace cstate::test
