@@ -6,6 +6,7 @@ add_library(cstate_contact
   src/contact_plane.cpp
   src/constraints.cpp
   src/neighbours.cpp
+  src/sampling.cpp
 )
 add_library(cstate::contact ALIAS cstate_contact)
 target_include_directories(cstate_contact PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
