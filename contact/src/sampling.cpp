@@ -830,7 +830,7 @@ Sample_result sample_cf_near(const Contact_body& a, const Contact_body& b, const
     step *= 0.5;
     if (step < options.min_step) step = options.initial_step;
   };
-  auto rational_of = [](double x, long den) { return Rational(std::lround(x * static_cast<double>(den))) / den; };
+  auto rational_of = [](double x, long den) -> Rational { return Rational(std::lround(x * static_cast<double>(den))) / den; };
 
   while (out.samples.size() < options.count && st.attempts < options.max_attempts) {
     ++st.attempts;

@@ -4,3 +4,4 @@ cstate_add_test(test_contact_constraints test_constraints.cpp LIBS cstate::conta
 cstate_add_test(test_contact_neighbours test_neighbours.cpp LIBS cstate::contact)
 cstate_add_test(test_contact_detect_property test_detect_property.cpp LIBS cstate::contact)
 cstate_add_test(test_contact_detect_independent test_detect_independent.cpp lp_classifier.cpp LIBS cstate::contact)
+cstate_add_test(test_contact_sampling test_sampling.cpp LIBS cstate::contact)
