@@ -11,3 +11,7 @@ target_compile_definitions(cstate_bench_contact PRIVATE CSTATE_SOURCE_DIR="${PRO
 
 add_executable(cstate_bench_kernel_load bench_kernel_load.cpp)
 target_link_libraries(cstate_bench_kernel_load PRIVATE cstate::kernel benchmark::benchmark cstate_warnings)
+
+add_executable(cstate_bench_sampling bench_sampling.cpp)
+target_link_libraries(cstate_bench_sampling PRIVATE cstate::contact benchmark::benchmark cstate_warnings)
+target_compile_definitions(cstate_bench_sampling PRIVATE CSTATE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
