@@ -215,6 +215,10 @@ TEST(OrientationFamily, RationalOrProvedIrrational) {
   check_found(cube, tab, {Pc_type::f_f, face_with(cube, Vec3(0, 0, 1), 1), top}, 1);  // a half turn
   check_irrational(cube, tet, {Pc_type::e_f, cube_x, face_with(tet, Vec3(1, 1, 1), 1)});
   check_found(cube, w11, {Pc_type::e_f, cube_x, slant11}, 1);
+  // Not |n| alone decides: the wedge(1,1,1)'s slanted edge u = (−1,1,0) (|u|² = 2) against
+  // the same face (1,1,1) gives x² + 3y² = 4z² (M = cA = 2·2), solved by (1,1,1): found
+  // (e.g. w = (1,−1,0) ⊥ (1,1,1), |w|² = 2).
+  check_found(w11, tet, {Pc_type::e_f, edge_between(w11, Vec3(1, 0, 0), Vec3(0, 1, 0)), face_with(tet, Vec3(1, 1, 1), 1)}, 1);
   check_found(cube, tab, {Pc_type::e_f, cube_x, top}, 1);
 }
 
@@ -530,6 +534,20 @@ TEST(SampleCfNear, FlatBoxKeepsFaceFaceAndSpreads) {
   EXPECT_GT(rotations.size(), 10u);
   EXPECT_GT(west, 0);
   EXPECT_GT(east, 0);
+  // Both kinds of move occur: rotations about e_z (axis (0,0,1)) and slides in the plane.
+  int rotations_steps = 0, slides = 0;
+  for (const auto& s : r.steps) {
+    if (!s.axis.is_zero()) {
+      ++rotations_steps;
+      EXPECT_EQ(s.axis, Vec3(0, 0, 1));
+    }
+    if (!s.translation.is_zero()) {
+      ++slides;
+      EXPECT_EQ(s.translation.z, 0);
+    }
+  }
+  EXPECT_GT(rotations_steps, 5);
+  EXPECT_GT(slides, 5);
   expect_steps_replay(a, b, cf, from, r);
 }
 
@@ -603,6 +621,20 @@ TEST(SampleCfNear, OtherScenesKeepTheirCf) {
       EXPECT_EQ(distinct.size(), r.samples.size()) << c.name;
       if (along) {
         for (const auto& s : r.steps) EXPECT_TRUE(s.equalities_kept_along) << c.name;
+      }
+      if (c.name == "groove") {
+        // Along: no line along z keeps both e-f (the rocking needs a moving centre), so
+        // only slides along z. Endpoint rotations: the rocking appears, marked.
+        std::size_t rocking = 0;
+        for (const auto& s : r.steps) {
+          if (along) {
+            EXPECT_TRUE(s.axis.is_zero()) << c.name;
+          }
+          rocking += !s.axis.is_zero() && !s.equalities_kept_along;
+        }
+        if (!along) {
+          EXPECT_GT(rocking, 0u);
+        }
       }
       if (c.name == "floor+wall") {
         for (const auto& p : r.samples) EXPECT_TRUE(p.rotation().is_identity());
