@@ -9,6 +9,7 @@ add_library(cstate_contact
   src/path.cpp
   src/certify.cpp
   src/sampling.cpp
+  src/relax.cpp
 )
 add_library(cstate::contact ALIAS cstate_contact)
 target_include_directories(cstate_contact PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -1,0 +1,82 @@
+// cstate/contact/relax.hpp — neighbouring relaxation (the paper's infinitesimal transition,
+// Xiao & Ji §3.2) and CF-compliant reconfiguration (DESIGN.md §8), with certified paths.
+//
+// relax(A, B, pose, CF_j): from a pose in CF_i, a path to CF_j, an LCN CF of CF_i: first
+// (when needed) CF_i-compliant reconfiguration segments, then one transition segment whose
+// state is CF_j on all of (0, S]. Every answer's path is certified (certify.hpp) before it
+// is returned. The answer is one of
+//   found             — the certified path and the pose reached;
+//   proved_infeasible — an exact argument that no pose of CF_j exists next to CF_i's
+//                       region (the reason names it: the convexity of the elements forbids a
+//                       PC of CF_j — contact/README.md, "Convexity filter" — or CF_j's
+//                       equalities cannot hold together with no PC of CF_i beyond them);
+//   not_found         — nothing certified within the budget (proves nothing).
+//
+// Method (contact/README.md, "Relaxation"): the transition is sought among motions that keep
+// CF_j's equalities exactly — a rotation about an axis that keeps CF_j's orientation
+// equalities (or none: a translation), with the translation solved exactly from CF_j's
+// translational equalities at every σ plus a free velocity in their null space — chosen by
+// an exact LP (CGAL's solver, exact numbers) that maximizes the smallest first-order
+// separation rate of the contacts CF_j drops, then shortened until it certifies. When no
+// such motion works at the pose, reconfiguration targets in CF_i's region where every PC
+// of CF_j's element pairs touches are tried (a translation in CF_i's null space, certified),
+// then the transition from there.
+#pragma once
+
+#include "cstate/contact/certify.hpp"
+#include "cstate/contact/detect.hpp"
+#include "cstate/contact/path.hpp"
+
+#include <cstdint>
+#include <string>
+
+namespace cstate {
+
+enum class Relax_status { found, proved_infeasible, not_found };
+const char* to_string(Relax_status s);
+
+struct Relax_options {
+  std::uint64_t seed = 1;            ///< for reconfiguration targets drawn at random
+  int max_shortenings = 24;          ///< per candidate transition: shorter S until it certifies
+  int reconfiguration_targets = 24;  ///< reconfiguration poses tried (exact constructions first)
+  int max_candidates = 64;           ///< transition directions tried per pose
+};
+
+struct Relax_stats {
+  std::uint64_t lps = 0;                    ///< exact LPs solved
+  std::uint64_t candidates = 0;             ///< transition segments built
+  std::uint64_t certifications = 0;         ///< certify() calls
+  std::uint64_t reconfigurations_tried = 0;
+  Certify_stats certify;
+};
+
+struct Relax_result {
+  Relax_status status = Relax_status::not_found;
+  Contact_path path;               ///< found: certified, starts at the given pose
+  Pose reached;                    ///< found: the end of the path
+  Contact_formation reached_cf;    ///< found: CF_j
+  bool reconfigured = false;       ///< found: the path has reconfiguration segments
+  std::string reason;              ///< proved_infeasible / not_found: why
+  Relax_stats stats;
+};
+
+/// From `pose` (whose CF, CF_i, is detected exactly) to the LCN CF `target`. Throws
+/// Input_error when A is not in contact at the pose, or when `target` is not an LCN CF of
+/// CF_i (the message names both); target may be "none" (separation), an LCN of every CF.
+Relax_result relax(const Contact_body& a, const Contact_body& b, const Pose& pose, const Contact_formation& target,
+                   const Relax_options& options = {});
+
+/// A CF-compliant path between two poses of one CF (the paper's straight-line planner in
+/// the CF's parameterization: a rotation about a keeping axis that takes one orientation
+/// to the other with the translation solved from the CF's equalities, plus a straight move
+/// in the translation freedom), certified; or not found. Throws Input_error when the two
+/// poses do not have the same CF.
+struct Connect_result {
+  bool found = false;
+  Contact_path path;
+  std::string reason;
+  Certify_stats stats;
+};
+Connect_result connect(const Contact_body& a, const Contact_body& b, const Pose& from, const Pose& to);
+
+}  // namespace cstate

@@ -1,0 +1,571 @@
+// Neighbouring relaxation and CF-compliant connection (relax.hpp; contact/README.md,
+// "Relaxation"). Every path returned has been certified; doubles take no part.
+#include "cstate/contact/relax.hpp"
+
+#include "cstate/contact/constraints.hpp"
+#include "cstate/contact/internal/detect_internal.hpp"
+#include "cstate/contact/neighbours.hpp"
+#include "cstate/contact/sampling.hpp"
+#include "cstate/kernel/error.hpp"
+
+#include <CGAL/Gmpz.h>
+#include <CGAL/Gmpzf.h>
+#include <CGAL/QP_functions.h>
+#include <CGAL/QP_models.h>
+
+#include <algorithm>
+#include <optional>
+#include <random>
+#include <utility>
+
+namespace cstate {
+namespace {
+
+using Coeffs = std::vector<Rational>;
+
+// ---- small exact helpers -------------------------------------------------------------------
+
+Quaternion unit_step(const Vec3& a, const Rational& s) {
+  return Quaternion::from_rationals(Rational(1), s * a.x, s * a.y, s * a.z);
+}
+
+bool contains_line(const std::vector<Vec3>& v, const Vec3& d) {
+  return std::any_of(v.begin(), v.end(), [&](const Vec3& x) { return parallel(x, d); });
+}
+void add_direction(std::vector<Vec3>& v, const Vec3& d) {
+  if (!d.is_zero() && !contains_line(v, d)) v.push_back(line_direction(d));
+}
+
+// Whether element r of p lies in the closure of element of (r itself or a boundary element).
+bool in_closure(const Polyhedron& p, const Element_ref& r, const Element_ref& of) {
+  if (r == of) return true;
+  const auto bd = p.boundary(of);
+  return std::find(bd.begin(), bd.end(), r) != bd.end();
+}
+
+// ---- contacts that must break, with their first-order separation rates ----------------------
+
+// A contact point p of the pose with a direction g from B towards A there: the contact
+// breaks at first order when the velocity V of A's material point at p has g·V > 0.
+struct Witness {
+  Vec3 point;
+  Vec3 normal;
+};
+
+struct Scene {
+  const Contact_body& A;
+  const Contact_body& B;
+  const Polyhedron& pa;
+  const Polyhedron& pb;
+  std::vector<Vec3> interiors_a, interiors_b;  // face interior points, body frames
+  Scene(const Contact_body& a, const Contact_body& b)
+      : A(a), B(b), pa(a.polyhedron()), pb(b.polyhedron()), interiors_a(internal::face_interior_points(pa)),
+        interiors_b(internal::face_interior_points(pb)) {}
+};
+
+// Sum of the outward normals of the faces incident to r (r itself when a face): a direction
+// in the interior of the normal cone of a convex element.
+Vec3 normal_sum(const Polyhedron& p, const Element_ref& r) {
+  Vec3 s;
+  for (int f : p.incident_faces(r)) s += p.face(f).normal;
+  return s;
+}
+
+// The touching element pairs of the pose that no PC of `target` keeps (a pair is kept when
+// its elements lie in the closures of one target PC's elements), as witnesses.
+std::vector<Witness> breaking_witnesses(const Scene& s, const Pose& pose, const Contact_formation& target) {
+  std::vector<Witness> out;
+  const auto touching = internal::touching_pairs(s.A, s.B, pose);
+  for (const auto& pc : touching) {
+    const Element_ref ra = pc.a_ref(), rb = pc.b_ref();
+    const bool kept = std::any_of(target.pcs().begin(), target.pcs().end(), [&](const Principal_contact& k) {
+      return in_closure(s.pa, ra, k.a_ref()) && in_closure(s.pb, rb, k.b_ref());
+    });
+    if (kept) continue;
+    switch (pc.type) {
+      case Pc_type::v_f:
+        out.push_back({pose.apply(s.pa.vertex(pc.a).point), s.pb.face(pc.b).normal});
+        break;
+      case Pc_type::f_v:
+        out.push_back({s.pb.vertex(pc.b).point, -pose.apply_to_vector(s.pa.face(pc.a).normal)});
+        break;
+      case Pc_type::e_e_cross: {
+        // The crossing point c = pB + s uB on A's line; g = ±(R uA × uB) towards A's side.
+        const Vec3 pA = pose.apply(s.pa.edge_source(pc.a)), uA = pose.apply_to_vector(s.pa.edge_direction(pc.a));
+        const Vec3 pB = s.pb.edge_source(pc.b), uB = s.pb.edge_direction(pc.b);
+        Vec3 g = cross(uA, uB);
+        const Rational gg = dot(g, g);
+        // Solve pA + r uA = pB + q uB: q = ((pA − pB) × uA)·g / ((uB × uA)·g).
+        const Rational q = dot(cross(pA - pB, uA), g) / dot(cross(uB, uA), g);
+        const Vec3 c = pB + q * uB;
+        const Edge& e = s.pa.edge(pc.a);
+        const Vec3 m = pose.apply(s.interiors_a[static_cast<std::size_t>(e.face_left)]) +
+                       pose.apply(s.interiors_a[static_cast<std::size_t>(e.face_right)]);
+        const int side = sgn(dot(g, m - Rational(2) * c));
+        if (side == 0 || sgn(gg) == 0) break;
+        out.push_back({c, side > 0 ? g : -g});
+        break;
+      }
+      case Pc_type::e_f: case Pc_type::f_e: case Pc_type::f_f:
+        break;  // their extreme points are touching pairs of their own (v-f, f-v, e-e, ...)
+      case Pc_type::v_e: case Pc_type::v_v: case Pc_type::e_v: case Pc_type::e_e_touch: {
+        // Degenerate: leave B's convex element along the interior of its normal cone (and
+        // away from A's).
+        const Vec3 g = normal_sum(s.pb, rb) - pose.apply_to_vector(normal_sum(s.pa, ra));
+        Vec3 p;
+        if (ra.kind == Element_kind::vertex) p = pose.apply(s.pa.vertex(ra.index).point);
+        else if (rb.kind == Element_kind::vertex) p = s.pb.vertex(rb.index).point;
+        else p = pose.apply(s.pa.edge_source(ra.index));  // e-e-touch: a point of the overlap is on both lines
+        if (!g.is_zero()) out.push_back({p, g});
+        break;
+      }
+    }
+  }
+  return out;
+}
+
+// ---- the exact LP: maximize the smallest separation rate --------------------------------------
+
+using Program = CGAL::Quadratic_program<CGAL::Gmpz>;
+using Solution = CGAL::Quadratic_program_solution<CGAL::Gmpzf>;
+
+CGAL::Gmpz gz(const Integer& z) { return CGAL::Gmpz(z.get_mpz_t()); }
+Rational to_rational(const CGAL::Gmpzf& f) {
+  Rational r{Integer(f.man())};
+  if (f.exp() >= 0) mpq_mul_2exp(r.get_mpq_t(), r.get_mpq_t(), static_cast<mp_bitcnt_t>(f.exp()));
+  else mpq_div_2exp(r.get_mpq_t(), r.get_mpq_t(), static_cast<mp_bitcnt_t>(-f.exp()));
+  return r;
+}
+Rational to_rational(const CGAL::Quotient<CGAL::Gmpzf>& q) { return to_rational(q.numerator()) / to_rational(q.denominator()); }
+
+// max δ s.t. rows[i]·x ≥ δ, |x_j| ≤ 1, δ ≤ 1. Returns (x, δ) at an optimum (exact).
+std::pair<std::vector<Rational>, Rational> max_min_rate(const std::vector<std::vector<Rational>>& rows, std::size_t n) {
+  // Variables x_0..x_{n-1}, δ = x_n. Constraint i: rows[i]·x − δ ≥ 0, scaled to integers.
+  Program lp(CGAL::LARGER, true, -1, true, 1);
+  const int d = static_cast<int>(n);
+  lp.set_l(d, false);
+  lp.set_u(d, true, 1);
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    Integer L = 1;
+    for (const auto& x : rows[i]) mpz_lcm(L.get_mpz_t(), L.get_mpz_t(), x.get_den_mpz_t());
+    for (std::size_t j = 0; j < n; ++j) lp.set_a(static_cast<int>(j), static_cast<int>(i), gz(Integer(Rational(rows[i][j] * L))));
+    lp.set_a(d, static_cast<int>(i), gz(Integer(-L)));
+    lp.set_b(static_cast<int>(i), CGAL::Gmpz(0));
+  }
+  lp.set_c(d, CGAL::Gmpz(-1));
+  const Solution sol = CGAL::solve_linear_program(lp, CGAL::Gmpzf());
+  if (!sol.is_optimal()) throw Internal_error("relax: the rate LP is not optimal (it is bounded and feasible)");
+  std::vector<Rational> x;
+  for (auto it = sol.variable_values_begin(); it != sol.variable_values_end(); ++it) x.push_back(to_rational(*it));
+  const Rational delta = x.at(n);
+  x.resize(n);
+  return {x, delta};
+}
+
+// ---- candidate transition segments ---------------------------------------------------------
+
+// Family A: rotation about direction k (through A's origin) with the translation solved
+// from target's equalities at every σ, plus a free velocity w in their null space.
+// N_p(σ) = (1 + σ²|k|²) t_p(σ) is quadratic when the equalities' coefficients do not
+// change under the rotation; it is interpolated at σ = 0, 1, 2 and checked at σ = 3.
+struct Solved_family {
+  std::array<Coeffs, 3> Np;     // quadratic coefficients per coordinate (axis k)
+  std::vector<Vec3> free;       // null-space basis of the equalities
+};
+
+std::optional<Translation_set> translations_at(const Scene& s, const Contact_formation& cf, const Quaternion& q) {
+  if (cf.empty()) return Translation_set{Vec3(), {Vec3(1, 0, 0), Vec3(0, 1, 0), Vec3(0, 0, 1)}};
+  const Cf_translations t = cf_translations(s.pa, s.pb, cf, q);
+  if (t.status != Translations_status::ok) return std::nullopt;
+  return t.set;
+}
+
+std::optional<Solved_family> solved_family(const Scene& s, const Contact_formation& cf, const Pose& pose, const Vec3& k) {
+  Solved_family f;
+  std::array<Vec3, 4> pts;
+  for (int i = 0; i < 4; ++i) {
+    const Quaternion q = k.is_zero() ? pose.rotation() : unit_step(k, Rational(i)) * pose.rotation();
+    auto set = translations_at(s, cf, q);
+    if (!set) return std::nullopt;
+    if (i == 0) f.free = set->directions;
+    else if (set->directions.size() != f.free.size()) return std::nullopt;
+    pts[static_cast<std::size_t>(i)] = set->point * (1 + Rational(i * i) * dot(k, k));
+  }
+  for (int c = 0; c < 3; ++c) {
+    // Through (0, y0), (1, y1), (2, y2): y = y0 + (−3y0/2 + 2y1 − y2/2)σ + (y0/2 − y1 + y2/2)σ².
+    const Rational y0 = pts[0][c], y1 = pts[1][c], y2 = pts[2][c];
+    Coeffs q{y0, -Rational(3, 2) * y0 + 2 * y1 - y2 / 2, y0 / 2 - y1 + y2 / 2};
+    if (q[0] + 3 * q[1] + 9 * q[2] != pts[3][c]) return std::nullopt;  // not quadratic: coefficients vary
+    f.Np[static_cast<std::size_t>(c)] = std::move(q);
+  }
+  return f;
+}
+
+// The segment of family A for a = λ k and free velocity w.
+Path_segment family_a_segment(const Pose& pose, const Vec3& k, const Solved_family& f, const Rational& lambda,
+                              const Vec3& w, const Rational& S, const Contact_formation& target) {
+  Path_segment seg;
+  seg.axis = lambda * k;
+  seg.length = S;
+  const Rational L2 = lambda * lambda * dot(k, k);
+  for (int c = 0; c < 3; ++c) {
+    const auto& q = f.Np[static_cast<std::size_t>(c)];
+    const Rational cc = pose.translation()[c] - q[0];
+    // N_p(λσ) + (1 + L2 σ²)(cc + σ w).
+    Coeffs n{q[0] + cc, lambda * q[1] + w[c], lambda * lambda * q[2] + L2 * cc, L2 * w[c]};
+    while (n.size() > 1 && sgn(n.back()) == 0) n.pop_back();
+    seg.t[static_cast<std::size_t>(c)] = std::move(n);
+  }
+  seg.cf = target;
+  return seg;
+}
+
+// ---- the search ----------------------------------------------------------------------------
+
+struct Search {
+  const Scene& s;
+  const Relax_options& opt;
+  Relax_stats& st;
+
+  // Certifies the one-segment path from pose with claim `target`, shortening S at the
+  // first violation. Returns the certified segment.
+  std::optional<Path_segment> shorten_until_certified(const Pose& pose, const Contact_formation& start_cf,
+                                                      Path_segment seg) {
+    for (int i = 0; i <= opt.max_shortenings; ++i) {
+      Contact_path p;
+      p.start = pose;
+      p.start_cf = start_cf;
+      p.segments.push_back(seg);
+      ++st.certifications;
+      const Certify_result r = certify(s.A, s.B, p, &st.certify);
+      if (r.certified) return seg;
+      const Path_violation& v = *r.violation;
+      if (v.kind == Violation_kind::discontinuity || v.kind == Violation_kind::wrong_start_cf) return std::nullopt;
+      // Shorter than the first bad σ (which is > 0): half of it, or half of S.
+      Rational next = seg.length / 2;
+      const Rational below = v.where.is_rational() ? v.where.rational() : v.where.lo();
+      if (sgn(below) > 0 && below < seg.length && below / 2 < next) next = below / 2;
+      seg.length = next;
+      // Family A segments are parameterized in σ directly: S is all that changes.
+    }
+    return std::nullopt;
+  }
+
+  std::vector<Vec3> candidate_directions(const Pose& pose, const Contact_formation& target) {
+    const Keeping_axes K = target.empty() ? Keeping_axes{true, {}} : keeping_axes(s.pa, s.pb, target, pose);
+    if (!K.any) return K.directions;
+    std::vector<Vec3> d;
+    for (const auto& pc : target.pcs()) {
+      for (int f : s.pb.incident_faces(pc.b_ref())) add_direction(d, s.pb.face(f).normal);
+      for (int f : s.pa.incident_faces(pc.a_ref())) add_direction(d, pose.apply_to_vector(s.pa.face(f).normal));
+      if (pc.a_ref().kind == Element_kind::edge) add_direction(d, pose.apply_to_vector(s.pa.edge_direction(pc.a)));
+      if (pc.b_ref().kind == Element_kind::edge) add_direction(d, s.pb.edge_direction(pc.b));
+    }
+    add_direction(d, Vec3(1, 0, 0));
+    add_direction(d, Vec3(0, 1, 0));
+    add_direction(d, Vec3(0, 0, 1));
+    return d;
+  }
+
+  // Family A: for the translation (k = 0) and each keeping direction, the LP picks λ and w.
+  std::optional<Path_segment> family_a(const Pose& pose, const Contact_formation& cf_i, const Contact_formation& target,
+                                       const std::vector<Witness>& breaking) {
+    std::vector<Vec3> dirs{Vec3()};
+    for (const auto& k : candidate_directions(pose, target)) dirs.push_back(k);
+    int tried = 0;
+    for (const Vec3& k : dirs) {
+      if (tried++ >= opt.max_candidates) break;
+      const auto fam = solved_family(s, target, pose, k);
+      if (!fam) continue;
+      const bool rot = !k.is_zero();
+      const Vec3 tau(fam->Np[0].size() > 1 ? fam->Np[0][1] : 0, fam->Np[1].size() > 1 ? fam->Np[1][1] : 0,
+                     fam->Np[2].size() > 1 ? fam->Np[2][1] : 0);
+      // Variables: λ (when rot), μ_j for free[j]. Rate of witness i:
+      //   g·(λ (2k × (p − t0) + τ) + Σ μ_j free_j).
+      const std::size_t n = (rot ? 1 : 0) + fam->free.size();
+      if (n == 0) continue;
+      std::vector<std::vector<Rational>> rows;
+      for (const auto& wv : breaking) {
+        std::vector<Rational> r;
+        if (rot) r.push_back(dot(wv.normal, Rational(2) * cross(k, wv.point - pose.translation()) + tau));
+        for (const auto& fd : fam->free) r.push_back(dot(wv.normal, fd));
+        rows.push_back(std::move(r));
+      }
+      if (rows.empty()) continue;
+      ++st.lps;
+      const auto [x, delta] = max_min_rate(rows, n);
+      if (sgn(delta) <= 0) continue;
+      const Rational lambda = rot ? x[0] : Rational(0);
+      Vec3 w;
+      for (std::size_t j = 0; j < fam->free.size(); ++j) w += x[(rot ? 1 : 0) + j] * fam->free[j];
+      ++st.candidates;
+      if (auto seg = shorten_until_certified(pose, cf_i, family_a_segment(pose, k, *fam, lambda, w, Rational(1), target)))
+        return seg;
+    }
+    return std::nullopt;
+  }
+
+  // Family B: rotations about lines through the kept contacts (a vertex, an edge's line).
+  std::optional<Path_segment> family_b(const Pose& pose, const Contact_formation& cf_i, const Contact_formation& target,
+                                       const std::vector<Witness>& breaking) {
+    std::vector<std::pair<Vec3, Vec3>> lines;  // (point, direction)
+    const std::vector<Vec3> dirs = candidate_directions(pose, target);
+    auto through_point = [&](const Vec3& p, const std::vector<Vec3>& extra) {
+      for (const auto& k : dirs) lines.emplace_back(p, k);
+      for (const auto& k : extra) lines.emplace_back(p, k);
+    };
+    for (const auto& pc : target.pcs()) {
+      const Element_ref ra = pc.a_ref(), rb = pc.b_ref();
+      if (ra.kind == Element_kind::edge)
+        lines.emplace_back(pose.apply(s.pa.edge_source(pc.a)), pose.apply_to_vector(s.pa.edge_direction(pc.a)));
+      if (rb.kind == Element_kind::edge) lines.emplace_back(s.pb.edge_source(pc.b), s.pb.edge_direction(pc.b));
+      if (ra.kind == Element_kind::vertex) {
+        // Through the vertex: in-plane directions perpendicular to its edges and to the
+        // directions to its faces' interiors (lift everything else off the plane).
+        const Vec3 p = pose.apply(s.pa.vertex(pc.a).point);
+        std::vector<Vec3> extra;
+        for (int f : s.pb.incident_faces(rb)) {
+          const Vec3& nb = s.pb.face(f).normal;
+          for (int e : s.pa.vertex(pc.a).edges) add_direction(extra, cross(nb, pose.apply_to_vector(s.pa.edge_direction(e))));
+          for (int fa : s.pa.vertex(pc.a).faces)
+            add_direction(extra, cross(nb, pose.apply(s.interiors_a[static_cast<std::size_t>(fa)]) - p));
+        }
+        through_point(p, extra);
+      }
+      if (rb.kind == Element_kind::vertex) {
+        const Vec3& p = s.pb.vertex(pc.b).point;
+        std::vector<Vec3> extra;
+        for (int fa : s.pa.incident_faces(ra)) {
+          const Vec3 na = pose.apply_to_vector(s.pa.face(fa).normal);
+          for (int e : s.pb.vertex(pc.b).edges) add_direction(extra, cross(na, s.pb.edge_direction(e)));
+          for (int fb : s.pb.vertex(pc.b).faces)
+            add_direction(extra, cross(na, s.interiors_b[static_cast<std::size_t>(fb)] - p));
+        }
+        through_point(p, extra);
+      }
+    }
+    int tried = 0;
+    for (const auto& [p, k] : lines) {
+      if (tried++ >= opt.max_candidates) break;
+      int sign = 0;
+      bool ok = !breaking.empty();
+      for (const auto& wv : breaking) {
+        const int r = sgn(dot(wv.normal, cross(k, wv.point - p)));
+        if (r == 0 || (sign != 0 && r != sign)) {
+          ok = false;
+          break;
+        }
+        sign = r;
+      }
+      if (!ok) continue;
+      ++st.candidates;
+      const Vec3 a = sign > 0 ? k : -k;
+      if (auto seg = shorten_until_certified(pose, cf_i, rotation_segment(pose, p, a, Rational(1), target, target)))
+        return seg;
+    }
+    return std::nullopt;
+  }
+
+  std::optional<Path_segment> transition(const Pose& pose, const Contact_formation& cf_i, const Contact_formation& target) {
+    const auto breaking = breaking_witnesses(s, pose, target);
+    if (auto seg = family_a(pose, cf_i, target, breaking)) return seg;
+    return family_b(pose, cf_i, target, breaking);
+  }
+};
+
+// A point of element r of p (body frame): the vertex, the edge's midpoint, a face interior point.
+Vec3 representative(const Polyhedron& p, const std::vector<Vec3>& interiors, const Element_ref& r) {
+  switch (r.kind) {
+    case Element_kind::vertex: return p.vertex(r.index).point;
+    case Element_kind::edge: return (p.edge_source(r.index) + p.edge_target(r.index)) / Rational(2);
+    case Element_kind::face: return interiors[static_cast<std::size_t>(r.index)];
+  }
+  return Vec3();
+}
+
+// The component of d in the span of `dirs` (exact orthogonal projection).
+Vec3 project(const Vec3& d, const std::vector<Vec3>& dirs) {
+  if (dirs.empty()) return Vec3();
+  const std::size_t m = dirs.size();
+  // Solve G c = b with G = DᵀD, b = Dᵀ d (Gauss–Jordan over Q; G is positive definite).
+  std::vector<std::vector<Rational>> G(m, std::vector<Rational>(m + 1));
+  for (std::size_t i = 0; i < m; ++i) {
+    for (std::size_t j = 0; j < m; ++j) G[i][j] = dot(dirs[i], dirs[j]);
+    G[i][m] = dot(dirs[i], d);
+  }
+  for (std::size_t c = 0; c < m; ++c) {
+    std::size_t piv = c;
+    while (sgn(G[piv][c]) == 0) ++piv;
+    std::swap(G[piv], G[c]);
+    for (std::size_t r = 0; r < m; ++r) {
+      if (r == c || sgn(G[r][c]) == 0) continue;
+      const Rational f = G[r][c] / G[c][c];
+      for (std::size_t k = c; k <= m; ++k) G[r][k] -= f * G[c][k];
+    }
+  }
+  Vec3 out;
+  for (std::size_t i = 0; i < m; ++i) out += (G[i][m] / G[i][i]) * dirs[i];
+  return out;
+}
+
+}  // namespace
+
+const char* to_string(Relax_status s) {
+  switch (s) {
+    case Relax_status::found: return "found";
+    case Relax_status::proved_infeasible: return "proved_infeasible";
+    case Relax_status::not_found: return "not_found";
+  }
+  return "?";
+}
+
+Relax_result relax(const Contact_body& a, const Contact_body& b, const Pose& pose, const Contact_formation& target,
+                   const Relax_options& options) {
+  const Scene s(a, b);
+  const Detect_result d = detect(a, b, pose);
+  if (d.status != Detect_status::contact)
+    throw Input_error("relax: A is " + std::string(to_string(d.status)) + " at pose '" + to_string(pose) +
+                      "' (it must be in contact: the start of a relaxation is a contact state)");
+  const Contact_formation& cf_i = d.cf;
+  if (!target.empty() && !is_lcn_cf(s.pa, s.pb, target, cf_i))
+    throw Input_error("relax: '" + to_string(target) + "' is not an LCN CF of the CF at the pose, '" + to_string(cf_i) + "'");
+  Relax_result out;
+  for (const auto& pc : target.pcs())
+    if (auto why = convexity_conflict(s.pa, s.pb, pc)) {
+      out.status = Relax_status::proved_infeasible;
+      out.reason = "the PC " + to_string(pc) + " cannot hold without penetration: " + *why;
+      return out;
+    }
+  Search search{s, options, out.stats};
+  auto finish = [&](Contact_path path) {
+    out.status = Relax_status::found;
+    out.reached = segment_start_poses(path).back();
+    out.reached_cf = target;
+    out.path = std::move(path);
+  };
+  // 1. From the pose itself.
+  if (auto seg = search.transition(pose, cf_i, target)) {
+    Contact_path p;
+    p.start = pose;
+    p.start_cf = cf_i;
+    p.segments.push_back(std::move(*seg));
+    finish(std::move(p));
+    return out;
+  }
+  // 2. Reconfiguration within CF_i: translations in CF_i's freedom that bring the elements of
+  // a target PC that do not touch yet together (exact fractions first, then seeded random
+  // ones), each certified, then the transition from there.
+  const auto touching = internal::touching_pairs(a, b, pose);
+  const auto free = translations_at(s, cf_i, pose.rotation());
+  std::vector<Vec3> moves;
+  if (free && !free->directions.empty()) {
+    for (const auto& pc : target.pcs()) {
+      if (std::find(touching.begin(), touching.end(), pc) != touching.end()) continue;
+      const Vec3 want = representative(s.pb, s.interiors_b, pc.b_ref()) -
+                        pose.apply(representative(s.pa, s.interiors_a, pc.a_ref()));
+      const Vec3 dproj = project(want, free->directions);
+      if (!dproj.is_zero()) moves.push_back(dproj);
+    }
+  }
+  std::vector<Rational> fractions{Rational(1), Rational(3, 4), Rational(1, 2), Rational(7, 8), Rational(5, 8),
+                                  Rational(1, 4), Rational(9, 8), Rational(3, 2)};
+  std::mt19937_64 rng(options.seed);
+  while (static_cast<int>(fractions.size()) < options.reconfiguration_targets)
+    fractions.push_back(Rational(static_cast<long>(rng() % 4096) + 1, 2048));
+  int tried = 0;
+  for (const auto& mv : moves)
+    for (const auto& f : fractions) {
+      if (tried >= options.reconfiguration_targets) break;
+      ++tried;
+      ++out.stats.reconfigurations_tried;
+      const Vec3 dt = f * mv;
+      const Pose there(pose.rotation(), pose.translation() + dt);
+      const Detect_result dd = detect(a, b, there);
+      if (dd.status != Detect_status::contact || dd.cf != cf_i) continue;
+      Contact_path p;
+      p.start = pose;
+      p.start_cf = cf_i;
+      p.segments.push_back(translation_segment(pose, dt, Rational(1), cf_i));
+      ++out.stats.certifications;
+      if (!certify(a, b, p, &out.stats.certify).certified) continue;
+      if (auto seg = search.transition(there, cf_i, target)) {
+        p.segments.push_back(std::move(*seg));
+        out.reconfigured = true;
+        finish(std::move(p));
+        return out;
+      }
+    }
+  out.status = Relax_status::not_found;
+  out.reason = "no certified transition to '" + to_string(target) + "' from the pose (" +
+               std::to_string(out.stats.candidates) + " candidate motions, " + std::to_string(out.stats.lps) +
+               " LPs) nor after " + std::to_string(out.stats.reconfigurations_tried) +
+               " reconfiguration targets within '" + to_string(cf_i) + "'";
+  return out;
+}
+
+Connect_result connect(const Contact_body& a, const Contact_body& b, const Pose& from, const Pose& to) {
+  const Scene s(a, b);
+  const Detect_result d0 = detect(a, b, from), d1 = detect(a, b, to);
+  if (d0.status != d1.status || d0.cf != d1.cf)
+    throw Input_error("connect: the two poses are in different states ('" + to_string(Path_state{d0.status, d0.cf}) +
+                      "' and '" + to_string(Path_state{d1.status, d1.cf}) + "')");
+  const Contact_formation& cf = d0.cf;
+  Connect_result out;
+  Contact_path p;
+  p.start = from;
+  p.start_cf = cf;
+  // The rotation steps: q_to ⊗ conj(q_from) = (w, v); (1, v/w) when w ≠ 0, else two steps.
+  std::vector<Quaternion> targets;
+  const Quaternion rel = to.rotation() * from.rotation().conjugate();
+  if (rel.is_identity()) {
+    targets.push_back(to.rotation());
+  } else if (sgn(rel.w()) != 0) {
+    targets.push_back(to.rotation());
+  } else {
+    const Vec3 v(Rational(rel.x()), Rational(rel.y()), Rational(rel.z()));
+    targets.push_back(unit_step(v, Rational(1)) * from.rotation());
+    targets.push_back(to.rotation());
+  }
+  Pose cur = from;
+  for (std::size_t i = 0; i < targets.size(); ++i) {
+    const bool last = i + 1 == targets.size();
+    const Quaternion relq = targets[i] * cur.rotation().conjugate();
+    Vec3 k;
+    if (!relq.is_identity()) k = Vec3(Rational(relq.x()), Rational(relq.y()), Rational(relq.z())) / Rational(relq.w());
+    const auto fam = solved_family(s, cf, cur, k);
+    if (!fam) {
+      out.reason = "the CF's equalities cannot be solved along the rotation (their coefficients change with it)";
+      return out;
+    }
+    // Target translation for this step: `to`'s at the end, else the solved one.
+    if (!translations_at(s, cf, targets[i])) {
+      out.reason = "the CF's equalities have no solution at an intermediate rotation";
+      return out;
+    }
+    Path_segment seg = family_a_segment(cur, k, *fam, Rational(1), Vec3(), Rational(1), cf);
+    const Pose reached = traversal_end(cur, seg);
+    const Vec3 goal = last ? to.translation() : reached.translation();
+    const Vec3 e = goal - reached.translation();
+    // Add σ·e·(1 + σ²|k|²) to N (a straight move in the translation freedom, at unit speed).
+    const Rational k2 = dot(k, k);
+    for (int c = 0; c < 3; ++c) {
+      auto& n = seg.t[static_cast<std::size_t>(c)];
+      n.resize(std::max<std::size_t>(n.size(), 4), Rational(0));
+      n[1] += e[c];
+      n[3] += k2 * e[c];
+      while (n.size() > 1 && sgn(n.back()) == 0) n.pop_back();
+    }
+    p.segments.push_back(std::move(seg));
+    cur = traversal_end(cur, p.segments.back());
+  }
+  const Certify_result r = certify(a, b, p, &out.stats);
+  if (!r.certified) {
+    out.reason = "the straight-line path in the CF's parameterization leaves the CF: " + r.violation->message;
+    return out;
+  }
+  out.found = true;
+  out.path = std::move(p);
+  return out;
+}
+
+}  // namespace cstate
