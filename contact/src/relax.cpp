@@ -220,6 +220,32 @@ Path_segment family_a_segment(const Pose& pose, const Vec3& k, const Solved_fami
   return seg;
 }
 
+// The component of d in the span of `dirs` (exact orthogonal projection).
+Vec3 project(const Vec3& d, const std::vector<Vec3>& dirs) {
+  if (dirs.empty()) return Vec3();
+  const std::size_t m = dirs.size();
+  // Solve G c = b with G = DᵀD, b = Dᵀ d (Gauss–Jordan over Q; G is positive definite).
+  std::vector<std::vector<Rational>> G(m, std::vector<Rational>(m + 1));
+  for (std::size_t i = 0; i < m; ++i) {
+    for (std::size_t j = 0; j < m; ++j) G[i][j] = dot(dirs[i], dirs[j]);
+    G[i][m] = dot(dirs[i], d);
+  }
+  for (std::size_t c = 0; c < m; ++c) {
+    std::size_t piv = c;
+    while (sgn(G[piv][c]) == 0) ++piv;
+    std::swap(G[piv], G[c]);
+    for (std::size_t r = 0; r < m; ++r) {
+      if (r == c || sgn(G[r][c]) == 0) continue;
+      const Rational f = G[r][c] / G[c][c];
+      for (std::size_t k = c; k <= m; ++k) G[r][k] -= f * G[c][k];
+    }
+  }
+  Vec3 out;
+  for (std::size_t i = 0; i < m; ++i) out += (G[i][m] / G[i][i]) * dirs[i];
+  return out;
+}
+
+
 // ---- the search ----------------------------------------------------------------------------
 
 struct Search {
@@ -369,7 +395,29 @@ struct Search {
   std::optional<Path_segment> transition(const Pose& pose, const Contact_formation& cf_i, const Contact_formation& target) {
     const auto breaking = breaking_witnesses(s, pose, target);
     if (auto seg = family_a(pose, cf_i, target, breaking)) return seg;
-    return family_b(pose, cf_i, target, breaking);
+    if (auto seg = family_b(pose, cf_i, target, breaking)) return seg;
+    return reach(pose, cf_i, target);
+  }
+
+  // Reaching the boundary of CF_i's region where CF_j holds (v-f to v-e: the vertex slides
+  // onto the face's edge): a translation, within CF_i's equalities, to the nearest
+  // translation at which the equalities of CF_i and CF_j all hold; CF_i on (0, S), CF_j at S.
+  std::optional<Path_segment> reach(const Pose& pose, const Contact_formation& cf_i, const Contact_formation& target) {
+    if (target.empty()) return std::nullopt;
+    std::vector<Principal_contact> both = cf_i.pcs();
+    both.insert(both.end(), target.pcs().begin(), target.pcs().end());
+    const auto set = translations_at(s, Contact_formation(both), pose.rotation());
+    if (!set) return std::nullopt;
+    const Vec3 there = set->point + project(pose.translation() - set->point, set->directions);
+    if (there == pose.translation()) return std::nullopt;
+    ++st.candidates;
+    Contact_path p;
+    p.start = pose;
+    p.start_cf = cf_i;
+    p.segments.push_back(translation_segment(pose, there - pose.translation(), Rational(1), cf_i, target));
+    ++st.certifications;
+    if (!certify(s.A, s.B, p, &st.certify).certified) return std::nullopt;
+    return p.segments.back();
   }
 };
 
@@ -381,31 +429,6 @@ Vec3 representative(const Polyhedron& p, const std::vector<Vec3>& interiors, con
     case Element_kind::face: return interiors[static_cast<std::size_t>(r.index)];
   }
   return Vec3();
-}
-
-// The component of d in the span of `dirs` (exact orthogonal projection).
-Vec3 project(const Vec3& d, const std::vector<Vec3>& dirs) {
-  if (dirs.empty()) return Vec3();
-  const std::size_t m = dirs.size();
-  // Solve G c = b with G = DᵀD, b = Dᵀ d (Gauss–Jordan over Q; G is positive definite).
-  std::vector<std::vector<Rational>> G(m, std::vector<Rational>(m + 1));
-  for (std::size_t i = 0; i < m; ++i) {
-    for (std::size_t j = 0; j < m; ++j) G[i][j] = dot(dirs[i], dirs[j]);
-    G[i][m] = dot(dirs[i], d);
-  }
-  for (std::size_t c = 0; c < m; ++c) {
-    std::size_t piv = c;
-    while (sgn(G[piv][c]) == 0) ++piv;
-    std::swap(G[piv], G[c]);
-    for (std::size_t r = 0; r < m; ++r) {
-      if (r == c || sgn(G[r][c]) == 0) continue;
-      const Rational f = G[r][c] / G[c][c];
-      for (std::size_t k = c; k <= m; ++k) G[r][k] -= f * G[c][k];
-    }
-  }
-  Vec3 out;
-  for (std::size_t i = 0; i < m; ++i) out += (G[i][m] / G[i][i]) * dirs[i];
-  return out;
 }
 
 }  // namespace
@@ -436,6 +459,17 @@ Relax_result relax(const Contact_body& a, const Contact_body& b, const Pose& pos
       out.reason = "the PC " + to_string(pc) + " cannot hold without penetration: " + *why;
       return out;
     }
+  // An isolated start region next to an isolated target: when CF_i's equalities leave no
+  // freedom (DOF 0: the Jacobian has rank 6, so the pose is an isolated solution and CF_i's
+  // region is this one pose) and CF_j's equalities — which hold wherever CF_i's do, CF_j
+  // relaxing CF_i — have rank 6 too, every pose of CF_j near the region satisfies them only
+  // at the pose itself, whose CF is CF_i: no motion reaches CF_j from the region.
+  if (!target.empty() && dof(s.pa, s.pb, cf_i, pose) == 0 && dof(s.pa, s.pb, target, pose) == 0) {
+    out.status = Relax_status::proved_infeasible;
+    out.reason = "'" + to_string(cf_i) + "' has DOF 0 (its region is this one pose) and the equalities of '" +
+                 to_string(target) + "' have rank 6 there too: their only solution near the pose is the pose itself";
+    return out;
+  }
   Search search{s, options, out.stats};
   auto finish = [&](Contact_path path) {
     out.status = Relax_status::found;

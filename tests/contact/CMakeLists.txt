@@ -6,3 +6,4 @@ cstate_add_test(test_contact_detect_property test_detect_property.cpp LIBS cstat
 cstate_add_test(test_contact_detect_independent test_detect_independent.cpp lp_classifier.cpp LIBS cstate::contact)
 cstate_add_test(test_contact_certify test_certify.cpp LIBS cstate::contact)
 cstate_add_test(test_contact_sampling test_sampling.cpp LIBS cstate::contact)
+cstate_add_test(test_contact_relax test_relax.cpp LIBS cstate::contact)

@@ -1,0 +1,239 @@
+// Neighbouring relaxation and CF-compliant connection (relax.hpp) on scenes whose answers
+// are derived by hand. Every path a test receives is certified again here.
+#include "cstate/contact/relax.hpp"
+
+#include "constraint_scenes.hpp"
+#include "cstate/contact/certify.hpp"
+#include "cstate/contact/constraints.hpp"
+#include "cstate/contact/neighbours.hpp"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+namespace cstate::test {
+namespace {
+
+using ct::edge_between;
+using ct::face_with;
+using ct::vertex_at;
+
+// Checks a found relaxation: the path certifies, starts at `from`, ends in `target`.
+void expect_found(const Contact_body& A, const Contact_body& B, const Pose& from, const Contact_formation& target,
+                  const Relax_result& r) {
+  ASSERT_EQ(r.status, Relax_status::found) << to_string(target) << ": " << r.reason;
+  EXPECT_EQ(r.path.start, from);
+  EXPECT_EQ(r.reached_cf, target);
+  EXPECT_EQ(segment_start_poses(r.path).back(), r.reached);
+  const Detect_result d = detect(A, B, r.reached);
+  if (target.empty()) EXPECT_EQ(d.status, Detect_status::separated);
+  else EXPECT_EQ(d.cf, target);
+  const Certify_result c = certify(A, B, r.path);
+  EXPECT_TRUE(c.certified) << (c.violation ? c.violation->message : "");
+  ASSERT_FALSE(r.path.segments.empty());
+  EXPECT_EQ(r.path.segments.back().final_cf(), target);
+}
+
+// The unit cube flat in the middle of the table [−5,5]² × [−1,0]: CF f-f(bottom, top). Its
+// LCN CFs (16 + none): e-f of each of the 4 bottom edges and v-f of each of the 4 bottom
+// vertices (reachable by tilting from the pose itself); f-e of the bottom face with each of
+// the 4 table top edges and f-v with each of the 4 table top corners (the table's edges and
+// corners are 4.5 or more away from the cube: only after sliding to them — a
+// reconfiguration within f-f — can the cube tip over an edge or a corner); none (lift).
+TEST(Relax, EveryLcnOfACubeFlatInTheMiddleOfATable) {
+  const Polyhedron cube = make(box(0, 0, 0, 1, 1, 1), "cube"), table = make(box(-5, -5, -1, 5, 5, 0), "table");
+  const Contact_body A(cube), B(table);
+  const Pose flat;
+  const Contact_formation cf({{Pc_type::f_f, face_with(cube, Vec3(0, 0, -1), 0), face_with(table, Vec3(0, 0, 1), 0)}});
+  ASSERT_EQ(detect(A, B, flat).cf, cf);
+  auto lcns = lcn_cfs(cube, table, cf);
+  lcns.push_back(Contact_formation());
+  ASSERT_EQ(lcns.size(), 17u);
+  int reconfigured = 0;
+  for (const auto& target : lcns) {
+    const Relax_result r = relax(A, B, flat, target);
+    expect_found(A, B, flat, target, r);
+    const Pc_type t = target.empty() ? Pc_type::v_f : target.pcs()[0].type;
+    const bool needs_slide = !target.empty() && (t == Pc_type::f_e || t == Pc_type::f_v);
+    EXPECT_EQ(r.reconfigured, needs_slide) << to_string(target);
+    if (needs_slide) {
+      ++reconfigured;
+      // Reconfiguration segments keep f-f throughout.
+      for (std::size_t k = 0; k + 1 < r.path.segments.size(); ++k) EXPECT_EQ(r.path.segments[k].cf, cf);
+    }
+  }
+  EXPECT_EQ(reconfigured, 8);
+}
+
+// Tilting: from e-f (the cube on its bottom edge x = 1 at tan(θ/2) = 1/2, pose q = (2,0,1,0),
+// t = (2/5,0,4/5)) to v-f of the vertex (1,0,0), by rotating about the horizontal line
+// through the vertex (certify tests derive why that keeps v-f).
+TEST(Relax, EdgeFaceToVertexFace) {
+  const Polyhedron cube = make(box(0, 0, 0, 1, 1, 1), "cube"), table = make(box(-5, -5, -1, 5, 5, 0), "table");
+  const Contact_body A(cube), B(table);
+  const Pose tilted(Quaternion(2, 0, 1, 0), Vec3(Rational(2, 5), 0, Rational(4, 5)));
+  const int top = face_with(table, Vec3(0, 0, 1), 0);
+  ASSERT_EQ(detect(A, B, tilted).cf,
+            Contact_formation({{Pc_type::e_f, edge_between(cube, Vec3(1, 0, 0), Vec3(1, 1, 0)), top}}));
+  for (const Vec3& v : {Vec3(1, 0, 0), Vec3(1, 1, 0)}) {
+    const Contact_formation target({{Pc_type::v_f, vertex_at(cube, v), top}});
+    const auto r = relax(A, B, tilted, target);
+    expect_found(A, B, tilted, target, r);
+    EXPECT_FALSE(r.reconfigured);
+  }
+}
+
+// Sliding: the cube on its vertex (1,0,0) (tilted up from flat) reaches v-e with the table
+// edge x = 5 by sliding the vertex across the table: one segment in v-f on (0, S) that
+// ends with the vertex on the edge (v-e at S) — the boundary of v-f's region.
+TEST(Relax, VertexFaceToVertexEdgeNeedsASlide) {
+  const Polyhedron cube = make(box(0, 0, 0, 1, 1, 1), "cube"), table = make(box(-5, -5, -1, 5, 5, 0), "table");
+  const Contact_body A(cube), B(table);
+  const Pose flat;
+  const int top = face_with(table, Vec3(0, 0, 1), 0);
+  const Contact_formation vf({{Pc_type::v_f, vertex_at(cube, Vec3(1, 0, 0)), top}});
+  const auto up = relax(A, B, flat, vf);
+  ASSERT_EQ(up.status, Relax_status::found);
+  const Contact_formation ve({{Pc_type::v_e, vertex_at(cube, Vec3(1, 0, 0)), edge_between(table, Vec3(5, -5, 0), Vec3(5, 5, 0))}});
+  ASSERT_TRUE(is_lcn_cf(cube, table, ve, vf));
+  const auto r = relax(A, B, up.reached, ve);
+  expect_found(A, B, up.reached, ve, r);
+  ASSERT_EQ(r.path.segments.size(), 1u);
+  EXPECT_EQ(r.path.segments[0].cf, vf);
+  EXPECT_EQ(r.path.segments[0].final_cf(), ve);
+}
+
+// The unit box A = [0,1]³ in the concave corner of ct::corner_block(): three f-f (DOF 0, the
+// region is one pose). Dropping any one, two or all three contacts is a translation away
+// from those walls (7 targets, found). Keeping two f-f fixes the orientation and, with any
+// contact of the third face's elements (e-f, f-e, v-f, f-v, ...), the translation too
+// (Jacobian rank 6): proved infeasible.
+TEST(Relax, EveryRelaxationOfABoxInACorner) {
+  const Polyhedron box1 = make(box(0, 0, 0, 1, 1, 1), "box"), corner = make(ct::corner_block(), "corner");
+  const Contact_body A(box1), B(corner);
+  const Pose home;
+  const Detect_result d = detect(A, B, home);
+  ASSERT_EQ(d.cf.size(), 3u);
+  ASSERT_EQ(dof(box1, corner, d.cf, home), 0);
+  const auto& pcs = d.cf.pcs();
+  int found = 0;
+  for (unsigned mask = 0; mask < 7; ++mask) {  // the subsets kept (not all three)
+    std::vector<Principal_contact> keep;
+    for (unsigned i = 0; i < 3; ++i)
+      if (mask & (1u << i)) keep.push_back(pcs[i]);
+    const Contact_formation target(keep);
+    const auto r = relax(A, B, home, target);
+    expect_found(A, B, home, target, r);
+    EXPECT_EQ(r.path.segments.size(), 1u);
+    EXPECT_TRUE(r.path.segments[0].axis.is_zero()) << "a translation";
+    ++found;
+  }
+  EXPECT_EQ(found, 7);
+  // Two f-f kept and the third face relaxed to one of its edges against the same wall.
+  for (std::size_t i = 0; i < 3; ++i) {
+    std::vector<Principal_contact> keep;
+    for (std::size_t j = 0; j < 3; ++j)
+      if (j != i) keep.push_back(pcs[j]);
+    const int fa = pcs[i].a, fb = pcs[i].b;
+    const int ea = box1.face(fa).edges[0];
+    keep.push_back({Pc_type::e_f, ea, fb});
+    const Contact_formation target(keep);
+    ASSERT_TRUE(is_lcn_cf(box1, corner, target, d.cf));
+    const auto r = relax(A, B, home, target);
+    EXPECT_EQ(r.status, Relax_status::proved_infeasible) << to_string(target) << ": " << r.reason;
+  }
+  // A deterministic sample of the corner's LCN CFs: every answer is consistent (found ⇒
+  // certified and reached; proved_infeasible ⇒ DOF 0 of the target or a convexity conflict).
+  const auto all = lcn_cfs(box1, corner, d.cf);
+  ASSERT_EQ(all.size(), 5830u);
+  std::mt19937 rng(3);
+  for (int k = 0; k < 25; ++k) {
+    const auto& target = all[rng() % all.size()];
+    const auto r = relax(A, B, home, target);
+    if (r.status == Relax_status::found) {
+      expect_found(A, B, home, target, r);
+    } else if (r.status == Relax_status::proved_infeasible) {
+      bool conflict = false;
+      for (const auto& pc : target.pcs()) conflict = conflict || !convexity_allows(box1, corner, pc);
+      EXPECT_TRUE(conflict || dof(box1, corner, target, home) == 0) << to_string(target) << ": " << r.reason;
+    }
+  }
+}
+
+TEST(Relax, BadInputIsRefusedWithAMessage) {
+  const Polyhedron cube = make(box(0, 0, 0, 1, 1, 1), "cube"), table = make(box(-5, -5, -1, 5, 5, 0), "table");
+  const Contact_body A(cube), B(table);
+  const Contact_formation ef({{Pc_type::e_f, edge_between(cube, Vec3(1, 0, 0), Vec3(1, 1, 0)), face_with(table, Vec3(0, 0, 1), 0)}});
+  try {
+    relax(A, B, Pose(Quaternion(), Vec3(0, 0, 1)), ef);
+    FAIL() << "separated start accepted";
+  } catch (const Input_error& e) {
+    EXPECT_NE(std::string(e.what()).find("separated"), std::string::npos) << e.what();
+  }
+  // From e-f, f-f is an MCN (more constrained), not an LCN.
+  const Pose tilted(Quaternion(2, 0, 1, 0), Vec3(Rational(2, 5), 0, Rational(4, 5)));
+  const Contact_formation ff({{Pc_type::f_f, face_with(cube, Vec3(0, 0, -1), 0), face_with(table, Vec3(0, 0, 1), 0)}});
+  try {
+    relax(A, B, tilted, ff);
+    FAIL() << "an MCN target accepted";
+  } catch (const Input_error& e) {
+    EXPECT_NE(std::string(e.what()).find("is not an LCN CF"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Relax, TheSameAnswersUnderRandomRigidMotions) {
+  // Moving the scene by g (B's points by g, the start pose to g ∘ pose) keeps every answer.
+  const Mesh table_mesh = box(-5, -5, -1, 5, 5, 0);
+  const Polyhedron cube = make(box(0, 0, 0, 1, 1, 1), "cube");
+  const Contact_body A(cube);
+  const Polyhedron table = make(table_mesh, "table");
+  const Contact_formation cf({{Pc_type::f_f, face_with(cube, Vec3(0, 0, -1), 0), face_with(table, Vec3(0, 0, 1), 0)}});
+  auto targets = lcn_cfs(cube, table, cf);
+  targets.push_back(Contact_formation());
+  std::mt19937 rng(11);
+  for (int trial = 0; trial < 2; ++trial) {
+    const Pose g = ct::random_motion(rng);
+    const Contact_body Bg(make(ct::moved(table_mesh, g), "table"));
+    for (std::size_t i = 0; i < targets.size(); i += 3) {
+      const auto r = relax(A, Bg, g, targets[i]);
+      expect_found(A, Bg, g, targets[i], r);
+    }
+  }
+}
+
+// connect: two poses of the flat cube on the table (a translation and a quarter turn about
+// the table normal apart: (1,0,0,1) is 90° about z) are joined by one certified segment.
+TEST(Connect, TwoPosesOfOneFaceContact) {
+  const Polyhedron cube = make(box(0, 0, 0, 1, 1, 1), "cube"), table = make(box(-5, -5, -1, 5, 5, 0), "table");
+  const Contact_body A(cube), B(table);
+  const Pose p0, p1(Quaternion(1, 0, 0, 1), Vec3(2, -1, 0));
+  const auto r = connect(A, B, p0, p1);
+  ASSERT_TRUE(r.found) << r.reason;
+  EXPECT_EQ(segment_start_poses(r.path).back(), p1);
+  EXPECT_TRUE(certify(A, B, r.path).certified);
+  // A half turn about z (w = 0) takes two rotation steps.
+  const Pose p2(Quaternion(0, 0, 0, 1), Vec3(1, 1, 0));
+  const auto r2 = connect(A, B, p0, p2);
+  ASSERT_TRUE(r2.found) << r2.reason;
+  EXPECT_EQ(r2.path.segments.size(), 2u);
+  EXPECT_EQ(segment_start_poses(r2.path).back(), p2);
+}
+
+TEST(Connect, TheStraightLineOverAHoleIsNotFound) {
+  // A cube of side 1/2 on the plate [0,3]² × [0,1] with the hole [1,2]²: at y ∈ [5/4, 7/4],
+  // sliding from x ∈ [1/4, 3/4] to x ∈ [9/4, 11/4] passes x ∈ [1, 3/2] where its whole
+  // bottom is over the hole (separated): the straight line leaves f-f.
+  const Polyhedron small = make(box(0, 0, 0, Rational(1, 2), Rational(1, 2), Rational(1, 2)), "small");
+  const Polyhedron plate = make(plate_with_hole(), "plate");
+  const Contact_body A(small), B(plate);
+  const Pose p0(Quaternion(), Vec3(Rational(1, 4), Rational(5, 4), 1)), p1(Quaternion(), Vec3(Rational(9, 4), Rational(5, 4), 1));
+  ASSERT_EQ(detect(A, B, p0).cf, detect(A, B, p1).cf);
+  const auto r = connect(A, B, p0, p1);
+  EXPECT_FALSE(r.found);
+  EXPECT_NE(r.reason.find("leaves the CF"), std::string::npos) << r.reason;
+  // Poses in different CFs are refused.
+  EXPECT_THROW(connect(A, B, p0, Pose(Quaternion(), Vec3(0, 0, 5))), Input_error);
+}
+
+}  // namespace
+}  // namespace cstate::test
