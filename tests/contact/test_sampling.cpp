@@ -411,6 +411,30 @@ TEST(SampleCf, MultiPcFromNothing) {
     }
   }
   {
+    // The cube on the floor (f-f, normal y) with its vertical edge x = z = 0 (along y) on the
+    // wall x = 0 (e-f): R must turn A's −y face onto the floor, so R is a rotation about y,
+    // which keeps the edge along y ⊥ the wall normal: every such R meets both orientation
+    // sets; the edge is the cube's extreme line toward −x only for angles strictly between
+    // 0 and 90°, so the samples have rotations (w, 0, y, 0) with w, y ≠ 0, t_y = 0.
+    const Contact_body b(make(test::ct::l_prism(), "L"));
+    const Contact_formation cf({{Pc_type::f_f, face_with(pa, Vec3(0, -1, 0), 0), face_with(b.polyhedron(), Vec3(0, 1, 0), 0)},
+                                {Pc_type::e_f, edge_between(pa, origin, Vec3(0, 1, 0)), face_with(b.polyhedron(), Vec3(1, 0, 0), 0)}});
+    Sample_options o;
+    o.count = 6;
+    const Sample_result r = sample_cf(a, b, cf, o);
+    ASSERT_EQ(r.status, Sample_status::found) << r.reason;
+    std::set<std::string> rotations;
+    for (const auto& p : r.samples) {
+      expect_sample_ok(a, b, cf, p, "floor + edge on wall");
+      EXPECT_EQ(sgn(p.rotation().x()), 0);
+      EXPECT_EQ(sgn(p.rotation().z()), 0);
+      EXPECT_NE(sgn(p.rotation().y()), 0);
+      EXPECT_EQ(p.translation().y, 0);
+      rotations.insert(to_string(Pose(p.rotation(), Vec3())));
+    }
+    EXPECT_GT(rotations.size(), 1u);
+  }
+  {
     const Contact_body b(make(test::ct::corner_block(), "corner"));
     std::vector<Principal_contact> pcs;
     for (int k = 0; k < 3; ++k) {
