@@ -295,8 +295,6 @@ Rotation_status circle_point(const Vec3& u, const Vec3& n, Vec3& w) {
   return Rotation_status::found;
 }
 
-Vec3 integer_direction(const Vec3& v) { return primitive_direction(v); }
-
 std::string vec_text(const Vec3& v) {
   std::string s(1, '(');  // appended, not "(" + ...: GCC 12 warns falsely (-Wrestrict) on that
   s += to_string(v);
@@ -475,10 +473,6 @@ class Element_sampler {
   std::vector<std::vector<double>> cum_;
 };
 
-/// Element kinds of A's and B's element of a PC, as references.
-Element_ref a_ref(const Principal_contact& pc) { return pc.a_ref(); }
-Element_ref b_ref(const Principal_contact& pc) { return pc.b_ref(); }
-
 bool has_orientation_equalities(Pc_type t) {
   return t == Pc_type::f_f || t == Pc_type::e_f || t == Pc_type::f_e || t == Pc_type::e_e_touch;
 }
@@ -500,11 +494,10 @@ bool verify(const Contact_body& a, const Contact_body& b, const Contact_formatio
 
 /// One proposed rotation for the PC from its family (see sampling.hpp), aimed in doubles so
 /// that the two elements' normal cones face each other.
-Quaternion propose_rotation(const Polyhedron& pa, const Polyhedron& pb, const Principal_contact& pc,
-                            const Orientation_family& fam, const Element_sampler& sa, const Element_sampler& sb,
-                            Rng& rng, int K) {
-  const D3 m_a = sa.cone_direction(a_ref(pc), rng);  // A's frame
-  const D3 m_b = sb.cone_direction(b_ref(pc), rng);  // world
+Quaternion propose_rotation(const Principal_contact& pc, const Orientation_family& fam, const Element_sampler& sa,
+                            const Element_sampler& sb, Rng& rng, int K) {
+  const D3 m_a = sa.cone_direction(pc.a_ref(), rng);  // A's frame
+  const D3 m_b = sb.cone_direction(pc.b_ref(), rng);  // world
   const int k2 = std::max(4, K / 4);                 // per factor of a composed rotation
   if (fam.any) {
     // R m_A ≈ −m_B, then a random spin about m_B.
@@ -535,8 +528,6 @@ Quaternion propose_rotation(const Polyhedron& pa, const Polyhedron& pb, const Pr
     }
     default: break;
   }
-  (void)pa;
-  (void)pb;
   return base;
 }
 
@@ -647,13 +638,13 @@ Orientation_family orientation_family(const Polyhedron& a, const Polyhedron& b, 
       break;
     }
     case Pc_type::e_e_touch: {
-      const Vec3 ua = integer_direction(a.edge_direction(pc.a)), ub = integer_direction(b.edge_direction(pc.b));
+      const Vec3 ua = primitive_direction(a.edge_direction(pc.a)), ub = primitive_direction(b.edge_direction(pc.b));
       parallel_family(ua, ub, true, "R u_A = ±k u_B");
       f.world_axis = ub;
       break;
     }
     case Pc_type::e_f: {
-      const Vec3 ua = integer_direction(a.edge_direction(pc.a));
+      const Vec3 ua = primitive_direction(a.edge_direction(pc.a));
       const Vec3& nb = b.face(pc.b).normal;
       perpendicular_family(ua, nb, "R u_A ⊥ n_B");
       f.world_axis = nb;
@@ -662,7 +653,7 @@ Orientation_family orientation_family(const Polyhedron& a, const Polyhedron& b, 
     }
     case Pc_type::f_e: {
       const Vec3& na = a.face(pc.a).normal;
-      const Vec3 ub = integer_direction(b.edge_direction(pc.b));
+      const Vec3 ub = primitive_direction(b.edge_direction(pc.b));
       perpendicular_family(na, ub, "(R n_A)·u_B = 0");
       f.world_axis = ub;
       f.body_axis = na;
@@ -722,9 +713,9 @@ Sample_result sample_cf(const Contact_body& a, const Contact_body& b, const Cont
     const Orientation_family& fam = fams[0];
     while (out.samples.size() < options.count && st.attempts < options.max_attempts) {
       ++st.attempts;
-      const Quaternion q = propose_rotation(pa, pb, pc, fam, sa, sb, rng, K);
-      const Vec3 p_a = sa.interior_point(a_ref(pc), rng, KP);
-      const Vec3 p_b = sb.interior_point(b_ref(pc), rng, KP);
+      const Quaternion q = propose_rotation(pc, fam, sa, sb, rng, K);
+      const Vec3 p_a = sa.interior_point(pc.a_ref(), rng, KP);
+      const Vec3 p_b = sb.interior_point(pc.b_ref(), rng, KP);
       const Rotation_matrix m(q);
       Pose pose(q, p_b - m.apply(p_a));
       if (!verify(a, b, cf, pose, st)) continue;
@@ -751,7 +742,7 @@ Sample_result sample_cf(const Contact_body& a, const Contact_body& b, const Cont
       ++st.attempts;
       Quaternion q;
       if (fam.any || rng.below(2) == 0) {
-        q = propose_rotation(pa, pb, pc, fam, sa, sb, rng, K);
+        q = propose_rotation(pc, fam, sa, sb, rng, K);
       } else {
         const Quaternion& base = fam.bases[rng.below(fam.bases.size())];
         q = world_specials[rng.below(world_specials.size())] * base * body_specials[rng.below(body_specials.size())];
@@ -766,7 +757,7 @@ Sample_result sample_cf(const Contact_body& a, const Contact_body& b, const Cont
         continue;
       }
       const Rotation_matrix m(q);
-      const Vec3 guess = sb.interior_point(b_ref(pc), rng, KP) - m.apply(sa.interior_point(a_ref(pc), rng, KP));
+      const Vec3 guess = sb.interior_point(pc.b_ref(), rng, KP) - m.apply(sa.interior_point(pc.a_ref(), rng, KP));
       Pose pose(q, project(ct.set, guess));
       if (!verify(a, b, cf, pose, st)) continue;
       if (!seen.insert(pose)) {
