@@ -107,24 +107,26 @@ Sigma_frame frame_of(const Segment_curve& c, const internal::Body_integers& ia, 
   return f;
 }
 
-// A body's elements in the segment frame: vertex and face-interior polynomials are kept for
-// the whole segment; face geometry (which holds a projection axis chosen where it was built)
-// is rebuilt at every evaluation point (epoch).
-class Sigma_world {
+// A body's elements in the segment frame, over T = Sigma (exact) or Sigma_range (filter):
+// vertex and face-interior polynomials are kept for the whole segment; face geometry (which
+// holds a projection axis chosen where it was built) is rebuilt at every evaluation point
+// (epoch).
+template <class T>
+class Poly_world {
  public:
-  Sigma_world(const Polyhedron& p, const internal::Body_integers& bi, internal::Placement_t<Sigma> pl)
+  Poly_world(const Polyhedron& p, const internal::Body_integers& bi, internal::Placement_t<T> pl)
       : p_(&p), bi_(&bi), pl_(std::move(pl)), v_(bi.vertices.size()), interior_(bi.normals.size()),
         normal_(bi.normals.size()), f_(bi.normals.size()), f_epoch_(bi.normals.size(), 0) {}
-  const P3<Sigma>& vertex(int i) const {
+  const P3<T>& vertex(int i) const {
     auto& slot = v_[ix(i)];
-    if (!slot) slot = internal::place_point<Sigma>(pl_, lift(bi_->vertices[ix(i)]));
+    if (!slot) slot = internal::place_point<T>(pl_, lift(bi_->vertices[ix(i)]));
     return *slot;
   }
-  const Face_geom<Sigma>& face(int i) const {
+  const Face_geom<T>& face(int i) const {
     if (f_epoch_[ix(i)] != epoch_) {
       if (!interior_[ix(i)]) {
-        interior_[ix(i)] = internal::place_point<Sigma>(pl_, lift(bi_->interiors[ix(i)]));
-        normal_[ix(i)] = internal::place_normal<Sigma>(pl_, lift(bi_->normals[ix(i)]));
+        interior_[ix(i)] = internal::place_point<T>(pl_, lift(bi_->interiors[ix(i)]));
+        normal_[ix(i)] = internal::place_normal<T>(pl_, lift(bi_->normals[ix(i)]));
       }
       internal::fill_face_geom(f_[ix(i)], *p_, i, *this, *normal_[ix(i)], *interior_[ix(i)]);
       f_epoch_[ix(i)] = epoch_;
@@ -133,18 +135,46 @@ class Sigma_world {
   }
   /// A new evaluation point: face geometry is rebuilt on next use.
   void next_epoch() { ++epoch_; }
+  /// The placed normal of face i (independent of σ's value).
+  const P3<T>& normal(int i) const {
+    if (!normal_[ix(i)]) {
+      interior_[ix(i)] = internal::place_point<T>(pl_, lift(bi_->interiors[ix(i)]));
+      normal_[ix(i)] = internal::place_normal<T>(pl_, lift(bi_->normals[ix(i)]));
+    }
+    return *normal_[ix(i)];
+  }
 
  private:
-  static P3<Sigma> lift(const P3<Integer>& x) { return {konst(x.x), konst(x.y), konst(x.z)}; }
+  static T one(const Integer& x) {
+    if constexpr (std::is_same_v<T, Sigma>) return konst(x);
+    else return T(Polynomial::constant(x));
+  }
+  static P3<T> lift(const P3<Integer>& x) { return {one(x.x), one(x.y), one(x.z)}; }
   const Polyhedron* p_;
   const internal::Body_integers* bi_;
-  internal::Placement_t<Sigma> pl_;
-  mutable std::vector<std::optional<P3<Sigma>>> v_;
-  mutable std::vector<std::optional<P3<Sigma>>> interior_, normal_;
-  mutable std::vector<Face_geom<Sigma>> f_;
+  internal::Placement_t<T> pl_;
+  mutable std::vector<std::optional<P3<T>>> v_;
+  mutable std::vector<std::optional<P3<T>>> interior_, normal_;
+  mutable std::vector<Face_geom<T>> f_;
   mutable std::vector<unsigned> f_epoch_;
   unsigned epoch_ = 1;
 };
+using Sigma_world = Poly_world<Sigma>;
+using Range_world = Poly_world<internal::Sigma_range>;
+
+internal::Placement_t<internal::Sigma_range> to_ranges(const internal::Placement_t<Sigma>& p) {
+  internal::Placement_t<internal::Sigma_range> out;
+  auto r = [](const Sigma& x) { return internal::Sigma_range(x.polynomial()); };
+  for (std::size_t i = 0; i < 3; ++i) {
+    for (std::size_t j = 0; j < 3; ++j) {
+      out.Mi[i][j] = r(p.Mi[i][j]);
+      out.Mn[i][j] = r(p.Mn[i][j]);
+    }
+    out.Ti[i] = r(p.Ti[i]);
+  }
+  out.s = r(p.s);
+  return out;
+}
 
 // ---- intervals over [0, S] --------------------------------------------------------------
 
@@ -227,6 +257,8 @@ class Segment_analysis {
     frame_ = frame_of(c, Access::integers(a), Access::integers(b));
     wa_.emplace(a.polyhedron(), Access::integers(a), frame_.a);
     wb_.emplace(b.polyhedron(), Access::integers(b), frame_.b);
+    ra_.emplace(a.polyhedron(), Access::integers(a), to_ranges(frame_.a));
+    rb_.emplace(b.polyhedron(), Access::integers(b), to_ranges(frame_.b));
     const auto boxes = swept_boxes(a.polyhedron(), *wa_, frame_.D, c.length);
     const auto ea = internal::element_list(a.polyhedron());
     const auto eb = internal::element_list(b.polyhedron());
@@ -237,19 +269,39 @@ class Segment_analysis {
   }
 
   std::vector<Path_cell> cells() {
+    // 1. Every candidate pair on its own: its touching status on the cells of the
+    // polynomials its test asks, and the instants where it changes; plus the roots of its
+    // primary incidence (vertex on face plane, edges coplanar) at which the closed elements
+    // meet (where the relation may change, proofs/path-certification.md).
+    std::vector<Real_root> breaks;
+    timelines_.clear();
+    for (std::size_t k = 0; k < pairs_.size(); ++k) {
+      timelines_.push_back(timeline(k));
+      const Timeline& t = timelines_.back();
+      for (std::size_t i = 0; i < t.points.size(); ++i)
+        if (t.open[i] != t.at[i] || t.at[i] != t.open[i + 1]) insert_sorted(breaks, t.points[i]);
+      incidence_roots(k, breaks);
+    }
+    // 2. The cells between consecutive breakpoints: the state at a rational sample (detect),
+    // cross-checked against the pairs' statuses; the concave rule's polynomials (a face plane
+    // containing an element) split a cell where they change sign.
+    std::vector<Path_cell> done;
     struct Gap {
       Real_root lo, hi;
     };
-    std::vector<Path_cell> done;  // open cells and rational instants found along the way
-    std::vector<Gap> todo{{Real_root(Rational(0)), Real_root(curve_.length)}};
-    std::vector<Real_root> breaks;
+    std::vector<Gap> todo;
+    {
+      std::vector<Real_root> ends{Real_root(Rational(0))};
+      for (auto& r : breaks) ends.push_back(r);
+      ends.push_back(Real_root(curve_.length));
+      for (std::size_t k = 0; k + 1 < ends.size(); ++k) todo.push_back({ends[k], ends[k + 1]});
+    }
     while (!todo.empty()) {
       Gap g = std::move(todo.back());
       todo.pop_back();
-      const Rational s = rational_between(g.lo, g.hi);
+      const Rational smp = rational_between(g.lo, g.hi);
       std::vector<Polynomial> asked;
-      const Path_state state = at_rational(s, &asked);
-      // The roots, inside the gap, of every polynomial the rules asked.
+      const Path_state state = at_sample(smp, &asked);
       std::vector<Real_root> inside;
       for (const auto& p : asked)
         for (const Real_root& r0 : cache_.roots(p, st_)) {
@@ -260,53 +312,262 @@ class Segment_analysis {
         done.push_back(open_cell(g.lo, g.hi, state));
         continue;
       }
-      // Split at the roots: the sub-gap holding the sample keeps its state (its recorded
-      // polynomials have no root in it); the others are analysed again. A sample that is a
-      // root is an instant whose state is the one just found.
       std::vector<Real_root> ends{g.lo};
-      for (auto& r : inside) ends.push_back(r);
-      ends.push_back(g.hi);
-      for (std::size_t k = 1; k + 1 < ends.size(); ++k) insert_sorted(breaks, ends[k]);
-      for (std::size_t k = 0; k + 1 < ends.size(); ++k) {
-        Real_root lo = ends[k], hi = ends[k + 1];
-        if (compare(lo, s) < 0 && compare(hi, s) > 0) done.push_back(open_cell(lo, hi, state));
-        else todo.push_back({std::move(lo), std::move(hi)});
-        if (k + 1 < ends.size() - 1 && compare(ends[k + 1], s) == 0) done.push_back(instant(ends[k + 1], state));
+      for (auto& r : inside) {
+        ends.push_back(r);
+        insert_sorted(breaks, r);
       }
+      ends.push_back(g.hi);
+      for (std::size_t k = 0; k + 1 < ends.size(); ++k) todo.push_back({ends[k], ends[k + 1]});
     }
-    // Instants: the ends of the segment and every breakpoint not yet decided.
-    done.push_back(instant(Real_root(Rational(0)), at_rational(Rational(0), nullptr)));
-    done.push_back(instant(Real_root(curve_.length), at_rational(curve_.length, nullptr)));
+    // 3. Instants: both ends and every breakpoint.
+    done.push_back(instant(Real_root(Rational(0)), at_rational(Rational(0))));
+    done.push_back(instant(Real_root(curve_.length), at_rational(curve_.length)));
     st_.roots += breaks.size();
     std::sort(done.begin(), done.end(), [](Path_cell& x, Path_cell& y) { return before(x, y); });
-    for (auto& r : breaks) {
-      const bool have = std::any_of(done.begin(), done.end(), [&](Path_cell& c) { return c.instant && compare(c.from, r) == 0; });
-      if (have) continue;
-      Path_cell cell = instant(r, Path_state{});
-      cell.state = at_breakpoint(r, done);
-      done.push_back(std::move(cell));
-      std::sort(done.begin(), done.end(), [](Path_cell& x, Path_cell& y) { return before(x, y); });
-    }
+    std::vector<Path_cell> points;
+    for (auto& r : breaks) points.push_back(instant(r, at_breakpoint(r, done)));
+    done.insert(done.end(), points.begin(), points.end());
+    std::sort(done.begin(), done.end(), [](Path_cell& x, Path_cell& y) { return before(x, y); });
     st_.cells += done.size();
     return done;
   }
 
-  /// The state at a rational σ: detect at the exact pose, cross-checked by the rules over
-  /// Sigma (which record the polynomials asked when `asked` is given).
-  Path_state at_rational(const Rational& s, std::vector<Polynomial>* asked) {
-    const Pose pose = curve_.at(s);
-    const Detect_result d = detect(A_, B_, pose);
-    Sigma_point at(s, asked);
-    const auto pcs = rules();
-    Path_state st{d.status, d.cf};
-    if (d.status == Detect_status::contact && Contact_formation(pcs) != d.cf)
-      throw Internal_error("certify: the rules along the segment and detect disagree at pose " + to_string(pose));
-    if (d.status == Detect_status::separated && !pcs.empty())
-      throw Internal_error("certify: separated at pose " + to_string(pose) + " but element pairs touch");
-    return st;
+  /// The state at a rational σ, exactly (detect at the pose).
+  Path_state at_rational(const Rational& s) {
+    const Detect_result d = detect(A_, B_, curve_.at(s));
+    return Path_state{d.status, d.cf};
   }
 
  private:
+  // A pair's touching status along the segment: open cells between `points` and the
+  // instants at them.
+  struct Timeline {
+    std::vector<Real_root> points;
+    std::vector<std::optional<Pc_type>> open;  // points.size() + 1
+    std::vector<std::optional<Pc_type>> at;    // points.size()
+  };
+  std::vector<Timeline> timelines_;
+
+  // The status of pair k on the whole interval `range` when the filter decides it.
+  std::optional<std::optional<Pc_type>> filtered(std::size_t k, const Interval& range, double approx_at) {
+    const auto& [e, f] = pairs_[k];
+    try {
+      CGAL::Protect_FPU_rounding<true> guard;
+      ra_->next_epoch();
+      rb_->next_epoch();
+      internal::Sigma_range_point rp(range, approx_at);
+      auto t = internal::touch<internal::Sigma_range>(A_.polyhedron(), *ra_, e, B_.polyhedron(), *rb_, f);
+      ++st_.filtered_pair_tests;
+      return t;
+    } catch (const CGAL::Uncertain_conversion_exception&) {
+      return std::nullopt;
+    }
+  }
+  // The status of pair k at the current Sigma_point, exactly.
+  std::optional<Pc_type> exact(std::size_t k) {
+    const auto& [e, f] = pairs_[k];
+    ++st_.exact_pair_tests;
+    wa_->next_epoch();
+    wb_->next_epoch();
+    return internal::touch<Sigma>(A_.polyhedron(), *wa_, e, B_.polyhedron(), *wb_, f);
+  }
+  std::optional<Pc_type> status_at_point(std::size_t k, Real_root& r) {
+    if (auto t = filtered(k, enclosure(r, r), r.to_double())) return *t;
+    if (r.is_rational()) {
+      Sigma_point at(r.rational(), nullptr);
+      return exact(k);
+    }
+    Sigma_point at(r, nullptr);
+    return exact(k);
+  }
+
+  Timeline timeline(std::size_t k) {
+    struct Gap {
+      Real_root lo, hi;
+    };
+    struct Piece {
+      Real_root lo, hi;
+      std::optional<Pc_type> status;
+    };
+    std::vector<Piece> pieces;
+    std::vector<Real_root> points;
+    std::vector<Gap> todo{{Real_root(Rational(0)), Real_root(curve_.length)}};
+    while (!todo.empty()) {
+      Gap g = std::move(todo.back());
+      todo.pop_back();
+      const Rational smp = rational_between(g.lo, g.hi);
+      if (auto t = filtered(k, enclosure(g.lo, g.hi), smp.get_d())) {
+        pieces.push_back({g.lo, g.hi, *t});
+        continue;
+      }
+      std::vector<Polynomial> asked;
+      std::optional<Pc_type> t;
+      {
+        Sigma_point at(smp, &asked);
+        t = exact(k);
+      }
+      std::vector<Real_root> inside;
+      for (const auto& p : asked)
+        for (const Real_root& r0 : cache_.roots(p, st_)) {
+          Real_root r = r0;
+          if (compare(r, g.lo) > 0 && compare(r, g.hi) < 0) insert_sorted(inside, std::move(r));
+        }
+      if (inside.empty()) {
+        pieces.push_back({g.lo, g.hi, t});
+        continue;
+      }
+      std::vector<Real_root> ends{g.lo};
+      for (auto& r : inside) {
+        ends.push_back(r);
+        insert_sorted(points, r);
+      }
+      ends.push_back(g.hi);
+      for (std::size_t i = 0; i + 1 < ends.size(); ++i) {
+        if (compare(ends[i], smp) < 0 && compare(ends[i + 1], smp) > 0) pieces.push_back({ends[i], ends[i + 1], t});
+        else todo.push_back({ends[i], ends[i + 1]});
+      }
+    }
+    std::sort(pieces.begin(), pieces.end(), [](Piece& x, Piece& y) { return compare(x.lo, y.lo) < 0; });
+    Timeline out;
+    out.points = points;
+    for (auto& pc : pieces) out.open.push_back(pc.status);
+    for (auto& r : out.points) out.at.push_back(status_at_point(k, r));
+    if (out.open.size() != out.points.size() + 1) throw Internal_error("certify: a pair's cells do not tile the segment");
+    return out;
+  }
+
+  // The status of pair k at r (a point of the segment, rational or algebraic), from its
+  // timeline.
+  std::optional<Pc_type> status_from_timeline(std::size_t k, Real_root& r) {
+    Timeline& t = timelines_[k];
+    std::size_t lo = 0, hi = t.points.size();
+    while (lo < hi) {
+      const std::size_t mid = (lo + hi) / 2;
+      const int c = compare(t.points[mid], r);
+      if (c == 0) return t.at[mid];
+      if (c < 0) lo = mid + 1;
+      else hi = mid;
+    }
+    return t.open[lo];
+  }
+
+  // Roots of pair k's primary incidence polynomial (a vertex on a face plane, two edges
+  // coplanar) in (0, S) at which the closed elements meet.
+  void incidence_roots(std::size_t k, std::vector<Real_root>& breaks) {
+    const auto& [e, f] = pairs_[k];
+    using K = Element_kind;
+    const Polyhedron& pa = A_.polyhedron();
+    const Polyhedron& pb = B_.polyhedron();
+    Polynomial p;
+    {
+      // The polynomial does not depend on the point; a Sigma_point is needed only for the
+      // projection axis of face geometry (not used here).
+      if (e.kind == K::vertex && f.kind == K::face) {
+        const P3<Sigma>& v = wa_->vertex(e.index);
+        p = plane_value(pb, *wb_, f.index, v);
+      } else if (e.kind == K::face && f.kind == K::vertex) {
+        const P3<Sigma>& v = wb_->vertex(f.index);
+        p = plane_value(pa, *wa_, e.index, v);
+      } else if (e.kind == K::edge && f.kind == K::edge) {
+        const auto& a0 = wa_->vertex(pa.edge(e.index).vertices[0]);
+        const auto& a1 = wa_->vertex(pa.edge(e.index).vertices[1]);
+        const auto& b0 = wb_->vertex(pb.edge(f.index).vertices[0]);
+        const auto& b1 = wb_->vertex(pb.edge(f.index).vertices[1]);
+        p = internal::dot(internal::cross(a1 - a0, b1 - b0), b0 - a0).polynomial();
+      } else {
+        return;
+      }
+    }
+    if (p.degree() <= 0) return;
+    for (const Real_root& r0 : cache_.roots(p, st_)) {
+      Real_root r = r0;
+      bool meet = false;
+      if (r.is_rational()) {
+        Sigma_point at(r.rational(), nullptr);
+        meet = closed_meet(k);
+      } else {
+        Sigma_point at(r, nullptr);
+        meet = closed_meet(k);
+      }
+      if (meet) insert_sorted(breaks, std::move(r));
+    }
+  }
+  // n · (x − corner) with n the face's placed normal: the side of x, as a polynomial.
+  static Polynomial plane_value(const Polyhedron& p, const Sigma_world& w, int face, const P3<Sigma>& x) {
+    const P3<Sigma>& c = w.vertex(p.face(face).loops[0][0]);
+    return internal::dot(w.normal(face), x - c).polynomial();
+  }
+  // Whether the closed elements of pair k meet at the current Sigma_point (exact).
+  bool closed_meet(std::size_t k) {
+    const auto& [e, f] = pairs_[k];
+    using K = Element_kind;
+    const Polyhedron& pa = A_.polyhedron();
+    const Polyhedron& pb = B_.polyhedron();
+    wa_->next_epoch();
+    wb_->next_epoch();
+    if (e.kind == K::vertex && f.kind == K::face) return closed_vertex_face(wa_->vertex(e.index), wb_->face(f.index));
+    if (e.kind == K::face && f.kind == K::vertex) return closed_vertex_face(wb_->vertex(f.index), wa_->face(e.index));
+    const auto& a0 = wa_->vertex(pa.edge(e.index).vertices[0]);
+    const auto& a1 = wa_->vertex(pa.edge(e.index).vertices[1]);
+    const auto& b0 = wb_->vertex(pb.edge(f.index).vertices[0]);
+    const auto& b1 = wb_->vertex(pb.edge(f.index).vertices[1]);
+    return closed_edge_edge(a0, a1, b0, b1);
+  }
+  static bool closed_vertex_face(const P3<Sigma>& p, const Face_geom<Sigma>& g) {
+    if (internal::sign_of(Sigma(internal::dot(g.n, p) - g.d)) != 0) return false;
+    return internal::locate(g.loops, internal::project(p, g.drop)) != internal::Where::outside;
+  }
+  // Closed segments [a1, a2], [b1, b2] meet (they are known to be coplanar or not).
+  static bool closed_edge_edge(const P3<Sigma>& a1, const P3<Sigma>& a2, const P3<Sigma>& b1, const P3<Sigma>& b2) {
+    using internal::cross;
+    using internal::dot;
+    using internal::less;
+    const P3<Sigma> da = a2 - a1, db = b2 - b1, w = b1 - a1;
+    const P3<Sigma> n = cross(da, db);
+    if (internal::sign_of(Sigma(dot(n, w))) != 0) return false;
+    if (internal::is_zero(n)) {
+      if (!internal::is_zero(cross(w, da))) return false;
+      const Sigma L = dot(da, da), t1 = dot(w, da), t2 = dot(b2 - a1, da);
+      const Sigma lo = less(t1, t2) ? t1 : t2, hi = less(t1, t2) ? t2 : t1;
+      return internal::sign_of(hi) >= 0 && internal::sign_of(Sigma(L - lo)) >= 0;
+    }
+    const Sigma nn = dot(n, n), s = dot(cross(w, db), n), r = dot(cross(w, da), n);
+    return internal::sign_of(s) >= 0 && internal::sign_of(Sigma(nn - s)) >= 0 && internal::sign_of(r) >= 0 &&
+           internal::sign_of(Sigma(nn - r)) >= 0;
+  }
+
+  // The state at a cell's rational sample: detect, cross-checked against the pairs'
+  // timelines through the rules (which record the concave rule's polynomials in `asked`).
+  Path_state at_sample(const Rational& s, std::vector<Polynomial>* asked) {
+    const Pose pose = curve_.at(s);
+    const Detect_result d = detect(A_, B_, pose);
+    Real_root r(s);
+    std::vector<Principal_contact> touching;
+    for (std::size_t k = 0; k < pairs_.size(); ++k)
+      if (auto t = status_from_timeline(k, r)) touching.push_back({*t, pairs_[k].first.index, pairs_[k].second.index});
+    std::sort(touching.begin(), touching.end());
+    Sigma_point at(s, asked);
+    wa_->next_epoch();
+    wb_->next_epoch();
+    const auto pcs = internal::principal_contacts<Sigma>(
+        A_.polyhedron(), [&]() -> const Sigma_world& { return *wa_; }, B_.polyhedron(),
+        [&]() -> const Sigma_world& { return *wb_; }, touching);
+    if (d.status == Detect_status::contact && Contact_formation(pcs) != d.cf)
+      throw Internal_error("certify: the pairs along the segment and detect disagree at pose " + to_string(pose));
+    if (d.status == Detect_status::separated && !pcs.empty())
+      throw Internal_error("certify: separated at pose " + to_string(pose) + " but element pairs touch");
+    return Path_state{d.status, d.cf};
+  }
+
+  // An interval of doubles holding [lo, hi] (ends rational or algebraic).
+  static Interval enclosure(const Real_root& lo, const Real_root& hi) {
+    const double l = CGAL::to_interval(lo.is_rational() ? lo.rational() : lo.lo()).first;
+    const double h = CGAL::to_interval(hi.is_rational() ? hi.rational() : hi.hi()).second;
+    return Interval(l, h);
+  }
+  static Interval point(const Rational& s) { return Interval(CGAL::to_interval(s)); }
+
   static Path_cell open_cell(Real_root lo, Real_root hi, Path_state s) {
     Path_cell c;
     c.instant = false;
@@ -341,26 +602,12 @@ class Segment_analysis {
     v.insert(v.begin() + static_cast<std::ptrdiff_t>(lo), std::move(r));
   }
 
-  // The touching pairs and PCs at the current Sigma_point.
-  std::vector<Principal_contact> rules() {
-    wa_->next_epoch();
-    wb_->next_epoch();
-    const Polyhedron& pa = A_.polyhedron();
-    const Polyhedron& pb = B_.polyhedron();
-    std::vector<Principal_contact> touching;
-    for (const auto& [e, f] : pairs_)
-      if (auto t = internal::touch<Sigma>(pa, *wa_, e, pb, *wb_, f)) touching.push_back({*t, e.index, f.index});
-    std::sort(touching.begin(), touching.end());
-    return internal::principal_contacts<Sigma>(
-        pa, [&]() -> const Sigma_world& { return *wa_; }, pb, [&]() -> const Sigma_world& { return *wb_; }, touching);
-  }
-
   // The state at a breakpoint r: rational — detect; irrational — the rules with signs at r,
   // and the relation from a neighbouring open cell (penetration is open in σ: an instant
   // next to a cell that does not penetrate does not penetrate; between two penetrating cells
   // it is reported as penetrating, see certify.hpp).
   Path_state at_breakpoint(Real_root& r, std::vector<Path_cell>& cells) {
-    if (r.is_rational()) return at_rational(r.rational(), nullptr);
+    if (r.is_rational()) return at_rational(r.rational());
     ++st_.algebraic_instants;
     bool neighbour_free = false;
     for (auto& c : cells)
@@ -368,8 +615,16 @@ class Segment_analysis {
           c.state.status != Detect_status::penetrating)
         neighbour_free = true;
     if (!neighbour_free) return Path_state{Detect_status::penetrating, {}};
+    std::vector<Principal_contact> touching;
+    for (std::size_t k = 0; k < pairs_.size(); ++k)
+      if (auto t = status_from_timeline(k, r)) touching.push_back({*t, pairs_[k].first.index, pairs_[k].second.index});
+    std::sort(touching.begin(), touching.end());
     Sigma_point at(r, nullptr);
-    auto pcs = rules();
+    wa_->next_epoch();
+    wb_->next_epoch();
+    auto pcs = internal::principal_contacts<Sigma>(
+        A_.polyhedron(), [&]() -> const Sigma_world& { return *wa_; }, B_.polyhedron(),
+        [&]() -> const Sigma_world& { return *wb_; }, touching);
     if (pcs.empty()) return Path_state{Detect_status::separated, {}};
     return Path_state{Detect_status::contact, Contact_formation(std::move(pcs))};
   }
@@ -381,6 +636,7 @@ class Segment_analysis {
   Root_cache cache_;
   Sigma_frame frame_;
   std::optional<Sigma_world> wa_, wb_;
+  std::optional<Range_world> ra_, rb_;
   std::vector<std::pair<Elem, Elem>> pairs_;
 };
 

@@ -73,6 +73,10 @@ struct Certify_stats {
   std::uint64_t polynomials_with_roots = 0;  ///< of those, with a root in the segment
   std::uint64_t roots = 0;               ///< distinct breakpoints
   std::uint64_t algebraic_instants = 0;  ///< instants at irrational σ
+  /// Element-pair tests per cell or instant decided by the interval filter (the answer holds
+  /// on the whole cell), and those that needed the exact polynomial test.
+  std::uint64_t filtered_pair_tests = 0;
+  std::uint64_t exact_pair_tests = 0;
 };
 
 struct Certify_result {

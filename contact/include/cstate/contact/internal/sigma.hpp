@@ -12,6 +12,12 @@
 #include "cstate/kernel/number.hpp"
 #include "cstate/kernel/polynomial.hpp"
 
+#include <CGAL/gmpxx.h>  // CGAL traits of mpz_class before any use
+#include <CGAL/FPU.h>
+#include <CGAL/Interval_nt.h>
+#include <CGAL/Uncertain.h>
+
+#include <array>
 #include <optional>
 #include <utility>
 #include <vector>
@@ -86,5 +92,109 @@ inline int sign_of(const Sigma& x) { return Sigma_point::get().sign(x.polynomial
 inline std::optional<int> try_sign(const Sigma& x) { return sign_of(x); }
 /// A double near the value at the current point: proposals only (projection axes).
 inline double approx(const Sigma& x) { return Sigma_point::get().approx(x.polynomial()); }
+
+}  // namespace cstate::internal
+
+namespace cstate::internal {
+
+/// The filter of Sigma: a polynomial in σ with interval coefficients (at most 24), whose sign
+/// is the sign of its range over the σ-interval of the innermost Sigma_range_point — certain
+/// only when the range excludes zero (or every coefficient is exactly zero); otherwise the
+/// sign throws CGAL::Uncertain_conversion_exception and the caller runs the exact Sigma
+/// path. A sign that is certain on the interval is the sign at every σ in it. The caller
+/// holds CGAL::Protect_FPU_rounding<true>.
+class Sigma_range {
+ public:
+  using I = CGAL::Interval_nt<false>;
+  static constexpr int capacity = 24;
+  Sigma_range() = default;
+  Sigma_range(int c) : n_(c == 0 ? 0 : 1) { c_[0] = I(c); }  // NOLINT: literals in the tests
+  explicit Sigma_range(const Polynomial& p) : n_(p.degree() + 1) {
+    if (n_ > capacity) throw CGAL::Uncertain_conversion_exception("Sigma_range: degree too high");
+    for (int i = 0; i < n_; ++i) c_[static_cast<std::size_t>(i)] = I(CGAL::to_interval(p.coefficients()[static_cast<std::size_t>(i)]));
+  }
+  int size() const { return n_; }
+  const I& operator[](int i) const { return c_[static_cast<std::size_t>(i)]; }
+
+  Sigma_range& operator+=(const Sigma_range& o) {
+    for (int i = 0; i < o.n_; ++i) c_[static_cast<std::size_t>(i)] = (i < n_ ? c_[static_cast<std::size_t>(i)] : I(0)) + o[i];
+    if (o.n_ > n_) n_ = o.n_;
+    return *this;
+  }
+  Sigma_range& operator-=(const Sigma_range& o) {
+    for (int i = 0; i < o.n_; ++i) c_[static_cast<std::size_t>(i)] = (i < n_ ? c_[static_cast<std::size_t>(i)] : I(0)) - o[i];
+    if (o.n_ > n_) n_ = o.n_;
+    return *this;
+  }
+  friend Sigma_range operator+(Sigma_range a, const Sigma_range& b) { return a += b; }
+  friend Sigma_range operator-(Sigma_range a, const Sigma_range& b) { return a -= b; }
+  friend Sigma_range operator-(Sigma_range a) {
+    for (int i = 0; i < a.n_; ++i) a.c_[static_cast<std::size_t>(i)] = -a[i];
+    return a;
+  }
+  friend Sigma_range operator*(const Sigma_range& a, const Sigma_range& b) {
+    Sigma_range r;
+    if (a.n_ == 0 || b.n_ == 0) return r;
+    r.n_ = a.n_ + b.n_ - 1;
+    if (r.n_ > capacity) throw CGAL::Uncertain_conversion_exception("Sigma_range: degree too high");
+    for (int i = 0; i < r.n_; ++i) r.c_[static_cast<std::size_t>(i)] = I(0);
+    for (int i = 0; i < a.n_; ++i)
+      for (int j = 0; j < b.n_; ++j) r.c_[static_cast<std::size_t>(i + j)] += a[i] * b[j];
+    return r;
+  }
+
+ private:
+  std::array<I, capacity> c_{};
+  int n_ = 0;
+};
+
+/// Where Sigma_range signs are taken: over the σ-interval s (approximations at `at`).
+class Sigma_range_point {
+ public:
+  Sigma_range_point(CGAL::Interval_nt<false> s, double at) : s_(s), at_(at), prev_(current()) { current() = this; }
+  ~Sigma_range_point() { current() = prev_; }
+  Sigma_range_point(const Sigma_range_point&) = delete;
+  Sigma_range_point& operator=(const Sigma_range_point&) = delete;
+  static Sigma_range_point& get() {
+    if (!current()) throw Internal_error("Sigma_range sign asked outside a Sigma_range_point");
+    return *current();
+  }
+  /// Horner over the interval: an enclosure of the polynomial's values on it.
+  CGAL::Interval_nt<false> range(const Sigma_range& p) const {
+    CGAL::Interval_nt<false> v(0);
+    for (int i = p.size() - 1; i >= 0; --i) v = v * s_ + p[i];
+    return v;
+  }
+  double approx(const Sigma_range& p) const {
+    double v = 0;
+    for (int i = p.size() - 1; i >= 0; --i) v = v * at_ + CGAL::to_double(p[i]);
+    return v;
+  }
+
+ private:
+  static Sigma_range_point*& current() {
+    static thread_local Sigma_range_point* p = nullptr;
+    return p;
+  }
+  CGAL::Interval_nt<false> s_;
+  double at_;
+  Sigma_range_point* prev_;
+};
+
+inline std::optional<int> try_sign(const Sigma_range& x) {
+  bool zero = true;
+  for (int i = 0; i < x.size(); ++i)
+    if (!(x[i].inf() == 0 && x[i].sup() == 0)) zero = false;
+  if (zero) return 0;
+  const CGAL::Interval_nt<false> r = Sigma_range_point::get().range(x);
+  if (r.inf() > 0) return 1;
+  if (r.sup() < 0) return -1;
+  return std::nullopt;
+}
+inline int sign_of(const Sigma_range& x) {
+  if (auto s = try_sign(x)) return *s;
+  throw CGAL::Uncertain_conversion_exception("Sigma_range: sign not certain on the interval");
+}
+inline double approx(const Sigma_range& x) { return Sigma_range_point::get().approx(x); }
 
 }  // namespace cstate::internal
