@@ -49,7 +49,8 @@ void expect_one_line_error(const Result& r, int status, const std::string& needl
 }  // namespace
 
 TEST(Cli, HelpOnEverySubcommand) {
-  for (const char* sub : {"", "inspect ", "penetrates ", "detect ", "lcn ", "mcn ", "dof "}) {
+  for (const char* sub : {"", "inspect ", "penetrates ", "detect ", "lcn ", "mcn ", "dof ", "certify ", "events ", "relax ",
+                          "sample ", "connect "}) {
     Result r = run(std::string(sub) + "--help");
     EXPECT_EQ(r.status, 0) << sub;
     EXPECT_NE(r.out.find("Usage"), std::string::npos) << r.out;
@@ -208,4 +209,111 @@ TEST(Cli, McnJson) {
   ASSERT_EQ(n.status, 0) << n.err;
   EXPECT_EQ(n.out, "f-f(f0,f1)\nv-f(v0,f1)\ne-e-cross(e0,e8)\ne-e-touch(e0,e8)\n");
   expect_one_line_error(run("mcn " + c + " " + b + " --cf none --candidates v0:f9"), 1, "has no element f9");
+}
+
+namespace {
+
+// The unit cube flat on the top face z = 1 of box.off ([0,2]² × [0,1]) at t = (1/2, 1/2, 1):
+// f-f(f4, f5) (cube.off's f4 is its face z = 0, box.off's f5 its face z = 1).
+const char* kFlat = "q=1,0,0,0 t=1/2,1/2,1";
+
+std::string write_temp(const std::string& name, const std::string& text) {
+  const std::string path = std::string(::testing::TempDir()) + name;
+  std::ofstream(path) << text;
+  return path;
+}
+
+}  // namespace
+
+TEST(Cli, RelaxThenCertifyAndEvents) {
+  const std::string m = models();
+  // Tilting about the cube's bottom edge e9 (x = 1 in the cube's frame): e-f(e9, f5).
+  Result r = run("relax " + m + "cube.off " + m + "box.off --pose \"" + kFlat + "\" --to \"e-f(e9,f5)\" --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["result"], "found");
+  EXPECT_EQ(j["path"]["format"], "cstate-path/1");
+  EXPECT_EQ(j["reached"]["cf"][0]["type"], "e-f");
+  for (const char* key : {"lps", "candidates", "certifications", "certify"}) EXPECT_TRUE(j["stats"].contains(key)) << key;
+  // The relax answer holds a path under "path": certify accepts it as it is.
+  const std::string answer = write_temp("relax_answer.json", r.out);
+  Result c = run("certify " + m + "cube.off " + m + "box.off " + answer + " --json");
+  ASSERT_EQ(c.status, 0) << c.err;
+  EXPECT_EQ(nlohmann::json::parse(c.out)["certified"], true);
+  // Events: f-f at the start, then e-f on the open segment and at its end.
+  Result e = run("events " + m + "cube.off " + m + "box.off " + answer + " --json");
+  ASSERT_EQ(e.status, 0) << e.err;
+  const auto ev = nlohmann::json::parse(e.out)["events"];
+  ASSERT_EQ(ev.size(), 2u);
+  EXPECT_EQ(ev[0]["text"], "f-f(f4,f5)");
+  EXPECT_EQ(ev[1]["text"], "e-f(e9,f5)");
+  // The same path pushed past a quarter turn (tan(θ/2) = σ|a| ≥ 1 needs a longer segment)
+  // rotates the cube into the box: exit 4, and the JSON says where.
+  auto bad = j["path"];
+  bad["segments"][0]["end"] = "100";
+  const std::string badfile = write_temp("bad_path.json", bad.dump());
+  Result v = run("certify " + m + "cube.off " + m + "box.off " + badfile + " --json");
+  ASSERT_EQ(v.status, 4) << v.err;
+  const auto vj = nlohmann::json::parse(v.out);
+  EXPECT_EQ(vj["certified"], false);
+  for (const char* key : {"segment", "kind", "sigma", "claimed", "found", "gained", "lost", "message"})
+    EXPECT_TRUE(vj["violation"].contains(key)) << key;
+}
+
+TEST(Cli, SampleAndConnect) {
+  const std::string m = models();
+  Result s = run("sample " + m + "cube.off " + m + "box.off --cf \"v-f(v0,f5)\" -n 3 --json --seed 7");
+  ASSERT_EQ(s.status, 0) << s.err;
+  const auto sj = nlohmann::json::parse(s.out);
+  EXPECT_EQ(sj["status"], "found");
+  ASSERT_EQ(sj["samples"].size(), 3u);
+  // Every sample is in the CF: detect it again.
+  for (const auto& p : sj["samples"]) {
+    std::string pose = "q=";
+    for (int i = 0; i < 4; ++i) {
+      if (i) pose += ",";
+      pose += p["q"][i].get<std::string>();
+    }
+    pose += " t=";
+    for (int i = 0; i < 3; ++i) {
+      if (i) pose += ",";
+      pose += p["t"][i].get<std::string>();
+    }
+    Result d = run("detect " + m + "cube.off " + m + "box.off --pose \"" + pose + "\"");
+    EXPECT_EQ(d.out, "v-f(v0,f5)\n") << pose;
+  }
+  // The same seed gives the same bytes.
+  EXPECT_EQ(run("sample " + m + "cube.off " + m + "box.off --cf \"v-f(v0,f5)\" -n 3 --json --seed 7").out, s.out);
+  // A quarter turn about the box's normal and a slide: one certified segment.
+  Result c = run("connect " + m + "cube.off " + m + "box.off --from \"" + kFlat + "\" --to \"q=1,0,0,1 t=1,1/2,1\" --json");
+  ASSERT_EQ(c.status, 0) << c.err;
+  EXPECT_EQ(nlohmann::json::parse(c.out)["result"], "found");
+}
+
+TEST(Cli, MotionErrors) {
+  const std::string m = models();
+  expect_one_line_error(run("relax " + m + "cube.off " + m + "box.off --pose \"q=1,0,0,0 t=0,0,5\" --to none"), 1,
+                        "separated");
+  expect_one_line_error(run("relax " + m + "cube.off " + m + "box.off --pose \"" + kFlat + "\" --to \"e-f(e9,e5)\""), 1,
+                        "e-f");
+  expect_one_line_error(run("relax " + m + "cube.off " + m + "box.off --pose \"" + kFlat + "\""), 2, "--to");
+  const std::string nofmt = write_temp("nofmt.json", R"({"start": {}})");
+  expect_one_line_error(run("certify " + m + "cube.off " + m + "box.off " + nofmt), 1, "missing \"format\"");
+  const std::string badS = write_temp(
+      "bad_s.json",
+      R"({"format": "cstate-path/1", "start": {"pose": {"q": ["1","0","0","0"], "t": ["1/2","1/2","1"]}, "cf": []},
+          "segments": [{"axis": ["0","0","0"], "end": "0", "t": [["0"],["0"],["1"]], "cf": []}]})");
+  expect_one_line_error(run("certify " + m + "cube.off " + m + "box.off " + badS), 1, "segments[0].end");
+  const std::string badT = write_temp(
+      "bad_t.json",
+      R"({"format": "cstate-path/1", "start": {"pose": {"q": ["1","0","0","0"], "t": ["0","0","5"]}, "cf": []},
+          "segments": [{"axis": ["0","0","0"], "end": "1", "t": [["0"],["0"]], "cf": []}]})");
+  expect_one_line_error(run("certify " + m + "cube.off " + m + "box.off " + badT), 1, "3 coefficient arrays");
+  const std::string notjson = write_temp("not.json", "{");
+  expect_one_line_error(run("events " + m + "cube.off " + m + "box.off " + notjson), 1, "not valid JSON");
+  expect_one_line_error(run("certify " + m + "cube.off " + m + "box.off /nonexistent.json"), 1, "cannot open");
+  expect_one_line_error(run("sample " + m + "cube.off " + m + "box.off --cf none"), 1, "none");
+  expect_one_line_error(
+      run("connect " + m + "cube.off " + m + "box.off --from \"" + kFlat + "\" --to \"q=1,0,0,0 t=0,0,5\""), 1,
+      "different states");
 }
