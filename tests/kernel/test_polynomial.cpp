@@ -302,7 +302,9 @@ TEST(RealRoots, SignAtIrrationalRoots) {
   Integer e40;
   mpz_ui_pow_ui(e40.get_mpz_t(), 10, 40);
   const Polynomial g = e40 * P({0, -2, 0, 1}) - P({1});
+  const long exact_before = cstate::polynomial_stats().sign_at_exact;
   EXPECT_EQ(cstate::sign_at(g, r), -1);
+  EXPECT_EQ(cstate::polynomial_stats().sign_at_exact, exact_before + 1);  // the filter could not
   EXPECT_EQ(cstate::sign_at(g + P({2}), r), 1);
   // √2 given by a user interval on x^4 - 4 = (x^2-2)(x^2+2) equals √2 of x^2 - 2.
   Real_root u(P({-4, 0, 0, 0, 1}), Q(1), Q(2));
@@ -540,12 +542,88 @@ TEST(RealRoots, RandomProductsOfKnownFactors) {
   EXPECT_GT(checked, 250);
 }
 
+namespace {
+
+// An independent oracle: Sturm sequences over Q (plain mpq Euclid, nothing shared with the
+// Descartes code). The number of distinct roots of p in the open (lo, hi).
+using Qpoly = std::vector<Rational>;
+
+Qpoly to_q(const Polynomial& p) {
+  Qpoly r;
+  for (const auto& c : p.coefficients()) r.emplace_back(c);
+  return r;
+}
+
+void trim_q(Qpoly& a) {
+  while (!a.empty() && sgn(a.back()) == 0) a.pop_back();
+}
+
+Qpoly rem_q(Qpoly a, const Qpoly& b) {
+  while (a.size() >= b.size() && !a.empty()) {
+    const Rational f = a.back() / b.back();
+    const std::size_t shift = a.size() - b.size();
+    for (std::size_t j = 0; j < b.size(); ++j) a[j + shift] -= f * b[j];
+    a.pop_back();
+    trim_q(a);
+  }
+  return a;
+}
+
+int sign_q(const Qpoly& a, const Rational& x) {
+  Rational v = 0;
+  for (std::size_t i = a.size(); i-- > 0;) v = v * x + a[i];
+  return sgn(v);
+}
+
+// a / (x − r) by synthetic division while r is a root (the roots of a other than r keep
+// their multiplicities; roots equal to r are removed).
+Qpoly deflate(Qpoly a, const Rational& r) {
+  while (a.size() > 1 && sign_q(a, r) == 0) {
+    Qpoly q(a.size() - 1);
+    Rational carry = 0;
+    for (std::size_t i = a.size(); i-- > 1;) {
+      carry = carry * r + a[i];
+      q[i - 1] = carry;
+    }
+    a = q;
+  }
+  return a;
+}
+
+int sturm_count(const Polynomial& p, const Rational& lo, const Rational& hi) {
+  // With p(lo) ≠ 0 ≠ p(hi), V(lo) − V(hi) is the number of distinct roots in (lo, hi); roots
+  // at the ends are divided out first (they are not in the open interval).
+  Qpoly a = deflate(deflate(to_q(p), lo), hi), b;
+  for (std::size_t i = 1; i < a.size(); ++i) b.push_back(a[i] * static_cast<long>(i));
+  std::vector<Qpoly> chain{a};
+  while (!b.empty()) {
+    chain.push_back(b);
+    Qpoly r = rem_q(chain[chain.size() - 2], b);
+    for (auto& x : r) x = -x;
+    b = r;
+  }
+  auto V = [&](const Rational& x) {
+    int v = 0, last = 0;
+    for (const auto& q : chain) {
+      const int s = sign_q(q, x);
+      if (s == 0) continue;
+      if (last != 0 && s != last) ++v;
+      last = s;
+    }
+    return v;
+  };
+  return V(lo) - V(hi);
+}
+
+}  // namespace
+
 TEST(HasRoot, AgreesWithRealRootsOnRandomPolynomials) {
   // The filter must never be wrong: has_root == !real_roots.empty() on 3000 random
   // polynomials (small and 200-bit coefficients, dense and with known rational roots at
   // the interval ends or inside) and intervals.
   std::mt19937_64 gen(42);
   int with_roots = 0;
+  const cstate::Polynomial_stats before = cstate::polynomial_stats();
   for (int trial = 0; trial < 3000; ++trial) {
     const int d = std::uniform_int_distribution<int>(1, 10)(gen);
     std::vector<Integer> c(static_cast<std::size_t>(d) + 1);
@@ -563,6 +641,7 @@ TEST(HasRoot, AgreesWithRealRootsOnRandomPolynomials) {
     if (trial % 5 == 3) p *= linear((lo + hi) / 3 + lo * 2 / 3);  // a root inside
     if (trial % 7 == 4) p *= power(P({-1, 3}), 2);             // a double root at 1/3
     const auto r = real_roots(p, lo, hi);
+    ASSERT_EQ(static_cast<int>(r.size()), sturm_count(p, lo, hi)) << p.to_string() << " on (" << lo.get_str() << ", " << hi.get_str() << ")";
     ASSERT_EQ(has_root(p, lo, hi), !r.empty()) << p.to_string() << " on (" << lo.get_str() << ", " << hi.get_str() << ")";
     for (std::size_t i = 0; i < r.size(); ++i) {
       Real_root x = r[i];
@@ -578,6 +657,12 @@ TEST(HasRoot, AgreesWithRealRootsOnRandomPolynomials) {
   }
   EXPECT_GT(with_roots, 500);
   EXPECT_LT(with_roots, 2900);
+  // Both paths ran: the filter settled most calls, the exact path the rest.
+  const cstate::Polynomial_stats& after = cstate::polynomial_stats();
+  const long calls = after.has_root_calls - before.has_root_calls, exact = after.has_root_exact - before.has_root_exact;
+  EXPECT_EQ(calls, 3000);
+  EXPECT_GT(exact, 100);
+  EXPECT_LT(exact, 2000);
 }
 
 TEST(HasRoot, NarrowIntervalsNearRoots) {
