@@ -1050,11 +1050,24 @@ bool has_root(const Polynomial& p, const Rational& lo, const Rational& hi) {
   const int f = filter_has_root(p, lo, hi);
   if (f >= 0) return f == 1;
   ++st.has_root_exact;
-  const Polynomial s = proved_square_free(p) ? p : square_free_part(p);
-  if (s.degree() < 1) return false;
-  const int sl = s.sign_at(lo), sh = s.sign_at(hi);
+  // Exact signs at the ends. A root at an end (a contact that holds at σ = 0, say) defeats
+  // the filter but is not in the open interval: divide it out and filter again.
+  int sl = p.sign_at(lo), sh = p.sign_at(hi);
   if (sl != 0 && sh != 0 && sl != sh) return true;
-  // Roots at the ends are harmless here: Descartes' rule counts the open interval.
+  Polynomial q = p;
+  if (sl == 0 || sh == 0) {
+    while (q.degree() >= 1 && q.sign_at(lo) == 0) q = exact_quotient(q, Polynomial::linear_with_root(lo));
+    while (q.degree() >= 1 && q.sign_at(hi) == 0) q = exact_quotient(q, Polynomial::linear_with_root(hi));
+    if (q.degree() < 1) return false;
+    sl = q.sign_at(lo);
+    sh = q.sign_at(hi);
+    if (sl != sh) return true;
+    const int g = filter_has_root(q, lo, hi);
+    if (g >= 0) return g == 1;
+  }
+  ++st.has_root_descartes;
+  const Polynomial s = proved_square_free(q) ? q : square_free_part(q);
+  if (s.degree() < 1) return false;
   return !isolate(transform(s, Mobius(lo, hi)), 1).empty();
 }
 

@@ -11,3 +11,6 @@ target_compile_definitions(cstate_bench_contact PRIVATE CSTATE_SOURCE_DIR="${PRO
 
 add_executable(cstate_bench_kernel_load bench_kernel_load.cpp)
 target_link_libraries(cstate_bench_kernel_load PRIVATE cstate::kernel benchmark::benchmark cstate_warnings)
+
+add_executable(cstate_bench_polynomial bench_polynomial.cpp)
+target_link_libraries(cstate_bench_polynomial PRIVATE cstate::kernel benchmark::benchmark cstate_warnings)
