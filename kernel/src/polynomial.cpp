@@ -690,6 +690,21 @@ Integer eval_mod(const std::vector<Integer>& c, const Integer& x, const Integer&
   return r;
 }
 
+// s(x) and s'(x) mod M in one Horner pass.
+void eval_mod_with_derivative(const std::vector<Integer>& c, const Integer& x, const Integer& M, Integer& f,
+                              Integer& fp) {
+  f = c.back();
+  fp = 0;
+  for (std::size_t i = c.size() - 1; i-- > 0;) {
+    fp *= x;
+    fp += f;
+    mpz_mod(fp.get_mpz_t(), fp.get_mpz_t(), M.get_mpz_t());
+    f *= x;
+    f += c[i];
+    mpz_mod(f.get_mpz_t(), f.get_mpz_t(), M.get_mpz_t());
+  }
+}
+
 // All rational roots of a square-free primitive s of degree >= 1 (unordered).
 std::vector<Rational> rational_roots(Polynomial s) {
   std::vector<Rational> out;
@@ -741,34 +756,73 @@ std::vector<Rational> rational_roots(Polynomial s) {
     throw Precondition_error("real_roots: no usable prime below 3000 for " + excerpt(s.to_string()) +
                              " (its leading coefficient or discriminant is divisible by all of them): beyond the"
                              " supported size");
-  // Every rational root u/v (v | lc, u | c0, v > 0) is u ≡ v ρ mod q^N for a lifted root ρ.
+  // Every rational root u/v (v | lc, u | c0, v > 0) is u ≡ v ρ mod q^N for a lifted root ρ,
+  // recovered from ρ by rational reconstruction once q^N > 2(U + 1)V. Distinct rational roots
+  // have distinct ρ, so at most best_roots.size() of them exist: once that many are found, the
+  // other ρ need no lifting. A root of small height is tried (and usually found) long before
+  // the full precision.
   const Integer U = abs(c.front()), V = abs(c.back());
   const Integer target = 2 * (U + 1) * V;
   const std::vector<Integer> dc = s.derivative().coefficients();
-  for (unsigned rho : best_roots) {
-    Integer x = rho, M = best_q;
-    while (M <= target) {
-      M *= M;
-      Integer f = eval_mod(c, x, M), fp = eval_mod(dc, x, M), inv;
-      if (mpz_invert(inv.get_mpz_t(), fp.get_mpz_t(), M.get_mpz_t()) == 0)
-        throw Internal_error("rational_roots: Hensel lifting lost invertibility");
-      x -= f * inv;
-      mpz_mod(x.get_mpz_t(), x.get_mpz_t(), M.get_mpz_t());
+  std::size_t found = 0;
+  // A candidate u/v ≡ x mod M with |u| <= bound; true if it is a root (then appended).
+  auto try_candidate = [&](const Integer& x, const Integer& M, const Integer& bound) -> bool {
+    Integer r0 = M, r1 = x, t0 = 0, t1 = 1, qq, r2, t2;
+    while (r1 > bound) {
+      mpz_fdiv_qr(qq.get_mpz_t(), r2.get_mpz_t(), r0.get_mpz_t(), r1.get_mpz_t());
+      t2 = t0 - qq * t1;
+      r0.swap(r1);
+      r1.swap(r2);
+      t0.swap(t1);
+      t1.swap(t2);
     }
-    // Rational reconstruction: the first remainder r_j <= U of Euclid on (M, x) with t_j.
-    Integer r0 = M, r1 = x, t0 = 0, t1 = 1;
-    while (r1 > U) {
-      Integer qq = r0 / r1;
-      Integer r2 = r0 - qq * r1, t2 = t0 - qq * t1;
-      r0 = std::move(r1);
-      r1 = std::move(r2);
-      t0 = std::move(t1);
-      t1 = std::move(t2);
-    }
-    if (sgn(t1) == 0 || abs(t1) > V) continue;
+    if (sgn(t1) == 0 || r1 > U || abs(t1) > V) return false;
+    // u | c0 and v | lc for a root u/v in lowest terms: a cheap test before the exact one.
     Rational cand(r1, t1);
     cand.canonicalize();
-    if (s.sign_at(cand) == 0 && std::find(out.begin(), out.end(), cand) == out.end()) out.push_back(cand);
+    if (!mpz_divisible_p(c.back().get_mpz_t(), cand.get_den_mpz_t())) return false;
+    if (sgn(cand) != 0 && !mpz_divisible_p(c.front().get_mpz_t(), cand.get_num_mpz_t())) return false;
+    if (s.sign_at(cand) != 0) return false;
+    if (std::find(out.begin(), out.end(), cand) == out.end()) {
+      out.push_back(cand);
+      ++found;
+    }
+    return true;
+  };
+  for (unsigned rho : best_roots) {
+    if (found >= best_roots.size()) break;
+    // Newton (quadratic Hensel) lifting of x and of y = 1 / s'(x): with s(x) ≡ 0 and y correct
+    // mod M, x − s(x)·y is a root mod M² (s(x) is divisible by M), and y(2 − s'(x)y) the
+    // inverse mod M². No modular inversion beyond the first.
+    Integer x = rho, M = best_q, y, f, fp;
+    {
+      Integer fq = eval_mod(dc, x, M);
+      if (mpz_invert(y.get_mpz_t(), fq.get_mpz_t(), M.get_mpz_t()) == 0)
+        throw Internal_error("rational_roots: a simple root mod q has s' = 0");
+    }
+    bool done = false;
+    while (M <= target) {
+      M *= M;
+      eval_mod_with_derivative(c, x, M, f, fp);
+      x -= f * y;
+      mpz_mod(x.get_mpz_t(), x.get_mpz_t(), M.get_mpz_t());
+      if (M > target) break;
+      // Early try, balanced bounds |u|, |v| <= sqrt(M / 2).
+      if (mpz_sizeinbase(M.get_mpz_t(), 2) > 40) {
+        Integer half = M / 2, bound;
+        mpz_sqrt(bound.get_mpz_t(), half.get_mpz_t());
+        if (try_candidate(x, M, bound)) {
+          done = true;
+          break;
+        }
+      }
+      eval_mod_with_derivative(c, x, M, f, fp);
+      Integer t = 2 - fp * y;
+      y *= t;
+      mpz_mod(y.get_mpz_t(), y.get_mpz_t(), M.get_mpz_t());
+    }
+    // Full precision: the first remainder r_j <= U of Euclid on (M, x), with its t_j.
+    if (!done) try_candidate(x, M, U);
   }
   return out;
 }
