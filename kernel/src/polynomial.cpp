@@ -449,15 +449,16 @@ bool powers_fit(const Iv& lo, const Iv& hi, int d) {
 }
 
 // Sign variations of (1 + t)^d q(1 / (1 + t)) computed in intervals: -1 if some coefficient
-// is not of certain sign, otherwise the exact count.
-int interval_descartes(std::vector<Iv> a) {
+// is not of certain sign, otherwise the exact count. The first `skip` coefficients (those of
+// t^0 .. t^(skip-1)) are known to be exactly zero (q(1) = 0 with that multiplicity) and ignored.
+int interval_descartes(std::vector<Iv> a, int skip) {
   std::reverse(a.begin(), a.end());
   const std::size_t n = a.size();
   for (std::size_t i = 0; i + 1 < n; ++i)
     for (std::size_t j = n - 1; j-- > i;) a[j] = a[j] + a[j + 1];
   int var = 0, last = 0;
-  for (const auto& x : a) {
-    const int s = certain_sign(x);
+  for (std::size_t i = static_cast<std::size_t>(skip); i < n; ++i) {
+    const int s = certain_sign(a[i]);
     if (s == 0) return -1;
     if (last != 0 && s != last) ++var;
     last = s;
@@ -465,9 +466,41 @@ int interval_descartes(std::vector<Iv> a) {
   return var;
 }
 
-// The interval filter of has_root: 0 (certainly no root in [lo, hi]), 1 (certainly a root in
-// (lo, hi)), -1 (not certain).
-int filter_has_root(const Polynomial& p, const Rational& lo, const Rational& hi) {
+// Descartes' rule on (lo, hi) with interval coefficients: 0 (no root in (lo, hi)), 1 (exactly
+// one), -1 (not certain). p has roots of multiplicity exactly m_lo at lo and m_hi at hi
+// (known exactly by the caller; 0 for none): those factors are divided out of the mapped
+// polynomial exactly (as known-zero coefficients), so a root at an end does not defeat it.
+// Must run under upward rounding.
+int interval_descartes_on(const std::vector<Iv>& c, const Iv& L, const Iv& H, int m_lo, int m_hi) {
+  // q(t) = p(lo + (hi - lo) t), by Horner over polynomials in t.
+  const Iv W = H - L;
+  std::vector<Iv> q{c.back()};
+  for (std::size_t i = c.size() - 1; i-- > 0;) {
+    q.push_back(Iv(0));
+    for (std::size_t j = q.size() - 1; j >= 1; --j) q[j] = q[j] * L + q[j - 1] * W;
+    q[0] = q[0] * L + c[i];
+  }
+  // q(t) = t^m_lo q'(t): the first m_lo coefficients are exactly zero.
+  q.erase(q.begin(), q.begin() + m_lo);
+  const int var = interval_descartes(std::move(q), m_hi);
+  return var <= 1 ? var : -1;
+}
+
+// What has_root learnt about the ends: the exact sign of p there (when it was needed) and,
+// for a root at an end, its multiplicity.
+struct End_info {
+  bool exact_lo = false, exact_hi = false;
+  int sign_lo = 0, sign_hi = 0;
+  int m_lo = 0, m_hi = 0;
+};
+
+int root_multiplicity(const Polynomial& p, const Rational& x);
+
+// The filter of has_root: 0 (certainly no root in (lo, hi)), 1 (certainly a root in (lo, hi)),
+// -1 (not certain). Interval Horner on the hull; interval signs at the ends, made exact when
+// not certain (one homogeneous evaluation; a root at an end is then divided out of Descartes'
+// test exactly, with its multiplicity); Descartes' rule on interval coefficients.
+int filter_has_root(const Polynomial& p, const Rational& lo, const Rational& hi, End_info& ends) {
   CGAL::Protect_FPU_rounding<true> guard;
   Iv L, H;
   if (!rational_interval(lo, L) || !rational_interval(hi, H)) return -1;
@@ -477,21 +510,42 @@ int filter_has_root(const Polynomial& p, const Rational& lo, const Rational& hi)
   // 1. Interval Horner on the hull [lo, hi].
   const Iv X(L.inf(), H.sup());
   if (certain_sign(horner(c, X)) != 0) return 0;
-  // 2. Opposite certain signs at the ends: a root inside (intermediate values).
-  const int sl = certain_sign(horner(c, L)), sh = certain_sign(horner(c, H));
-  if (sl != 0 && sh != 0 && sl != sh) return 1;
-  // 3. Descartes on (0, 1) of q(t) = p(lo + (hi - lo) t), coefficients in intervals.
-  const Iv W = H - L;
-  std::vector<Iv> q{c.back()};
-  for (std::size_t i = c.size() - 1; i-- > 0;) {
-    q.push_back(Iv(0));
-    for (std::size_t j = q.size() - 1; j >= 1; --j) q[j] = q[j] * L + q[j - 1] * W;
-    q[0] = q[0] * L + c[i];
+  // 2. Signs at the ends (exact when the interval one is not certain; integer arithmetic is
+  // unaffected by the rounding mode). Opposite signs: a root inside.
+  int sl = certain_sign(horner(c, L)), sh = certain_sign(horner(c, H));
+  if (sl == 0) {
+    sl = p.sign_at(lo);
+    ends.exact_lo = true;
+    ends.sign_lo = sl;
+    if (sl == 0) ends.m_lo = root_multiplicity(p, lo);
   }
-  const int var = interval_descartes(std::move(q));
-  if (var == 0) return 0;
-  if (var == 1) return 1;
-  return -1;
+  if (sh == 0) {
+    sh = p.sign_at(hi);
+    ends.exact_hi = true;
+    ends.sign_hi = sh;
+    if (sh == 0) ends.m_hi = root_multiplicity(p, hi);
+  }
+  if (sl != 0 && sh != 0 && sl != sh) return 1;
+  if (ends.m_lo + ends.m_hi >= d) return 0;  // p = c (x - lo)^m_lo (x - hi)^m_hi
+  // 3. Descartes on (0, 1) of q(t) = p(lo + (hi - lo) t), coefficients in intervals, with the
+  // roots at the ends divided out.
+  return interval_descartes_on(c, L, H, ends.m_lo, ends.m_hi);
+}
+
+// The multiplicity of x as a root of p (nonzero).
+int root_multiplicity(const Polynomial& p, const Rational& x) {
+  if (sgn(x) == 0) {  // the zero low coefficients
+    int m = 0;
+    while (sgn(p.coefficients()[static_cast<std::size_t>(m)]) == 0) ++m;
+    return m;
+  }
+  int m = 0;
+  Polynomial q = p;
+  while (q.sign_at(x) == 0) {
+    ++m;
+    q = q.derivative();
+  }
+  return m;
 }
 
 // The sign of g on the closed interval [lo, hi] if certain (0 otherwise).
@@ -609,9 +663,12 @@ struct Isolated {
 };
 
 // Descartes/VCA bisection of a square-free q on (0, 1), left to right. Stops once `limit`
-// results are found (limit <= 0: all). Results are in increasing order.
-std::vector<Isolated> isolate(std::vector<Integer> q, int limit) {
+// results are found (limit <= 0: all). Results are in increasing order. With max_nodes > 0
+// it gives up after visiting that many nodes (*gave_up = true): the way to run it on a q that
+// may not be square-free (a multiple root keeps Descartes' count >= 2 forever).
+std::vector<Isolated> isolate(std::vector<Integer> q, int limit, int max_nodes = 0, bool* gave_up = nullptr) {
   std::vector<Isolated> out;
+  int visited = 0;
   // The stack holds nodes and midpoint roots (in-order: left subtree, midpoint, right subtree).
   struct Item {
     bool midpoint;
@@ -629,6 +686,10 @@ std::vector<Isolated> isolate(std::vector<Integer> q, int limit) {
       continue;
     }
     Node& n = it.node;
+    if (max_nodes > 0 && ++visited > max_nodes) {
+      *gave_up = true;
+      return out;
+    }
     const int var = descartes_0_1(n.q);
     if (var == 0) continue;
     if (var == 1) {
@@ -1101,28 +1162,30 @@ bool has_root(const Polynomial& p, const Rational& lo, const Rational& hi) {
   auto& st = polynomial_stats();
   ++st.has_root_calls;
   if (p.degree() == 0) return false;
-  const int f = filter_has_root(p, lo, hi);
+  End_info ends;
+  const int f = filter_has_root(p, lo, hi, ends);
+  if (ends.exact_lo || ends.exact_hi || f < 0) ++st.has_root_exact;
   if (f >= 0) return f == 1;
-  ++st.has_root_exact;
-  // Exact signs at the ends. A root at an end (a contact that holds at σ = 0, say) defeats
-  // the filter but is not in the open interval: divide it out and filter again.
-  int sl = p.sign_at(lo), sh = p.sign_at(hi);
-  if (sl != 0 && sh != 0 && sl != sh) return true;
+  // Exact: divide out the roots at the ends (not in the open interval), then Descartes
+  // bisection on the square-free part.
   Polynomial q = p;
-  if (sl == 0 || sh == 0) {
-    while (q.degree() >= 1 && q.sign_at(lo) == 0) q = exact_quotient(q, Polynomial::linear_with_root(lo));
-    while (q.degree() >= 1 && q.sign_at(hi) == 0) q = exact_quotient(q, Polynomial::linear_with_root(hi));
-    if (q.degree() < 1) return false;
-    sl = q.sign_at(lo);
-    sh = q.sign_at(hi);
-    if (sl != sh) return true;
-    const int g = filter_has_root(q, lo, hi);
-    if (g >= 0) return g == 1;
-  }
+  for (int i = 0; i < ends.m_lo; ++i) q = exact_quotient(q, Polynomial::linear_with_root(lo));
+  for (int i = 0; i < ends.m_hi; ++i) q = exact_quotient(q, Polynomial::linear_with_root(hi));
+  if (q.degree() < 1) return false;
+  const int sl = q.sign_at(lo), sh = q.sign_at(hi);
+  if (sl != sh) return true;
   ++st.has_root_descartes;
-  const Polynomial s = proved_square_free(q) ? q : square_free_part(q);
+  // Descartes' rule needs no square-free input to prove 0 or 1 root; only a multiple root
+  // inside (or bisection points landing on one) keeps it from ending. So: a few nodes on q
+  // itself first, the square-free part only if that does not settle it.
+  const Mobius m(lo, hi);
+  bool gave_up = false;
+  const auto first = isolate(transform(q, m), 1, 24, &gave_up);
+  if (!first.empty()) return true;
+  if (!gave_up) return false;
+  const Polynomial s = square_free_part(q);
   if (s.degree() < 1) return false;
-  return !isolate(transform(s, Mobius(lo, hi)), 1).empty();
+  return !isolate(transform(s, m), 1).empty();
 }
 
 }  // namespace cstate

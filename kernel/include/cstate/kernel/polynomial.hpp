@@ -169,8 +169,8 @@ bool has_root(const Polynomial& p, const Rational& lo, const Rational& hi);
 /// under concurrency).
 struct Polynomial_stats {
   long has_root_calls = 0;
-  long has_root_exact = 0;     // has_root calls that the first filter did not settle
-  long has_root_descartes = 0; // of those, the ones that ran exact Descartes bisection
+  long has_root_exact = 0;      // has_root calls that needed exact arithmetic (an end sign or more)
+  long has_root_descartes = 0;  // of those, the ones that ran exact Descartes bisection
   long sign_at_calls = 0;
   long sign_at_exact = 0;      // sign_at(g, r) calls that needed more than the first filter
   long gcd_exact = 0;          // exact PRS gcds (the modular test did not prove coprimality)
