@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <sstream>
 #include <utility>
 
@@ -139,7 +140,17 @@ Integer homogeneous_value(const std::vector<Integer>& c, const Integer& a, const
 
 }  // namespace
 
+namespace {
+int filter_sign_at(const Polynomial& p, const Rational& x);  // interval Horner, 0 if not certain
+// The exact sign without a filter (where a filter has just failed).
+int exact_sign_at(const Polynomial& p, const Rational& x) {
+  return sgn(homogeneous_value(p.coefficients(), x.get_num(), x.get_den()));
+}
+}  // namespace
+
 int Polynomial::sign_at(const Rational& x) const {
+  if (c_.size() >= 2)
+    if (int s = filter_sign_at(*this, x)) return s;
   return sgn(homogeneous_value(c_, x.get_num(), x.get_den()));
 }
 
@@ -291,13 +302,6 @@ Polynomial primitive_prem(Polynomial a, const Polynomial& b) {
     for (std::size_t j = 0; j < nb; ++j)
       mpz_submul(r[j + shift].get_mpz_t(), la.get_mpz_t(), b.coefficients()[j].get_mpz_t());
     while (!r.empty() && sgn(r.back()) == 0) r.pop_back();
-    if (!r.empty() && r.size() >= nb) {
-      Polynomial t(std::move(r));
-      Integer g = t.content();
-      r = t.coefficients();
-      if (g != 1)
-        for (auto& x : r) mpz_divexact(x.get_mpz_t(), x.get_mpz_t(), g.get_mpz_t());
-    }
   }
   return Polynomial(std::move(r)).primitive_part();
 }
@@ -371,6 +375,14 @@ long max_bits(const std::vector<Integer>& c) {
   return e;
 }
 
+// 2^e exactly, for -1022 <= e <= 1023 (std::ldexp is a slow library call).
+double pow2(long e) {
+  const std::uint64_t bits = static_cast<std::uint64_t>(e + 1023) << 52;
+  double r;
+  std::memcpy(&r, &bits, sizeof r);
+  return r;
+}
+
 // An interval containing z · 2^-E (E >= bits of z), with exact double bounds.
 Iv scaled_interval(const Integer& z, long E) {
   if (sgn(z) == 0) return Iv(0);
@@ -383,8 +395,9 @@ Iv scaled_interval(const Integer& z, long E) {
     lo = 0;
     hi = std::ldexp(1.0, -1000);
   } else {
-    lo = std::ldexp(a, static_cast<int>(shift));
-    hi = std::ldexp(a + 0x1p-53, static_cast<int>(shift));
+    const double f = pow2(shift);  // a · f is exact: a has 53 bits, the result stays normal
+    lo = a * f;
+    hi = (a + 0x1p-53) * f;
   }
   return sgn(z) > 0 ? Iv(lo, hi) : Iv(-hi, -lo);
 }
@@ -413,8 +426,7 @@ bool rational_interval(const Rational& r, Iv& out) {
   const long e = en - ed;
   if (e > 900 || e < -900) return false;
   Iv q = n / d;
-  const double s = std::ldexp(1.0, static_cast<int>(e));
-  out = q * Iv(s);
+  out = q * Iv(pow2(e));
   return true;
 }
 
@@ -514,13 +526,13 @@ int filter_has_root(const Polynomial& p, const Rational& lo, const Rational& hi,
   // unaffected by the rounding mode). Opposite signs: a root inside.
   int sl = certain_sign(horner(c, L)), sh = certain_sign(horner(c, H));
   if (sl == 0) {
-    sl = p.sign_at(lo);
+    sl = exact_sign_at(p, lo);
     ends.exact_lo = true;
     ends.sign_lo = sl;
     if (sl == 0) ends.m_lo = root_multiplicity(p, lo);
   }
   if (sh == 0) {
-    sh = p.sign_at(hi);
+    sh = exact_sign_at(p, hi);
     ends.exact_hi = true;
     ends.sign_hi = sh;
     if (sh == 0) ends.m_hi = root_multiplicity(p, hi);
@@ -532,16 +544,16 @@ int filter_has_root(const Polynomial& p, const Rational& lo, const Rational& hi,
   return interval_descartes_on(c, L, H, ends.m_lo, ends.m_hi);
 }
 
-// The multiplicity of x as a root of p (nonzero).
+// The multiplicity of x as a root of p (nonzero). Precondition: p(x) = 0.
 int root_multiplicity(const Polynomial& p, const Rational& x) {
   if (sgn(x) == 0) {  // the zero low coefficients
     int m = 0;
     while (sgn(p.coefficients()[static_cast<std::size_t>(m)]) == 0) ++m;
     return m;
   }
-  int m = 0;
-  Polynomial q = p;
-  while (q.sign_at(x) == 0) {
+  int m = 1;  // p(x) = 0 is known
+  Polynomial q = p.derivative();
+  while (exact_sign_at(q, x) == 0) {
     ++m;
     q = q.derivative();
   }
@@ -556,6 +568,15 @@ int filter_sign_on(const Polynomial& g, const Rational& lo, const Rational& hi) 
   if (!powers_fit(L, H, g.degree())) return 0;
   const std::vector<Iv> c = scaled_coefficients(g.coefficients());
   return certain_sign(horner(c, Iv(L.inf(), H.sup())));
+}
+
+// The sign of p at x if an interval Horner evaluation makes it certain (0 otherwise).
+int filter_sign_at(const Polynomial& p, const Rational& x) {
+  CGAL::Protect_FPU_rounding<true> guard;
+  Iv X;
+  if (!rational_interval(x, X)) return 0;
+  if (!powers_fit(X, X, p.degree())) return 0;
+  return certain_sign(horner(scaled_coefficients(p.coefficients()), X));
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -1052,6 +1073,12 @@ int sign_at(const Polynomial& g, Real_root& r) {
   if (g.degree() == 0) return sgn(g.coefficients()[0]);
   if (int s = filter_sign_on(g, r.lo(), r.hi())) return s;
   ++st.sign_at_exact;
+  // A few bisections first: most g are far from zero at r once r's interval is narrower.
+  for (int i = 0; i < 6; ++i) {
+    r.refine();
+    if (r.is_rational()) return g.sign_at(r.rational());
+    if (int s = filter_sign_on(g, r.lo(), r.hi())) return s;
+  }
   // Zero iff r is a root of gcd(g, polynomial of r).
   if (!proved_coprime(g, r.polynomial())) {
     const Polynomial h = gcd(g, r.polynomial());

@@ -204,21 +204,26 @@ const Sign_case& sign_case() {
   return c;
 }
 
+// Per-call time of a batch benchmark: the iteration time divided by the calls it made
+// (the copies of the roots, refined by each call, are made with the timer paused).
+void per_call(benchmark::State& state, double calls) {
+  state.counters["per_call"] = benchmark::Counter(calls, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+
 void bm_sign_at_irrational(benchmark::State& state) {
   const Sign_case& c = sign_case();
-  std::vector<Real_root> roots = c.roots;  // copies: refinement inside does not accumulate
   const auto before = cstate::polynomial_stats();
-  std::size_t i = 0;
+  double calls = 0;
   for (auto _ : state) {
     state.PauseTiming();
-    Real_root r = c.roots[i % c.roots.size()];
+    std::vector<Real_root> roots = c.roots;
     state.ResumeTiming();
-    benchmark::DoNotOptimize(cstate::sign_at(c.g[i % c.g.size()], r));
-    ++i;
+    for (std::size_t i = 0; i < roots.size(); ++i) benchmark::DoNotOptimize(cstate::sign_at(c.g[i % c.g.size()], roots[i]));
+    calls += static_cast<double>(roots.size());
   }
   const auto& st = cstate::polynomial_stats();
-  state.counters["past_filter"] =
-      static_cast<double>(st.sign_at_exact - before.sign_at_exact) / static_cast<double>(state.iterations());
+  state.counters["past_filter"] = static_cast<double>(st.sign_at_exact - before.sign_at_exact) / calls;
+  per_call(state, calls);
 }
 
 void bm_sign_at_zero(benchmark::State& state) {
@@ -226,15 +231,17 @@ void bm_sign_at_zero(benchmark::State& state) {
   std::vector<Polynomial> g;
   for (std::size_t k = 0; k < c.roots.size(); ++k) g.push_back(c.g[k % c.g.size()] * c.roots[k].polynomial());
   const auto before = cstate::polynomial_stats();
-  std::size_t i = 0;
+  double calls = 0;
   for (auto _ : state) {
     state.PauseTiming();
-    Real_root r = c.roots[i % c.roots.size()];
+    std::vector<Real_root> roots = c.roots;
     state.ResumeTiming();
-    benchmark::DoNotOptimize(cstate::sign_at(g[i % g.size()], r));
-    ++i;
+    for (std::size_t i = 0; i < roots.size(); ++i) benchmark::DoNotOptimize(cstate::sign_at(g[i], roots[i]));
+    calls += static_cast<double>(roots.size());
   }
-  report(state, before);
+  const auto& st = cstate::polynomial_stats();
+  state.counters["gcd/call"] = static_cast<double>(st.gcd_exact - before.gcd_exact) / calls;
+  per_call(state, calls);
 }
 
 void bm_compare_roots(benchmark::State& state) {
