@@ -17,7 +17,7 @@
 namespace cstate {
 
 Polynomial_stats& polynomial_stats() {
-  static Polynomial_stats s;
+  thread_local Polynomial_stats s;
   return s;
 }
 
@@ -1059,8 +1059,8 @@ bool no_root_in(const Polynomial& g, const Rational& lo, const Rational& hi) {
   if (g.degree() <= 0) return true;
   Polynomial s = proved_square_free(g) ? g : square_free_part(g);
   if (s.degree() <= 0) return true;
-  return descartes_0_1(transform(s, Mobius(lo, hi))) == 0 ||
-         isolate(transform(s, Mobius(lo, hi)), 1).empty();
+  std::vector<Integer> q = transform(s, Mobius(lo, hi));
+  return descartes_0_1(q) == 0 || isolate(std::move(q), 1).empty();
 }
 
 }  // namespace
@@ -1195,6 +1195,9 @@ bool has_root(const Polynomial& p, const Rational& lo, const Rational& hi) {
   if (f >= 0) return f == 1;
   // Exact: divide out the roots at the ends (not in the open interval), then Descartes
   // bisection on the square-free part.
+  // (The filter may have stopped before looking at the ends: huge or tiny ends.)
+  if (!ends.exact_lo && exact_sign_at(p, lo) == 0) ends.m_lo = root_multiplicity(p, lo);
+  if (!ends.exact_hi && exact_sign_at(p, hi) == 0) ends.m_hi = root_multiplicity(p, hi);
   Polynomial q = p;
   for (int i = 0; i < ends.m_lo; ++i) q = exact_quotient(q, Polynomial::linear_with_root(lo));
   for (int i = 0; i < ends.m_hi; ++i) q = exact_quotient(q, Polynomial::linear_with_root(hi));

@@ -716,3 +716,62 @@ TEST(BadInput, RealRootPreconditionsAreChecked) {
   EXPECT_EQ(Real_root(Q(3, 2)).to_string(), "3/2");
   EXPECT_EQ(Real_root(Q(3, 2)).polynomial(), P({-3, 2}));
 }
+
+TEST(RealRoots, ExtremeMagnitudesBypassTheFilterSafely) {
+  // Ends beyond 2^900 (or closer to 0 than 2^-900) are not put in doubles; the exact path
+  // answers. x - 2^1000 has its root 2^1000 in (0, 2^1001); 2^1000 x - 1 has 2^-1000 in (0, 1).
+  const Integer big = Integer(1) << 1000;
+  const Polynomial far(std::vector<Integer>{-big, Integer(1)});
+  EXPECT_TRUE(has_root(far, Q(0), Rational(big * 2)));
+  EXPECT_FALSE(has_root(far, Q(0), Rational(big)));  // the root is the end
+  auto r = real_roots(far, Q(0), Rational(big * 2));
+  ASSERT_EQ(r.size(), 1u);
+  EXPECT_EQ(r[0].rational(), Rational(big));
+  const Polynomial near(std::vector<Integer>{Integer(-1), big});
+  EXPECT_TRUE(has_root(near, Q(0), Q(1)));
+  EXPECT_FALSE(has_root(near, Rational(Integer(1), big), Q(1)));
+  auto s = real_roots(near, Q(0), Q(1));
+  ASSERT_EQ(s.size(), 1u);
+  EXPECT_EQ(s[0].rational(), Rational(Integer(1), big));
+  // Coefficients of 3000 bits: x^2 - 2 times 2^3000 + the same polynomial: roots unchanged.
+  const Polynomial huge = (Integer(1) << 3000) * P({-2, 0, 1}) + P({-2, 0, 1});
+  EXPECT_TRUE(has_root(huge, Q(1), Q(2)));
+  EXPECT_FALSE(has_root(huge, Q(3, 2), Q(2)));
+  auto h = real_roots(huge, Q(0), Q(2));
+  ASSERT_EQ(h.size(), 1u);
+  EXPECT_EQ(compare(h[0], Q(7, 5)), 1);
+  EXPECT_EQ(h[0].polynomial(), P({-2, 0, 1}));  // primitive part
+}
+
+TEST(RealRoots, SmallCases) {
+  // 2x - 1 on (0, 1): 1/2. x (x^2 - 2) on (-1/3, 1): the root 0 is no bisection point of
+  // (-1/3, 1) (first midpoint 1/3, then 1/6 ...: dyadic offsets of -1/3, never 0), so it is
+  // found as a rational root by the modular/Hensel step (c0 = 0: the root 0 directly).
+  auto a = real_roots(P({-1, 2}), Q(0), Q(1));
+  ASSERT_EQ(a.size(), 1u);
+  EXPECT_EQ(a[0].rational(), Q(1, 2));
+  auto b = real_roots(P({0, -2, 0, 1}), Q(-1, 3), Q(1));
+  ASSERT_EQ(b.size(), 1u);
+  ASSERT_TRUE(b[0].is_rational());
+  EXPECT_EQ(b[0].rational(), Q(0));
+  // (5x - 2)(x^2 - 2) on (0, 3/2): 2/5 is found exactly, √2 stays irrational.
+  auto c = real_roots(P({-2, 5}) * P({-2, 0, 1}), Q(0), Q(3, 2));
+  ASSERT_EQ(c.size(), 2u);
+  EXPECT_EQ(c[0].rational(), Q(2, 5));
+  EXPECT_FALSE(c[1].is_rational());
+  // A rational Real_root: sign_at, multiplicity and compare use the rational directly.
+  Real_root h(Q(1, 2));
+  EXPECT_EQ(cstate::sign_at(P({-1, 2}), h), 0);
+  EXPECT_EQ(cstate::sign_at(P({-2, 0, 1}), h), -1);
+  EXPECT_EQ(multiplicity(power(P({-1, 2}), 3) * P({1, 1}), h), 3);
+  EXPECT_EQ(compare(h, c[1]), -1);
+  EXPECT_EQ(compare(c[1], h), 1);
+  Real_root h2(Q(2, 4));
+  EXPECT_EQ(compare(h, h2), 0);
+  // first_root when the first root is irrational: x^2 - 2 times (x - 2) on (0, 3): √2.
+  auto f = first_root(P({-2, 0, 1}) * P({-2, 1}), Q(0), Q(3));
+  ASSERT_TRUE(f.has_value());
+  EXPECT_FALSE(f->is_rational());
+  EXPECT_EQ(compare(*f, Q(3, 2)), -1);
+  EXPECT_FALSE(first_root(P({-2, 0, 1}), Q(2), Q(3)).has_value());
+}

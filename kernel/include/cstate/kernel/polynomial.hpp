@@ -72,7 +72,8 @@ class Polynomial {
   /// Divided by the content, leading coefficient > 0 (zero stays zero).
   Polynomial primitive_part() const;
 
-  /// The sign of p(x), exact: homogeneous Horner evaluation of b^d p(a/b) over Z.
+  /// The sign of p(x), exact: an interval Horner filter, else homogeneous Horner evaluation
+  /// of b^d p(a/b) over Z (x = a/b, b > 0).
   int sign_at(const Rational& x) const;
   Rational value_at(const Rational& x) const;
   /// The sign of p on (x, x + ε) for all small ε > 0 (the first nonzero derivative at x);
@@ -165,8 +166,8 @@ std::optional<Real_root> first_root(const Polynomial& p, const Rational& lo, con
 /// exact Descartes bisection only when it is not certain. Same preconditions.
 bool has_root(const Polynomial& p, const Rational& lo, const Rational& hi);
 
-/// Counters of how often the exact paths run (for benchmarks; not thread-safe, approximate
-/// under concurrency).
+/// Counters of how often the exact paths run (for benchmarks and tests), per thread: the
+/// calling thread's counters, never reset by the library.
 struct Polynomial_stats {
   long has_root_calls = 0;
   long has_root_exact = 0;      // has_root calls that needed exact arithmetic (an end sign or more)
