@@ -7,19 +7,26 @@
 //     primitive integer polynomial in an open rational interval), exact comparisons and signs;
 //   - real_roots / first_root / has_root: exact real root isolation on an open interval.
 //
-// Method (polynomial.cpp): the interval (lo, hi) is mapped onto (0, 1) by an integer Möbius
-// substitution x = (α + β t)/γ, then Descartes' rule of signs with bisection
-// (Vincent–Collins–Akritas; Taylor shifts by 1 and scalings by 2 on integer coefficients, no
-// mpq in the loop) isolates the roots of the square-free part. Rational roots are found
-// exactly: a bisection point that is a root is kept as that rational, and the others are
-// decided by counting the roots modulo small primes (no root mod q proves no rational root)
-// and, when that does not settle it, by Hensel lifting the roots mod q and rational
-// reconstruction (every rational root is found that way, then checked exactly). has_root and
-// sign_at first run an interval-arithmetic filter (CGAL::Interval_nt with directed rounding,
-// inside the .cpp): interval Horner on the whole interval, endpoint signs, then Descartes on
-// interval Bernstein-like coefficients; the exact path runs only when the filter is not certain.
-// Coprimality (square-freeness, sign_at's zero test) is first tested modulo a 61-bit prime
-// (degree 0 there proves coprime over Q), the exact primitive-PRS gcd only when that fails.
+// Method (polynomial.cpp):
+//   - Isolation: (lo, hi) is mapped onto (0, 1) by an integer substitution x = (α + β t)/γ,
+//     then Descartes' rule of signs with bisection (Vincent–Collins–Akritas: Taylor shifts by
+//     1 and scalings by 2 on integer coefficients, no mpq in the loop) isolates the roots of
+//     the square-free part, left to right (first_root stops at the first).
+//   - Rational roots are found exactly: a bisection point that is a root is kept as that
+//     rational; for the others, the roots of the polynomial modulo small primes are counted
+//     (no root mod q proves that no rational root exists) and, when that does not settle it,
+//     those roots are Hensel-lifted and rationally reconstructed (every rational root u/v has
+//     v | lc, u | c0, so a precision 2(|c0| + 1)|lc| finds all), each candidate checked exactly.
+//   - Filters (CGAL::Interval_nt under directed rounding, inside the .cpp): has_root runs
+//     interval Horner on [lo, hi], then the signs at the ends (opposite: a root), made exact
+//     when the interval cannot tell — a root at an end is then divided out, with its
+//     multiplicity, of the next test — then Descartes' rule on interval coefficients of the
+//     mapped polynomial; the exact bisection runs only when none of that is certain.
+//     sign_at(g, r) runs interval Horner of g on r's interval, bisects r a few times, then
+//     decides zero by a gcd and refines until g has no root in r's interval.
+//     Polynomial::sign_at itself is filtered by interval Horner at the point.
+//   - Coprimality (square-freeness, sign_at's zero test) is first tested modulo a 61-bit prime
+//     (degree 0 there proves coprime over Q); the exact primitive-PRS gcd runs only otherwise.
 //
 // Conventions: "in (lo, hi)" is the OPEN interval — a root at an endpoint is not in it. The
 // zero polynomial has degree -1. Errors: Precondition_error with a message naming the routine.
