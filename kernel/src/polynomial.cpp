@@ -994,7 +994,7 @@ int compare(Real_root& a, const Rational& b) {
     a.make_rational(b);
     return 0;
   }
-  const bool above = (s == a.sign_at_lo());  // the root is in (b, hi)
+  const bool above = (s == a.sign_lo_);  // the root is in (b, hi)
   a.shrink_to(b, s);
   return above ? 1 : -1;
 }

@@ -775,3 +775,26 @@ TEST(RealRoots, SmallCases) {
   EXPECT_EQ(compare(*f, Q(3, 2)), -1);
   EXPECT_FALSE(first_root(P({-2, 0, 1}), Q(2), Q(3)).has_value());
 }
+
+TEST(Polynomial, FilteredSignAgreesWithExactValue) {
+  // sign_at (interval filter, then exact) against the sign of value_at (mpq, no filter), at
+  // random rationals and at exact roots, on polynomials that vanish or nearly vanish there:
+  // p = (b x - a) q + e with e in {0, ±1} and q random with 150-bit coefficients.
+  std::mt19937_64 gen(99);
+  int zeros = 0;
+  for (int trial = 0; trial < 2000; ++trial) {
+    const Rational x = Q(std::uniform_int_distribution<long>(-1000000, 1000000)(gen),
+                         std::uniform_int_distribution<long>(1, 1000000)(gen));
+    std::vector<Integer> c(static_cast<std::size_t>(std::uniform_int_distribution<int>(1, 8)(gen)));
+    for (auto& v : c) v = (Integer(std::uniform_int_distribution<long>(-9, 9)(gen)) << 150) + Integer(static_cast<long>(gen() >> 2));
+    const long e = std::uniform_int_distribution<long>(-1, 1)(gen);
+    const Polynomial p = linear(x) * Polynomial(std::move(c)) + Polynomial::constant(e);
+    const std::vector<Rational> points{x, Rational(x + Q(1, 1000000007)), Rational(x - Rational(1) / (Integer(1) << 80))};
+    for (const Rational& at : points) {
+      const int exact = sgn(p.value_at(at));
+      EXPECT_EQ(p.sign_at(at), exact) << p.to_string() << " at " << at.get_str();
+      if (exact == 0) ++zeros;
+    }
+  }
+  EXPECT_GT(zeros, 300);  // p(x) = 0 whenever e = 0
+}

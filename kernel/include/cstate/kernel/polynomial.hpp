@@ -134,20 +134,17 @@ class Real_root {
   /// "3/2" or "root of x^2 - 2 in (1, 3/2)".
   std::string to_string() const;
 
-  /// Internal (for compare/sign_at): the sign of polynomial() just right of lo(), i.e. at lo()
-  /// (nonzero for an irrational root). Shrinks the interval to (lo, m) or (m, hi) given a
-  /// point m inside with polynomial() nonzero at m.
-  int sign_at_lo() const { return sign_lo_; }
-  void shrink_to(const Rational& m, int sign_at_m);
-  void make_rational(const Rational& r);
-
  private:
   Real_root(std::shared_ptr<const Polynomial> p, Rational lo, Rational hi, int sign_lo);
+  // The interval shrinks to (lo, m) or (m, hi), given the sign of polynomial() at m inside.
+  void shrink_to(const Rational& m, int sign_at_m);
+  void make_rational(const Rational& r);
+  friend int compare(Real_root& a, const Rational& b);
   friend struct Real_root_access;
 
   std::shared_ptr<const Polynomial> poly_;
   Rational lo_, hi_;
-  int sign_lo_ = 0;
+  int sign_lo_ = 0;  // the sign of polynomial() at lo_ (nonzero for an irrational root)
   bool rational_ = false;
 };
 
