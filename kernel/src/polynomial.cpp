@@ -807,7 +807,7 @@ std::vector<Rational> rational_roots(Polynomial s) {
   // distinct rational roots have distinct residues) with the fewest roots.
   unsigned best_q = 0;
   std::vector<unsigned> best_roots;
-  int usable = 0;
+  int usable = 0, since_better = 0;
   for (unsigned q : small_primes()) {
     std::vector<unsigned> cm(c.size());
     for (std::size_t i = 0; i < c.size(); ++i) cm[i] = static_cast<unsigned>(mpz_fdiv_ui(c[i].get_mpz_t(), q));
@@ -815,22 +815,25 @@ std::vector<Rational> rational_roots(Polynomial s) {
     std::vector<unsigned> roots;
     bool ok = true;
     for (unsigned x = 0; x < q && ok; ++x) {
-      unsigned long v = cm[d];
+      std::uint32_t v = cm[d];  // v·x + c < q² + q < 2^32: 32-bit division
       for (std::size_t i = d; i-- > 0;) v = (v * x + cm[i]) % q;
       if (v != 0) continue;
       unsigned long dv = cm[d] * d % q;  // s'(x) mod q
-      for (std::size_t i = d; i-- > 1;) dv = (dv * x + cm[i] * i) % q;
+      for (std::size_t i = d; i-- > 1;) dv = (dv * x + cm[i] * i % q) % q;
       if (dv == 0) ok = false;  // a multiple root mod q: not usable
       else roots.push_back(x);
       if (best_q != 0 && roots.size() >= best_roots.size()) break;  // no better than the best
     }
     if (!ok) continue;
+    // Stop after 12 usable primes, or 3 in a row that do not lower the count (more primes
+    // only save liftings, they never change the answer).
     if (best_q != 0 && roots.size() >= best_roots.size()) {
-      if (++usable >= 12) break;
+      if (++usable >= 12 || ++since_better >= 3) break;
       continue;
     }
     best_q = q;
     best_roots = std::move(roots);
+    since_better = 0;
     if (best_roots.empty()) return out;  // no root mod q: no rational root
     if (++usable >= 12) break;
   }
@@ -1122,6 +1125,11 @@ void check_interval(const char* who, const Polynomial& p, const Rational& lo, co
 
 // The roots of p in (lo, hi), at most `limit` of them from the left (limit <= 0: all).
 std::vector<Real_root> roots_in(const Polynomial& p, const Rational& lo, const Rational& hi, int limit) {
+  if (p.degree() < 1) return {};
+  {
+    End_info ends;  // the has_root filter: most polynomials a certifier asks about have no root
+    if (filter_has_root(p, lo, hi, ends) == 0) return {};
+  }
   Polynomial s = square_free_part(p);
   if (s.degree() < 1) return {};
   // Roots at the ends are not in the open interval: divide them out, so that no end of an

@@ -6,6 +6,7 @@
 //   bm_has_root_filtered_positive  a simple root inside: endpoint signs / Descartes in intervals
 //   bm_has_root_root_at_start      σ·q(σ) on (0, 1) (a contact holding at σ = 0), no root inside
 //   bm_has_root_exact              two roots 2^-60 and 2^-59 beyond the right end: exact Descartes
+//   bm_first_root_none / _one      first_root on the two sets above
 //   bm_real_roots/d                dense random integer polynomials of degree d on (-2, 2)
 //   bm_real_roots_big/d            products of d/2 quadratics with 60-bit rational roots, × 2^200
 //   bm_sign_at_irrational          sign of a degree-6 g at a root of a degree-8 polynomial
@@ -123,6 +124,23 @@ void bm_has_root_exact(benchmark::State& state) {
   std::size_t i = 0;
   for (auto _ : state) benchmark::DoNotOptimize(cstate::has_root(set[i++ % set.size()], lo, hi));
   report(state, before);
+}
+
+void bm_first_root_none(benchmark::State& state) {
+  // first_root on the root-free set of bm_has_root_filtered_negative.
+  const auto set = certifier_set(1);
+  const Rational lo = 0, hi = 1;
+  std::size_t i = 0;
+  for (auto _ : state) benchmark::DoNotOptimize(cstate::first_root(set[i++ % set.size()], lo, hi));
+}
+
+void bm_first_root_one(benchmark::State& state) {
+  // first_root on the set of bm_has_root_filtered_positive (a rational root k/7 inside).
+  auto set = certifier_set(2);
+  for (std::size_t i = 0; i < set.size(); ++i) set[i] *= Polynomial::linear_with_root(Q(1 + static_cast<long>(i % 6), 7));
+  const Rational lo = 0, hi = 1;
+  std::size_t i = 0;
+  for (auto _ : state) benchmark::DoNotOptimize(cstate::first_root(set[i++ % set.size()], lo, hi));
 }
 
 void bm_real_roots(benchmark::State& state) {
@@ -264,6 +282,8 @@ BENCHMARK(bm_has_root_filtered_negative)->Unit(benchmark::kMicrosecond);
 BENCHMARK(bm_has_root_filtered_positive)->Unit(benchmark::kMicrosecond);
 BENCHMARK(bm_has_root_root_at_start)->Unit(benchmark::kMicrosecond);
 BENCHMARK(bm_has_root_exact)->Unit(benchmark::kMicrosecond);
+BENCHMARK(bm_first_root_none)->Unit(benchmark::kMicrosecond);
+BENCHMARK(bm_first_root_one)->Unit(benchmark::kMicrosecond);
 BENCHMARK(bm_real_roots)->Arg(4)->Arg(8)->Arg(12)->Unit(benchmark::kMicrosecond);
 BENCHMARK(bm_real_roots_big)->Arg(4)->Arg(8)->Arg(12)->Unit(benchmark::kMicrosecond);
 BENCHMARK(bm_sign_at_irrational)->Unit(benchmark::kMicrosecond);
