@@ -798,3 +798,28 @@ TEST(Polynomial, FilteredSignAgreesWithExactValue) {
   }
   EXPECT_GT(zeros, 300);  // p(x) = 0 whenever e = 0
 }
+
+TEST(HasRoot, MixedMagnitudesAgreeWithSturm) {
+  // Coefficients c_i · 2^k_i with k_i up to 1500 bits apart: the filter scales by the largest
+  // and rounds the tiny ones to [0, 2^-1000]-wide intervals; it must stay an enclosure.
+  // Intervals of ends with 1..60-bit denominators. Checked against the Sturm count.
+  std::mt19937_64 gen(1500);
+  for (int trial = 0; trial < 400; ++trial) {
+    const int d = std::uniform_int_distribution<int>(1, 7)(gen);
+    std::vector<Integer> c(static_cast<std::size_t>(d) + 1);
+    for (auto& x : c) {
+      x = Integer(std::uniform_int_distribution<long>(-5, 5)(gen));
+      x <<= std::uniform_int_distribution<int>(0, 1500)(gen);
+    }
+    if (sgn(c.back()) == 0) c.back() = 1;
+    Polynomial p(std::move(c));
+    const long den = std::uniform_int_distribution<long>(1, 1L << std::uniform_int_distribution<int>(1, 60)(gen))(gen);
+    const Rational lo = Q(std::uniform_int_distribution<long>(-3 * den, 3 * den)(gen), den);
+    const Rational hi = lo + Q(std::uniform_int_distribution<long>(1, 4 * den)(gen), den);
+    if (trial % 4 == 1) p *= linear(lo);
+    if (trial % 4 == 2) p *= linear((lo + hi) / 2 + Q(1, 1000003) * (hi - lo));
+    const int n = sturm_count(p, lo, hi);
+    ASSERT_EQ(has_root(p, lo, hi), n > 0) << p.to_string() << " on (" << lo.get_str() << ", " << hi.get_str() << ")";
+    ASSERT_EQ(static_cast<int>(real_roots(p, lo, hi).size()), n);
+  }
+}
