@@ -10,13 +10,14 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <sstream>
 #include <utility>
 
 namespace cstate {
 
 Polynomial_stats& polynomial_stats() {
-  static Polynomial_stats s;
+  thread_local Polynomial_stats s;
   return s;
 }
 
@@ -139,7 +140,17 @@ Integer homogeneous_value(const std::vector<Integer>& c, const Integer& a, const
 
 }  // namespace
 
+namespace {
+int filter_sign_at(const Polynomial& p, const Rational& x);  // interval Horner, 0 if not certain
+// The exact sign without a filter (where a filter has just failed).
+int exact_sign_at(const Polynomial& p, const Rational& x) {
+  return sgn(homogeneous_value(p.coefficients(), x.get_num(), x.get_den()));
+}
+}  // namespace
+
 int Polynomial::sign_at(const Rational& x) const {
+  if (c_.size() >= 2)
+    if (int s = filter_sign_at(*this, x)) return s;
   return sgn(homogeneous_value(c_, x.get_num(), x.get_den()));
 }
 
@@ -291,13 +302,6 @@ Polynomial primitive_prem(Polynomial a, const Polynomial& b) {
     for (std::size_t j = 0; j < nb; ++j)
       mpz_submul(r[j + shift].get_mpz_t(), la.get_mpz_t(), b.coefficients()[j].get_mpz_t());
     while (!r.empty() && sgn(r.back()) == 0) r.pop_back();
-    if (!r.empty() && r.size() >= nb) {
-      Polynomial t(std::move(r));
-      Integer g = t.content();
-      r = t.coefficients();
-      if (g != 1)
-        for (auto& x : r) mpz_divexact(x.get_mpz_t(), x.get_mpz_t(), g.get_mpz_t());
-    }
   }
   return Polynomial(std::move(r)).primitive_part();
 }
@@ -371,6 +375,14 @@ long max_bits(const std::vector<Integer>& c) {
   return e;
 }
 
+// 2^e exactly, for -1022 <= e <= 1023 (std::ldexp is a slow library call).
+double pow2(long e) {
+  const std::uint64_t bits = static_cast<std::uint64_t>(e + 1023) << 52;
+  double r;
+  std::memcpy(&r, &bits, sizeof r);
+  return r;
+}
+
 // An interval containing z · 2^-E (E >= bits of z), with exact double bounds.
 Iv scaled_interval(const Integer& z, long E) {
   if (sgn(z) == 0) return Iv(0);
@@ -383,8 +395,9 @@ Iv scaled_interval(const Integer& z, long E) {
     lo = 0;
     hi = std::ldexp(1.0, -1000);
   } else {
-    lo = std::ldexp(a, static_cast<int>(shift));
-    hi = std::ldexp(a + 0x1p-53, static_cast<int>(shift));
+    const double f = pow2(shift);  // a · f is exact: a has 53 bits, the result stays normal
+    lo = a * f;
+    hi = (a + 0x1p-53) * f;
   }
   return sgn(z) > 0 ? Iv(lo, hi) : Iv(-hi, -lo);
 }
@@ -413,8 +426,7 @@ bool rational_interval(const Rational& r, Iv& out) {
   const long e = en - ed;
   if (e > 900 || e < -900) return false;
   Iv q = n / d;
-  const double s = std::ldexp(1.0, static_cast<int>(e));
-  out = q * Iv(s);
+  out = q * Iv(pow2(e));
   return true;
 }
 
@@ -449,15 +461,16 @@ bool powers_fit(const Iv& lo, const Iv& hi, int d) {
 }
 
 // Sign variations of (1 + t)^d q(1 / (1 + t)) computed in intervals: -1 if some coefficient
-// is not of certain sign, otherwise the exact count.
-int interval_descartes(std::vector<Iv> a) {
+// is not of certain sign, otherwise the exact count. The first `skip` coefficients (those of
+// t^0 .. t^(skip-1)) are known to be exactly zero (q(1) = 0 with that multiplicity) and ignored.
+int interval_descartes(std::vector<Iv> a, int skip) {
   std::reverse(a.begin(), a.end());
   const std::size_t n = a.size();
   for (std::size_t i = 0; i + 1 < n; ++i)
     for (std::size_t j = n - 1; j-- > i;) a[j] = a[j] + a[j + 1];
   int var = 0, last = 0;
-  for (const auto& x : a) {
-    const int s = certain_sign(x);
+  for (std::size_t i = static_cast<std::size_t>(skip); i < n; ++i) {
+    const int s = certain_sign(a[i]);
     if (s == 0) return -1;
     if (last != 0 && s != last) ++var;
     last = s;
@@ -465,9 +478,41 @@ int interval_descartes(std::vector<Iv> a) {
   return var;
 }
 
-// The interval filter of has_root: 0 (certainly no root in [lo, hi]), 1 (certainly a root in
-// (lo, hi)), -1 (not certain).
-int filter_has_root(const Polynomial& p, const Rational& lo, const Rational& hi) {
+// Descartes' rule on (lo, hi) with interval coefficients: 0 (no root in (lo, hi)), 1 (exactly
+// one), -1 (not certain). p has roots of multiplicity exactly m_lo at lo and m_hi at hi
+// (known exactly by the caller; 0 for none): those factors are divided out of the mapped
+// polynomial exactly (as known-zero coefficients), so a root at an end does not defeat it.
+// Must run under upward rounding.
+int interval_descartes_on(const std::vector<Iv>& c, const Iv& L, const Iv& H, int m_lo, int m_hi) {
+  // q(t) = p(lo + (hi - lo) t), by Horner over polynomials in t.
+  const Iv W = H - L;
+  std::vector<Iv> q{c.back()};
+  for (std::size_t i = c.size() - 1; i-- > 0;) {
+    q.push_back(Iv(0));
+    for (std::size_t j = q.size() - 1; j >= 1; --j) q[j] = q[j] * L + q[j - 1] * W;
+    q[0] = q[0] * L + c[i];
+  }
+  // q(t) = t^m_lo q'(t): the first m_lo coefficients are exactly zero.
+  q.erase(q.begin(), q.begin() + m_lo);
+  const int var = interval_descartes(std::move(q), m_hi);
+  return var <= 1 ? var : -1;
+}
+
+// What has_root learnt about the ends: the exact sign of p there (when it was needed) and,
+// for a root at an end, its multiplicity.
+struct End_info {
+  bool exact_lo = false, exact_hi = false;
+  int sign_lo = 0, sign_hi = 0;
+  int m_lo = 0, m_hi = 0;
+};
+
+int root_multiplicity(const Polynomial& p, const Rational& x);
+
+// The filter of has_root: 0 (certainly no root in (lo, hi)), 1 (certainly a root in (lo, hi)),
+// -1 (not certain). Interval Horner on the hull; interval signs at the ends, made exact when
+// not certain (one homogeneous evaluation; a root at an end is then divided out of Descartes'
+// test exactly, with its multiplicity); Descartes' rule on interval coefficients.
+int filter_has_root(const Polynomial& p, const Rational& lo, const Rational& hi, End_info& ends) {
   CGAL::Protect_FPU_rounding<true> guard;
   Iv L, H;
   if (!rational_interval(lo, L) || !rational_interval(hi, H)) return -1;
@@ -477,21 +522,42 @@ int filter_has_root(const Polynomial& p, const Rational& lo, const Rational& hi)
   // 1. Interval Horner on the hull [lo, hi].
   const Iv X(L.inf(), H.sup());
   if (certain_sign(horner(c, X)) != 0) return 0;
-  // 2. Opposite certain signs at the ends: a root inside (intermediate values).
-  const int sl = certain_sign(horner(c, L)), sh = certain_sign(horner(c, H));
-  if (sl != 0 && sh != 0 && sl != sh) return 1;
-  // 3. Descartes on (0, 1) of q(t) = p(lo + (hi - lo) t), coefficients in intervals.
-  const Iv W = H - L;
-  std::vector<Iv> q{c.back()};
-  for (std::size_t i = c.size() - 1; i-- > 0;) {
-    q.push_back(Iv(0));
-    for (std::size_t j = q.size() - 1; j >= 1; --j) q[j] = q[j] * L + q[j - 1] * W;
-    q[0] = q[0] * L + c[i];
+  // 2. Signs at the ends (exact when the interval one is not certain; integer arithmetic is
+  // unaffected by the rounding mode). Opposite signs: a root inside.
+  int sl = certain_sign(horner(c, L)), sh = certain_sign(horner(c, H));
+  if (sl == 0) {
+    sl = exact_sign_at(p, lo);
+    ends.exact_lo = true;
+    ends.sign_lo = sl;
+    if (sl == 0) ends.m_lo = root_multiplicity(p, lo);
   }
-  const int var = interval_descartes(std::move(q));
-  if (var == 0) return 0;
-  if (var == 1) return 1;
-  return -1;
+  if (sh == 0) {
+    sh = exact_sign_at(p, hi);
+    ends.exact_hi = true;
+    ends.sign_hi = sh;
+    if (sh == 0) ends.m_hi = root_multiplicity(p, hi);
+  }
+  if (sl != 0 && sh != 0 && sl != sh) return 1;
+  if (ends.m_lo + ends.m_hi >= d) return 0;  // p = c (x - lo)^m_lo (x - hi)^m_hi
+  // 3. Descartes on (0, 1) of q(t) = p(lo + (hi - lo) t), coefficients in intervals, with the
+  // roots at the ends divided out.
+  return interval_descartes_on(c, L, H, ends.m_lo, ends.m_hi);
+}
+
+// The multiplicity of x as a root of p (nonzero). Precondition: p(x) = 0.
+int root_multiplicity(const Polynomial& p, const Rational& x) {
+  if (sgn(x) == 0) {  // the zero low coefficients
+    int m = 0;
+    while (sgn(p.coefficients()[static_cast<std::size_t>(m)]) == 0) ++m;
+    return m;
+  }
+  int m = 1;  // p(x) = 0 is known
+  Polynomial q = p.derivative();
+  while (exact_sign_at(q, x) == 0) {
+    ++m;
+    q = q.derivative();
+  }
+  return m;
 }
 
 // The sign of g on the closed interval [lo, hi] if certain (0 otherwise).
@@ -502,6 +568,15 @@ int filter_sign_on(const Polynomial& g, const Rational& lo, const Rational& hi) 
   if (!powers_fit(L, H, g.degree())) return 0;
   const std::vector<Iv> c = scaled_coefficients(g.coefficients());
   return certain_sign(horner(c, Iv(L.inf(), H.sup())));
+}
+
+// The sign of p at x if an interval Horner evaluation makes it certain (0 otherwise).
+int filter_sign_at(const Polynomial& p, const Rational& x) {
+  CGAL::Protect_FPU_rounding<true> guard;
+  Iv X;
+  if (!rational_interval(x, X)) return 0;
+  if (!powers_fit(X, X, p.degree())) return 0;
+  return certain_sign(horner(scaled_coefficients(p.coefficients()), X));
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -609,9 +684,12 @@ struct Isolated {
 };
 
 // Descartes/VCA bisection of a square-free q on (0, 1), left to right. Stops once `limit`
-// results are found (limit <= 0: all). Results are in increasing order.
-std::vector<Isolated> isolate(std::vector<Integer> q, int limit) {
+// results are found (limit <= 0: all). Results are in increasing order. With max_nodes > 0
+// it gives up after visiting that many nodes (*gave_up = true): the way to run it on a q that
+// may not be square-free (a multiple root keeps Descartes' count >= 2 forever).
+std::vector<Isolated> isolate(std::vector<Integer> q, int limit, int max_nodes = 0, bool* gave_up = nullptr) {
   std::vector<Isolated> out;
+  int visited = 0;
   // The stack holds nodes and midpoint roots (in-order: left subtree, midpoint, right subtree).
   struct Item {
     bool midpoint;
@@ -629,6 +707,10 @@ std::vector<Isolated> isolate(std::vector<Integer> q, int limit) {
       continue;
     }
     Node& n = it.node;
+    if (max_nodes > 0 && ++visited > max_nodes) {
+      *gave_up = true;
+      return out;
+    }
     const int var = descartes_0_1(n.q);
     if (var == 0) continue;
     if (var == 1) {
@@ -690,6 +772,21 @@ Integer eval_mod(const std::vector<Integer>& c, const Integer& x, const Integer&
   return r;
 }
 
+// s(x) and s'(x) mod M in one Horner pass.
+void eval_mod_with_derivative(const std::vector<Integer>& c, const Integer& x, const Integer& M, Integer& f,
+                              Integer& fp) {
+  f = c.back();
+  fp = 0;
+  for (std::size_t i = c.size() - 1; i-- > 0;) {
+    fp *= x;
+    fp += f;
+    mpz_mod(fp.get_mpz_t(), fp.get_mpz_t(), M.get_mpz_t());
+    f *= x;
+    f += c[i];
+    mpz_mod(f.get_mpz_t(), f.get_mpz_t(), M.get_mpz_t());
+  }
+}
+
 // All rational roots of a square-free primitive s of degree >= 1 (unordered).
 std::vector<Rational> rational_roots(Polynomial s) {
   std::vector<Rational> out;
@@ -710,7 +807,7 @@ std::vector<Rational> rational_roots(Polynomial s) {
   // distinct rational roots have distinct residues) with the fewest roots.
   unsigned best_q = 0;
   std::vector<unsigned> best_roots;
-  int usable = 0;
+  int usable = 0, since_better = 0;
   for (unsigned q : small_primes()) {
     std::vector<unsigned> cm(c.size());
     for (std::size_t i = 0; i < c.size(); ++i) cm[i] = static_cast<unsigned>(mpz_fdiv_ui(c[i].get_mpz_t(), q));
@@ -718,22 +815,25 @@ std::vector<Rational> rational_roots(Polynomial s) {
     std::vector<unsigned> roots;
     bool ok = true;
     for (unsigned x = 0; x < q && ok; ++x) {
-      unsigned long v = cm[d];
+      std::uint32_t v = cm[d];  // v·x + c < q² + q < 2^32: 32-bit division
       for (std::size_t i = d; i-- > 0;) v = (v * x + cm[i]) % q;
       if (v != 0) continue;
       unsigned long dv = cm[d] * d % q;  // s'(x) mod q
-      for (std::size_t i = d; i-- > 1;) dv = (dv * x + cm[i] * i) % q;
+      for (std::size_t i = d; i-- > 1;) dv = (dv * x + cm[i] * i % q) % q;
       if (dv == 0) ok = false;  // a multiple root mod q: not usable
       else roots.push_back(x);
       if (best_q != 0 && roots.size() >= best_roots.size()) break;  // no better than the best
     }
     if (!ok) continue;
+    // Stop after 12 usable primes, or 3 in a row that do not lower the count (more primes
+    // only save liftings, they never change the answer).
     if (best_q != 0 && roots.size() >= best_roots.size()) {
-      if (++usable >= 12) break;
+      if (++usable >= 12 || ++since_better >= 3) break;
       continue;
     }
     best_q = q;
     best_roots = std::move(roots);
+    since_better = 0;
     if (best_roots.empty()) return out;  // no root mod q: no rational root
     if (++usable >= 12) break;
   }
@@ -741,34 +841,73 @@ std::vector<Rational> rational_roots(Polynomial s) {
     throw Precondition_error("real_roots: no usable prime below 3000 for " + excerpt(s.to_string()) +
                              " (its leading coefficient or discriminant is divisible by all of them): beyond the"
                              " supported size");
-  // Every rational root u/v (v | lc, u | c0, v > 0) is u ≡ v ρ mod q^N for a lifted root ρ.
+  // Every rational root u/v (v | lc, u | c0, v > 0) is u ≡ v ρ mod q^N for a lifted root ρ,
+  // recovered from ρ by rational reconstruction once q^N > 2(U + 1)V. Distinct rational roots
+  // have distinct ρ, so at most best_roots.size() of them exist: once that many are found, the
+  // other ρ need no lifting. A root of small height is tried (and usually found) long before
+  // the full precision.
   const Integer U = abs(c.front()), V = abs(c.back());
   const Integer target = 2 * (U + 1) * V;
   const std::vector<Integer> dc = s.derivative().coefficients();
-  for (unsigned rho : best_roots) {
-    Integer x = rho, M = best_q;
-    while (M <= target) {
-      M *= M;
-      Integer f = eval_mod(c, x, M), fp = eval_mod(dc, x, M), inv;
-      if (mpz_invert(inv.get_mpz_t(), fp.get_mpz_t(), M.get_mpz_t()) == 0)
-        throw Internal_error("rational_roots: Hensel lifting lost invertibility");
-      x -= f * inv;
-      mpz_mod(x.get_mpz_t(), x.get_mpz_t(), M.get_mpz_t());
+  std::size_t found = 0;
+  // A candidate u/v ≡ x mod M with |u| <= bound; true if it is a root (then appended).
+  auto try_candidate = [&](const Integer& x, const Integer& M, const Integer& bound) -> bool {
+    Integer r0 = M, r1 = x, t0 = 0, t1 = 1, qq, r2, t2;
+    while (r1 > bound) {
+      mpz_fdiv_qr(qq.get_mpz_t(), r2.get_mpz_t(), r0.get_mpz_t(), r1.get_mpz_t());
+      t2 = t0 - qq * t1;
+      r0.swap(r1);
+      r1.swap(r2);
+      t0.swap(t1);
+      t1.swap(t2);
     }
-    // Rational reconstruction: the first remainder r_j <= U of Euclid on (M, x) with t_j.
-    Integer r0 = M, r1 = x, t0 = 0, t1 = 1;
-    while (r1 > U) {
-      Integer qq = r0 / r1;
-      Integer r2 = r0 - qq * r1, t2 = t0 - qq * t1;
-      r0 = std::move(r1);
-      r1 = std::move(r2);
-      t0 = std::move(t1);
-      t1 = std::move(t2);
-    }
-    if (sgn(t1) == 0 || abs(t1) > V) continue;
+    if (sgn(t1) == 0 || r1 > U || abs(t1) > V) return false;
+    // u | c0 and v | lc for a root u/v in lowest terms: a cheap test before the exact one.
     Rational cand(r1, t1);
     cand.canonicalize();
-    if (s.sign_at(cand) == 0 && std::find(out.begin(), out.end(), cand) == out.end()) out.push_back(cand);
+    if (!mpz_divisible_p(c.back().get_mpz_t(), cand.get_den_mpz_t())) return false;
+    if (sgn(cand) != 0 && !mpz_divisible_p(c.front().get_mpz_t(), cand.get_num_mpz_t())) return false;
+    if (s.sign_at(cand) != 0) return false;
+    if (std::find(out.begin(), out.end(), cand) == out.end()) {
+      out.push_back(cand);
+      ++found;
+    }
+    return true;
+  };
+  for (unsigned rho : best_roots) {
+    if (found >= best_roots.size()) break;
+    // Newton (quadratic Hensel) lifting of x and of y = 1 / s'(x): with s(x) ≡ 0 and y correct
+    // mod M, x − s(x)·y is a root mod M² (s(x) is divisible by M), and y(2 − s'(x)y) the
+    // inverse mod M². No modular inversion beyond the first.
+    Integer x = rho, M = best_q, y, f, fp;
+    {
+      Integer fq = eval_mod(dc, x, M);
+      if (mpz_invert(y.get_mpz_t(), fq.get_mpz_t(), M.get_mpz_t()) == 0)
+        throw Internal_error("rational_roots: a simple root mod q has s' = 0");
+    }
+    bool done = false;
+    while (M <= target) {
+      M *= M;
+      eval_mod_with_derivative(c, x, M, f, fp);
+      x -= f * y;
+      mpz_mod(x.get_mpz_t(), x.get_mpz_t(), M.get_mpz_t());
+      if (M > target) break;
+      // Early try, balanced bounds |u|, |v| <= sqrt(M / 2).
+      if (mpz_sizeinbase(M.get_mpz_t(), 2) > 40) {
+        Integer half = M / 2, bound;
+        mpz_sqrt(bound.get_mpz_t(), half.get_mpz_t());
+        if (try_candidate(x, M, bound)) {
+          done = true;
+          break;
+        }
+      }
+      eval_mod_with_derivative(c, x, M, f, fp);
+      Integer t = 2 - fp * y;
+      y *= t;
+      mpz_mod(y.get_mpz_t(), y.get_mpz_t(), M.get_mpz_t());
+    }
+    // Full precision: the first remainder r_j <= U of Euclid on (M, x), with its t_j.
+    if (!done) try_candidate(x, M, U);
   }
   return out;
 }
@@ -858,7 +997,7 @@ int compare(Real_root& a, const Rational& b) {
     a.make_rational(b);
     return 0;
   }
-  const bool above = (s == a.sign_at_lo());  // the root is in (b, hi)
+  const bool above = (s == a.sign_lo_);  // the root is in (b, hi)
   a.shrink_to(b, s);
   return above ? 1 : -1;
 }
@@ -923,8 +1062,8 @@ bool no_root_in(const Polynomial& g, const Rational& lo, const Rational& hi) {
   if (g.degree() <= 0) return true;
   Polynomial s = proved_square_free(g) ? g : square_free_part(g);
   if (s.degree() <= 0) return true;
-  return descartes_0_1(transform(s, Mobius(lo, hi))) == 0 ||
-         isolate(transform(s, Mobius(lo, hi)), 1).empty();
+  std::vector<Integer> q = transform(s, Mobius(lo, hi));
+  return descartes_0_1(q) == 0 || isolate(std::move(q), 1).empty();
 }
 
 }  // namespace
@@ -937,6 +1076,12 @@ int sign_at(const Polynomial& g, Real_root& r) {
   if (g.degree() == 0) return sgn(g.coefficients()[0]);
   if (int s = filter_sign_on(g, r.lo(), r.hi())) return s;
   ++st.sign_at_exact;
+  // A few bisections first: most g are far from zero at r once r's interval is narrower.
+  for (int i = 0; i < 6; ++i) {
+    r.refine();
+    if (r.is_rational()) return g.sign_at(r.rational());
+    if (int s = filter_sign_on(g, r.lo(), r.hi())) return s;
+  }
   // Zero iff r is a root of gcd(g, polynomial of r).
   if (!proved_coprime(g, r.polynomial())) {
     const Polynomial h = gcd(g, r.polynomial());
@@ -980,6 +1125,11 @@ void check_interval(const char* who, const Polynomial& p, const Rational& lo, co
 
 // The roots of p in (lo, hi), at most `limit` of them from the left (limit <= 0: all).
 std::vector<Real_root> roots_in(const Polynomial& p, const Rational& lo, const Rational& hi, int limit) {
+  if (p.degree() < 1) return {};
+  {
+    End_info ends;  // the has_root filter: most polynomials a certifier asks about have no root
+    if (filter_has_root(p, lo, hi, ends) == 0) return {};
+  }
   Polynomial s = square_free_part(p);
   if (s.degree() < 1) return {};
   // Roots at the ends are not in the open interval: divide them out, so that no end of an
@@ -1047,15 +1197,33 @@ bool has_root(const Polynomial& p, const Rational& lo, const Rational& hi) {
   auto& st = polynomial_stats();
   ++st.has_root_calls;
   if (p.degree() == 0) return false;
-  const int f = filter_has_root(p, lo, hi);
+  End_info ends;
+  const int f = filter_has_root(p, lo, hi, ends);
+  if (ends.exact_lo || ends.exact_hi || f < 0) ++st.has_root_exact;
   if (f >= 0) return f == 1;
-  ++st.has_root_exact;
-  const Polynomial s = proved_square_free(p) ? p : square_free_part(p);
+  // Exact: divide out the roots at the ends (not in the open interval), then Descartes
+  // bisection on the square-free part.
+  // (The filter may have stopped before looking at the ends: huge or tiny ends.)
+  if (!ends.exact_lo && exact_sign_at(p, lo) == 0) ends.m_lo = root_multiplicity(p, lo);
+  if (!ends.exact_hi && exact_sign_at(p, hi) == 0) ends.m_hi = root_multiplicity(p, hi);
+  Polynomial q = p;
+  for (int i = 0; i < ends.m_lo; ++i) q = exact_quotient(q, Polynomial::linear_with_root(lo));
+  for (int i = 0; i < ends.m_hi; ++i) q = exact_quotient(q, Polynomial::linear_with_root(hi));
+  if (q.degree() < 1) return false;
+  const int sl = q.sign_at(lo), sh = q.sign_at(hi);
+  if (sl != sh) return true;
+  ++st.has_root_descartes;
+  // Descartes' rule needs no square-free input to prove 0 or 1 root; only a multiple root
+  // inside (or bisection points landing on one) keeps it from ending. So: a few nodes on q
+  // itself first, the square-free part only if that does not settle it.
+  const Mobius m(lo, hi);
+  bool gave_up = false;
+  const auto first = isolate(transform(q, m), 1, 24, &gave_up);
+  if (!first.empty()) return true;
+  if (!gave_up) return false;
+  const Polynomial s = square_free_part(q);
   if (s.degree() < 1) return false;
-  const int sl = s.sign_at(lo), sh = s.sign_at(hi);
-  if (sl != 0 && sh != 0 && sl != sh) return true;
-  // Roots at the ends are harmless here: Descartes' rule counts the open interval.
-  return !isolate(transform(s, Mobius(lo, hi)), 1).empty();
+  return !isolate(transform(s, m), 1).empty();
 }
 
 }  // namespace cstate

@@ -15,3 +15,5 @@ target_link_libraries(cstate_bench_kernel_load PRIVATE cstate::kernel benchmark:
 add_executable(cstate_bench_sampling bench_sampling.cpp)
 target_link_libraries(cstate_bench_sampling PRIVATE cstate::contact benchmark::benchmark cstate_warnings)
 target_compile_definitions(cstate_bench_sampling PRIVATE CSTATE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_executable(cstate_bench_polynomial bench_polynomial.cpp)
+target_link_libraries(cstate_bench_polynomial PRIVATE cstate::kernel benchmark::benchmark cstate_warnings)

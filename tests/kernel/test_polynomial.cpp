@@ -302,7 +302,9 @@ TEST(RealRoots, SignAtIrrationalRoots) {
   Integer e40;
   mpz_ui_pow_ui(e40.get_mpz_t(), 10, 40);
   const Polynomial g = e40 * P({0, -2, 0, 1}) - P({1});
+  const long exact_before = cstate::polynomial_stats().sign_at_exact;
   EXPECT_EQ(cstate::sign_at(g, r), -1);
+  EXPECT_EQ(cstate::polynomial_stats().sign_at_exact, exact_before + 1);  // the filter could not
   EXPECT_EQ(cstate::sign_at(g + P({2}), r), 1);
   // √2 given by a user interval on x^4 - 4 = (x^2-2)(x^2+2) equals √2 of x^2 - 2.
   Real_root u(P({-4, 0, 0, 0, 1}), Q(1), Q(2));
@@ -540,12 +542,88 @@ TEST(RealRoots, RandomProductsOfKnownFactors) {
   EXPECT_GT(checked, 250);
 }
 
+namespace {
+
+// An independent oracle: Sturm sequences over Q (plain mpq Euclid, nothing shared with the
+// Descartes code). The number of distinct roots of p in the open (lo, hi).
+using Qpoly = std::vector<Rational>;
+
+Qpoly to_q(const Polynomial& p) {
+  Qpoly r;
+  for (const auto& c : p.coefficients()) r.emplace_back(c);
+  return r;
+}
+
+void trim_q(Qpoly& a) {
+  while (!a.empty() && sgn(a.back()) == 0) a.pop_back();
+}
+
+Qpoly rem_q(Qpoly a, const Qpoly& b) {
+  while (a.size() >= b.size() && !a.empty()) {
+    const Rational f = a.back() / b.back();
+    const std::size_t shift = a.size() - b.size();
+    for (std::size_t j = 0; j < b.size(); ++j) a[j + shift] -= f * b[j];
+    a.pop_back();
+    trim_q(a);
+  }
+  return a;
+}
+
+int sign_q(const Qpoly& a, const Rational& x) {
+  Rational v = 0;
+  for (std::size_t i = a.size(); i-- > 0;) v = v * x + a[i];
+  return sgn(v);
+}
+
+// a / (x − r) by synthetic division while r is a root (the roots of a other than r keep
+// their multiplicities; roots equal to r are removed).
+Qpoly deflate(Qpoly a, const Rational& r) {
+  while (a.size() > 1 && sign_q(a, r) == 0) {
+    Qpoly q(a.size() - 1);
+    Rational carry = 0;
+    for (std::size_t i = a.size(); i-- > 1;) {
+      carry = carry * r + a[i];
+      q[i - 1] = carry;
+    }
+    a = q;
+  }
+  return a;
+}
+
+int sturm_count(const Polynomial& p, const Rational& lo, const Rational& hi) {
+  // With p(lo) ≠ 0 ≠ p(hi), V(lo) − V(hi) is the number of distinct roots in (lo, hi); roots
+  // at the ends are divided out first (they are not in the open interval).
+  Qpoly a = deflate(deflate(to_q(p), lo), hi), b;
+  for (std::size_t i = 1; i < a.size(); ++i) b.push_back(a[i] * static_cast<long>(i));
+  std::vector<Qpoly> chain{a};
+  while (!b.empty()) {
+    chain.push_back(b);
+    Qpoly r = rem_q(chain[chain.size() - 2], b);
+    for (auto& x : r) x = -x;
+    b = r;
+  }
+  auto V = [&](const Rational& x) {
+    int v = 0, last = 0;
+    for (const auto& q : chain) {
+      const int s = sign_q(q, x);
+      if (s == 0) continue;
+      if (last != 0 && s != last) ++v;
+      last = s;
+    }
+    return v;
+  };
+  return V(lo) - V(hi);
+}
+
+}  // namespace
+
 TEST(HasRoot, AgreesWithRealRootsOnRandomPolynomials) {
   // The filter must never be wrong: has_root == !real_roots.empty() on 3000 random
   // polynomials (small and 200-bit coefficients, dense and with known rational roots at
   // the interval ends or inside) and intervals.
   std::mt19937_64 gen(42);
   int with_roots = 0;
+  const cstate::Polynomial_stats before = cstate::polynomial_stats();
   for (int trial = 0; trial < 3000; ++trial) {
     const int d = std::uniform_int_distribution<int>(1, 10)(gen);
     std::vector<Integer> c(static_cast<std::size_t>(d) + 1);
@@ -563,6 +641,7 @@ TEST(HasRoot, AgreesWithRealRootsOnRandomPolynomials) {
     if (trial % 5 == 3) p *= linear((lo + hi) / 3 + lo * 2 / 3);  // a root inside
     if (trial % 7 == 4) p *= power(P({-1, 3}), 2);             // a double root at 1/3
     const auto r = real_roots(p, lo, hi);
+    ASSERT_EQ(static_cast<int>(r.size()), sturm_count(p, lo, hi)) << p.to_string() << " on (" << lo.get_str() << ", " << hi.get_str() << ")";
     ASSERT_EQ(has_root(p, lo, hi), !r.empty()) << p.to_string() << " on (" << lo.get_str() << ", " << hi.get_str() << ")";
     for (std::size_t i = 0; i < r.size(); ++i) {
       Real_root x = r[i];
@@ -578,6 +657,12 @@ TEST(HasRoot, AgreesWithRealRootsOnRandomPolynomials) {
   }
   EXPECT_GT(with_roots, 500);
   EXPECT_LT(with_roots, 2900);
+  // Both paths ran: the filter settled most calls, the exact path the rest.
+  const cstate::Polynomial_stats& after = cstate::polynomial_stats();
+  const long calls = after.has_root_calls - before.has_root_calls, exact = after.has_root_exact - before.has_root_exact;
+  EXPECT_EQ(calls, 3000);
+  EXPECT_GT(exact, 100);
+  EXPECT_LT(exact, 2000);
 }
 
 TEST(HasRoot, NarrowIntervalsNearRoots) {
@@ -630,4 +715,111 @@ TEST(BadInput, RealRootPreconditionsAreChecked) {
   EXPECT_EQ(r.polynomial(), p);
   EXPECT_EQ(Real_root(Q(3, 2)).to_string(), "3/2");
   EXPECT_EQ(Real_root(Q(3, 2)).polynomial(), P({-3, 2}));
+}
+
+TEST(RealRoots, ExtremeMagnitudesBypassTheFilterSafely) {
+  // Ends beyond 2^900 (or closer to 0 than 2^-900) are not put in doubles; the exact path
+  // answers. x - 2^1000 has its root 2^1000 in (0, 2^1001); 2^1000 x - 1 has 2^-1000 in (0, 1).
+  const Integer big = Integer(1) << 1000;
+  const Polynomial far(std::vector<Integer>{-big, Integer(1)});
+  EXPECT_TRUE(has_root(far, Q(0), Rational(big * 2)));
+  EXPECT_FALSE(has_root(far, Q(0), Rational(big)));  // the root is the end
+  auto r = real_roots(far, Q(0), Rational(big * 2));
+  ASSERT_EQ(r.size(), 1u);
+  EXPECT_EQ(r[0].rational(), Rational(big));
+  const Polynomial near(std::vector<Integer>{Integer(-1), big});
+  EXPECT_TRUE(has_root(near, Q(0), Q(1)));
+  EXPECT_FALSE(has_root(near, Rational(Integer(1), big), Q(1)));
+  auto s = real_roots(near, Q(0), Q(1));
+  ASSERT_EQ(s.size(), 1u);
+  EXPECT_EQ(s[0].rational(), Rational(Integer(1), big));
+  // Coefficients of 3000 bits: x^2 - 2 times 2^3000 + the same polynomial: roots unchanged.
+  const Polynomial huge = (Integer(1) << 3000) * P({-2, 0, 1}) + P({-2, 0, 1});
+  EXPECT_TRUE(has_root(huge, Q(1), Q(2)));
+  EXPECT_FALSE(has_root(huge, Q(3, 2), Q(2)));
+  auto h = real_roots(huge, Q(0), Q(2));
+  ASSERT_EQ(h.size(), 1u);
+  EXPECT_EQ(compare(h[0], Q(7, 5)), 1);
+  EXPECT_EQ(h[0].polynomial(), P({-2, 0, 1}));  // primitive part
+}
+
+TEST(RealRoots, SmallCases) {
+  // 2x - 1 on (0, 1): 1/2. x (x^2 - 2) on (-1/3, 1): the root 0 is no bisection point of
+  // (-1/3, 1) (first midpoint 1/3, then 1/6 ...: dyadic offsets of -1/3, never 0), so it is
+  // found as a rational root by the modular/Hensel step (c0 = 0: the root 0 directly).
+  auto a = real_roots(P({-1, 2}), Q(0), Q(1));
+  ASSERT_EQ(a.size(), 1u);
+  EXPECT_EQ(a[0].rational(), Q(1, 2));
+  auto b = real_roots(P({0, -2, 0, 1}), Q(-1, 3), Q(1));
+  ASSERT_EQ(b.size(), 1u);
+  ASSERT_TRUE(b[0].is_rational());
+  EXPECT_EQ(b[0].rational(), Q(0));
+  // (5x - 2)(x^2 - 2) on (0, 3/2): 2/5 is found exactly, √2 stays irrational.
+  auto c = real_roots(P({-2, 5}) * P({-2, 0, 1}), Q(0), Q(3, 2));
+  ASSERT_EQ(c.size(), 2u);
+  EXPECT_EQ(c[0].rational(), Q(2, 5));
+  EXPECT_FALSE(c[1].is_rational());
+  // A rational Real_root: sign_at, multiplicity and compare use the rational directly.
+  Real_root h(Q(1, 2));
+  EXPECT_EQ(cstate::sign_at(P({-1, 2}), h), 0);
+  EXPECT_EQ(cstate::sign_at(P({-2, 0, 1}), h), -1);
+  EXPECT_EQ(multiplicity(power(P({-1, 2}), 3) * P({1, 1}), h), 3);
+  EXPECT_EQ(compare(h, c[1]), -1);
+  EXPECT_EQ(compare(c[1], h), 1);
+  Real_root h2(Q(2, 4));
+  EXPECT_EQ(compare(h, h2), 0);
+  // first_root when the first root is irrational: x^2 - 2 times (x - 2) on (0, 3): √2.
+  auto f = first_root(P({-2, 0, 1}) * P({-2, 1}), Q(0), Q(3));
+  ASSERT_TRUE(f.has_value());
+  EXPECT_FALSE(f->is_rational());
+  EXPECT_EQ(compare(*f, Q(3, 2)), -1);
+  EXPECT_FALSE(first_root(P({-2, 0, 1}), Q(2), Q(3)).has_value());
+}
+
+TEST(Polynomial, FilteredSignAgreesWithExactValue) {
+  // sign_at (interval filter, then exact) against the sign of value_at (mpq, no filter), at
+  // random rationals and at exact roots, on polynomials that vanish or nearly vanish there:
+  // p = (b x - a) q + e with e in {0, ±1} and q random with 150-bit coefficients.
+  std::mt19937_64 gen(99);
+  int zeros = 0;
+  for (int trial = 0; trial < 2000; ++trial) {
+    const Rational x = Q(std::uniform_int_distribution<long>(-1000000, 1000000)(gen),
+                         std::uniform_int_distribution<long>(1, 1000000)(gen));
+    std::vector<Integer> c(static_cast<std::size_t>(std::uniform_int_distribution<int>(1, 8)(gen)));
+    for (auto& v : c) v = (Integer(std::uniform_int_distribution<long>(-9, 9)(gen)) << 150) + Integer(static_cast<long>(gen() >> 2));
+    const long e = std::uniform_int_distribution<long>(-1, 1)(gen);
+    const Polynomial p = linear(x) * Polynomial(std::move(c)) + Polynomial::constant(e);
+    const std::vector<Rational> points{x, Rational(x + Q(1, 1000000007)), Rational(x - Rational(1) / (Integer(1) << 80))};
+    for (const Rational& at : points) {
+      const int exact = sgn(p.value_at(at));
+      EXPECT_EQ(p.sign_at(at), exact) << p.to_string() << " at " << at.get_str();
+      if (exact == 0) ++zeros;
+    }
+  }
+  EXPECT_GT(zeros, 300);  // p(x) = 0 whenever e = 0
+}
+
+TEST(HasRoot, MixedMagnitudesAgreeWithSturm) {
+  // Coefficients c_i · 2^k_i with k_i up to 1500 bits apart: the filter scales by the largest
+  // and rounds the tiny ones to [0, 2^-1000]-wide intervals; it must stay an enclosure.
+  // Intervals of ends with 1..60-bit denominators. Checked against the Sturm count.
+  std::mt19937_64 gen(1500);
+  for (int trial = 0; trial < 400; ++trial) {
+    const int d = std::uniform_int_distribution<int>(1, 7)(gen);
+    std::vector<Integer> c(static_cast<std::size_t>(d) + 1);
+    for (auto& x : c) {
+      x = Integer(std::uniform_int_distribution<long>(-5, 5)(gen));
+      x <<= std::uniform_int_distribution<int>(0, 1500)(gen);
+    }
+    if (sgn(c.back()) == 0) c.back() = 1;
+    Polynomial p(std::move(c));
+    const long den = std::uniform_int_distribution<long>(1, 1L << std::uniform_int_distribution<int>(1, 60)(gen))(gen);
+    const Rational lo = Q(std::uniform_int_distribution<long>(-3 * den, 3 * den)(gen), den);
+    const Rational hi = lo + Q(std::uniform_int_distribution<long>(1, 4 * den)(gen), den);
+    if (trial % 4 == 1) p *= linear(lo);
+    if (trial % 4 == 2) p *= linear((lo + hi) / 2 + Q(1, 1000003) * (hi - lo));
+    const int n = sturm_count(p, lo, hi);
+    ASSERT_EQ(has_root(p, lo, hi), n > 0) << p.to_string() << " on (" << lo.get_str() << ", " << hi.get_str() << ")";
+    ASSERT_EQ(static_cast<int>(real_roots(p, lo, hi).size()), n);
+  }
 }

@@ -7,19 +7,26 @@
 //     primitive integer polynomial in an open rational interval), exact comparisons and signs;
 //   - real_roots / first_root / has_root: exact real root isolation on an open interval.
 //
-// Method (polynomial.cpp): the interval (lo, hi) is mapped onto (0, 1) by an integer Möbius
-// substitution x = (α + β t)/γ, then Descartes' rule of signs with bisection
-// (Vincent–Collins–Akritas; Taylor shifts by 1 and scalings by 2 on integer coefficients, no
-// mpq in the loop) isolates the roots of the square-free part. Rational roots are found
-// exactly: a bisection point that is a root is kept as that rational, and the others are
-// decided by counting the roots modulo small primes (no root mod q proves no rational root)
-// and, when that does not settle it, by Hensel lifting the roots mod q and rational
-// reconstruction (every rational root is found that way, then checked exactly). has_root and
-// sign_at first run an interval-arithmetic filter (CGAL::Interval_nt with directed rounding,
-// inside the .cpp): interval Horner on the whole interval, endpoint signs, then Descartes on
-// interval Bernstein-like coefficients; the exact path runs only when the filter is not certain.
-// Coprimality (square-freeness, sign_at's zero test) is first tested modulo a 61-bit prime
-// (degree 0 there proves coprime over Q), the exact primitive-PRS gcd only when that fails.
+// Method (polynomial.cpp):
+//   - Isolation: (lo, hi) is mapped onto (0, 1) by an integer substitution x = (α + β t)/γ,
+//     then Descartes' rule of signs with bisection (Vincent–Collins–Akritas: Taylor shifts by
+//     1 and scalings by 2 on integer coefficients, no mpq in the loop) isolates the roots of
+//     the square-free part, left to right (first_root stops at the first).
+//   - Rational roots are found exactly: a bisection point that is a root is kept as that
+//     rational; for the others, the roots of the polynomial modulo small primes are counted
+//     (no root mod q proves that no rational root exists) and, when that does not settle it,
+//     those roots are Hensel-lifted and rationally reconstructed (every rational root u/v has
+//     v | lc, u | c0, so a precision 2(|c0| + 1)|lc| finds all), each candidate checked exactly.
+//   - Filters (CGAL::Interval_nt under directed rounding, inside the .cpp): has_root runs
+//     interval Horner on [lo, hi], then the signs at the ends (opposite: a root), made exact
+//     when the interval cannot tell — a root at an end is then divided out, with its
+//     multiplicity, of the next test — then Descartes' rule on interval coefficients of the
+//     mapped polynomial; the exact bisection runs only when none of that is certain.
+//     sign_at(g, r) runs interval Horner of g on r's interval, bisects r a few times, then
+//     decides zero by a gcd and refines until g has no root in r's interval.
+//     Polynomial::sign_at itself is filtered by interval Horner at the point.
+//   - Coprimality (square-freeness, sign_at's zero test) is first tested modulo a 61-bit prime
+//     (degree 0 there proves coprime over Q); the exact primitive-PRS gcd runs only otherwise.
 //
 // Conventions: "in (lo, hi)" is the OPEN interval — a root at an endpoint is not in it. The
 // zero polynomial has degree -1. Errors: Precondition_error with a message naming the routine.
@@ -72,7 +79,8 @@ class Polynomial {
   /// Divided by the content, leading coefficient > 0 (zero stays zero).
   Polynomial primitive_part() const;
 
-  /// The sign of p(x), exact: homogeneous Horner evaluation of b^d p(a/b) over Z.
+  /// The sign of p(x), exact: an interval Horner filter, else homogeneous Horner evaluation
+  /// of b^d p(a/b) over Z (x = a/b, b > 0).
   int sign_at(const Rational& x) const;
   Rational value_at(const Rational& x) const;
   /// The sign of p on (x, x + ε) for all small ε > 0 (the first nonzero derivative at x);
@@ -126,20 +134,17 @@ class Real_root {
   /// "3/2" or "root of x^2 - 2 in (1, 3/2)".
   std::string to_string() const;
 
-  /// Internal (for compare/sign_at): the sign of polynomial() just right of lo(), i.e. at lo()
-  /// (nonzero for an irrational root). Shrinks the interval to (lo, m) or (m, hi) given a
-  /// point m inside with polynomial() nonzero at m.
-  int sign_at_lo() const { return sign_lo_; }
-  void shrink_to(const Rational& m, int sign_at_m);
-  void make_rational(const Rational& r);
-
  private:
   Real_root(std::shared_ptr<const Polynomial> p, Rational lo, Rational hi, int sign_lo);
+  // The interval shrinks to (lo, m) or (m, hi), given the sign of polynomial() at m inside.
+  void shrink_to(const Rational& m, int sign_at_m);
+  void make_rational(const Rational& r);
+  friend int compare(Real_root& a, const Rational& b);
   friend struct Real_root_access;
 
   std::shared_ptr<const Polynomial> poly_;
   Rational lo_, hi_;
-  int sign_lo_ = 0;
+  int sign_lo_ = 0;  // the sign of polynomial() at lo_ (nonzero for an irrational root)
   bool rational_ = false;
 };
 
@@ -165,11 +170,12 @@ std::optional<Real_root> first_root(const Polynomial& p, const Rational& lo, con
 /// exact Descartes bisection only when it is not certain. Same preconditions.
 bool has_root(const Polynomial& p, const Rational& lo, const Rational& hi);
 
-/// Counters of how often the exact paths run (for benchmarks; not thread-safe, approximate
-/// under concurrency).
+/// Counters of how often the exact paths run (for benchmarks and tests), per thread: the
+/// calling thread's counters, never reset by the library.
 struct Polynomial_stats {
   long has_root_calls = 0;
-  long has_root_exact = 0;     // has_root calls that the filter did not settle
+  long has_root_exact = 0;      // has_root calls that needed exact arithmetic (an end sign or more)
+  long has_root_descartes = 0;  // of those, the ones that ran exact Descartes bisection
   long sign_at_calls = 0;
   long sign_at_exact = 0;      // sign_at(g, r) calls that needed more than the first filter
   long gcd_exact = 0;          // exact PRS gcds (the modular test did not prove coprimality)
