@@ -15,3 +15,20 @@ target_link_libraries(cstate_bench_kernel_load PRIVATE cstate::kernel benchmark:
 add_executable(cstate_bench_sampling bench_sampling.cpp)
 target_link_libraries(cstate_bench_sampling PRIVATE cstate::contact benchmark::benchmark cstate_warnings)
 target_compile_definitions(cstate_bench_sampling PRIVATE CSTATE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# Motions: certify per segment (side by side with FCL's continuousCollide when FCL is
+# found), relax per hypothesis. FCL (Debian libfcl-dev, installed by `./dev bench`) is a peer
+# for these benchmarks only, never a dependency of the libraries or the tests.
+add_executable(cstate_bench_motion bench_motion.cpp)
+target_link_libraries(cstate_bench_motion PRIVATE cstate::contact benchmark::benchmark cstate_warnings)
+target_compile_definitions(cstate_bench_motion PRIVATE CSTATE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# fcl's config needs the Eigen3::Eigen target; CGAL's FindEigen3 module (on the module path)
+# does not define it, so ask Eigen's own package config first.
+find_package(Eigen3 3.3 QUIET NO_MODULE)
+find_package(fcl 0.7 QUIET)
+if(fcl_FOUND)
+  target_link_libraries(cstate_bench_motion PRIVATE fcl)
+  target_compile_definitions(cstate_bench_motion PRIVATE CSTATE_HAVE_FCL=1)
+else()
+  message(STATUS "FCL (libfcl-dev) not found: cstate_bench_motion skips its FCL continuousCollide benchmarks")
+endif()
