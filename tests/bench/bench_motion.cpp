@@ -41,7 +41,9 @@
 // slide to the table's edge first), and from the unit box in the concave corner of
 // ct::corner_block() (three f-f) to each of its 7 drop targets. One row per hypothesis, and
 // a summary row whose counters are the median / mean / max over hypotheses of the CPU time
-// of one relax() call (thread CPU clock), reconfiguration included.
+// of one relax() call (thread CPU clock), reconfiguration included. bm_relax_after_slide: for
+// one f-e and one f-v hypothesis, the found path's own work (certify its slide, relax from
+// the slide's end), to see what the attempts at the start pose cost.
 //
 // Run: build/tests/bench/cstate_bench_motion --benchmark_min_time=0.2   (benchmark 1.7: seconds, no unit)
 #include "../contact/constraint_scenes.hpp"
@@ -454,6 +456,34 @@ void bm_relax(benchmark::State& state) {
   state.counters["candidates"] = static_cast<double>(candidates) / n;
 }
 
+// For the hypotheses that need a reconfiguration: the cost of the found path's own steps —
+// certifying its slide (segment 0, within CF_i) plus relax() from the pose the slide reaches
+// (where the transition exists) — against bm_relax's full call, which first tries transitions
+// at the start pose, where one of CF_j's pairs is far from touching.
+void bm_relax_after_slide(benchmark::State& state) {
+  const Relax_scene& s = relax_scene(static_cast<int>(state.range(0)));
+  const auto k = static_cast<std::size_t>(state.range(1));
+  const Contact_formation& target = s.targets.at(k);
+  const Relax_result full = relax(*s.a, *s.b, s.from, target);
+  if (!full.reconfigured || full.path.segments.size() < 2) {
+    state.SkipWithError("not a reconfigured hypothesis");
+    return;
+  }
+  Contact_path slide = full.path;
+  slide.segments.resize(1);
+  const Pose there = segment_start_poses(slide).back();
+  std::uint64_t certifications = 0;
+  std::string status;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(certify(*s.a, *s.b, slide).certified);
+    const Relax_result r = relax(*s.a, *s.b, there, target);
+    certifications += 1 + r.stats.certifications;
+    if (status.empty()) status = to_string(r.status);
+  }
+  state.SetLabel(s.name + " -> " + to_string(target) + ": slide + relax from its end: " + status);
+  state.counters["certifications"] = static_cast<double>(certifications) / static_cast<double>(state.iterations());
+}
+
 // Every hypothesis of the scene per iteration; counters over hypotheses of the mean CPU time
 // of one call.
 void bm_relax_all(benchmark::State& state) {
@@ -497,5 +527,6 @@ BENCHMARK(bm_certify_tilt)->DenseRange(0, 1)->Unit(benchmark::kMicrosecond);
 // (scene, target): scene 0 = the flat cube's 17 hypotheses, 1 = the corner box's 7.
 BENCHMARK(bm_relax)->ArgsProduct({{0}, benchmark::CreateDenseRange(0, 16, 1)})->Unit(benchmark::kMillisecond);
 BENCHMARK(bm_relax)->ArgsProduct({{1}, benchmark::CreateDenseRange(0, 6, 1)})->Unit(benchmark::kMillisecond);
+BENCHMARK(bm_relax_after_slide)->ArgsProduct({{0}, {0, 8}})->Unit(benchmark::kMillisecond);
 BENCHMARK(bm_relax_all)->DenseRange(0, 1)->Unit(benchmark::kMillisecond);
 BENCHMARK_MAIN();
