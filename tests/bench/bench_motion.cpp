@@ -134,7 +134,7 @@ Rational case_clearance(int c) {
     default: return Rational(-1, 20);
   }
 }
-bool case_meets(int c) { return c >= 2; }  // A and B meet at some σ (touch or penetration)
+[[maybe_unused]] bool case_meets(int c) { return c >= 2; }  // A and B meet at some σ (touch or penetration)
 
 struct Swing {
   Contact_path path;
