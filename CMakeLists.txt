@@ -20,7 +20,7 @@ option(CSTATE_BUILD_BENCHMARKS "Build the Google Benchmark targets (not part of 
 # the same (mpq_class) everywhere.
 set(CGAL_DO_NOT_WARN_ABOUT_CMAKE_BUILD_TYPE TRUE)
 find_package(CGAL 5.5 REQUIRED)
-find_package(Boost 1.74 REQUIRED COMPONENTS graph)  # disjoint sets, matching; graphs from [5]
+find_package(Boost 1.74 REQUIRED COMPONENTS graph)  # disjoint sets, matching, contact state graphs
 # Eigen (libeigen3-dev, installed by ./dev) is found here once [4]'s proposers use it.
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 2.1 REQUIRED)
@@ -31,6 +31,7 @@ target_compile_options(cstate_warnings INTERFACE -Wall -Wextra -Wpedantic -Wno-u
 
 add_subdirectory(kernel)
 add_subdirectory(contact)
+add_subdirectory(graph)
 add_subdirectory(app)
 
 if(CSTATE_BUILD_TESTS)

@@ -28,6 +28,7 @@ using Registry = std::vector<Command>;
 void add_model_commands(CLI::App& app, Registry& out);    // inspect, penetrates
 void add_contact_commands(CLI::App& app, Registry& out);  // detect, lcn, mcn, dof
 void add_motion_commands(CLI::App& app, Registry& out);   // certify, events, relax, sample, connect
+void add_graph_commands(CLI::App& app, Registry& out);    // gcr, grow, merge, plan
 
 /// The two model positionals every pair command takes.
 void add_models(CLI::App* sub, std::string& a_path, std::string& b_path);

@@ -34,6 +34,7 @@ int main(int argc, char** argv) {
   cli::add_model_commands(app, commands);
   cli::add_contact_commands(app, commands);
   cli::add_motion_commands(app, commands);
+  cli::add_graph_commands(app, commands);
 
   if (argc > 1 && argv[1][0] != '-') {
     const std::string sub = argv[1];

@@ -6,6 +6,7 @@
 #include "cstate/contact/internal/detect_internal.hpp"
 #include "cstate/contact/neighbours.hpp"
 #include "cstate/contact/sampling.hpp"
+#include "cstate/contact/validity.hpp"
 #include "cstate/kernel/error.hpp"
 
 #include <CGAL/Gmpz.h>
@@ -393,9 +394,15 @@ struct Search {
   }
 
   std::optional<Path_segment> transition(const Pose& pose, const Contact_formation& cf_i, const Contact_formation& target) {
-    const auto breaking = breaking_witnesses(s, pose, target);
-    if (auto seg = family_a(pose, cf_i, target, breaking)) return seg;
-    if (auto seg = family_b(pose, cf_i, target, breaking)) return seg;
+    // A transition with CF_j on all of (0, S] needs CF_j's element pairs to meet (closed) at
+    // its start, by continuity; when one does not, only reaching the boundary can work here.
+    const bool adjacent = std::all_of(target.pcs().begin(), target.pcs().end(),
+                                      [&](const Principal_contact& pc) { return is_valid(s.A, s.B, pc, pose); });
+    if (adjacent) {
+      const auto breaking = breaking_witnesses(s, pose, target);
+      if (auto seg = family_a(pose, cf_i, target, breaking)) return seg;
+      if (auto seg = family_b(pose, cf_i, target, breaking)) return seg;
+    }
     return reach(pose, cf_i, target);
   }
 

@@ -1,0 +1,96 @@
+// cstate/graph/contact_state_graph.hpp — the contact state graph (Xiao & Ji §3; DESIGN.md §9):
+// a Boost.Graph adjacency_list with bundled properties. A vertex is a contact state — a CF
+// with an exact representative pose; an edge is a neighbour relation with its certified
+// motion. Edges are stored in the direction of relaxation (from the more constrained state
+// to its LCN state); traversed backwards an edge is the MCN ("making contact") transition,
+// its path reversed.
+//
+// Invariant: every edge's path is a cstate-path/1 path certified by certify() that starts at
+// the source state's representative pose and ends at the target state's representative pose.
+#pragma once
+
+#include "cstate/contact/path.hpp"
+#include "cstate/contact/principal_contact.hpp"
+#include "cstate/kernel/pose.hpp"
+
+#include <boost/graph/adjacency_list.hpp>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace cstate {
+
+/// A contact state: one CF-connected region of configurations, known by a representative.
+struct Contact_state {
+  Contact_formation cf;      ///< "none" (empty) is free space
+  Pose pose;                 ///< an exact pose of the region, detect(pose) == cf
+  int dof = 6;               ///< DOF of the CF at the pose (DESIGN.md §7), 6 for free space
+  bool seed = false;         ///< a seed of a GCR graph
+  int depth = 0;             ///< relaxation steps from its seed
+  bool expanded = false;     ///< its LCN hypotheses have been tried
+  /// Other states with the same CF that could not be joined to this one by a certified
+  /// CF-compliant path within the budget ("not joined": they may still be one region).
+  std::vector<std::size_t> not_joined;
+};
+
+enum class Transition_relation { lcn };  ///< stored direction: source relaxes to target
+const char* to_string(Transition_relation r);
+
+struct Contact_transition {
+  Transition_relation relation = Transition_relation::lcn;
+  Contact_path path;  ///< certified, from the source's pose to the target's pose
+};
+
+using Contact_state_graph =
+    boost::adjacency_list<boost::vecS, boost::vecS, boost::bidirectionalS, Contact_state, Contact_transition>;
+using State_id = Contact_state_graph::vertex_descriptor;
+
+/// Why a hypothesized LCN CF did not become a transition.
+enum class Rejection {
+  pruned_convexity,       ///< a PC cannot hold without penetration (neighbours.hpp)
+  pruned_isolated,        ///< the state's region is one pose and the hypothesis is not next to it
+  proved_infeasible,      ///< relax() proved it
+  not_found,              ///< relax() found nothing within its budget
+  budget,                 ///< not tried: the growth budget ran out
+};
+const char* to_string(Rejection r);
+
+struct Rejected_hypothesis {
+  std::size_t from = 0;  ///< the state whose LCN CF it is
+  Contact_formation cf;
+  Rejection reason = Rejection::not_found;
+  std::string why;
+};
+
+/// Counts of a growth or merge.
+struct Graph_stats {
+  std::uint64_t hypotheses = 0;          ///< LCN CFs hypothesized (topological)
+  std::uint64_t pruned_convexity = 0;
+  std::uint64_t pruned_isolated = 0;
+  std::uint64_t motion_searches = 0;     ///< relax() calls
+  std::uint64_t found = 0;
+  std::uint64_t proved_infeasible = 0;
+  std::uint64_t not_found = 0;
+  std::uint64_t joins_tried = 0;         ///< same-CF identity checks (connect)
+  std::uint64_t joins_proved = 0;
+  std::uint64_t budget_stops = 0;
+  double seconds = 0;
+  double seconds_pruning = 0, seconds_motion = 0, seconds_joining = 0;
+};
+
+/// A contact state graph with what a growth left behind: the rejected hypotheses, the
+/// models it belongs to (names and content hashes, checked when graphs are merged) and stats.
+struct Gcr_graph {
+  Contact_state_graph g;
+  std::vector<Rejected_hypothesis> rejected;
+  std::string model_a, model_b;      ///< names as given
+  std::string hash_a, hash_b;        ///< content hashes of the models (see model_hash)
+  Graph_stats stats;
+};
+
+/// A content hash of a polyhedron (FNV-1a over its exact vertex coordinates and faces), so a
+/// graph file is checked against the models it is used with.
+std::string model_hash(const Polyhedron& p);
+
+}  // namespace cstate

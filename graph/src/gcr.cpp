@@ -1,0 +1,389 @@
+// GCR growth, merging and search (gcr.hpp; graph/README.md).
+#include "cstate/graph/gcr.hpp"
+
+#include "cstate/contact/certify.hpp"
+#include "cstate/contact/constraints.hpp"
+#include "cstate/contact/neighbours.hpp"
+#include "cstate/contact/validity.hpp"
+#include "cstate/kernel/error.hpp"
+
+#include <boost/graph/dijkstra_shortest_paths.hpp>
+
+#include <chrono>
+#include <cstdio>
+#include <deque>
+#include <map>
+#include <sstream>
+
+namespace cstate {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+// p then q (q starts where p ends).
+Contact_path concatenated(Contact_path p, const Contact_path& q) {
+  p.segments.insert(p.segments.end(), q.segments.begin(), q.segments.end());
+  return p;
+}
+
+int dof_of(const Polyhedron& a, const Polyhedron& b, const Contact_formation& cf, const Pose& pose) {
+  return cf.empty() ? 6 : dof(a, b, cf, pose);
+}
+
+// The identity decision: the state of `g` with this CF that a certified CF-compliant path
+// joins to `pose` (the path from pose to the state's pose), or none; marks the ones tried.
+struct Join {
+  std::optional<State_id> state;
+  Contact_path path;  // pose → state's pose
+  std::vector<State_id> tried;
+};
+Join find_join(const Contact_body& a, const Contact_body& b, const Gcr_graph& graph, const Contact_formation& cf,
+               const Pose& pose, Graph_stats& st) {
+  Join out;
+  const auto t0 = Clock::now();
+  for (auto v : boost::make_iterator_range(boost::vertices(graph.g))) {
+    if (graph.g[v].cf != cf) continue;
+    ++st.joins_tried;
+    if (graph.g[v].pose == pose) {
+      out.state = v;
+      out.path = Contact_path{pose, cf, {}};
+      ++st.joins_proved;
+      break;
+    }
+    const Connect_result c = connect(a, b, pose, graph.g[v].pose);
+    if (c.found) {
+      out.state = v;
+      out.path = c.path;
+      ++st.joins_proved;
+      break;
+    }
+    out.tried.push_back(v);
+  }
+  st.seconds_joining += since(t0);
+  return out;
+}
+
+void mark_not_joined(Gcr_graph& graph, State_id v, const std::vector<State_id>& others) {
+  for (auto o : others) {
+    graph.g[v].not_joined.push_back(o);
+    graph.g[o].not_joined.push_back(v);
+  }
+}
+
+}  // namespace
+
+const char* to_string(Transition_relation) { return "lcn"; }
+
+const char* to_string(Rejection r) {
+  switch (r) {
+    case Rejection::pruned_convexity: return "pruned_convexity";
+    case Rejection::pruned_isolated: return "pruned_isolated";
+    case Rejection::proved_infeasible: return "proved_infeasible";
+    case Rejection::not_found: return "not_found";
+    case Rejection::budget: return "budget";
+  }
+  return "?";
+}
+
+std::string model_hash(const Polyhedron& p) {
+  std::uint64_t h = 1469598103934665603ull;
+  auto mix = [&](const std::string& s) {
+    for (unsigned char c : s) {
+      h ^= c;
+      h *= 1099511628211ull;
+    }
+    h ^= 0xff;
+    h *= 1099511628211ull;
+  };
+  for (const auto& x : p.input_points()) mix(to_string(x));
+  for (const auto& t : p.triangles()) mix(std::to_string(t[0]) + "," + std::to_string(t[1]) + "," + std::to_string(t[2]));
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
+  return buf;
+}
+
+State_id grow_gcr(const Contact_body& a, const Contact_body& b, const Pose& seed, Gcr_graph& graph,
+                  const Gcr_options& options, Gcr_visitor* visitor) {
+  const auto t_start = Clock::now();
+  const Polyhedron& pa = a.polyhedron();
+  const Polyhedron& pb = b.polyhedron();
+  if (graph.hash_a.empty()) {
+    graph.model_a = pa.name();
+    graph.model_b = pb.name();
+    graph.hash_a = model_hash(pa);
+    graph.hash_b = model_hash(pb);
+  } else if (graph.hash_a != model_hash(pa) || graph.hash_b != model_hash(pb)) {
+    throw Input_error("the graph belongs to other models ('" + graph.model_a + "', '" + graph.model_b + "')");
+  }
+  const Detect_result d = detect(a, b, seed);
+  if (d.status != Detect_status::contact)
+    throw Input_error("the seed pose '" + to_string(seed) + "' is not a contact state (A is " +
+                      std::string(to_string(d.status)) + ")");
+  Graph_stats& st = graph.stats;
+  auto& g = graph.g;
+  std::deque<State_id> queue;
+
+  // A state for (cf, pose): an existing one joined by a certified path, or a new one.
+  auto state_for = [&](const Contact_formation& cf, const Pose& pose, int depth, Contact_path* incoming) -> State_id {
+    Join j = find_join(a, b, graph, cf, pose, st);
+    if (j.state) {
+      if (incoming) *incoming = concatenated(*incoming, j.path);
+      if (visitor) visitor->state_joined(graph, *j.state);
+      return *j.state;
+    }
+    Contact_state s;
+    s.cf = cf;
+    s.pose = pose;
+    s.dof = dof_of(pa, pb, cf, pose);
+    s.depth = depth;
+    const State_id v = boost::add_vertex(s, g);
+    mark_not_joined(graph, v, j.tried);
+    queue.push_back(v);
+    if (visitor) visitor->state_discovered(graph, v);
+    return v;
+  };
+
+  const State_id root = state_for(d.cf, seed, 0, nullptr);
+  g[root].seed = true;
+  if (g[root].expanded) queue.clear();
+  for (auto v : boost::make_iterator_range(boost::vertices(g)))
+    if (!g[v].expanded && v != root && std::find(queue.begin(), queue.end(), v) == queue.end()) queue.push_back(v);
+
+  while (!queue.empty()) {
+    const State_id s = queue.front();
+    queue.pop_front();
+    if (g[s].expanded) continue;
+    g[s].expanded = true;
+    const Contact_formation cf = g[s].cf;
+    if (cf.empty()) {
+      if (visitor) visitor->state_expanded(graph, s);
+      continue;  // free space relaxes to nothing
+    }
+    const Pose pose = g[s].pose;
+    const int dof_s = g[s].dof;
+    auto t0 = Clock::now();
+    std::vector<Contact_formation> hyps = lcn_cfs(pa, pb, cf);
+    if (options.include_free_space) hyps.push_back(Contact_formation());
+    st.seconds_pruning += since(t0);
+    auto reject = [&](const Contact_formation& h, Rejection why, std::string text) {
+      graph.rejected.push_back({s, h, why, std::move(text)});
+      if (visitor) visitor->hypothesis_rejected(graph, graph.rejected.back());
+    };
+    for (const auto& h : hyps) {
+      ++st.hypotheses;
+      t0 = Clock::now();
+      std::optional<std::string> pruned;
+      for (const auto& pc : h.pcs())
+        if (auto why = convexity_conflict(pa, pb, pc)) {
+          pruned = to_string(pc) + ": " + *why;
+          break;
+        }
+      if (pruned) {
+        st.seconds_pruning += since(t0);
+        ++st.pruned_convexity;
+        reject(h, Rejection::pruned_convexity, *pruned);
+        continue;
+      }
+      if (dof_s == 0 && !h.empty()) {
+        // The region is this one pose: a transition starts here, so every PC of h must have
+        // its elements in contact here (closed condition), and h's equalities must leave
+        // freedom (rank < 6).
+        for (const auto& pc : h.pcs())
+          if (!is_valid(a, b, pc, pose)) {
+            pruned = "the state's region is one pose (DOF 0), where the elements of " + to_string(pc) + " do not meet";
+            break;
+          }
+        if (!pruned && dof(pa, pb, h, pose) == 0)
+          pruned = "the state's region is one pose (DOF 0) and the equalities of the hypothesis have rank 6 there";
+      }
+      st.seconds_pruning += since(t0);
+      if (pruned) {
+        ++st.pruned_isolated;
+        reject(h, Rejection::pruned_isolated, *pruned);
+        continue;
+      }
+      if (st.motion_searches >= options.max_motion_searches || boost::num_vertices(g) >= options.max_states) {
+        ++st.budget_stops;
+        reject(h, Rejection::budget, "the growth budget ran out before this hypothesis was tried");
+        continue;
+      }
+      ++st.motion_searches;
+      t0 = Clock::now();
+      const Relax_result r = relax(a, b, pose, h, options.relax);
+      st.seconds_motion += since(t0);
+      if (r.status == Relax_status::proved_infeasible) {
+        ++st.proved_infeasible;
+        reject(h, Rejection::proved_infeasible, r.reason);
+        continue;
+      }
+      if (r.status == Relax_status::not_found) {
+        ++st.not_found;
+        reject(h, Rejection::not_found, r.reason);
+        continue;
+      }
+      ++st.found;
+      Contact_path path = r.path;
+      const State_id t = state_for(h, r.reached, g[s].depth + 1, &path);
+      if (!boost::edge(s, t, g).second) {
+        Contact_transition e;
+        e.path = std::move(path);
+        boost::add_edge(s, t, e, g);
+        if (visitor) visitor->transition_certified(graph, s, t);
+      }
+    }
+    if (visitor) visitor->state_expanded(graph, s);
+  }
+  st.seconds += since(t_start);
+  return root;
+}
+
+std::vector<State_id> merge_graphs(const Contact_body& a, const Contact_body& b, Gcr_graph& g1, const Gcr_graph& g2,
+                                   Graph_stats* stats) {
+  if (g1.hash_a != g2.hash_a || g1.hash_b != g2.hash_b)
+    throw Input_error("the two graphs belong to different models ('" + g1.model_a + "', '" + g1.model_b + "' and '" +
+                      g2.model_a + "', '" + g2.model_b + "')");
+  if (g1.hash_a != model_hash(a.polyhedron()) || g1.hash_b != model_hash(b.polyhedron()))
+    throw Input_error("the graphs belong to other models than the ones given");
+  Graph_stats local;
+  Graph_stats& st = stats ? *stats : local;
+  const auto t0 = Clock::now();
+  std::vector<State_id> map(boost::num_vertices(g2.g));
+  std::vector<Contact_path> join(boost::num_vertices(g2.g));  // g2 state's pose → mapped state's pose
+  const std::size_t n1 = boost::num_vertices(g1.g);
+  for (auto v2 : boost::make_iterator_range(boost::vertices(g2.g))) {
+    const Contact_state& s2 = g2.g[v2];
+    Join j;
+    {
+      // Only states of g1 as it was: g2's own copies are distinct states of g2.
+      Gcr_graph view;
+      j = find_join(a, b, g1, s2.cf, s2.pose, st);
+      if (j.state && *j.state >= n1) j.state.reset();
+    }
+    if (j.state) {
+      map[v2] = *j.state;
+      join[v2] = j.path;
+      g1.g[*j.state].seed = g1.g[*j.state].seed || s2.seed;
+      g1.g[*j.state].expanded = g1.g[*j.state].expanded || s2.expanded;
+      continue;
+    }
+    Contact_state copy = s2;
+    copy.not_joined.clear();
+    const State_id v = boost::add_vertex(copy, g1.g);
+    map[v2] = v;
+    join[v2] = Contact_path{s2.pose, s2.cf, {}};
+    std::vector<State_id> tried;
+    for (auto t : j.tried)
+      if (t < n1) tried.push_back(t);
+    mark_not_joined(g1, v, tried);
+  }
+  for (auto v2 : boost::make_iterator_range(boost::vertices(g2.g)))
+    for (auto o : g2.g[v2].not_joined) {
+      auto& nj = g1.g[map[v2]].not_joined;
+      if (map[v2] != map[o] && std::find(nj.begin(), nj.end(), map[o]) == nj.end()) nj.push_back(map[o]);
+    }
+  for (auto e : boost::make_iterator_range(boost::edges(g2.g))) {
+    const State_id u = map[boost::source(e, g2.g)], w = map[boost::target(e, g2.g)];
+    if (u == w || boost::edge(u, w, g1.g).second) continue;
+    Contact_transition t = g2.g[e];
+    t.path = concatenated(concatenated(reversed(join[boost::source(e, g2.g)]), t.path), join[boost::target(e, g2.g)]);
+    boost::add_edge(u, w, t, g1.g);
+  }
+  for (auto r : g2.rejected) {
+    r.from = map[r.from];
+    g1.rejected.push_back(std::move(r));
+  }
+  auto& s1 = g1.stats;
+  const Graph_stats& s2 = g2.stats;
+  s1.hypotheses += s2.hypotheses;
+  s1.pruned_convexity += s2.pruned_convexity;
+  s1.pruned_isolated += s2.pruned_isolated;
+  s1.motion_searches += s2.motion_searches;
+  s1.found += s2.found;
+  s1.proved_infeasible += s2.proved_infeasible;
+  s1.not_found += s2.not_found;
+  s1.budget_stops += s2.budget_stops;
+  s1.joins_tried += s2.joins_tried + st.joins_tried;
+  s1.joins_proved += s2.joins_proved + st.joins_proved;
+  s1.seconds += s2.seconds + since(t0);
+  s1.seconds_pruning += s2.seconds_pruning;
+  s1.seconds_motion += s2.seconds_motion;
+  s1.seconds_joining += s2.seconds_joining + st.seconds_joining;
+  return map;
+}
+
+Plan plan(const Contact_body& a, const Contact_body& b, const Gcr_graph& graph, State_id from, State_id to) {
+  const auto& g = graph.g;
+  const std::size_t n = boost::num_vertices(g);
+  if (from >= n || to >= n)
+    throw Input_error("no state " + std::to_string(from >= n ? from : to) + " in the graph (it has " +
+                      std::to_string(n) + " states)");
+  using U = boost::adjacency_list<boost::vecS, boost::vecS, boost::undirectedS, boost::no_property,
+                                  boost::property<boost::edge_weight_t, int>>;
+  U u(n);
+  for (auto e : boost::make_iterator_range(boost::edges(g))) boost::add_edge(boost::source(e, g), boost::target(e, g), 1, u);
+  std::vector<std::size_t> pred(n);
+  std::vector<int> dist(n);
+  boost::dijkstra_shortest_paths(u, from, boost::predecessor_map(pred.data()).distance_map(dist.data()));
+  Plan out;
+  if (from != to && pred[to] == to) {
+    out.reason = "no sequence of states joins state " + std::to_string(from) + " to state " + std::to_string(to) +
+                 " in this graph";
+    return out;
+  }
+  out.found = true;
+  for (std::size_t v = to;; v = pred[v]) {
+    out.states.push_back(v);
+    if (v == from) break;
+  }
+  std::reverse(out.states.begin(), out.states.end());
+  out.path = Contact_path{g[from].pose, g[from].cf, {}};
+  for (std::size_t k = 0; k + 1 < out.states.size(); ++k) {
+    const State_id x = out.states[k], y = out.states[k + 1];
+    auto fwd = boost::edge(x, y, g);
+    out.path = fwd.second ? concatenated(out.path, g[fwd.first].path)
+                          : concatenated(out.path, reversed(g[boost::edge(y, x, g).first].path));
+  }
+  const Certify_result c = certify(a, b, out.path);
+  out.certified = c.certified;
+  if (!c.certified) out.reason = "the concatenated motion does not certify: " + c.violation->message;
+  return out;
+}
+
+std::string summary(const Gcr_graph& graph) {
+  const auto& g = graph.g;
+  std::map<int, std::size_t> by_dof, by_pcs;
+  std::map<Contact_formation, std::size_t> cfs;
+  std::size_t seeds = 0, not_joined = 0;
+  for (auto v : boost::make_iterator_range(boost::vertices(g))) {
+    ++by_dof[g[v].dof];
+    ++by_pcs[static_cast<int>(g[v].cf.size())];
+    ++cfs[g[v].cf];
+    seeds += g[v].seed ? 1 : 0;
+    not_joined += g[v].not_joined.empty() ? 0 : 1;
+  }
+  std::size_t multi = 0;
+  for (const auto& [cf, k] : cfs) multi += k > 1 ? 1 : 0;
+  const Graph_stats& s = graph.stats;
+  std::ostringstream o;
+  o << "GCR graph of A = " << graph.model_a << ", B = " << graph.model_b << "\n";
+  o << "  states " << boost::num_vertices(g) << " (" << seeds << " seed" << (seeds == 1 ? "" : "s") << "), CFs "
+    << cfs.size() << " (" << multi << " with several states, " << not_joined << " states marked not joined), edges "
+    << boost::num_edges(g) << "\n";
+  o << "  states by DOF:";
+  for (const auto& [d, k] : by_dof) o << "  " << d << ": " << k;
+  o << "\n  states by PC count:";
+  for (const auto& [p, k] : by_pcs) o << "  " << p << ": " << k;
+  o << "\n  hypotheses " << s.hypotheses << ": pruned " << (s.pruned_convexity + s.pruned_isolated) << " (convexity "
+    << s.pruned_convexity << ", isolated region " << s.pruned_isolated << "), motion searches " << s.motion_searches
+    << " (found " << s.found << ", proved infeasible " << s.proved_infeasible << ", not found " << s.not_found
+    << "), not tried (budget) " << s.budget_stops << "\n";
+  o << "  identity checks " << s.joins_tried << " (joined " << s.joins_proved << ")\n";
+  char t[160];
+  std::snprintf(t, sizeof t, "  time %.3f s (pruning %.3f s, motion search %.3f s, joining %.3f s)\n", s.seconds,
+                s.seconds_pruning, s.seconds_motion, s.seconds_joining);
+  o << t;
+  return o.str();
+}
+
+}  // namespace cstate
