@@ -10,6 +10,7 @@ add_library(cstate_contact
   src/certify.cpp
   src/sampling.cpp
   src/relax.cpp
+  src/roadmap.cpp
 )
 add_library(cstate::contact ALIAS cstate_contact)
 target_include_directories(cstate_contact PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
