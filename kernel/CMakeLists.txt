@@ -10,6 +10,7 @@ add_library(cstate_kernel
   src/self_intersection.cpp
   src/read_polyhedron.cpp
   src/non_penetration.cpp
+  src/surface_relation.cpp
   src/nef.cpp
 )
 add_library(cstate::kernel ALIAS cstate_kernel)

@@ -59,6 +59,7 @@
 #include "cstate/kernel/internal/int128.hpp"
 #include "cstate/kernel/internal/integer_scaling.hpp"
 #include "cstate/kernel/internal/relation_builds.hpp"
+#include "cstate/kernel/internal/surface_relation.hpp"
 
 #include <CGAL/FPU.h>
 #include <CGAL/Interval_nt.h>
@@ -390,15 +391,19 @@ Prepared prepare(const Polyhedron& poly) {
 }  // namespace
 
 // The pieces are computed on first need, once (std::call_once); a failure is kept and
-// thrown again to every later caller.
+// thrown again to every later caller. The surface data likewise (it cannot fail on a valid
+// polyhedron).
 struct Body::Impl {
   Polyhedron poly;
+  internal::Relation_method method;
   std::once_flag once;
   std::exception_ptr failure;
   std::atomic<bool> ready{false};  // set after a successful preparation
   Prepared prepared;
+  std::once_flag surface_once;
+  std::shared_ptr<const internal::Surface> surface_data;
 
-  explicit Impl(const Polyhedron& p) : poly(p) {}
+  Impl(const Polyhedron& p, internal::Relation_method m) : poly(p), method(m) {}
   const Prepared& get() {
     std::call_once(once, [this] {
       try {
@@ -411,9 +416,29 @@ struct Body::Impl {
     if (failure) std::rethrow_exception(failure);
     return prepared;
   }
+  const internal::Surface& surface() {
+    std::call_once(surface_once, [this] { surface_data = internal::make_surface(poly); });
+    return *surface_data;
+  }
+  // Whether relation() uses the convex pieces (automatic: convex, or small and decomposable).
+  bool uses_pieces() {
+    using M = internal::Relation_method;
+    if (method == M::convex_pieces) return true;
+    if (method == M::surface) return false;
+    if (poly.is_convex()) return true;
+    if (poly.faces().size() >= internal::kSurfaceMinFaces ||
+        poly.concave_edge_count() >= internal::kSurfaceMinConcaveEdges)
+      return false;
+    try {
+      get();
+      return true;
+    } catch (const Decomposition_error&) {
+      return false;  // the surface method needs no decomposition
+    }
+  }
 };
 
-Body::Body(const Polyhedron& p) : impl_(std::make_unique<Impl>(p)) {}
+Body::Body(const Polyhedron& p) : impl_(std::make_unique<Impl>(p, internal::Relation_method::automatic)) {}
 Body::~Body() = default;
 Body::Body(Body&&) noexcept = default;
 Body& Body::operator=(Body&&) noexcept = default;
@@ -1053,14 +1078,31 @@ void move_pair(const Open& from, const Pending_pair& pp, Open& to) {
 // Access to a Body's pieces for relation() (friend of Body).
 struct Body_access {
   static const Prepared& get(const Body& b) { return b.impl_->get(); }
+  static Body::Impl& impl(const Body& b) { return *b.impl_; }
+  static Body make(const Polyhedron& p, internal::Relation_method m) {
+    Body b(p);
+    b.impl_->method = m;
+    return b;
+  }
 };
 
+namespace internal {
+Body make_body(const Polyhedron& p, Relation_method method) { return Body_access::make(p, method); }
+Relation_method resolved_method(const Body& b) {
+  return Body_access::impl(b).uses_pieces() ? Relation_method::convex_pieces : Relation_method::surface;
+}
+}  // namespace internal
+
 Relation relation(const Body& a, const Body& b, const Pose& pose_of_a, Relation_stats* stats_out) {
+  auto& ia = Body_access::impl(a);
+  auto& ib = Body_access::impl(b);
+  if (!ia.uses_pieces() || !ib.uses_pieces())
+    return internal::surface_relation(ia.poly, ia.surface(), ib.poly, ib.surface(), pose_of_a, stats_out);
   Relation_stats local;
   Relation_stats& stats = stats_out ? *stats_out : local;
   ++stats.queries;
-  const Prepared& pa = Body_access::get(a);
-  const Prepared& pb = Body_access::get(b);
+  const Prepared& pa = ia.get();
+  const Prepared& pb = ib.get();
 
   thread_local Scratch s;
   s.open1.clear();

@@ -17,6 +17,7 @@
 // again in their moved frames) and requires the same answers (all poses against relation on
 // the unmoved scene, a subset also against the oracle on the moved scene).
 #include "cstate/kernel/internal/nef_oracle.hpp"
+#include "cstate/kernel/internal/surface_relation.hpp"
 #include "cstate/kernel/non_penetration.hpp"
 #include "cstate/kernel/read_polyhedron.hpp"
 
@@ -110,8 +111,11 @@ Quaternion random_quaternion(Rng& rng) {
 struct Model {
   Polyhedron poly;
   Body body;
+  Body surface;  // the same body decided by the surface method (no convex pieces)
   std::unique_ptr<Nef_body> nef;
-  explicit Model(Polyhedron p, bool with_nef = true) : poly(std::move(p)), body(poly) {
+  explicit Model(Polyhedron p, bool with_nef = true)
+      : poly(std::move(p)), body(cstate::internal::make_body(poly, cstate::internal::Relation_method::convex_pieces)),
+        surface(cstate::internal::make_body(poly, cstate::internal::Relation_method::surface)) {
     if (with_nef) nef = std::make_unique<Nef_body>(poly);
   }
 };
@@ -390,6 +394,44 @@ TEST_P(Moved_scene, SameAnswers) {
   EXPECT_GE(counts.touch(), motions * poses_per_pair / 10);
 }
 
+// The surface method (forced on both bodies, and on one of them) against the convex pieces
+// on every pose of every pair, and against the Nef oracle on the first poses. Both methods
+// decide the same exact predicate, so any difference is a bug in one of them.
+class Surface_method : public ::testing::TestWithParam<std::size_t> {};
+
+TEST_P(Surface_method, AgreesWithPiecesAndOracle) {
+  const Pair_case& pc = pair_cases()[GetParam()];
+  const Model& a = model(pc.a);
+  const Model& b = model(pc.b);
+  std::vector<Pose> poses = poses_for(GetParam());
+  constexpr int oracle_checks = 400;
+  Counts counts;
+  cstate::Relation_stats stats;
+  int mismatches = 0;
+  for (std::size_t k = 0; k < poses.size(); ++k) {
+    const Pose& c = poses[k];
+    const Relation expected = cstate::relation(a.body, b.body, c);
+    const Relation r = cstate::relation(a.surface, b.surface, c, &stats);
+    const Relation swapped = cstate::relation(b.surface, a.surface, c.inverse());
+    const Relation mixed = cstate::relation(a.surface, b.body, c);  // one body forces the surface method
+    counts.add(expected);
+    bool bad = r != expected || swapped != expected || mixed != expected;
+    if (static_cast<int>(k) < oracle_checks) bad = bad || cstate::nef_relation(a.poly, *b.nef, c) != expected;
+    if (bad && ++mismatches <= 10)
+      ADD_FAILURE() << pc.a << " vs " << pc.b << " pose " << cstate::to_string(c) << ": surface " << cstate::to_string(r)
+                    << ", swapped " << cstate::to_string(swapped) << ", mixed " << cstate::to_string(mixed)
+                    << ", pieces " << cstate::to_string(expected);
+  }
+  std::printf("[ counts   ] surface %s vs %s: separated %d, touching %d, penetrating %d; %llu surface queries, "
+              "%llu triangle pairs\n",
+              pc.a, pc.b, counts.sep(), counts.touch(), counts.pen(),
+              static_cast<unsigned long long>(stats.surface_queries),
+              static_cast<unsigned long long>(stats.triangle_pairs_tested));
+  EXPECT_EQ(mismatches, 0);
+  EXPECT_EQ(stats.surface_queries, static_cast<std::uint64_t>(poses_per_pair));
+  EXPECT_GE(counts.touch(), poses_per_pair / 10);
+}
+
 std::string pair_name(const ::testing::TestParamInfo<std::size_t>& info) {
   const Pair_case& pc = pair_cases()[info.param];
   return std::string(pc.a) + "_vs_" + pc.b;
@@ -397,5 +439,6 @@ std::string pair_name(const ::testing::TestParamInfo<std::size_t>& info) {
 
 INSTANTIATE_TEST_SUITE_P(Pairs, Against_oracle, ::testing::Range<std::size_t>(0, 5), pair_name);
 INSTANTIATE_TEST_SUITE_P(Pairs, Moved_scene, ::testing::Range<std::size_t>(0, 5), pair_name);
+INSTANTIATE_TEST_SUITE_P(Pairs, Surface_method, ::testing::Range<std::size_t>(0, pair_cases().size()), pair_name);
 
 }  // namespace

@@ -5,11 +5,16 @@
 //   separated   — the closed bodies are disjoint,
 //   touching    — they intersect but their interiors are disjoint,
 //   penetrating — their interiors intersect.
-// Guarantee: every answer is exact (no tolerance). Method: convex pieces of each body
-// (computed once, in the body's frame, on first need), a box broad phase over pieces, then
-// per piece pair a separating-axis test over face normals and edge × edge directions with
-// non-strict inequalities, evaluated in certified doubles first, then exactly in checked
-// 128-bit integers, then in intervals and GMP integers only for what is still open.
+// Guarantee: every answer is exact (no tolerance). Two methods, chosen per body pair
+// automatically (kernel/README.md, "Non-penetration"):
+//  * convex pieces (convex bodies, and small non-convex ones): the pieces of each body
+//    (computed once, in the body's frame, on first need), a box broad phase over pieces, then
+//    per piece pair a separating-axis test over face normals and edge × edge directions with
+//    non-strict inequalities, evaluated in certified doubles first, then exactly in checked
+//    128-bit integers, then in intervals and GMP integers only for what is still open;
+//  * the surface method (large non-convex bodies, or a body whose decomposition fails): exact
+//    triangle-level tests behind box trees over the boundary triangles, local cone tests at
+//    contacts, ray parity when the boundaries do not meet (proofs/relation-surface.md).
 #pragma once
 
 #include "cstate/kernel/convex_decomposition.hpp"
@@ -24,12 +29,14 @@ namespace cstate {
 enum class Relation { separated, touching, penetrating };
 const char* to_string(Relation r);
 
-/// A polyhedron prepared for non-penetration queries: its convex pieces and boxes.
-/// Construction only copies the polyhedron (cheap); the convex decomposition runs once, on
-/// the first query or the first call of pieces(), piece_count() or prepare_pieces()
-/// (thread-safe: concurrent first queries compute it once). If the decomposition fails
-/// (for instance CGAL's convex_decomposition_3 on some meshes), that call and every later
-/// one throws the same Decomposition_error (convex_decomposition.hpp).
+/// A polyhedron prepared for non-penetration queries. Construction only copies the polyhedron
+/// (cheap). What relation() needs is computed once, on the first query (thread-safe:
+/// concurrent first queries compute it once): the convex pieces for a convex body or a small
+/// non-convex one, the boundary-triangle data for a large non-convex one or when the
+/// decomposition fails (then relation() does not throw). pieces(), piece_count() and
+/// prepare_pieces() compute the convex decomposition on request, whatever relation() uses;
+/// if it fails (for instance CGAL's convex_decomposition_3 on some meshes), that call and
+/// every later one throws the same Decomposition_error (convex_decomposition.hpp).
 class Body {
  public:
   explicit Body(const Polyhedron& p);
@@ -65,6 +72,8 @@ struct Relation_stats {
   std::uint64_t gmp_axis_tests = 0;       ///< of those, by the GMP stage
   std::uint64_t queries_with_exact = 0;   ///< queries in which an exact stage ran
   std::uint64_t queries_with_gmp = 0;     ///< queries in which the GMP stage ran
+  std::uint64_t surface_queries = 0;      ///< queries decided by the surface method (no pieces)
+  std::uint64_t triangle_pairs_tested = 0;  ///< surface method: triangle pairs past the box broad phase
 };
 
 /// The exact relation of A placed by pose_of_a against B.

@@ -1,0 +1,48 @@
+// cstate/kernel/internal/surface_relation.hpp — the piece-free exact relation of two closed
+// polyhedra from their boundary triangles (no convex decomposition), and the internal option
+// that chooses between it and the convex pieces. Internal (kernel, tests, benchmarks).
+//
+// relation() (non_penetration.hpp) uses it automatically for non-convex bodies beyond
+// kSurfaceMinFaces faces or kSurfaceMinConcaveEdges concave edges, and for any body whose
+// convex decomposition fails; the derivation is proofs/relation-surface.md.
+#pragma once
+
+#include "cstate/kernel/non_penetration.hpp"
+#include "cstate/kernel/polyhedron.hpp"
+#include "cstate/kernel/pose.hpp"
+
+#include <cstddef>
+#include <memory>
+
+namespace cstate::internal {
+
+/// How relation() decides a body.
+enum class Relation_method {
+  automatic,      ///< convex: one piece; small non-convex: Nef pieces; large or failing: surface
+  convex_pieces,  ///< always the convex pieces (Decomposition_error reaches the caller)
+  surface,        ///< always the boundary-triangle method
+};
+
+/// Bodies beyond either bound use the surface method under `automatic` (kernel/README.md,
+/// "Non-penetration", for the measurements behind them).
+constexpr std::size_t kSurfaceMinFaces = 1500;
+constexpr std::size_t kSurfaceMinConcaveEdges = 600;
+
+/// A Body that relation() decides by `method` (the public constructor is `automatic`).
+Body make_body(const Polyhedron& p, Relation_method method);
+
+/// The method relation() uses for this body, `automatic` resolved. For a small non-convex
+/// automatic body this runs the convex decomposition (to learn whether it succeeds).
+Relation_method resolved_method(const Body& b);
+
+/// The triangle-level data of one body in its own frame: integer-scaled input points, a
+/// Box_tree over the triangles, the element of every triangle primitive, vertex fans.
+struct Surface;
+std::shared_ptr<const Surface> make_surface(const Polyhedron& p);
+
+/// The exact relation of A at pose_of_a and B, from their surfaces (`sa` made from `a`, `sb`
+/// from `b`). Counts into stats: queries, surface_queries, triangle_pairs_tested.
+Relation surface_relation(const Polyhedron& a, const Surface& sa, const Polyhedron& b, const Surface& sb,
+                          const Pose& pose_of_a, Relation_stats* stats);
+
+}  // namespace cstate::internal
