@@ -14,12 +14,28 @@
 //  * prism/k: a prism over a convex k-gon of exact rational points on the unit circle
 //    ((1-t²)/(1+t²), 2t/(1+t²)): two k-sided caps, k side quads.
 //
+//
+// BM_first_queries_*: the height fields and gear/k/layers (a pinion look-alike, see gear())
+// as two bodies A and B:
+// load, Body construction, then the first relation() queries at three exact poses —
+// touching (A translated so that its lowest vertex, the least in (z, x, y), lies on B's
+// highest vertex: A ⊂ {z ≥ c}, B ⊂ {z ≤ c}, one common point), penetrating (translated by
+// (1/3, 1/5, 1/7): the overlap of a body with a slightly shifted copy of itself), separated
+// (translated by 2 h + 1 along z, h the height). The first query pays the preparation (for
+// these non-convex bodies beyond the thresholds: the surface method's triangle data, no
+// convex decomposition). Counters: seconds per step and the three answers (0 separated,
+// 1 touching, 2 penetrating).
+//
 // Run: build-bench/tests/bench/cstate_bench_kernel_load
+#include "cstate/kernel/non_penetration.hpp"
 #include "cstate/kernel/read_polyhedron.hpp"
 
 #include <benchmark/benchmark.h>
 
+#include <chrono>
+#include <cmath>
 #include <cstdio>
+#include <array>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -124,6 +140,34 @@ Off prism(int k) {
   return m;
 }
 
+// A pinion look-alike: k teeth (star polygon of 2k corners at radii 1000 and 900) in
+// `layers` layers, each ring turned by a quarter of a tooth pitch over the previous one
+// (so no two side triangles are coplanar), integer coordinates; two 2k-gon caps and
+// 2 · 2k · layers side triangles.
+Off gear(int k, int layers) {
+  Off m;
+  const double pi = 3.14159265358979323846;
+  const int n = 2 * k;
+  for (int l = 0; l <= layers; ++l)
+    for (int i = 0; i < n; ++i) {
+      const double a = 2 * pi * (i + 0.25 * l) / n, r = i % 2 ? 900.0 : 1000.0;
+      m.points.push_back(std::to_string(std::lround(r * std::cos(a) * 100)) + " " +
+                         std::to_string(std::lround(r * std::sin(a) * 100)) + " " + std::to_string(l * 2000));
+    }
+  std::vector<int> bottom, top;
+  for (int i = n - 1; i >= 0; --i) bottom.push_back(i);
+  for (int i = 0; i < n; ++i) top.push_back(layers * n + i);
+  m.faces.push_back(bottom);
+  m.faces.push_back(top);
+  for (int l = 0; l < layers; ++l)
+    for (int i = 0; i < n; ++i) {
+      const int a = l * n + i, b = l * n + (i + 1) % n, c = a + n, d = b + n;
+      m.faces.push_back({a, b, d});
+      m.faces.push_back({a, d, c});
+    }
+  return m;
+}
+
 std::string write_temp(const std::string& name, const Off& m) {
   const std::string path = (std::filesystem::temp_directory_path() / ("cstate_bench_" + name + ".off")).string();
   std::ofstream(path) << m.text();
@@ -151,8 +195,70 @@ void BM_load_prism(benchmark::State& state) {
   run(state, write_temp("prism" + std::to_string(state.range(0)), prism(static_cast<int>(state.range(0)))));
 }
 
+double seconds_since(std::chrono::steady_clock::time_point& t) {
+  const auto now = std::chrono::steady_clock::now();
+  const double s = std::chrono::duration<double>(now - t).count();
+  t = now;
+  return s;
+}
+
+void first_queries(benchmark::State& state, const std::string& path) {
+  using cstate::Rational;
+  using cstate::Vec3;
+  double load = 0, body = 0, touch = 0, pen = 0, sep = 0;
+  int answers[3] = {0, 0, 0};
+  std::size_t faces = 0;
+  for (auto _ : state) {
+    auto t = std::chrono::steady_clock::now();
+    const cstate::Polyhedron p = cstate::read_polyhedron(path);
+    load += seconds_since(t);
+    const cstate::Body a(p), b(p);
+    body += seconds_since(t);
+    faces = p.faces().size();
+    const auto& vs = p.vertices();
+    auto key = [](const Vec3& x) { return std::array<Rational, 3>{x.z, x.x, x.y}; };
+    Vec3 lo = vs[0].point, hi = vs[0].point;
+    for (const auto& v : vs) {
+      if (key(v.point) < key(lo)) lo = v.point;
+      if (key(hi) < key(v.point)) hi = v.point;
+    }
+    const Rational h = hi.z - lo.z;
+    const cstate::Relation rt = cstate::relation(a, b, cstate::Pose::translation_by(hi - lo));
+    touch += seconds_since(t);
+    const cstate::Relation rp = cstate::relation(a, b, cstate::Pose::translation_by(Vec3(Rational(1) / 3, Rational(1) / 5, Rational(1) / 7)));
+    pen += seconds_since(t);
+    const cstate::Relation rs = cstate::relation(a, b, cstate::Pose::translation_by(Vec3(0, 0, 2 * h + 1)));
+    sep += seconds_since(t);
+    answers[0] = static_cast<int>(rt);
+    answers[1] = static_cast<int>(rp);
+    answers[2] = static_cast<int>(rs);
+  }
+  const double n = static_cast<double>(state.iterations());
+  state.counters["faces"] = static_cast<double>(faces);
+  state.counters["load_s"] = load / n;
+  state.counters["body_s"] = body / n;
+  state.counters["first_query_touching_s"] = touch / n;
+  state.counters["query_penetrating_s"] = pen / n;
+  state.counters["query_separated_s"] = sep / n;
+  state.counters["total_s"] = (load + body + touch + pen + sep) / n;
+  state.counters["answer_touching"] = answers[0];
+  state.counters["answer_penetrating"] = answers[1];
+  state.counters["answer_separated"] = answers[2];
+  std::filesystem::remove(path);
+}
+
+void BM_first_queries_height_field(benchmark::State& state) {
+  first_queries(state, write_temp("qhf" + std::to_string(state.range(0)), height_field(static_cast<int>(state.range(0)))));
+}
+void BM_first_queries_gear(benchmark::State& state) {
+  const int k = static_cast<int>(state.range(0)), layers = static_cast<int>(state.range(1));
+  first_queries(state, write_temp("qgear" + std::to_string(k), gear(k, layers)));
+}
+
 }  // namespace
 
+BENCHMARK(BM_first_queries_height_field)->Arg(50)->Arg(158)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(BM_first_queries_gear)->Args({250, 5})->Args({1250, 10})->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(BM_load_height_field)->Arg(50)->Arg(158)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(BM_load_rod)->Arg(2500)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(BM_load_prism)->Arg(500)->Arg(2000)->Unit(benchmark::kMillisecond)->Iterations(1);
