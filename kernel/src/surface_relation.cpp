@@ -36,6 +36,7 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cstdint>
 #include <limits>
 #include <unordered_set>
@@ -51,6 +52,17 @@ using Iv = CGAL::Interval_nt<true>;  // protects its own rounding mode
 using IvV3 = std::array<Iv, 3>;
 
 std::size_t ix(int i) { return static_cast<std::size_t>(i); }
+
+// Case counters (surface_case_counts()).
+struct Counters {
+  std::atomic<std::uint64_t> proper_crossings{0}, face_face{0}, face_edge{0}, edge_edge{0}, ray_below{0},
+      flat_triangle{0}, flat_ray{0}, projection{0}, containment{0};
+};
+Counters& counters() {
+  static Counters c;
+  return c;
+}
+void bump(std::atomic<std::uint64_t>& c) { c.fetch_add(1, std::memory_order_relaxed); }
 
 IV3 sub(const IV3& a, const IV3& b) { return {Integer(a[0] - b[0]), Integer(a[1] - b[1]), Integer(a[2] - b[2])}; }
 IV3 neg(const IV3& a) { return {Integer(-a[0]), Integer(-a[1]), Integer(-a[2])}; }
@@ -356,14 +368,21 @@ bool overlap_hk(const IV3& n, const std::vector<IV3>& e) {
   std::vector<int> s(k);
   for (std::size_t i = 0; i < k; ++i) {
     s[i] = sdot(n, e[i]);
-    if (s[i] < 0) return true;  // a boundary ray strictly inside the open half-space
+    if (s[i] < 0) {  // a boundary ray strictly inside the open half-space
+      bump(counters().ray_below);
+      return true;
+    }
   }
   for (std::size_t i = 0; i < k; ++i)  // a fan triangle in the plane: its outward normal decides
-    if (s[i] == 0 && s[(i + 1) % k] == 0) return sdot(cross(e[i], e[(i + 1) % k]), n) > 0;
+    if (s[i] == 0 && s[(i + 1) % k] == 0) {
+      bump(counters().flat_triangle);
+      return sdot(cross(e[i], e[(i + 1) % k]), n) > 0;
+    }
   for (std::size_t j = 0; j < k; ++j)  // an isolated ray in the plane: the local turn decides
     if (s[j] == 0) {
       const int d = sdet(e[j], e[(j + k - 1) % k], e[(j + 1) % k]);
       if (d == 0) throw Internal_error("surface relation: degenerate vertex fan");
+      bump(counters().flat_ray);
       return d < 0;
     }
   // Every ray strictly above: the orientation of the central projection of the link onto
@@ -374,6 +393,7 @@ bool overlap_hk(const IV3& n, const std::vector<IV3>& e) {
     area += Rational(dot(n, cross(e[i], e[j]))) / Rational(dot(n, e[i]) * dot(n, e[j]));
   }
   if (sgn(area) == 0) throw Internal_error("surface relation: degenerate vertex link");
+  bump(counters().projection);
   return sgn(area) > 0;
 }
 
@@ -391,6 +411,12 @@ bool overlap_with_halfspace(const IV3& n, const Cone& c) {
 // Interiors of two cones with a common apex meet. Only the pair types of the theorem:
 // a face with anything, or two edges.
 bool cones_overlap(const Cone& a, const Cone& b) {
+  auto count = [](const Cone& x, const Cone& y) {
+    if (x.kind == Element_kind::face && y.kind == Element_kind::face) bump(counters().face_face);
+    else if (x.kind == Element_kind::edge && y.kind == Element_kind::edge) bump(counters().edge_edge);
+    else if (x.kind != Element_kind::vertex && y.kind != Element_kind::vertex) bump(counters().face_edge);
+  };
+  count(a, b);
   if (a.kind == Element_kind::face) return overlap_with_halfspace(a.n1, b);
   if (b.kind == Element_kind::face) return overlap_with_halfspace(b.n1, a);
   if (a.kind == Element_kind::edge && b.kind == Element_kind::edge) {
@@ -581,7 +607,10 @@ struct Query {
       }
       return false;
     };
-    if (pierces(P, Q) || pierces(Q, P)) return Pair_result::penetrating;
+    if (pierces(P, Q) || pierces(Q, P)) {
+      bump(counters().proper_crossings);
+      return Pair_result::penetrating;
+    }
     // Every primitive pair: 3 vertices, 3 open edges and the open triangle of each.
     P.n = cross(sub(P.p[1]->z, P.p[0]->z), sub(P.p[2]->z, P.p[0]->z));
     Q.n = cross(sub(Q.p[1]->z, Q.p[0]->z), sub(Q.p[2]->z, Q.p[0]->z));
@@ -650,6 +679,7 @@ int lex_sign(const IV3& v) {
 // `candidates(f)` calls f(t) for every triangle whose box meets the ray's box.
 template <class Candidates>
 bool contains(Side& side, const Pt& p, Candidates&& candidates) {
+  bump(counters().containment);
   bool inside = false;
   candidates([&](int t) {
     const auto& tri = side.s.tris[ix(t)];
@@ -668,6 +698,21 @@ bool contains(Side& side, const Pt& p, Candidates&& candidates) {
 }
 
 }  // namespace
+
+Surface_case_counts surface_case_counts() {
+  const Counters& c = counters();
+  Surface_case_counts out;
+  out.proper_crossings = c.proper_crossings.load();
+  out.face_face = c.face_face.load();
+  out.face_edge = c.face_edge.load();
+  out.edge_edge = c.edge_edge.load();
+  out.face_vertex_ray_below = c.ray_below.load();
+  out.face_vertex_flat_triangle = c.flat_triangle.load();
+  out.face_vertex_flat_ray = c.flat_ray.load();
+  out.face_vertex_projection = c.projection.load();
+  out.containment_tests = c.containment.load();
+  return out;
+}
 
 Relation surface_relation(const Polyhedron& a, const Surface& sa, const Polyhedron& b, const Surface& sb,
                           const Pose& pose_of_a, Relation_stats* stats) {

@@ -12,11 +12,13 @@
 // Run: build-np/tests/bench/cstate_bench_kernel --benchmark_min_time=0.5
 #include "cstate/kernel/internal/nef_oracle.hpp"
 #include "cstate/kernel/internal/relation_builds.hpp"
+#include "cstate/kernel/internal/surface_relation.hpp"
 #include "cstate/kernel/non_penetration.hpp"
 #include "cstate/kernel/read_polyhedron.hpp"
 
 #include <benchmark/benchmark.h>
 
+#include <array>
 #include <chrono>
 #include <cstdlib>
 #include <map>
@@ -42,7 +44,9 @@ std::string model_path(const std::string& name) {
 struct Model {
   Polyhedron poly;
   Body body;
-  explicit Model(Polyhedron p) : poly(std::move(p)), body(poly) {}
+  Body surface;  // the same body, decided by the surface method
+  explicit Model(Polyhedron p)
+      : poly(std::move(p)), body(poly), surface(cstate::internal::make_body(poly, cstate::internal::Relation_method::surface)) {}
 };
 
 const Model& model(const std::string& name) {
@@ -189,6 +193,41 @@ void bm_relation(benchmark::State& state) {
   state.SetLabel(std::string(s.a) + "/" + s.b + (s.touching ? " touching" : " generic") + " filtered-exact");
 }
 
+// The same scenarios decided by the surface method (forced on both bodies): the per-query
+// cost behind the automatic choice (kernel/README.md). Answers must equal bm_relation's.
+void bm_relation_surface(benchmark::State& state) {
+  const Scenario& s = scenarios[state.range(0)];
+  const Model& a = model(s.a);
+  const Model& b = model(s.b);
+  const auto& ps = poses(s);
+  cstate::Relation_stats stats;
+  std::vector<Relation> answers;
+  std::size_t disagree = 0;
+  for (const Pose& p : ps) {
+    answers.push_back(cstate::relation(a.surface, b.surface, p));
+    if (answers.back() != cstate::relation(a.body, b.body, p)) ++disagree;
+  }
+  std::size_t k = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(cstate::relation(a.surface, b.surface, ps[k], &stats));
+    if (++k == ps.size()) k = 0;
+  }
+  state.counters["triangle_pairs_per_query"] = static_cast<double>(stats.triangle_pairs_tested) / static_cast<double>(stats.queries);
+  state.counters["disagree"] = static_cast<double>(disagree);
+  mix_counters(state, answers);
+  state.SetLabel(std::string(s.a) + "/" + s.b + (s.touching ? " touching" : " generic") + " surface");
+}
+
+// Preparing the surface method's data (what its first query pays), against
+// bm_body_construction (the convex pieces).
+void bm_surface_preparation(benchmark::State& state) {
+  static const char* names[] = {"box", "l_block", "slot", "plate_with_hole", "comb"};
+  const char* name = names[state.range(0)];
+  Polyhedron p = cstate::read_polyhedron(model_path(name));
+  for (auto _ : state) benchmark::DoNotOptimize(cstate::internal::make_surface(p));
+  state.SetLabel(name);
+}
+
 void bm_relation_double(benchmark::State& state) {
   const Scenario& s = scenarios[state.range(0)];
   const Model& a = model(s.a);
@@ -238,8 +277,15 @@ void bm_body_lazy(benchmark::State& state) {
 // Closed meshes that CGAL ships (Debian libcgal-demo, data.tar.gz extracted to a directory
 // named by CSTATE_CGAL_MESHES, e.g. /tmp/cgaldata/data/meshes; skipped when unset): reading
 // and validating the file, then the convex decomposition (first query), separately.
-const char* cgal_meshes[] = {"pinion", "handle", "hand", "knot"};
+const char* cgal_meshes[] = {"pinion", "handle", "hand", "knot", "fandisk", "armadillo", "bunny00", "elephant"};
 
+// Read and validate, then the first relation() queries of the mesh against itself (two
+// bodies) at three exact poses: touching (A's lowest vertex in (z, x, y) onto B's highest:
+// A ⊂ {z ≥ c}, B ⊂ {z ≤ c}, a common point), penetrating (B's vertex 0 onto A's vertex 0 after
+// a quarter turn about z: the copies share a point and cross there, generically), separated
+// (translated by 2 h + 1 along z). These meshes are non-convex and beyond the thresholds, so
+// relation() uses the surface method (no convex decomposition); the first query pays its
+// preparation. Answers as counters (0 separated, 1 touching, 2 penetrating).
 void bm_cgal_mesh(benchmark::State& state) {
   const char* dir = std::getenv("CSTATE_CGAL_MESHES");
   const char* name = cgal_meshes[state.range(0)];
@@ -250,28 +296,52 @@ void bm_cgal_mesh(benchmark::State& state) {
     return;
   }
   const std::string path = std::string(dir) + "/" + name + ".off";
-  double read_s = 0, decompose_s = 0;
-  std::size_t pieces = 0, faces = 0;
+  double read_s = 0, first_s = 0, pen_s = 0, sep_s = 0;
+  std::size_t faces = 0, concave = 0;
+  int answers[3] = {0, 0, 0};
+  auto lap = [](std::chrono::steady_clock::time_point& t) {
+    const auto now = std::chrono::steady_clock::now();
+    const double s = std::chrono::duration<double>(now - t).count();
+    t = now;
+    return s;
+  };
   for (auto _ : state) {
-    auto t0 = std::chrono::steady_clock::now();
+    auto t = std::chrono::steady_clock::now();
     Polyhedron p = cstate::read_polyhedron(path);
-    auto t1 = std::chrono::steady_clock::now();
-    Body b(p);
+    read_s += lap(t);
+    Body a(p), b(p);
+    const auto& vs = p.vertices();
+    auto key = [](const Vec3& x) { return std::array<Rational, 3>{x.z, x.x, x.y}; };
+    Vec3 lo = vs[0].point, hi = vs[0].point;
+    for (const auto& v : vs) {
+      if (key(v.point) < key(lo)) lo = v.point;
+      if (key(hi) < key(v.point)) hi = v.point;
+    }
     try {
-      pieces = b.piece_count();
+      answers[0] = static_cast<int>(cstate::relation(a, b, Pose::translation_by(hi - lo)));
+      first_s += lap(t);
+      const Quaternion quarter(1, 0, 0, 1);
+      const Vec3 v0 = vs[0].point;
+      answers[1] = static_cast<int>(cstate::relation(a, b, Pose(quarter, v0 - Pose(quarter, Vec3()).apply(v0))));
+      pen_s += lap(t);
+      answers[2] = static_cast<int>(cstate::relation(a, b, Pose::translation_by(Vec3(0, 0, 2 * (hi.z - lo.z) + 1))));
+      sep_s += lap(t);
     } catch (const std::exception& e) {
       state.SkipWithError(e.what());
     }
-    auto t2 = std::chrono::steady_clock::now();
-    read_s += std::chrono::duration<double>(t1 - t0).count();
-    decompose_s += std::chrono::duration<double>(t2 - t1).count();
     faces = p.faces().size();
+    concave = p.concave_edge_count();
   }
   const double n = static_cast<double>(state.iterations());
   state.counters["read_s"] = read_s / n;
-  state.counters["decompose_s"] = decompose_s / n;
-  state.counters["pieces"] = static_cast<double>(pieces);
+  state.counters["first_query_s"] = first_s / n;
+  state.counters["query_penetrating_s"] = pen_s / n;
+  state.counters["query_separated_s"] = sep_s / n;
   state.counters["faces"] = static_cast<double>(faces);
+  state.counters["concave_edges"] = static_cast<double>(concave);
+  state.counters["answer_touching"] = answers[0];
+  state.counters["answer_penetrating"] = answers[1];
+  state.counters["answer_separated"] = answers[2];
   state.SetLabel(name);
 }
 
@@ -292,9 +362,11 @@ void bm_nef_oracle(benchmark::State& state) {
 
 BENCHMARK(bm_relation)->DenseRange(0, 3)->Unit(benchmark::kMicrosecond);
 BENCHMARK(bm_relation_double)->DenseRange(0, 3)->Unit(benchmark::kMicrosecond);
+BENCHMARK(bm_relation_surface)->DenseRange(0, 3)->Unit(benchmark::kMicrosecond);
+BENCHMARK(bm_surface_preparation)->DenseRange(0, 4)->Unit(benchmark::kMillisecond);
 BENCHMARK(bm_body_construction)->DenseRange(0, 4)->Unit(benchmark::kMillisecond);
 BENCHMARK(bm_body_lazy)->Unit(benchmark::kMicrosecond);
 BENCHMARK(bm_nef_oracle)->Unit(benchmark::kMillisecond);
-BENCHMARK(bm_cgal_mesh)->DenseRange(0, 3)->Iterations(1)->Unit(benchmark::kSecond);
+BENCHMARK(bm_cgal_mesh)->DenseRange(0, 7)->Iterations(1)->Unit(benchmark::kSecond);
 
 BENCHMARK_MAIN();

@@ -291,6 +291,10 @@ const std::vector<Pair_case>& pair_cases() {
       {"box", "slot", box_in_slot},              // tight slot
       {"cube", "plate_with_hole", cube_in_hole}, // genus 1
       {"l_block", "slot", l_in_slot},            // non-convex / non-convex
+      // Surface_method only (below): the remaining models of datasets/models.
+      {"comb_25", "comb_25", nullptr},           // 102 faces each, 48 concave edges
+      {"cube", "comb", nullptr},                 // 1,002 faces, 251 convex pieces
+      {"plate_with_hole", "l_block", nullptr},
   };
   return cases;
 }
@@ -404,7 +408,9 @@ TEST_P(Surface_method, AgreesWithPiecesAndOracle) {
   const Model& a = model(pc.a);
   const Model& b = model(pc.b);
   std::vector<Pose> poses = poses_for(GetParam());
-  constexpr int oracle_checks = 400;
+  // The Nef oracle costs ~10 ms per query on small models, far more on the combs (the
+  // pieces, checked against the oracle above, are the reference for every pose).
+  const int oracle_checks = a.poly.faces().size() + b.poly.faces().size() > 100 ? 40 : 400;
   Counts counts;
   cstate::Relation_stats stats;
   int mismatches = 0;
@@ -440,5 +446,36 @@ std::string pair_name(const ::testing::TestParamInfo<std::size_t>& info) {
 INSTANTIATE_TEST_SUITE_P(Pairs, Against_oracle, ::testing::Range<std::size_t>(0, 5), pair_name);
 INSTANTIATE_TEST_SUITE_P(Pairs, Moved_scene, ::testing::Range<std::size_t>(0, 5), pair_name);
 INSTANTIATE_TEST_SUITE_P(Pairs, Surface_method, ::testing::Range<std::size_t>(0, pair_cases().size()), pair_name);
+
+// After the pairs above (gtest runs suites in order of definition within this file; the test
+// reruns one pair when run alone): every branch of the surface method's case analysis ran
+// (proofs/relation-surface.md), so the agreement above covers each of them.
+TEST(Surface_method_coverage, EveryCaseRuns) {
+  using cstate::internal::surface_case_counts;
+  if (surface_case_counts().face_face == 0) {  // run alone: exercise one pair
+    const Model& a = model("l_block");
+    const Model& b = model("slot");
+    for (const Pose& c : poses_for(4)) (void)cstate::relation(a.surface, b.surface, c);
+  }
+  const auto c = surface_case_counts();
+  std::printf("[ counts   ] surface cases: proper crossings %llu, face-face %llu, face-edge %llu, edge-edge %llu, "
+              "face-vertex (i) %llu (ii) %llu (iii) %llu (iv) %llu, containment %llu\n",
+              static_cast<unsigned long long>(c.proper_crossings), static_cast<unsigned long long>(c.face_face),
+              static_cast<unsigned long long>(c.face_edge), static_cast<unsigned long long>(c.edge_edge),
+              static_cast<unsigned long long>(c.face_vertex_ray_below),
+              static_cast<unsigned long long>(c.face_vertex_flat_triangle),
+              static_cast<unsigned long long>(c.face_vertex_flat_ray),
+              static_cast<unsigned long long>(c.face_vertex_projection),
+              static_cast<unsigned long long>(c.containment_tests));
+  EXPECT_GT(c.proper_crossings, 0u);
+  EXPECT_GT(c.face_face, 0u);
+  EXPECT_GT(c.face_edge, 0u);
+  EXPECT_GT(c.edge_edge, 0u);
+  EXPECT_GT(c.face_vertex_ray_below, 0u);
+  EXPECT_GT(c.face_vertex_flat_triangle, 0u);
+  EXPECT_GT(c.face_vertex_flat_ray, 0u);
+  EXPECT_GT(c.face_vertex_projection, 0u);
+  EXPECT_GT(c.containment_tests, 0u);
+}
 
 }  // namespace

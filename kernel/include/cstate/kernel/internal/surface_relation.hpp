@@ -12,6 +12,7 @@
 #include "cstate/kernel/pose.hpp"
 
 #include <cstddef>
+#include <cstdint>
 #include <memory>
 
 namespace cstate::internal {
@@ -44,5 +45,20 @@ std::shared_ptr<const Surface> make_surface(const Polyhedron& p);
 /// from `b`). Counts into stats: queries, surface_queries, triangle_pairs_tested.
 Relation surface_relation(const Polyhedron& a, const Surface& sa, const Polyhedron& b, const Surface& sb,
                           const Pose& pose_of_a, Relation_stats* stats);
+
+/// How often each case of the surface method ran, over the whole process (relaxed atomic
+/// counters; for tests that must show every branch exercised, and for benchmarks).
+struct Surface_case_counts {
+  std::uint64_t proper_crossings = 0;      ///< penetration by an open edge through an open triangle
+  std::uint64_t face_face = 0;             ///< cone tests by kind of pair
+  std::uint64_t face_edge = 0;
+  std::uint64_t edge_edge = 0;
+  std::uint64_t face_vertex_ray_below = 0;     ///< (i) a fan ray strictly inside the half-space
+  std::uint64_t face_vertex_flat_triangle = 0; ///< (ii) a fan triangle in the plane
+  std::uint64_t face_vertex_flat_ray = 0;      ///< (iii) an isolated fan ray in the plane
+  std::uint64_t face_vertex_projection = 0;    ///< (iv) all rays above: projected orientation
+  std::uint64_t containment_tests = 0;     ///< ray parity (boundaries disjoint)
+};
+Surface_case_counts surface_case_counts();
 
 }  // namespace cstate::internal
