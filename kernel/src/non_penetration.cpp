@@ -395,7 +395,7 @@ Prepared prepare(const Polyhedron& poly) {
 // polyhedron).
 struct Body::Impl {
   Polyhedron poly;
-  internal::Relation_method method;
+  internal::Body_options options;
   std::once_flag once;
   std::exception_ptr failure;
   std::atomic<bool> ready{false};  // set after a successful preparation
@@ -403,7 +403,7 @@ struct Body::Impl {
   std::once_flag surface_once;
   std::shared_ptr<const internal::Surface> surface_data;
 
-  Impl(const Polyhedron& p, internal::Relation_method m) : poly(p), method(m) {}
+  Impl(const Polyhedron& p, const internal::Body_options& o) : poly(p), options(o) {}
   const Prepared& get() {
     std::call_once(once, [this] {
       try {
@@ -423,11 +423,11 @@ struct Body::Impl {
   // Whether relation() uses the convex pieces (automatic: convex, or small and decomposable).
   bool uses_pieces() {
     using M = internal::Relation_method;
-    if (method == M::convex_pieces) return true;
-    if (method == M::surface) return false;
+    if (options.method == M::convex_pieces) return true;
+    if (options.method == M::surface) return false;
     if (poly.is_convex()) return true;
-    if (poly.faces().size() >= internal::kSurfaceMinFaces ||
-        poly.concave_edge_count() >= internal::kSurfaceMinConcaveEdges)
+    if (poly.faces().size() >= options.surface_min_faces ||
+        poly.concave_edge_count() >= options.surface_min_concave_edges)
       return false;
     try {
       get();
@@ -438,7 +438,7 @@ struct Body::Impl {
   }
 };
 
-Body::Body(const Polyhedron& p) : impl_(std::make_unique<Impl>(p, internal::Relation_method::automatic)) {}
+Body::Body(const Polyhedron& p) : impl_(std::make_unique<Impl>(p, internal::Body_options{})) {}
 Body::~Body() = default;
 Body::Body(Body&&) noexcept = default;
 Body& Body::operator=(Body&&) noexcept = default;
@@ -1079,15 +1079,15 @@ void move_pair(const Open& from, const Pending_pair& pp, Open& to) {
 struct Body_access {
   static const Prepared& get(const Body& b) { return b.impl_->get(); }
   static Body::Impl& impl(const Body& b) { return *b.impl_; }
-  static Body make(const Polyhedron& p, internal::Relation_method m) {
+  static Body make(const Polyhedron& p, const internal::Body_options& o) {
     Body b(p);
-    b.impl_->method = m;
+    b.impl_->options = o;
     return b;
   }
 };
 
 namespace internal {
-Body make_body(const Polyhedron& p, Relation_method method) { return Body_access::make(p, method); }
+Body make_body(const Polyhedron& p, const Body_options& options) { return Body_access::make(p, options); }
 Relation_method resolved_method(const Body& b) {
   return Body_access::impl(b).uses_pieces() ? Relation_method::convex_pieces : Relation_method::surface;
 }

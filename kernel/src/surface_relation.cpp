@@ -29,8 +29,10 @@
 
 #include "cstate/kernel/error.hpp"
 #include "cstate/kernel/internal/box_tree.hpp"
+#include "cstate/kernel/internal/int128.hpp"
 #include "cstate/kernel/internal/integer_scaling.hpp"
 
+#include <CGAL/FPU.h>
 #include <CGAL/Interval_nt.h>
 #include <CGAL/gmpxx.h>
 
@@ -39,6 +41,7 @@
 #include <atomic>
 #include <cstdint>
 #include <limits>
+#include <type_traits>
 #include <unordered_set>
 #include <utility>
 #include <vector>
@@ -48,7 +51,7 @@ namespace cstate::internal {
 namespace {
 
 using IV3 = std::array<Integer, 3>;
-using Iv = CGAL::Interval_nt<true>;  // protects its own rounding mode
+using Iv = CGAL::Interval_nt<false>;  // needs rounding towards +inf: surface_relation() sets it once
 using IvV3 = std::array<Iv, 3>;
 
 std::size_t ix(int i) { return static_cast<std::size_t>(i); }
@@ -77,14 +80,23 @@ int sdet(const IV3& u, const IV3& v, const IV3& w) { return sgn(dot(u, cross(v, 
 
 Iv to_iv(const Integer& z) { return Iv(CGAL::to_interval(z)); }
 
-// A point over the query's common denominator, exactly and as an enclosing interval.
+// A point over the query's common denominator, exactly, as an enclosing interval, and in
+// 64 bits when every coordinate has at most kSmallBits bits.
+constexpr std::size_t kSmallBits = 40;
 struct Pt {
   IV3 z;
   IvV3 i;
+  bool small = false;
+  std::array<std::int64_t, 3> s{};
 };
 void set_pt(Pt& p, IV3 z) {
   p.z = std::move(z);
-  for (std::size_t k = 0; k < 3; ++k) p.i[k] = to_iv(p.z[k]);
+  p.small = true;
+  for (std::size_t k = 0; k < 3; ++k) {
+    p.i[k] = to_iv(p.z[k]);
+    p.small = p.small && mpz_sizeinbase(p.z[k].get_mpz_t(), 2) <= kSmallBits;
+    if (p.small) p.s[k] = p.z[k].get_si();
+  }
 }
 bool same(const Pt& a, const Pt& b) { return a.z == b.z; }
 
@@ -99,11 +111,52 @@ int orient3(const Pt& p, const Pt& q, const Pt& r, const Pt& s) {
     if (d.inf() > 0) return 1;
     if (d.sup() < 0) return -1;
   }
-  return sdet(sub(q.z, p.z), sub(r.z, p.z), sub(s.z, p.z));
+  if (p.small && q.small && r.small && s.small) {
+    // Exact in 128 bits: differences < 2^41, each of the six products < 2^123, their sum < 2^126.
+    using L = int128_t;
+    const L u0 = L(q.s[0]) - p.s[0], u1 = L(q.s[1]) - p.s[1], u2 = L(q.s[2]) - p.s[2];
+    const L v0 = L(r.s[0]) - p.s[0], v1 = L(r.s[1]) - p.s[1], v2 = L(r.s[2]) - p.s[2];
+    const L w0 = L(s.s[0]) - p.s[0], w1 = L(s.s[1]) - p.s[1], w2 = L(s.s[2]) - p.s[2];
+    const L d = u0 * (v1 * w2 - v2 * w1) + u1 * (v2 * w0 - v0 * w2) + u2 * (v0 * w1 - v1 * w0);
+    return d > 0 ? 1 : d < 0 ? -1 : 0;
+  }
+  // GMP, without allocation per call.
+  thread_local IV3 u, v, w;
+  thread_local Integer t1, d;
+  for (std::size_t k = 0; k < 3; ++k) {
+    mpz_sub(u[k].get_mpz_t(), q.z[k].get_mpz_t(), p.z[k].get_mpz_t());
+    mpz_sub(v[k].get_mpz_t(), r.z[k].get_mpz_t(), p.z[k].get_mpz_t());
+    mpz_sub(w[k].get_mpz_t(), s.z[k].get_mpz_t(), p.z[k].get_mpz_t());
+  }
+  mpz_set_ui(d.get_mpz_t(), 0);
+  for (std::size_t k = 0; k < 3; ++k) {
+    const std::size_t a = (k + 1) % 3, b = (k + 2) % 3;
+    mpz_mul(t1.get_mpz_t(), v[a].get_mpz_t(), w[b].get_mpz_t());
+    mpz_submul(t1.get_mpz_t(), v[b].get_mpz_t(), w[a].get_mpz_t());
+    mpz_addmul(d.get_mpz_t(), u[k].get_mpz_t(), t1.get_mpz_t());
+  }
+  return sgn(d);
 }
 
-// Orientation of (a, b, c) in a plane with normal n: sign of n · ((b − a) × (c − a)).
-int orient_in(const IV3& n, const Pt& a, const Pt& b, const Pt& c) { return sdet(n, sub(b.z, a.z), sub(c.z, a.z)); }
+// Orientation of (a, b, c) in a plane with normal n that holds all three points: sign of
+// n · ((b − a) × (c − a)). As (b − a) × (c − a) = λ n for coplanar points, this is
+// sign(n_k) · sign(((b − a) × (c − a))_k) for any k with n_k ≠ 0: a 2-D orientation in the
+// coordinates other than k (in 128 bits for small points).
+int orient_in(const IV3& n, const Pt& a, const Pt& b, const Pt& c) {
+  std::size_t k = 0;
+  while (k < 3 && sgn(n[k]) == 0) ++k;
+  if (k == 3) throw Internal_error("surface relation: zero plane normal");
+  const std::size_t x = (k + 1) % 3, y = (k + 2) % 3;
+  int s;
+  if (a.small && b.small && c.small) {
+    using L = int128_t;
+    const L d = (L(b.s[x]) - a.s[x]) * (L(c.s[y]) - a.s[y]) - (L(b.s[y]) - a.s[y]) * (L(c.s[x]) - a.s[x]);
+    s = d > 0 ? 1 : d < 0 ? -1 : 0;
+  } else {
+    s = sgn(Integer((b.z[x] - a.z[x]) * (c.z[y] - a.z[y]) - (b.z[y] - a.z[y]) * (c.z[x] - a.z[x])));
+  }
+  return s * sgn(n[k]);
+}
 
 }  // namespace
 
@@ -474,24 +527,47 @@ bool open_segments_meet(const Pt& a, const Pt& b, const Pt& c, const Pt& d) {
 }
 // Weak separating-axis test in a plane with normal n between two convex point sets, one of
 // them 2-dimensional; axes: the in-plane normals of the given edges. true iff the relative
-// interiors meet.
+// interiors meet. Decided in the projection that drops a coordinate k with n_k ≠ 0 (an
+// affine bijection of the plane, which keeps relative interiors and their intersection),
+// in 128 bits when every point is small.
 bool coplanar_interiors_meet(const IV3& n, const std::vector<const Pt*>& x, const std::vector<const Pt*>& y,
                              const std::vector<std::pair<const Pt*, const Pt*>>& edges) {
-  for (const auto& [u, v] : edges) {
-    const IV3 axis = cross(n, sub(v->z, u->z));
-    if (is_zero(axis)) continue;
-    auto range = [&](const std::vector<const Pt*>& ps, Integer& lo, Integer& hi) {
-      lo = hi = dot(axis, ps[0]->z);
-      for (std::size_t k = 1; k < ps.size(); ++k) {
-        Integer d = dot(axis, ps[k]->z);
-        if (d < lo) lo = d;
-        if (d > hi) hi = d;
+  std::size_t k = 0;
+  while (k < 3 && sgn(n[k]) == 0) ++k;
+  if (k == 3) throw Internal_error("surface relation: zero plane normal");
+  const std::size_t cx = (k + 1) % 3, cy = (k + 2) % 3;
+  bool small = true;
+  for (const Pt* p : x) small = small && p->small;
+  for (const Pt* p : y) small = small && p->small;
+  for (const auto& e : edges) small = small && e.first->small && e.second->small;
+  auto separated_on = [&](auto conv, const auto& ux, const auto& uy) {
+    // axis (−uy, ux): the in-plane normal of an edge with direction (ux, uy)
+    using T = std::decay_t<decltype(conv(*x[0], cx))>;
+    auto range = [&](const std::vector<const Pt*>& ps, T& lo, T& hi) {
+      for (std::size_t i = 0; i < ps.size(); ++i) {
+        T d = ux * conv(*ps[i], cy) - uy * conv(*ps[i], cx);
+        if (i == 0 || d < lo) lo = d;
+        if (i == 0 || d > hi) hi = d;
       }
     };
-    Integer xl, xh, yl, yh;
+    T xl, xh, yl, yh;
     range(x, xl, xh);
     range(y, yl, yh);
-    if (xh <= yl || yh <= xl) return false;
+    return xh <= yl || yh <= xl;
+  };
+  for (const auto& [u, v] : edges) {
+    if (small) {
+      using L = int128_t;
+      auto conv = [](const Pt& p, std::size_t c) { return L(p.s[c]); };
+      const L ux = L(v->s[cx]) - u->s[cx], uy = L(v->s[cy]) - u->s[cy];
+      if (ux == 0 && uy == 0) continue;
+      if (separated_on(conv, ux, uy)) return false;
+    } else {
+      auto conv = [](const Pt& p, std::size_t c) -> Integer { return p.z[c]; };
+      const Integer ux = v->z[cx] - u->z[cx], uy = v->z[cy] - u->z[cy];
+      if (sgn(ux) == 0 && sgn(uy) == 0) continue;
+      if (separated_on(conv, ux, uy)) return false;
+    }
   }
   return true;
 }
@@ -499,8 +575,33 @@ bool coplanar_interiors_meet(const IV3& n, const std::vector<const Pt*>& x, cons
 struct Tri {
   const Pt* p[3];
   int o[3];  // side of each vertex against the other triangle's plane
-  IV3 n;     // normal (p1 − p0) × (p2 − p0)
+  // Normal (p1 − p0) × (p2 − p0), computed on first use.
+  const IV3& n() const {
+    if (!has_n) {
+      n_ = cross(sub(p[1]->z, p[0]->z), sub(p[2]->z, p[0]->z));
+      has_n = true;
+    }
+    return n_;
+  }
+  mutable IV3 n_;
+  mutable bool has_n = false;
 };
+
+// The enclosing box of the points with indices `which` (bits 0..2) of a triangle.
+Box3 prim_box(const Tri& t, int which) {
+  Box3 b;
+  bool first = true;
+  for (int v = 0; v < 3; ++v) {
+    if (!(which & (1 << v))) continue;
+    for (std::size_t k = 0; k < 3; ++k) {
+      const double lo = t.p[v]->i[k].inf(), hi = t.p[v]->i[k].sup();
+      b.lo[k] = first ? lo : std::min(b.lo[k], lo);
+      b.hi[k] = first ? hi : std::max(b.hi[k], hi);
+    }
+    first = false;
+  }
+  return b;
+}
 
 // Open segment (a, b) (sides oa, ob against the plane of tri) meets the open triangle.
 bool open_segment_meets_open_triangle(const Pt& a, const Pt& b, int oa, int ob, const Tri& t) {
@@ -510,7 +611,7 @@ bool open_segment_meets_open_triangle(const Pt& a, const Pt& b, int oa, int ob, 
   }
   if (oa != 0 || ob != 0) return false;
   const std::vector<const Pt*> seg{&a, &b}, tri{t.p[0], t.p[1], t.p[2]};
-  return coplanar_interiors_meet(t.n, seg, tri, {{&a, &b}, {t.p[0], t.p[1]}, {t.p[1], t.p[2]}, {t.p[2], t.p[0]}});
+  return coplanar_interiors_meet(t.n(), seg, tri, {{&a, &b}, {t.p[0], t.p[1]}, {t.p[1], t.p[2]}, {t.p[2], t.p[0]}});
 }
 
 // The interval P ∩ L along L = plane(P) ∩ plane(Q) for a triangle strictly straddling the
@@ -523,7 +624,7 @@ std::pair<Rational, Rational> crossing_interval(const Tri& t, const Tri& other, 
     const Pt& b = *t.p[(i + 1) % 3];
     if (t.o[i] == 0) ps.emplace_back(dot(l, a.z));
     if (t.o[i] * t.o[(i + 1) % 3] < 0) {
-      const Integer da = dot(other.n, sub(a.z, q0)), db = dot(other.n, sub(b.z, q0));
+      const Integer da = dot(other.n(), sub(a.z, q0)), db = dot(other.n(), sub(b.z, q0));
       // x = (da b − db a) / (da − db)
       ps.push_back(Rational(da * dot(l, b.z) - db * dot(l, a.z)) / Rational(da - db));
     }
@@ -542,7 +643,7 @@ bool open_triangles_meet(const Tri& P, const Tri& Q) {
       edges.emplace_back(P.p[i], P.p[(i + 1) % 3]);
       edges.emplace_back(Q.p[i], Q.p[(i + 1) % 3]);
     }
-    return coplanar_interiors_meet(P.n, x, y, edges);
+    return coplanar_interiors_meet(P.n(), x, y, edges);
   }
   auto straddles = [](const Tri& t) {
     bool pos = false, negv = false;
@@ -553,7 +654,7 @@ bool open_triangles_meet(const Tri& P, const Tri& Q) {
     return pos && negv;
   };
   if (!straddles(P) || !straddles(Q)) return false;
-  const IV3 l = cross(P.n, Q.n);
+  const IV3 l = cross(P.n(), Q.n());
   const auto ip = crossing_interval(P, Q, l);
   const auto iq = crossing_interval(Q, P, l);
   return std::max(ip.first, iq.first) < std::min(ip.second, iq.second);
@@ -574,23 +675,31 @@ struct Query {
   bool contact = false;
 
   // Records that relint a ∩ relint b ≠ ∅; true when it proves penetration.
+  static std::uint64_t key(const Element_ref& a, const Element_ref& b) {
+    return (static_cast<std::uint64_t>(static_cast<unsigned>(a.kind)) << 62) |
+           (static_cast<std::uint64_t>(static_cast<std::uint32_t>(a.index)) << 32) |
+           (static_cast<std::uint64_t>(static_cast<unsigned>(b.kind)) << 30) |
+           static_cast<std::uint64_t>(static_cast<std::uint32_t>(b.index));
+  }
   bool record(const Element_ref& a, const Element_ref& b) {
     contact = true;
     if (!needed(a, b)) return false;
-    const std::uint64_t k = (static_cast<std::uint64_t>(static_cast<unsigned>(a.kind)) << 62) |
-                            (static_cast<std::uint64_t>(static_cast<std::uint32_t>(a.index)) << 32) |
-                            (static_cast<std::uint64_t>(static_cast<unsigned>(b.kind)) << 30) |
-                            static_cast<std::uint64_t>(static_cast<std::uint32_t>(b.index));
-    if (!sc.seen.insert(k).second) return false;
+    if (!sc.seen.insert(key(a, b)).second) return false;
     return cones_overlap(cone_of(A, a), cone_of(B, b));
+  }
+  // Whether finding that a primitive pair of elements (a, b) meets can change the answer:
+  // while no contact is known, any pair can; after that only a needed element pair not
+  // tested yet (so the many triangle pairs of one large face contact cost a lookup each).
+  bool useful(const Element_ref& a, const Element_ref& b) const {
+    return !contact || (needed(a, b) && sc.seen.count(key(a, b)) == 0);
   }
 
   // Triangle ta of A (moved) against tb of B.
   Pair_result pair(int ta, int tb) {
     const auto& ia = A.s.tris[ix(ta)];
     const auto& ib = B.s.tris[ix(tb)];
-    Tri P{{&A.point(ia[0]), &A.point(ia[1]), &A.point(ia[2])}, {0, 0, 0}, {}};
-    Tri Q{{&B.point(ib[0]), &B.point(ib[1]), &B.point(ib[2])}, {0, 0, 0}, {}};
+    Tri P{{&A.point(ia[0]), &A.point(ia[1]), &A.point(ia[2])}, {0, 0, 0}, {}, false};
+    Tri Q{{&B.point(ib[0]), &B.point(ib[1]), &B.point(ib[2])}, {0, 0, 0}, {}, false};
     for (int i = 0; i < 3; ++i) P.o[i] = orient3(*Q.p[0], *Q.p[1], *Q.p[2], *P.p[i]);
     if (P.o[0] == P.o[1] && P.o[1] == P.o[2] && P.o[0] != 0) return Pair_result::disjoint;
     for (int i = 0; i < 3; ++i) Q.o[i] = orient3(*P.p[0], *P.p[1], *P.p[2], *Q.p[i]);
@@ -612,10 +721,6 @@ struct Query {
       return Pair_result::penetrating;
     }
     // Every primitive pair: 3 vertices, 3 open edges and the open triangle of each.
-    P.n = cross(sub(P.p[1]->z, P.p[0]->z), sub(P.p[2]->z, P.p[0]->z));
-    Q.n = cross(sub(Q.p[1]->z, Q.p[0]->z), sub(Q.p[2]->z, Q.p[0]->z));
-    const bool was = contact;
-    contact = false;
     Element_ref ea[7], eb[7];
     for (int i = 0; i < 3; ++i) {
       ea[i] = A.s.point_elem[ix(ia[ix(i)])];
@@ -625,41 +730,57 @@ struct Query {
     }
     ea[6] = {Element_kind::face, A.s.tri_face[ix(ta)]};
     eb[6] = {Element_kind::face, B.s.tri_face[ix(tb)]};
-    auto hit = [&](int a, int b) { return record(ea[a], eb[b]); };
+    if (contact) {  // nothing new can come from this pair: skip its exact tests
+      bool any = false;
+      for (int a = 0; a < 7 && !any; ++a)
+        for (int b = 0; b < 7 && !any; ++b) any = useful(ea[a], eb[b]);
+      if (!any) return Pair_result::contact;
+    }
+    // The enclosing boxes of the primitives (vertex i: {i}; edge i: {i, i+1}; triangle: all):
+    // primitives whose boxes are disjoint do not meet.
+    Box3 ba[7], bb[7];
+    for (int i = 0; i < 3; ++i) {
+      ba[i] = prim_box(P, 1 << i);
+      bb[i] = prim_box(Q, 1 << i);
+      ba[3 + i] = prim_box(P, (1 << i) | (1 << ((i + 1) % 3)));
+      bb[3 + i] = prim_box(Q, (1 << i) | (1 << ((i + 1) % 3)));
+    }
+    ba[6] = prim_box(P, 7);
+    bb[6] = prim_box(Q, 7);
     bool pen = false;
+    // Tests primitive a of P against primitive b of Q when that can matter.
+    auto test = [&](int a, int b, auto&& meets) {
+      if (!pen && useful(ea[a], eb[b]) && overlap(ba[a], bb[b]) && meets()) pen = record(ea[a], eb[b]);
+    };
     for (int i = 0; i < 3 && !pen; ++i) {
       const Pt& p = *P.p[i];
       const int i1 = (i + 1) % 3;
       for (int j = 0; j < 3 && !pen; ++j) {
         const Pt& q = *Q.p[j];
         const int j1 = (j + 1) % 3;
-        // vertex – vertex, vertex – open edge, open edge – vertex
-        // (a vertex lies in the other triangle's plane; an open edge meets the other plane
-        // in an interior point only if it crosses it strictly or lies in it)
-        if (P.o[i] == 0 && Q.o[j] == 0 && same(p, q)) pen = hit(i, j);
-        if (!pen && P.o[i] == 0 && point_in_open_segment(p, q, *Q.p[j1])) pen = hit(i, 3 + j);
-        if (!pen && Q.o[j] == 0 && point_in_open_segment(q, p, *P.p[i1])) pen = hit(3 + i, j);
-        // open edge – open edge
+        // vertex – vertex, vertex – open edge, open edge – vertex (a vertex lies in the other
+        // triangle's plane; an open edge meets the other plane in an interior point only if
+        // it crosses it strictly or lies in it)
+        test(i, j, [&] { return P.o[i] == 0 && Q.o[j] == 0 && same(p, q); });
+        test(i, 3 + j, [&] { return P.o[i] == 0 && point_in_open_segment(p, q, *Q.p[j1]); });
+        test(3 + i, j, [&] { return Q.o[j] == 0 && point_in_open_segment(q, p, *P.p[i1]); });
         auto meets_plane = [](int s0, int s1) { return s0 * s1 < 0 || (s0 == 0 && s1 == 0); };
-        if (!pen && meets_plane(P.o[i], P.o[i1]) && meets_plane(Q.o[j], Q.o[j1]) &&
-            open_segments_meet(p, *P.p[i1], q, *Q.p[j1]))
-          pen = hit(3 + i, 3 + j);
+        test(3 + i, 3 + j, [&] {
+          return meets_plane(P.o[i], P.o[i1]) && meets_plane(Q.o[j], Q.o[j1]) && open_segments_meet(p, *P.p[i1], q, *Q.p[j1]);
+        });
       }
       // vertex – open triangle, open edge – open triangle
-      if (!pen && P.o[i] == 0 && point_in_open_triangle(Q.n, p, *Q.p[0], *Q.p[1], *Q.p[2])) pen = hit(i, 6);
-      if (!pen && open_segment_meets_open_triangle(p, *P.p[i1], P.o[i], P.o[i1], Q)) pen = hit(3 + i, 6);
+      test(i, 6, [&] { return P.o[i] == 0 && point_in_open_triangle(Q.n(), p, *Q.p[0], *Q.p[1], *Q.p[2]); });
+      test(3 + i, 6, [&] { return open_segment_meets_open_triangle(p, *P.p[i1], P.o[i], P.o[i1], Q); });
     }
     for (int j = 0; j < 3 && !pen; ++j) {
       const Pt& q = *Q.p[j];
       const int j1 = (j + 1) % 3;
-      if (Q.o[j] == 0 && point_in_open_triangle(P.n, q, *P.p[0], *P.p[1], *P.p[2])) pen = hit(6, j);
-      if (!pen && open_segment_meets_open_triangle(q, *Q.p[j1], Q.o[j], Q.o[j1], P)) pen = hit(6, 3 + j);
+      test(6, j, [&] { return Q.o[j] == 0 && point_in_open_triangle(P.n(), q, *P.p[0], *P.p[1], *P.p[2]); });
+      test(6, 3 + j, [&] { return open_segment_meets_open_triangle(q, *Q.p[j1], Q.o[j], Q.o[j1], P); });
     }
-    if (!pen && open_triangles_meet(P, Q)) pen = hit(6, 6);
-    const bool met = contact;
-    contact = was || met;
-    if (pen) return Pair_result::penetrating;
-    return met ? Pair_result::contact : Pair_result::disjoint;
+    test(6, 6, [&] { return open_triangles_meet(P, Q); });
+    return pen ? Pair_result::penetrating : Pair_result::contact;
   }
 };
 
@@ -721,6 +842,7 @@ Relation surface_relation(const Polyhedron& a, const Surface& sa, const Polyhedr
   ++st.queries;
   ++st.surface_queries;
   thread_local Scratch sc;
+  CGAL::Protect_FPU_rounding<true> guard;  // for Interval_nt<false>, for the whole query
   const Frame f = make_frame(pose_of_a, sa, sb);
   sc.pa.reset(sa.pts.size());
   sc.pb.reset(sb.pts.size());

@@ -6,3 +6,4 @@ cstate_add_test(test_kernel_non_penetration_property test_non_penetration_proper
 cstate_add_test(test_kernel_self_intersection_property test_self_intersection_property.cpp LIBS cstate::kernel)
 cstate_add_test(test_kernel_non_penetration_adversarial test_non_penetration_adversarial.cpp LIBS cstate::kernel)
 cstate_add_test(test_kernel_non_penetration_internals test_non_penetration_internals.cpp LIBS cstate::kernel)
+cstate_add_test(test_kernel_relation_surface test_relation_surface.cpp LIBS cstate::kernel)

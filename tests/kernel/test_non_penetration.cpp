@@ -4,6 +4,7 @@
 // the Nef oracle (nef_relation), and relation_double is not consulted.
 #include "cstate/kernel/convex_decomposition.hpp"
 #include "cstate/kernel/internal/nef_oracle.hpp"
+#include "cstate/kernel/internal/surface_relation.hpp"
 #include "cstate/kernel/non_penetration.hpp"
 #include "cstate/kernel/read_polyhedron.hpp"
 
@@ -401,14 +402,19 @@ TEST(NonPenetration, BodyDecomposesLazilyOnceAcrossThreads) {
   EXPECT_TRUE(c.pieces_ready());
 }
 
-// fandisk.off (CGAL's data, Debian libcgal-demo; a closed CAD mesh of 12,946 triangles) is a
-// valid polyhedron on which CGAL 5.5's convex_decomposition_3 fails its own check "wrong
-// handle" in SM_walls.h. That must reach the caller as a Decomposition_error naming the
-// model and the CGAL check (not a CGAL assertion, not a crash), at the first query, and
-// again at every later one; loading the body does not pay for it. Skipped when the package
-// is not installed. (Takes ~30 s: the Nef construction of 13k triangles.)
-TEST(NonPenetration, FandiskDecompositionFailureIsAClearError) {
-  const std::string archive = "/usr/share/doc/libcgal-demo/data.tar.gz";
+// fandisk.off (CGAL's data, Debian libcgal-demo; a closed CAD mesh of 12,946 triangles, 7,797
+// faces, 6,747 concave edges) is a valid polyhedron on which CGAL 5.5's convex_decomposition_3
+// fails its own check "wrong handle" in SM_walls.h. relation() does not need the pieces for it
+// (non-convex beyond the surface-method thresholds): A = B at the identity penetrates (every
+// face coincides with itself, equal normals), the copy lifted above the top (z + 2h + 1)
+// is separated, and no decomposition is attempted. Asked for explicitly, the pieces fail
+// with a Decomposition_error naming the model and the CGAL check (not a CGAL assertion, not
+// a crash), again at every later call; a body told to try the decomposition first falls back
+// to the surface method. Skipped when the package is not installed. (Takes ~45 s: the Nef
+// construction and the failing decomposition of 13k triangles, once.)
+TEST(NonPenetration, FandiskRelationWithoutPiecesAndDecompositionFailureIsAClearError) {
+  std::string archive = "/usr/share/doc/libcgal-demo/data.tar.gz";
+  if (!std::filesystem::exists(archive)) archive = "/usr/share/doc/libcgal-dev/data.tar.gz";
   if (!std::filesystem::exists(archive)) GTEST_SKIP() << "libcgal-demo not installed";
   const std::filesystem::path dir = std::filesystem::temp_directory_path() / "cstate_test_fandisk";
   std::filesystem::create_directories(dir);
@@ -417,9 +423,27 @@ TEST(NonPenetration, FandiskDecompositionFailureIsAClearError) {
   const Polyhedron p = cstate::read_polyhedron((dir / "data/meshes/fandisk.off").string());
   const Body body(p);
   EXPECT_FALSE(body.pieces_ready());
+  EXPECT_EQ(str(cstate::relation(body, body, Pose())), str(Relation::penetrating));
+  Rational lo = p.vertex(0).point.z, hi = lo;
+  for (const auto& v : p.vertices()) {
+    if (v.point.z < lo) lo = v.point.z;
+    if (v.point.z > hi) hi = v.point.z;
+  }
+  EXPECT_EQ(str(cstate::relation(body, body, Pose::translation_by(Vec3(0, 0, 2 * (hi - lo) + 1)))),
+            str(Relation::separated));
+  EXPECT_FALSE(body.pieces_ready());  // relation() did not decompose
+  EXPECT_EQ(cstate::internal::resolved_method(body), cstate::internal::Relation_method::surface);
+  // The fallback: an automatic body that tries the decomposition (thresholds out of reach)
+  // answers by the surface method when it fails, without an error.
+  cstate::internal::Body_options o;
+  o.surface_min_faces = o.surface_min_concave_edges = std::size_t(1) << 40;
+  const Body trying = cstate::internal::make_body(p, o);
+  EXPECT_EQ(str(cstate::relation(trying, body, Pose())), str(Relation::penetrating));
+  EXPECT_FALSE(trying.pieces_ready());
+  EXPECT_EQ(cstate::internal::resolved_method(trying), cstate::internal::Relation_method::surface);
   for (int attempt = 0; attempt < 2; ++attempt) {
     try {
-      (void)cstate::relation(body, body, Pose());
+      (void)trying.piece_count();  // the kept failure, not a second decomposition
       ADD_FAILURE() << "expected a Decomposition_error";
     } catch (const cstate::Decomposition_error& e) {
       const std::string m = e.what();
@@ -430,7 +454,9 @@ TEST(NonPenetration, FandiskDecompositionFailureIsAClearError) {
       EXPECT_EQ(m.find('\n'), std::string::npos) << m;  // one line
     }
   }
-  EXPECT_FALSE(body.pieces_ready());
+  EXPECT_FALSE(trying.pieces_ready());
+  // Queries still work after the failed decomposition.
+  EXPECT_EQ(str(cstate::relation(trying, trying, Pose())), str(Relation::penetrating));
   std::filesystem::remove_all(dir);
 }
 

@@ -29,8 +29,22 @@ enum class Relation_method {
 constexpr std::size_t kSurfaceMinFaces = 1500;
 constexpr std::size_t kSurfaceMinConcaveEdges = 600;
 
-/// A Body that relation() decides by `method` (the public constructor is `automatic`).
-Body make_body(const Polyhedron& p, Relation_method method);
+/// How a Body chooses (the public constructor: the defaults).
+struct Body_options {
+  Relation_method method = Relation_method::automatic;
+  /// Under `automatic`, a non-convex body with at least this many faces or concave edges
+  /// uses the surface method without trying the decomposition.
+  std::size_t surface_min_faces = kSurfaceMinFaces;
+  std::size_t surface_min_concave_edges = kSurfaceMinConcaveEdges;
+};
+
+/// A Body that relation() decides as `options` say.
+Body make_body(const Polyhedron& p, const Body_options& options);
+inline Body make_body(const Polyhedron& p, Relation_method method) {
+  Body_options o;
+  o.method = method;
+  return make_body(p, o);
+}
 
 /// The method relation() uses for this body, `automatic` resolved. For a small non-convex
 /// automatic body this runs the convex decomposition (to learn whether it succeeds).
