@@ -420,8 +420,15 @@ struct Body::Impl {
     std::call_once(surface_once, [this] { surface_data = internal::make_surface(poly); });
     return *surface_data;
   }
-  // Whether relation() uses the convex pieces (automatic: convex, or small and decomposable).
+  // Whether relation() uses the convex pieces (automatic: convex, or small and decomposable),
+  // decided once.
+  std::once_flag choice_once;
+  bool choice = true;
   bool uses_pieces() {
+    std::call_once(choice_once, [this] { choice = decide(); });
+    return choice;
+  }
+  bool decide() {
     using M = internal::Relation_method;
     if (options.method == M::convex_pieces) return true;
     if (options.method == M::surface) return false;
