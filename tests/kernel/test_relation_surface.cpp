@@ -3,14 +3,19 @@
 // (the derivations are in the comments), each checked with the surface method forced on
 // both bodies, in both argument orders, and against the convex-piece method; plus the
 // automatic choice of the method and the laziness of Body.
+#include "cstate/kernel/internal/nef_oracle.hpp"
 #include "cstate/kernel/internal/surface_relation.hpp"
 #include "cstate/kernel/non_penetration.hpp"
+#include "cstate/kernel/read_polyhedron.hpp"
 
 #include "test_models.hpp"
 
 #include <gtest/gtest.h>
 
+#include <cstdlib>
+#include <filesystem>
 #include <string>
+#include <unistd.h>
 #include <utility>
 #include <vector>
 
@@ -207,6 +212,49 @@ TEST(SurfaceRelation, InterlockedCombs) {
   expect_relation(c, c, Pose(Quaternion(0, 0, 0, 1), Vec3(2 * n + tiny(), 4, 0)), Relation::penetrating, "shifted");
   expect_relation(c, c, Pose(Quaternion(0, 0, 0, 1), Vec3(2 * n, 4 + tiny(), 0)), Relation::touching, "lifted");
   expect_relation(c, c, Pose(Quaternion(0, 0, 0, 1), Vec3(2 * n, 6 + tiny(), 0)), Relation::separated, "lifted out");
+}
+
+// Real meshes from CGAL's data (Debian libcgal-demo; never copied into the repository),
+// beyond the thresholds so relation() uses the surface method without any decomposition.
+// For a rotation q of A: A's lowest vertex (least z, then x, then y) onto B's highest (the
+// same mesh) gives A ⊂ {z ≥ c}, B ⊂ {z ≤ c} with a common point: touching; 10^-9 higher:
+// separated; 10^-9 lower: decided by the Nef oracle (nef_relation, ~1 s per query here).
+// Skipped when the package is not installed.
+TEST(SurfaceRelation, CgalMeshesAgainstTheGeometryAndTheOracle) {
+  std::string archive = "/usr/share/doc/libcgal-dev/data.tar.gz";
+  if (!std::filesystem::exists(archive)) archive = "/usr/share/doc/libcgal-demo/data.tar.gz";
+  if (!std::filesystem::exists(archive)) GTEST_SKIP() << "libcgal-demo is not installed";
+  const auto dir = std::filesystem::temp_directory_path() / ("cstate_surface_cgal_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const std::string cmd =
+      "tar -xzf " + archive + " -C " + dir.string() + " data/meshes/pinion.off data/meshes/handle.off";
+  ASSERT_EQ(std::system(cmd.c_str()), 0);
+  const Rational eps = Rational(1) / 1000000000;
+  for (const char* name : {"pinion", "handle"}) {
+    const Polyhedron p = cstate::read_polyhedron((dir / "data/meshes" / (std::string(name) + ".off")).string());
+    const Body body(p);
+    const cstate::Nef_body nef(p);
+    cstate::Relation_stats stats;
+    for (const Quaternion& r : {Quaternion(1, 0, 0, 0), Quaternion(3, 1, -2, 1), Quaternion(2, 0, 1, 1)}) {
+      const Pose rot(r, Vec3());
+      auto key = [](const Vec3& x) { return std::array<Rational, 3>{x.z, x.x, x.y}; };
+      Vec3 lo = rot.apply(p.vertex(0).point), hi = p.vertex(0).point;
+      for (const auto& v : p.vertices()) {
+        const Vec3 x = rot.apply(v.point);
+        if (key(x) < key(lo)) lo = x;
+        if (key(hi) < key(v.point)) hi = v.point;
+      }
+      const Vec3 t = hi - lo;
+      const std::string what = std::string(name) + " q=" + cstate::to_string(Pose(r, t));
+      EXPECT_EQ(str(cstate::relation(body, body, Pose(r, t), &stats)), str(Relation::touching)) << what;
+      EXPECT_EQ(str(cstate::relation(body, body, Pose(r, t + Vec3(0, 0, eps)), &stats)), str(Relation::separated)) << what;
+      const Pose lower(r, t - Vec3(0, 0, eps));
+      EXPECT_EQ(str(cstate::relation(body, body, lower, &stats)), str(cstate::nef_relation(p, nef, lower))) << what;
+    }
+    EXPECT_EQ(stats.surface_queries, 9u);
+    EXPECT_FALSE(body.pieces_ready());
+  }
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace
