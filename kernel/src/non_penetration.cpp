@@ -7,7 +7,8 @@
 // arithmetic over common denominators (doubles below 2^53, checked 128-bit integers, GMP). No tolerance
 // takes part in any decision: the error bounds only decide when a float answer is certain.
 //
-// Method.
+// Method. (This file is the convex-piece method; relation() hands a pair to the surface
+// method, surface_relation.cpp, when either body uses it — Body::Impl::decide.)
 //  * Body: the convex pieces of the body (convex_decomposition, once, in its own frame, on
 //    the first query: Body construction itself is cheap); per piece one Side<T> per number
 //    type (below), magnitudes for the certified stage, and a box; a Box_tree over the pieces.
