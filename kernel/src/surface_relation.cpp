@@ -550,7 +550,7 @@ bool coplanar_interiors_meet(const IV3& n, const std::vector<const Pt*>& x, cons
         if (i == 0 || d > hi) hi = d;
       }
     };
-    T xl, xh, yl, yh;
+    T xl{}, xh{}, yl{}, yh{};  // both point sets are nonempty: set by range()
     range(x, xl, xh);
     range(y, yl, yh);
     return xh <= yl || yh <= xl;
@@ -666,12 +666,9 @@ bool needed(const Element_ref& a, const Element_ref& b) {
          (a.kind == Element_kind::edge && b.kind == Element_kind::edge);
 }
 
-enum class Pair_result { disjoint, contact, penetrating };
-
 struct Query {
   Side A, B;
   Scratch& sc;
-  Relation_stats* stats;
   bool contact = false;
 
   // Records that relint a ∩ relint b ≠ ∅; true when it proves penetration.
@@ -694,16 +691,17 @@ struct Query {
     return !contact || (needed(a, b) && sc.seen.count(key(a, b)) == 0);
   }
 
-  // Triangle ta of A (moved) against tb of B.
-  Pair_result pair(int ta, int tb) {
+  // Triangle ta of A (moved) against tb of B: records what meets; true iff it proves
+  // penetration.
+  bool pair(int ta, int tb) {
     const auto& ia = A.s.tris[ix(ta)];
     const auto& ib = B.s.tris[ix(tb)];
     Tri P{{&A.point(ia[0]), &A.point(ia[1]), &A.point(ia[2])}, {0, 0, 0}, {}, false};
     Tri Q{{&B.point(ib[0]), &B.point(ib[1]), &B.point(ib[2])}, {0, 0, 0}, {}, false};
     for (int i = 0; i < 3; ++i) P.o[i] = orient3(*Q.p[0], *Q.p[1], *Q.p[2], *P.p[i]);
-    if (P.o[0] == P.o[1] && P.o[1] == P.o[2] && P.o[0] != 0) return Pair_result::disjoint;
+    if (P.o[0] == P.o[1] && P.o[1] == P.o[2] && P.o[0] != 0) return false;
     for (int i = 0; i < 3; ++i) Q.o[i] = orient3(*P.p[0], *P.p[1], *P.p[2], *Q.p[i]);
-    if (Q.o[0] == Q.o[1] && Q.o[1] == Q.o[2] && Q.o[0] != 0) return Pair_result::disjoint;
+    if (Q.o[0] == Q.o[1] && Q.o[1] == Q.o[2] && Q.o[0] != 0) return false;
     // Proper crossing: an open edge strictly through the other open triangle.
     auto pierces = [](const Tri& e, const Tri& t) {
       for (int i = 0; i < 3; ++i) {
@@ -718,7 +716,7 @@ struct Query {
     };
     if (pierces(P, Q) || pierces(Q, P)) {
       bump(counters().proper_crossings);
-      return Pair_result::penetrating;
+      return true;
     }
     // Every primitive pair: 3 vertices, 3 open edges and the open triangle of each.
     Element_ref ea[7], eb[7];
@@ -734,7 +732,7 @@ struct Query {
       bool any = false;
       for (int a = 0; a < 7 && !any; ++a)
         for (int b = 0; b < 7 && !any; ++b) any = useful(ea[a], eb[b]);
-      if (!any) return Pair_result::contact;
+      if (!any) return false;
     }
     // The enclosing boxes of the primitives (vertex i: {i}; edge i: {i, i+1}; triangle: all):
     // primitives whose boxes are disjoint do not meet.
@@ -780,7 +778,7 @@ struct Query {
       test(6, 3 + j, [&] { return open_segment_meets_open_triangle(q, *Q.p[j1], Q.o[j], Q.o[j1], P); });
     }
     test(6, 6, [&] { return open_triangles_meet(P, Q); });
-    return pen ? Pair_result::penetrating : Pair_result::contact;
+    return pen;
   }
 };
 
@@ -849,7 +847,7 @@ Relation surface_relation(const Polyhedron& a, const Surface& sa, const Polyhedr
   sc.node_a.reset(sa.tree.nodes().size());
   sc.tri_a.reset(sa.tris.size());
   sc.seen.clear();
-  Query q{Side{a, sa, f, true, sc.pa}, Side{b, sb, f, false, sc.pb}, sc, &st};
+  Query q{Side{a, sa, f, true, sc.pa}, Side{b, sb, f, false, sc.pb}, sc};
 
   auto node_box = [&](int n) -> const Box3& {
     return sc.node_a.get(n, [&](Box3& out) { out = move_box(f, sa.tree.node(n).box); });
@@ -859,7 +857,7 @@ Relation surface_relation(const Polyhedron& a, const Surface& sa, const Polyhedr
   };
   const bool pen = Box_tree::for_each_pair(sa.tree, sb.tree, node_box, tri_box, [&](int ta, int tb) {
     ++st.triangle_pairs_tested;
-    return q.pair(ta, tb) == Pair_result::penetrating;
+    return q.pair(ta, tb);
   }, sc.stack);
   if (pen) return Relation::penetrating;
   if (q.contact) return Relation::touching;

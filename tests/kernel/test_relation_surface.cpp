@@ -15,6 +15,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <string>
+#include <thread>
 #include <unistd.h>
 #include <utility>
 #include <vector>
@@ -212,6 +213,30 @@ TEST(SurfaceRelation, InterlockedCombs) {
   expect_relation(c, c, Pose(Quaternion(0, 0, 0, 1), Vec3(2 * n + tiny(), 4, 0)), Relation::penetrating, "shifted");
   expect_relation(c, c, Pose(Quaternion(0, 0, 0, 1), Vec3(2 * n, 4 + tiny(), 0)), Relation::touching, "lifted");
   expect_relation(c, c, Pose(Quaternion(0, 0, 0, 1), Vec3(2 * n, 6 + tiny(), 0)), Relation::separated, "lifted out");
+}
+
+// Concurrent first queries on the same surface bodies prepare the surface data once and give
+// the answers of a sequential run (per-thread scratch, call_once preparation).
+TEST(SurfaceRelation, ConcurrentQueries) {
+  const Polyhedron l = t::make(t::l_block(), "l_block");
+  std::vector<Pose> poses;
+  for (int k = 0; k < 64; ++k)
+    poses.emplace_back(Quaternion(1 + k % 3, k % 5 - 2, k % 2, 1), Vec3(q(k % 7, 3) - 1, q(k % 5, 2) - 1, q(k % 3, 4)));
+  std::vector<Relation> expected;
+  {
+    const Body a = cstate::internal::make_body(l, Relation_method::surface);
+    for (const Pose& c : poses) expected.push_back(cstate::relation(a, a, c));
+  }
+  const Body a = cstate::internal::make_body(l, Relation_method::surface);
+  const Body b = cstate::internal::make_body(l, Relation_method::surface);
+  std::vector<std::vector<Relation>> got(4);
+  std::vector<std::thread> threads;
+  for (std::size_t i = 0; i < got.size(); ++i)
+    threads.emplace_back([&, i] {
+      for (const Pose& c : poses) got[i].push_back(cstate::relation(a, b, c));
+    });
+  for (auto& th : threads) th.join();
+  for (const auto& g : got) EXPECT_EQ(g, expected);
 }
 
 // Real meshes from CGAL's data (Debian libcgal-demo; never copied into the repository),
