@@ -22,9 +22,12 @@
 // Exactness: the points of both bodies are integers over one common denominator per query
 // (A's input points X / DA moved by R = M / den and t = T / Dt to V / (den DA Dt), then both
 // sides over DB · den DA Dt); every decision is the sign of a polynomial in those integers,
-// computed in GMP, with an interval filter (CGAL::Interval_nt) before the orientation
-// determinant, which is the one predicate of the hot path. Broad phase: the kernel's Box_tree
-// over each body's triangle boxes, A's boxes moved by interval arithmetic (enclosures).
+// computed in 128-bit integers when every coordinate involved has at most 40 bits (the
+// orientation determinant, the projected in-plane tests), else in GMP, with an interval
+// filter (CGAL::Interval_nt) before the orientation determinant, the one predicate of the
+// hot path. Broad phase: the kernel's Box_tree over each body's triangle boxes, A's boxes
+// moved by interval arithmetic (enclosures). Once a contact is known, primitive pairs that
+// cannot add a new element pair are not evaluated.
 #include "cstate/kernel/internal/surface_relation.hpp"
 
 #include "cstate/kernel/error.hpp"
