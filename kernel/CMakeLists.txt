@@ -11,6 +11,7 @@ add_library(cstate_kernel
   src/read_polyhedron.cpp
   src/non_penetration.cpp
   src/polynomial.cpp
+  src/surface_relation.cpp
   src/nef.cpp
 )
 add_library(cstate::kernel ALIAS cstate_kernel)

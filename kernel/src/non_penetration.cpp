@@ -7,7 +7,8 @@
 // arithmetic over common denominators (doubles below 2^53, checked 128-bit integers, GMP). No tolerance
 // takes part in any decision: the error bounds only decide when a float answer is certain.
 //
-// Method.
+// Method. (This file is the convex-piece method; relation() hands a pair to the surface
+// method, surface_relation.cpp, when either body uses it — Body::Impl::decide.)
 //  * Body: the convex pieces of the body (convex_decomposition, once, in its own frame, on
 //    the first query: Body construction itself is cheap); per piece one Side<T> per number
 //    type (below), magnitudes for the certified stage, and a box; a Box_tree over the pieces.
@@ -59,6 +60,7 @@
 #include "cstate/kernel/internal/int128.hpp"
 #include "cstate/kernel/internal/integer_scaling.hpp"
 #include "cstate/kernel/internal/relation_builds.hpp"
+#include "cstate/kernel/internal/surface_relation.hpp"
 
 #include <CGAL/FPU.h>
 #include <CGAL/Interval_nt.h>
@@ -390,15 +392,19 @@ Prepared prepare(const Polyhedron& poly) {
 }  // namespace
 
 // The pieces are computed on first need, once (std::call_once); a failure is kept and
-// thrown again to every later caller.
+// thrown again to every later caller. The surface data likewise (it cannot fail on a valid
+// polyhedron).
 struct Body::Impl {
   Polyhedron poly;
+  internal::Body_options options;
   std::once_flag once;
   std::exception_ptr failure;
   std::atomic<bool> ready{false};  // set after a successful preparation
   Prepared prepared;
+  std::once_flag surface_once;
+  std::shared_ptr<const internal::Surface> surface_data;
 
-  explicit Impl(const Polyhedron& p) : poly(p) {}
+  Impl(const Polyhedron& p, const internal::Body_options& o) : poly(p), options(o) {}
   const Prepared& get() {
     std::call_once(once, [this] {
       try {
@@ -411,9 +417,36 @@ struct Body::Impl {
     if (failure) std::rethrow_exception(failure);
     return prepared;
   }
+  const internal::Surface& surface() {
+    std::call_once(surface_once, [this] { surface_data = internal::make_surface(poly); });
+    return *surface_data;
+  }
+  // Whether relation() uses the convex pieces (automatic: convex, or small and decomposable),
+  // decided once.
+  std::once_flag choice_once;
+  bool choice = true;
+  bool uses_pieces() {
+    std::call_once(choice_once, [this] { choice = decide(); });
+    return choice;
+  }
+  bool decide() {
+    using M = internal::Relation_method;
+    if (options.method == M::convex_pieces) return true;
+    if (options.method == M::surface) return false;
+    if (poly.is_convex()) return true;
+    if (poly.faces().size() >= options.surface_min_faces ||
+        poly.concave_edge_count() >= options.surface_min_concave_edges)
+      return false;
+    try {
+      get();
+      return true;
+    } catch (const Decomposition_error&) {
+      return false;  // the surface method needs no decomposition
+    }
+  }
 };
 
-Body::Body(const Polyhedron& p) : impl_(std::make_unique<Impl>(p)) {}
+Body::Body(const Polyhedron& p) : impl_(std::make_unique<Impl>(p, internal::Body_options{})) {}
 Body::~Body() = default;
 Body::Body(Body&&) noexcept = default;
 Body& Body::operator=(Body&&) noexcept = default;
@@ -1053,14 +1086,31 @@ void move_pair(const Open& from, const Pending_pair& pp, Open& to) {
 // Access to a Body's pieces for relation() (friend of Body).
 struct Body_access {
   static const Prepared& get(const Body& b) { return b.impl_->get(); }
+  static Body::Impl& impl(const Body& b) { return *b.impl_; }
+  static Body make(const Polyhedron& p, const internal::Body_options& o) {
+    Body b(p);
+    b.impl_->options = o;
+    return b;
+  }
 };
 
+namespace internal {
+Body make_body(const Polyhedron& p, const Body_options& options) { return Body_access::make(p, options); }
+Relation_method resolved_method(const Body& b) {
+  return Body_access::impl(b).uses_pieces() ? Relation_method::convex_pieces : Relation_method::surface;
+}
+}  // namespace internal
+
 Relation relation(const Body& a, const Body& b, const Pose& pose_of_a, Relation_stats* stats_out) {
+  auto& ia = Body_access::impl(a);
+  auto& ib = Body_access::impl(b);
+  if (!ia.uses_pieces() || !ib.uses_pieces())
+    return internal::surface_relation(ia.poly, ia.surface(), ib.poly, ib.surface(), pose_of_a, stats_out);
   Relation_stats local;
   Relation_stats& stats = stats_out ? *stats_out : local;
   ++stats.queries;
-  const Prepared& pa = Body_access::get(a);
-  const Prepared& pb = Body_access::get(b);
+  const Prepared& pa = ia.get();
+  const Prepared& pb = ib.get();
 
   thread_local Scratch s;
   s.open1.clear();

@@ -17,6 +17,7 @@
 // again in their moved frames) and requires the same answers (all poses against relation on
 // the unmoved scene, a subset also against the oracle on the moved scene).
 #include "cstate/kernel/internal/nef_oracle.hpp"
+#include "cstate/kernel/internal/surface_relation.hpp"
 #include "cstate/kernel/non_penetration.hpp"
 #include "cstate/kernel/read_polyhedron.hpp"
 
@@ -110,8 +111,11 @@ Quaternion random_quaternion(Rng& rng) {
 struct Model {
   Polyhedron poly;
   Body body;
+  Body surface;  // the same body decided by the surface method (no convex pieces)
   std::unique_ptr<Nef_body> nef;
-  explicit Model(Polyhedron p, bool with_nef = true) : poly(std::move(p)), body(poly) {
+  explicit Model(Polyhedron p, bool with_nef = true)
+      : poly(std::move(p)), body(cstate::internal::make_body(poly, cstate::internal::Relation_method::convex_pieces)),
+        surface(cstate::internal::make_body(poly, cstate::internal::Relation_method::surface)) {
     if (with_nef) nef = std::make_unique<Nef_body>(poly);
   }
 };
@@ -287,6 +291,10 @@ const std::vector<Pair_case>& pair_cases() {
       {"box", "slot", box_in_slot},              // tight slot
       {"cube", "plate_with_hole", cube_in_hole}, // genus 1
       {"l_block", "slot", l_in_slot},            // non-convex / non-convex
+      // Surface_method only (below): the remaining models of datasets/models.
+      {"comb_25", "comb_25", nullptr},           // 102 faces each, 48 concave edges
+      {"cube", "comb", nullptr},                 // 1,002 faces, 251 convex pieces
+      {"plate_with_hole", "l_block", nullptr},
   };
   return cases;
 }
@@ -390,6 +398,46 @@ TEST_P(Moved_scene, SameAnswers) {
   EXPECT_GE(counts.touch(), motions * poses_per_pair / 10);
 }
 
+// The surface method (forced on both bodies, and on one of them) against the convex pieces
+// on every pose of every pair, and against the Nef oracle on the first poses. Both methods
+// decide the same exact predicate, so any difference is a bug in one of them.
+class Surface_method : public ::testing::TestWithParam<std::size_t> {};
+
+TEST_P(Surface_method, AgreesWithPiecesAndOracle) {
+  const Pair_case& pc = pair_cases()[GetParam()];
+  const Model& a = model(pc.a);
+  const Model& b = model(pc.b);
+  std::vector<Pose> poses = poses_for(GetParam());
+  // The Nef oracle costs ~10 ms per query on small models, far more on the combs (the
+  // pieces, checked against the oracle above, are the reference for every pose).
+  const int oracle_checks = a.poly.faces().size() + b.poly.faces().size() > 100 ? 40 : 400;
+  Counts counts;
+  cstate::Relation_stats stats;
+  int mismatches = 0;
+  for (std::size_t k = 0; k < poses.size(); ++k) {
+    const Pose& c = poses[k];
+    const Relation expected = cstate::relation(a.body, b.body, c);
+    const Relation r = cstate::relation(a.surface, b.surface, c, &stats);
+    const Relation swapped = cstate::relation(b.surface, a.surface, c.inverse());
+    const Relation mixed = cstate::relation(a.surface, b.body, c);  // one body forces the surface method
+    counts.add(expected);
+    bool bad = r != expected || swapped != expected || mixed != expected;
+    if (static_cast<int>(k) < oracle_checks) bad = bad || cstate::nef_relation(a.poly, *b.nef, c) != expected;
+    if (bad && ++mismatches <= 10)
+      ADD_FAILURE() << pc.a << " vs " << pc.b << " pose " << cstate::to_string(c) << ": surface " << cstate::to_string(r)
+                    << ", swapped " << cstate::to_string(swapped) << ", mixed " << cstate::to_string(mixed)
+                    << ", pieces " << cstate::to_string(expected);
+  }
+  std::printf("[ counts   ] surface %s vs %s: separated %d, touching %d, penetrating %d; %llu surface queries, "
+              "%llu triangle pairs\n",
+              pc.a, pc.b, counts.sep(), counts.touch(), counts.pen(),
+              static_cast<unsigned long long>(stats.surface_queries),
+              static_cast<unsigned long long>(stats.triangle_pairs_tested));
+  EXPECT_EQ(mismatches, 0);
+  EXPECT_EQ(stats.surface_queries, static_cast<std::uint64_t>(poses_per_pair));
+  EXPECT_GE(counts.touch(), poses_per_pair / 10);
+}
+
 std::string pair_name(const ::testing::TestParamInfo<std::size_t>& info) {
   const Pair_case& pc = pair_cases()[info.param];
   return std::string(pc.a) + "_vs_" + pc.b;
@@ -397,5 +445,37 @@ std::string pair_name(const ::testing::TestParamInfo<std::size_t>& info) {
 
 INSTANTIATE_TEST_SUITE_P(Pairs, Against_oracle, ::testing::Range<std::size_t>(0, 5), pair_name);
 INSTANTIATE_TEST_SUITE_P(Pairs, Moved_scene, ::testing::Range<std::size_t>(0, 5), pair_name);
+INSTANTIATE_TEST_SUITE_P(Pairs, Surface_method, ::testing::Range<std::size_t>(0, pair_cases().size()), pair_name);
+
+// After the pairs above (gtest runs suites in order of definition within this file; the test
+// reruns one pair when run alone): every branch of the surface method's case analysis ran
+// (proofs/relation-surface.md), so the agreement above covers each of them.
+TEST(Surface_method_coverage, EveryCaseRuns) {
+  using cstate::internal::surface_case_counts;
+  if (surface_case_counts().face_face == 0) {  // run alone: exercise one pair
+    const Model& a = model("l_block");
+    const Model& b = model("slot");
+    for (const Pose& c : poses_for(4)) (void)cstate::relation(a.surface, b.surface, c);
+  }
+  const auto c = surface_case_counts();
+  std::printf("[ counts   ] surface cases: proper crossings %llu, face-face %llu, face-edge %llu, edge-edge %llu, "
+              "face-vertex (i) %llu (ii) %llu (iii) %llu (iv) %llu, containment %llu\n",
+              static_cast<unsigned long long>(c.proper_crossings), static_cast<unsigned long long>(c.face_face),
+              static_cast<unsigned long long>(c.face_edge), static_cast<unsigned long long>(c.edge_edge),
+              static_cast<unsigned long long>(c.face_vertex_ray_below),
+              static_cast<unsigned long long>(c.face_vertex_flat_triangle),
+              static_cast<unsigned long long>(c.face_vertex_flat_ray),
+              static_cast<unsigned long long>(c.face_vertex_projection),
+              static_cast<unsigned long long>(c.containment_tests));
+  EXPECT_GT(c.proper_crossings, 0u);
+  EXPECT_GT(c.face_face, 0u);
+  EXPECT_GT(c.face_edge, 0u);
+  EXPECT_GT(c.edge_edge, 0u);
+  EXPECT_GT(c.face_vertex_ray_below, 0u);
+  EXPECT_GT(c.face_vertex_flat_triangle, 0u);
+  EXPECT_GT(c.face_vertex_flat_ray, 0u);
+  EXPECT_GT(c.face_vertex_projection, 0u);
+  EXPECT_GT(c.containment_tests, 0u);
+}
 
 }  // namespace
