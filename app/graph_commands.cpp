@@ -82,7 +82,7 @@ struct Gcr_cli {
   std::string a, b, seed, graph_in;
   Outputs out;
   std::size_t max_states = 2000, max_searches = 100000;
-  int shortenings = 24, targets = 24;
+  int shortenings = 12, targets = 12;
   std::uint64_t rng = 1;
 };
 

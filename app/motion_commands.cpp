@@ -84,7 +84,7 @@ struct Relax_cli {
   std::string a, b, pose, to;
   bool json = false;
   std::uint64_t seed = 1;
-  int shortenings = 24, targets = 24;
+  int shortenings = 12, targets = 12;
 };
 
 json stats_json(const Relax_stats& s) {

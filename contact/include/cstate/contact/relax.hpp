@@ -37,9 +37,9 @@ const char* to_string(Relax_status s);
 
 struct Relax_options {
   std::uint64_t seed = 1;            ///< for reconfiguration targets drawn at random
-  int max_shortenings = 24;          ///< per candidate transition: shorter S until it certifies
-  int reconfiguration_targets = 24;  ///< reconfiguration poses tried (exact constructions first)
-  int max_candidates = 64;           ///< transition directions tried per pose
+  int max_shortenings = 12;          ///< per candidate transition: shorter S until it certifies
+  int reconfiguration_targets = 12;  ///< reconfiguration poses tried (exact constructions first)
+  int max_candidates = 24;           ///< transition directions tried per pose
 };
 
 struct Relax_stats {
