@@ -495,47 +495,93 @@ Relax_result relax(const Contact_body& a, const Contact_body& b, const Pose& pos
   }
   // 2. Reconfiguration within CF_i: translations in CF_i's freedom that bring the elements of
   // a target PC that do not touch yet together (exact fractions first, then seeded random
-  // ones), each certified, then the transition from there.
-  const auto touching = internal::touching_pairs(a, b, pose);
-  const auto free = translations_at(s, cf_i, pose.rotation());
-  std::vector<Vec3> moves;
-  if (free && !free->directions.empty()) {
-    for (const auto& pc : target.pcs()) {
-      if (std::find(touching.begin(), touching.end(), pc) != touching.end()) continue;
-      const Vec3 want = representative(s.pb, s.interiors_b, pc.b_ref()) -
-                        pose.apply(representative(s.pa, s.interiors_a, pc.a_ref()));
-      const Vec3 dproj = project(want, free->directions);
-      if (!dproj.is_zero()) moves.push_back(dproj);
-    }
-  }
-  std::vector<Rational> fractions{Rational(1), Rational(3, 4), Rational(1, 2), Rational(7, 8), Rational(5, 8),
-                                  Rational(1, 4), Rational(9, 8), Rational(3, 2)};
+  // ones), each certified, then the transition from there. 3. The same after a rotation
+  // within CF_i about one of its keeping axes (quarter, half and smaller turns), which turns
+  // parallel edges into crossing ones and back.
   std::mt19937_64 rng(options.seed);
-  while (static_cast<int>(fractions.size()) < options.reconfiguration_targets)
-    fractions.push_back(Rational(static_cast<long>(rng() % 4096) + 1, 2048));
   int tried = 0;
-  for (const auto& mv : moves)
-    for (const auto& f : fractions) {
-      if (tried >= options.reconfiguration_targets) break;
-      ++tried;
-      ++out.stats.reconfigurations_tried;
-      const Vec3 dt = f * mv;
-      const Pose there(pose.rotation(), pose.translation() + dt);
-      const Detect_result dd = detect(a, b, there);
-      if (dd.status != Detect_status::contact || dd.cf != cf_i) continue;
-      Contact_path p;
-      p.start = pose;
-      p.start_cf = cf_i;
-      p.segments.push_back(translation_segment(pose, dt, Rational(1), cf_i));
-      ++out.stats.certifications;
-      if (!certify(a, b, p, &out.stats.certify).certified) continue;
-      if (auto seg = search.transition(there, cf_i, target)) {
+  // Tries translations from `from` (reached by `prefix`, a certified CF_i path from `pose`).
+  auto by_translation = [&](const Pose& from, const Contact_path& prefix, bool transition_here) -> bool {
+    if (transition_here && !prefix.segments.empty()) {
+      if (auto seg = search.transition(from, cf_i, target)) {
+        Contact_path p = prefix;
         p.segments.push_back(std::move(*seg));
         out.reconfigured = true;
         finish(std::move(p));
-        return out;
+        return true;
       }
     }
+    const auto touching = internal::touching_pairs(a, b, from);
+    const auto free = translations_at(s, cf_i, from.rotation());
+    std::vector<Vec3> moves;
+    if (free && !free->directions.empty())
+      for (const auto& pc : target.pcs()) {
+        if (std::find(touching.begin(), touching.end(), pc) != touching.end()) continue;
+        const Vec3 want = representative(s.pb, s.interiors_b, pc.b_ref()) -
+                          from.apply(representative(s.pa, s.interiors_a, pc.a_ref()));
+        const Vec3 dproj = project(want, free->directions);
+        if (!dproj.is_zero()) moves.push_back(dproj);
+      }
+    std::vector<Rational> fractions{Rational(1), Rational(3, 4), Rational(1, 2), Rational(7, 8), Rational(5, 8),
+                                    Rational(1, 4), Rational(9, 8), Rational(3, 2)};
+    while (static_cast<int>(fractions.size()) < options.reconfiguration_targets)
+      fractions.push_back(Rational(static_cast<long>(rng() % 4096) + 1, 2048));
+    for (const auto& mv : moves)
+      for (const auto& f : fractions) {
+        if (tried >= options.reconfiguration_targets) return false;
+        ++tried;
+        ++out.stats.reconfigurations_tried;
+        const Vec3 dt = f * mv;
+        const Pose there(from.rotation(), from.translation() + dt);
+        const Detect_result dd = detect(a, b, there);
+        if (dd.status != Detect_status::contact || dd.cf != cf_i) continue;
+        Contact_path p = prefix;
+        p.segments.push_back(translation_segment(from, dt, Rational(1), cf_i));
+        ++out.stats.certifications;
+        if (!certify(a, b, p, &out.stats.certify).certified) continue;
+        if (auto seg = search.transition(there, cf_i, target)) {
+          p.segments.push_back(std::move(*seg));
+          out.reconfigured = true;
+          finish(std::move(p));
+          return true;
+        }
+      }
+    return false;
+  };
+  const Contact_path empty{pose, cf_i, {}};
+  if (by_translation(pose, empty, false)) return out;
+  {
+    const Keeping_axes K = keeping_axes(s.pa, s.pb, cf_i, pose);
+    std::vector<Vec3> axes = K.directions;
+    if (K.any)
+      for (const auto& pc : cf_i.pcs())
+        for (int f : s.pb.incident_faces(pc.b_ref())) add_direction(axes, s.pb.face(f).normal);
+    const std::vector<Rational> turns{Rational(1), Rational(-1), Rational(1, 4), Rational(-1, 4)};
+    const int budget = options.reconfiguration_targets;
+    for (const auto& k0 : axes)
+      for (const auto& turn : turns) {
+        if (tried >= 2 * budget) break;
+        ++tried;
+        ++out.stats.reconfigurations_tried;
+        const auto fam = solved_family(s, cf_i, pose, k0);
+        if (!fam) break;
+        // tan(θ/2) = turn·|k|: scale k to a unit-length-free rational multiple is not
+        // needed: (1, turn·k) with k primitive gives a quarter turn only for |k| = 1.
+        Path_segment seg = family_a_segment(pose, k0, *fam, turn, Vec3(), Rational(1), cf_i);
+        const Pose there = traversal_end(pose, seg);
+        const Detect_result dd = detect(a, b, there);
+        if (dd.status != Detect_status::contact || dd.cf != cf_i) continue;
+        Contact_path p = empty;
+        p.segments.push_back(std::move(seg));
+        ++out.stats.certifications;
+        if (!certify(a, b, p, &out.stats.certify).certified) continue;
+        const int saved = tried;
+        tried = 0;  // a fresh translation budget from the rotated pose
+        const bool ok = by_translation(there, p, true);
+        tried = saved;
+        if (ok) return out;
+      }
+  }
   out.status = Relax_status::not_found;
   out.reason = "no certified transition to '" + to_string(target) + "' from the pose (" +
                std::to_string(out.stats.candidates) + " candidate motions, " + std::to_string(out.stats.lps) +

@@ -31,6 +31,37 @@ int dof_of(const Polyhedron& a, const Polyhedron& b, const Contact_formation& cf
   return cf.empty() ? 6 : dof(a, b, cf, pose);
 }
 
+// Free space: two separated poses joined through a far pose — lift A along an axis
+// direction until it is beyond B's bounding box, turn there (connect), and come back.
+std::optional<Contact_path> free_space_join(const Contact_body& a, const Contact_body& b, const Pose& from,
+                                            const Pose& to) {
+  const Polyhedron& pa = a.polyhedron();
+  const Polyhedron& pb = b.polyhedron();
+  Rational reach = 0;  // a bound on |x| over A's points (L1 norm)
+  for (const auto& v : pa.vertices()) {
+    const Rational n = abs(v.point.x) + abs(v.point.y) + abs(v.point.z);
+    if (n > reach) reach = n;
+  }
+  for (int axis = 0; axis < 3; ++axis)
+    for (int sense : {1, -1}) {
+      Vec3 d;
+      d[axis] = sense;
+      Rational far = 0;  // max over B of d·x
+      for (const auto& v : pb.vertices()) far = std::max<Rational>(far, Rational(sense) * v.point[axis]);
+      auto lift_of = [&](const Pose& p) -> Rational { return far + reach + 1 - Rational(sense) * p.translation()[axis]; };
+      const Rational L = std::max<Rational>(std::max<Rational>(lift_of(from), lift_of(to)), Rational(1));
+      const Pose up_from(from.rotation(), from.translation() + L * d), up_to(to.rotation(), to.translation() + L * d);
+      Contact_path p{from, Contact_formation(), {}};
+      p.segments.push_back(translation_segment(from, L * d, Rational(1), Contact_formation()));
+      const Connect_result turn = connect(a, b, up_from, up_to);
+      if (!turn.found) continue;
+      p.segments.insert(p.segments.end(), turn.path.segments.begin(), turn.path.segments.end());
+      p.segments.push_back(translation_segment(up_to, -L * d, Rational(1), Contact_formation()));
+      if (certify(a, b, p).certified) return p;
+    }
+  return std::nullopt;
+}
+
 // The identity decision: the state of `g` with this CF that a certified CF-compliant path
 // joins to `pose` (the path from pose to the state's pose), or none; marks the ones tried.
 struct Join {
@@ -58,6 +89,13 @@ Join find_join(const Contact_body& a, const Contact_body& b, const Gcr_graph& gr
       ++st.joins_proved;
       break;
     }
+    if (cf.empty())
+      if (auto p = free_space_join(a, b, pose, graph.g[v].pose)) {
+        out.state = v;
+        out.path = std::move(*p);
+        ++st.joins_proved;
+        break;
+      }
     out.tried.push_back(v);
   }
   st.seconds_joining += since(t0);
