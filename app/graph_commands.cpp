@@ -100,8 +100,10 @@ int run_gcr(const Gcr_cli& o) {
   const Pose seed = parse_pose(o.seed);
   const Contact_body a(read_polyhedron(o.a)), b(read_polyhedron(o.b));
   Gcr_graph g;
-  Progress progress;
-  grow_gcr(a, b, seed, g, options_of(o), &progress);
+  {
+    Progress progress;  // ends its line before the summary
+    grow_gcr(a, b, seed, g, options_of(o), &progress);
+  }
   write_outputs(g, o.out);
   return 0;
 }
@@ -110,8 +112,10 @@ int run_grow(const Gcr_cli& o) {
   const Pose seed = parse_pose(o.seed);
   const Contact_body a(read_polyhedron(o.a)), b(read_polyhedron(o.b));
   Gcr_graph g = gcr_graph_from_json(read_json(o.graph_in), o.graph_in, &a.polyhedron(), &b.polyhedron());
-  Progress progress;
-  grow_gcr(a, b, seed, g, options_of(o), &progress);
+  {
+    Progress progress;
+    grow_gcr(a, b, seed, g, options_of(o), &progress);
+  }
   write_outputs(g, o.out);
   return 0;
 }

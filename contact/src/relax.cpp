@@ -74,7 +74,8 @@ Vec3 normal_sum(const Polyhedron& p, const Element_ref& r) {
 
 // The touching element pairs of the pose that no PC of `target` keeps (a pair is kept when
 // its elements lie in the closures of one target PC's elements), as witnesses.
-std::vector<Witness> breaking_witnesses(const Scene& s, const Pose& pose, const Contact_formation& target) {
+std::vector<Witness> breaking_witnesses(const Scene& s, const Pose& pose, const Contact_formation& target,
+                                        bool exact_only = false) {
   std::vector<Witness> out;
   const auto touching = internal::touching_pairs(s.A, s.B, pose);
   for (const auto& pc : touching) {
@@ -110,6 +111,7 @@ std::vector<Witness> breaking_witnesses(const Scene& s, const Pose& pose, const 
       case Pc_type::e_f: case Pc_type::f_e: case Pc_type::f_f:
         break;  // their extreme points are touching pairs of their own (v-f, f-v, e-e, ...)
       case Pc_type::v_e: case Pc_type::v_v: case Pc_type::e_v: case Pc_type::e_e_touch: {
+        if (exact_only) break;  // their directions are a heuristic, not a first-order condition
         // Degenerate: leave B's convex element along the interior of its normal cone (and
         // away from A's).
         const Vec3 g = normal_sum(s.pb, rb) - pose.apply_to_vector(normal_sum(s.pa, ra));
@@ -438,6 +440,83 @@ Vec3 representative(const Polyhedron& p, const std::vector<Vec3>& interiors, con
   return Vec3();
 }
 
+// A basis of the null space of rows (6 columns), exact (Gauss–Jordan over Q).
+std::vector<std::array<Rational, 6>> null_space(std::vector<std::array<Rational, 6>> m) {
+  std::vector<int> pivot_col;
+  std::size_t r = 0;
+  for (int c = 0; c < 6 && r < m.size(); ++c) {
+    std::size_t p = r;
+    while (p < m.size() && sgn(m[p][static_cast<std::size_t>(c)]) == 0) ++p;
+    if (p == m.size()) continue;
+    std::swap(m[p], m[r]);
+    const Rational inv = 1 / m[r][static_cast<std::size_t>(c)];
+    for (auto& x : m[r]) x *= inv;
+    for (std::size_t i = 0; i < m.size(); ++i) {
+      if (i == r || sgn(m[i][static_cast<std::size_t>(c)]) == 0) continue;
+      const Rational f = m[i][static_cast<std::size_t>(c)];
+      for (std::size_t k = 0; k < 6; ++k) m[i][k] -= f * m[r][k];
+    }
+    pivot_col.push_back(c);
+    ++r;
+  }
+  std::vector<std::array<Rational, 6>> basis;
+  for (int free = 0; free < 6; ++free) {
+    if (std::find(pivot_col.begin(), pivot_col.end(), free) != pivot_col.end()) continue;
+    std::array<Rational, 6> v{};
+    v[static_cast<std::size_t>(free)] = 1;
+    for (std::size_t i = 0; i < pivot_col.size(); ++i) v[static_cast<std::size_t>(pivot_col[i])] = -m[i][static_cast<std::size_t>(free)];
+    basis.push_back(v);
+  }
+  return basis;
+}
+
+// max c·μ s.t. rows·μ ≥ 0, |μ_j| ≤ 1 (exact); > 0 iff some μ in the cone has c·μ > 0.
+Rational max_in_cone(const std::vector<std::vector<Rational>>& rows, const std::vector<Rational>& c) {
+  const std::size_t n = c.size();
+  Program lp(CGAL::LARGER, true, -1, true, 1);
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    Integer L = 1;
+    for (const auto& x : rows[i]) mpz_lcm(L.get_mpz_t(), L.get_mpz_t(), x.get_den_mpz_t());
+    for (std::size_t j = 0; j < n; ++j) lp.set_a(static_cast<int>(j), static_cast<int>(i), gz(Integer(Rational(rows[i][j] * L))));
+    lp.set_b(static_cast<int>(i), CGAL::Gmpz(0));
+  }
+  Integer L = 1;
+  for (const auto& x : c) mpz_lcm(L.get_mpz_t(), L.get_mpz_t(), x.get_den_mpz_t());
+  for (std::size_t j = 0; j < n; ++j) lp.set_c(static_cast<int>(j), gz(Integer(Rational(-c[j] * L))));
+  const Solution sol = CGAL::solve_linear_program(lp, CGAL::Gmpzf());
+  if (!sol.is_optimal()) throw Internal_error("relax: the cone LP is not optimal (it is bounded and feasible)");
+  return -to_rational(sol.objective_value()) / L;
+}
+
+// Whether the cone {ξ ∈ ker J(target) : g_i·V_i(ξ) ≥ 0 for every exact breaking witness} is
+// {0} (V_i(ξ) = ω × p_i + v for the world twist ξ = (ω, v)).
+bool first_order_blocked(const Scene& s, const Pose& pose, const Contact_formation& target, Relax_stats& st) {
+  std::vector<std::array<Rational, 6>> J;
+  for (const auto& pc : target.pcs())
+    for (const auto& row : jacobian_rows(s.pa, s.pb, pc, pose))
+      J.push_back({row[0].x, row[0].y, row[0].z, row[1].x, row[1].y, row[1].z});
+  const auto Z = null_space(J);
+  if (Z.empty()) return true;
+  // Exact witnesses only: v-f, f-v, e-e-cross touching pairs that target does not keep.
+  const std::vector<Witness> ws = breaking_witnesses(s, pose, target, true);
+  std::vector<std::vector<Rational>> rows;
+  for (const auto& w : ws) {
+    if (w.normal.is_zero()) continue;
+    const Vec3 pg = cross(w.point, w.normal);  // (p × g)·ω + g·v
+    std::vector<Rational> r;
+    for (const auto& z : Z) r.push_back(pg.x * z[0] + pg.y * z[1] + pg.z * z[2] + w.normal.x * z[3] + w.normal.y * z[4] + w.normal.z * z[5]);
+    rows.push_back(std::move(r));
+  }
+  for (std::size_t j = 0; j < Z.size(); ++j)
+    for (int sense : {1, -1}) {
+      std::vector<Rational> c(Z.size(), Rational(0));
+      c[j] = sense;
+      ++st.lps;
+      if (sgn(max_in_cone(rows, c)) > 0) return false;
+    }
+  return true;
+}
+
 }  // namespace
 
 const char* to_string(Relax_status s) {
@@ -475,6 +554,18 @@ Relax_result relax(const Contact_body& a, const Contact_body& b, const Pose& pos
     out.status = Relax_status::proved_infeasible;
     out.reason = "'" + to_string(cf_i) + "' has DOF 0 (its region is this one pose) and the equalities of '" +
                  to_string(target) + "' have rank 6 there too: their only solution near the pose is the pose itself";
+    return out;
+  }
+  // First order from a one-pose region: every motion that keeps CF_j's equalities leaves
+  // the pose along a direction ξ ≠ 0 of ker J (J: CF_j's Jacobian; the leading derivative
+  // of any curve in CF_j's equality set lies there). When every such ξ makes some breaking
+  // contact (a vertex in an open face, a face on a vertex, two crossing open edges) move
+  // into the other body at first order (rate g·V(ξ) < 0), no motion reaches CF_j; with
+  // CF_i's region being this pose (DOF 0), CF_j is not next to it at all.
+  if (!target.empty() && dof(s.pa, s.pb, cf_i, pose) == 0 && first_order_blocked(s, pose, target, out.stats)) {
+    out.status = Relax_status::proved_infeasible;
+    out.reason = "'" + to_string(cf_i) + "' has DOF 0 (its region is this one pose) and every first-order motion "
+                 "keeping the equalities of '" + to_string(target) + "' drives a breaking contact into penetration";
     return out;
   }
   Search search{s, options, out.stats};

@@ -207,6 +207,11 @@ def models():
          ([0, 1, 3, 4], [0, 2], [0, 1, 2]), lambda i, j, k: not (i == 1 and k == 1), 10),
         ("plate_with_hole", "plate [0,3]x[0,3]x[0,1] with the square hole [1,2]x[1,2] through it along z (genus 1)",
          ([0, 1, 2, 3], [0, 1, 2, 3], [0, 1]), lambda i, j, k: not (i == 1 and j == 1), 10),
+        ("table", "table [-5,5]x[-5,5]x[-1,0] (top face z = 0): the unit cube's GCR graph of the main job",
+         ([-5, 5], [-5, 5], [-1, 0]), lambda i, j, k: True, 6),
+        ("corner", "corner block: [-1,2]^3 minus the octant (0,2]^3, a concave corner at the origin whose\n"
+                   "inner faces x = 0, y = 0, z = 0 hold cube.off at the identity pose in three f-f contacts",
+         ([-1, 0, 2], [-1, 0, 2], [-1, 0, 2]), lambda i, j, k: not (i == 1 and j == 1 and k == 1), 9),
         comb("comb_25", 25),
         comb("comb", 250),
     ]
