@@ -188,11 +188,13 @@ State_id grow_gcr(const Contact_body& a, const Contact_body& b, const Pose& seed
   for (auto v : boost::make_iterator_range(boost::vertices(g)))
     if (!g[v].expanded && v != root && std::find(queue.begin(), queue.end(), v) == queue.end()) queue.push_back(v);
 
-  while (!queue.empty()) {
+  std::size_t expanded_here = 0;
+  while (!queue.empty() && expanded_here < options.max_expanded) {
     const State_id s = queue.front();
     queue.pop_front();
     if (g[s].expanded) continue;
     g[s].expanded = true;
+    ++expanded_here;
     const Contact_formation cf = g[s].cf;
     if (cf.empty()) {
       if (visitor) visitor->state_expanded(graph, s);

@@ -22,8 +22,9 @@ const nlohmann::json& member(const nlohmann::json& j, const char* key, std::stri
 }
 
 std::size_t index_of(const nlohmann::json& j, std::string_view where, std::size_t n) {
-  if (!j.is_number_unsigned()) throw Input_error(at(where) + "expected a state id (a number), got " + excerpt(j.dump()));
-  const auto v = j.get<std::size_t>();
+  if (!j.is_number_integer() || j.get<long long>() < 0)
+    throw Input_error(at(where) + "expected a state id (a number >= 0), got " + excerpt(j.dump()));
+  const auto v = static_cast<std::size_t>(j.get<long long>());
   if (v >= n) throw Input_error(at(where) + "no state " + std::to_string(v) + " (the graph has " + std::to_string(n) + ")");
   return v;
 }

@@ -28,6 +28,7 @@ struct Gcr_options {
   Relax_options relax;                   ///< budget of each motion search
   std::size_t max_states = 2000;         ///< stop discovering states beyond this many
   std::size_t max_motion_searches = 100000;
+  std::size_t max_expanded = 1000000;    ///< expand at most this many states (the rest stay unexpanded)
   bool include_free_space = true;        ///< hypothesize "none" (separation) too
 };
 

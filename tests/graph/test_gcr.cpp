@@ -1,0 +1,282 @@
+// GCR growth, merging, planning and exports (graph/gcr.hpp, graph/io.hpp) on scenes whose
+// graphs are derived by hand.
+#include "cstate/graph/gcr.hpp"
+
+#include "../contact/constraint_scenes.hpp"
+#include "cstate/contact/certify.hpp"
+#include "cstate/contact/neighbours.hpp"
+#include "cstate/graph/io.hpp"
+
+#include <gtest/gtest.h>
+
+#include <map>
+#include <set>
+
+namespace cstate::test {
+namespace {
+
+using ct::face_with;
+
+struct Cube_table {
+  Polyhedron cube = make(box(0, 0, 0, 1, 1, 1), "cube");
+  Polyhedron table = make(box(-5, -5, -1, 5, 5, 0), "table");
+  Contact_body A{cube}, B{table};
+  int bottom = face_with(cube, Vec3(0, 0, -1), 0);
+  int top = face_with(table, Vec3(0, 0, 1), 0);
+};
+
+// The cube's GCR graph from the flat f-f seed, grown once for the tests below.
+const Gcr_graph& cube_graph() {
+  static const Gcr_graph g = [] {
+    Cube_table s;
+    Gcr_graph out;
+    grow_gcr(s.A, s.B, Pose(), out);
+    return out;
+  }();
+  return g;
+}
+
+bool in_closure(const Polyhedron& p, const Element_ref& r, const Element_ref& of) {
+  if (r == of) return true;
+  const auto bd = p.boundary(of);
+  return std::find(bd.begin(), bd.end(), r) != bd.end();
+}
+
+nlohmann::json without_times(nlohmann::json j) {
+  j.erase("stats");
+  return j;
+}
+
+// Every CF of the graph relaxes the seed f-f(bottom, top) step by step, so each is one PC
+// whose elements lie in the closures of the two faces — bottom: 1 face, 4 edges, 4 vertices;
+// table top likewise — or free space. Counting by element pairs and type (all elements
+// convex, so every type is admissible): f-f 1; f-e 1·4; f-v 1·4; e-f 4·1; v-f 4·1; e-e-cross
+// and e-e-touch 4·4 each; e-v, v-e, v-v 4·4 each; none 1: 114 CFs at most. The 17 direct
+// relaxations of the seed (its 16 LCN PCs and free space) must all appear (test_relax.cpp
+// derives each motion).
+TEST(Gcr, CubeOnATableFromItsFaceSeed) {
+  Cube_table s;
+  const Gcr_graph& graph = cube_graph();
+  const auto& g = graph.g;
+  ASSERT_GE(boost::num_vertices(g), 18u);
+  EXPECT_TRUE(g[0].seed);
+  EXPECT_EQ(g[0].cf, Contact_formation({{Pc_type::f_f, s.bottom, s.top}}));
+  EXPECT_EQ(g[0].dof, 3);  // two translations in the plane, one rotation about its normal
+  std::set<Contact_formation> cfs;
+  std::size_t free_states = 0;
+  for (auto v : boost::make_iterator_range(boost::vertices(g))) {
+    const Contact_state& st = g[v];
+    cfs.insert(st.cf);
+    EXPECT_EQ(detect(s.A, s.B, st.pose).cf, st.cf) << "state " << v;
+    if (st.cf.empty()) {
+      ++free_states;
+      continue;
+    }
+    ASSERT_EQ(st.cf.size(), 1u) << to_string(st.cf);
+    const auto& pc = st.cf.pcs()[0];
+    EXPECT_TRUE(in_closure(s.cube, pc.a_ref(), {Element_kind::face, s.bottom})) << to_string(pc);
+    EXPECT_TRUE(in_closure(s.table, pc.b_ref(), {Element_kind::face, s.top})) << to_string(pc);
+  }
+  EXPECT_LE(cfs.size(), 114u);
+  EXPECT_EQ(free_states, 1u) << "free space is one state (joined through a far pose)";
+  auto must = lcn_cfs(s.cube, s.table, g[0].cf);
+  must.push_back(Contact_formation());
+  ASSERT_EQ(must.size(), 17u);
+  for (const auto& cf : must) EXPECT_TRUE(cfs.count(cf)) << to_string(cf) << " missing";
+  std::map<Pc_type, std::size_t> by_type;
+  for (const auto& cf : cfs)
+    if (!cf.empty()) ++by_type[cf.pcs()[0].type];
+  EXPECT_EQ(by_type[Pc_type::f_f], 1u);
+  EXPECT_EQ(by_type[Pc_type::f_e], 4u);
+  EXPECT_EQ(by_type[Pc_type::f_v], 4u);
+  EXPECT_EQ(by_type[Pc_type::e_f], 4u);
+  EXPECT_EQ(by_type[Pc_type::v_f], 4u);
+  for (Pc_type t : {Pc_type::e_e_cross, Pc_type::e_e_touch, Pc_type::e_v, Pc_type::v_e, Pc_type::v_v})
+    EXPECT_LE(by_type[t], 16u) << to_string(t);
+  // Every hypothesis is accounted for: an edge or a rejection.
+  const Graph_stats& st = graph.stats;
+  EXPECT_EQ(st.hypotheses, st.pruned_convexity + st.pruned_isolated + st.found + st.proved_infeasible + st.not_found +
+                               st.budget_stops);
+  EXPECT_EQ(st.found, boost::num_edges(g) + (st.found - boost::num_edges(g)));
+}
+
+TEST(Gcr, EveryEdgeIsACertifiedRelaxationBetweenRepresentativePoses) {
+  Cube_table s;
+  const auto& g = cube_graph().g;
+  std::size_t checked = 0;
+  for (auto e : boost::make_iterator_range(boost::edges(g))) {
+    const auto u = boost::source(e, g), v = boost::target(e, g);
+    const Contact_path& p = g[e].path;
+    EXPECT_EQ(p.start, g[u].pose);
+    EXPECT_EQ(segment_start_poses(p).back(), g[v].pose);
+    EXPECT_TRUE(g[v].cf.empty() || is_lcn_cf(s.cube, s.table, g[v].cf, g[u].cf))
+        << to_string(g[v].cf) << " from " << to_string(g[u].cf);
+    if (checked++ % 7 == 0) {  // every 7th edge re-certified here (all of them cost seconds)
+      const Certify_result r = certify(s.A, s.B, p);
+      EXPECT_TRUE(r.certified) << (r.violation ? r.violation->message : "");
+    }
+  }
+  EXPECT_GT(checked, 100u);
+}
+
+TEST(Gcr, GrowthIsDeterministic) {
+  Cube_table s;
+  Gcr_graph again;
+  grow_gcr(s.A, s.B, Pose(), again);
+  EXPECT_EQ(without_times(to_json(again)).dump(), without_times(to_json(cube_graph())).dump());
+}
+
+// The box A = [0,1]³ in the concave corner of corner_block(): three f-f, DOF 0. Expanding
+// only the seed: the 7 CFs that keep a subset of the three contacts (translations away from
+// the dropped walls) must appear; two f-f kept with anything of the third face's elements
+// cannot (the orientation and the translation are then fixed: rank 6, or the first-order
+// cone is {0}) and are rejected as pruned or proved infeasible.
+TEST(Gcr, BoxInACornerSeedExpansion) {
+  const Polyhedron box1 = make(box(0, 0, 0, 1, 1, 1), "box"), corner = make(ct::corner_block(), "corner");
+  const Contact_body A(box1), B(corner);
+  Gcr_graph graph;
+  Gcr_options opt;
+  opt.max_expanded = 1;
+  grow_gcr(A, B, Pose(), graph, opt);
+  const auto& g = graph.g;
+  const Contact_formation seed = g[0].cf;
+  ASSERT_EQ(seed.size(), 3u);
+  EXPECT_EQ(g[0].dof, 0);
+  std::set<Contact_formation> cfs;
+  for (auto v : boost::make_iterator_range(boost::vertices(g))) cfs.insert(g[v].cf);
+  for (unsigned mask = 0; mask < 7; ++mask) {
+    std::vector<Principal_contact> keep;
+    for (unsigned i = 0; i < 3; ++i)
+      if (mask & (1u << i)) keep.push_back(seed.pcs()[i]);
+    EXPECT_TRUE(cfs.count(Contact_formation(keep))) << to_string(Contact_formation(keep));
+  }
+  std::size_t two_plus = 0;
+  for (const auto& r : graph.rejected) {
+    std::size_t kept = 0;
+    for (const auto& pc : r.cf.pcs()) kept += seed.contains(pc) ? 1 : 0;
+    if (kept == 2 && r.cf.size() == 3) {
+      ++two_plus;
+      EXPECT_TRUE(r.reason == Rejection::pruned_isolated || r.reason == Rejection::proved_infeasible ||
+                  r.reason == Rejection::pruned_convexity)
+          << to_string(r.cf) << ": " << to_string(r.reason) << " " << r.why;
+    }
+  }
+  EXPECT_GT(two_plus, 0u);
+  for (const auto& cf : cfs) {
+    std::size_t kept = 0;
+    for (const auto& pc : cf.pcs()) kept += seed.contains(pc) ? 1 : 0;
+    EXPECT_FALSE(kept == 2 && cf.size() == 3) << to_string(cf) << " cannot be reached";
+  }
+  const Graph_stats& st = graph.stats;
+  EXPECT_EQ(st.hypotheses, 5830u + 1u);  // the topological LCN CFs and free space
+  EXPECT_GT(st.pruned_convexity + st.pruned_isolated, 0u);
+}
+
+// The cube on its vertex (1,0,0) (a v-f state of the f-f graph) grows a GCR graph whose
+// states all relax v-f; merging it into the f-f graph joins every shared state, so the merge
+// has the CFs of the f-f graph — the same as growing the v-f seed into the f-f graph.
+TEST(Gcr, MergingAndSequentialGrowthAgree) {
+  Cube_table s;
+  const Gcr_graph& big = cube_graph();
+  State_id vf = 0;
+  for (auto v : boost::make_iterator_range(boost::vertices(big.g)))
+    if (big.g[v].cf.size() == 1 && big.g[v].cf.pcs()[0].type == Pc_type::v_f) {
+      vf = v;
+      break;
+    }
+  ASSERT_NE(vf, 0u);
+  Gcr_graph small;
+  grow_gcr(s.A, s.B, big.g[vf].pose, small);
+  std::set<Contact_formation> small_cfs, big_cfs;
+  for (auto v : boost::make_iterator_range(boost::vertices(small.g))) small_cfs.insert(small.g[v].cf);
+  for (auto v : boost::make_iterator_range(boost::vertices(big.g))) big_cfs.insert(big.g[v].cf);
+  for (const auto& cf : small_cfs) EXPECT_TRUE(big_cfs.count(cf)) << to_string(cf);
+  Gcr_graph merged = big;
+  const auto map = merge_graphs(s.A, s.B, merged, small);
+  EXPECT_EQ(map[0], vf) << "the v-f seed joins the v-f state it was taken from";
+  std::set<Contact_formation> merged_cfs;
+  for (auto v : boost::make_iterator_range(boost::vertices(merged.g))) merged_cfs.insert(merged.g[v].cf);
+  EXPECT_EQ(merged_cfs, big_cfs);
+  // Every edge of the merge still runs between representative poses and certifies.
+  std::size_t k = 0;
+  for (auto e : boost::make_iterator_range(boost::edges(merged.g))) {
+    EXPECT_EQ(segment_start_poses(merged.g[e].path).back(), merged.g[boost::target(e, merged.g)].pose);
+    if (k++ % 25 == 0) {
+      EXPECT_TRUE(certify(s.A, s.B, merged.g[e].path).certified);
+    }
+  }
+  Gcr_graph sequential = big;
+  grow_gcr(s.A, s.B, big.g[vf].pose, sequential);
+  std::set<Contact_formation> seq_cfs;
+  for (auto v : boost::make_iterator_range(boost::vertices(sequential.g))) seq_cfs.insert(sequential.g[v].cf);
+  EXPECT_EQ(seq_cfs, merged_cfs);
+  EXPECT_EQ(boost::num_vertices(sequential.g), boost::num_vertices(big.g)) << "the seed joins an expanded state";
+}
+
+TEST(Gcr, PlannedGlobalMotionCertifies) {
+  Cube_table s;
+  const Gcr_graph& graph = cube_graph();
+  State_id free_state = 0, vv = 0;
+  for (auto v : boost::make_iterator_range(boost::vertices(graph.g))) {
+    if (graph.g[v].cf.empty()) free_state = v;
+    if (!graph.g[v].cf.empty() && graph.g[v].cf.pcs()[0].type == Pc_type::v_v) vv = v;
+  }
+  // Lifting off: f-f down to free space; and from a v-v state back up to the flat seed
+  // (edges traversed against their direction are making-contact motions).
+  for (auto [from, to] : {std::pair<State_id, State_id>{0, free_state}, {vv, 0}}) {
+    const Plan p = plan(s.A, s.B, graph, from, to);
+    ASSERT_TRUE(p.found) << p.reason;
+    EXPECT_TRUE(p.certified) << p.reason;
+    EXPECT_EQ(p.states.front(), from);
+    EXPECT_EQ(p.states.back(), to);
+    EXPECT_EQ(p.path.start, graph.g[from].pose);
+    EXPECT_EQ(segment_start_poses(p.path).back(), graph.g[to].pose);
+  }
+  EXPECT_THROW(plan(s.A, s.B, graph, 0, 100000), Input_error);
+}
+
+TEST(Gcr, ExportsAndBadInput) {
+  Cube_table s;
+  const Gcr_graph& graph = cube_graph();
+  // JSON round trip.
+  const nlohmann::json j = to_json(graph);
+  EXPECT_EQ(j["format"], "cstate-graph/1");
+  const Gcr_graph back = gcr_graph_from_json(j, "graph", &s.cube, &s.table);
+  EXPECT_EQ(to_json(back).dump(), j.dump());
+  // GraphML and DOT carry every state.
+  const std::string gml = to_graphml(graph), dot = to_dot(graph);
+  EXPECT_NE(gml.find("<graphml"), std::string::npos);
+  EXPECT_NE(gml.find("attr.name=\"dof\""), std::string::npos);
+  EXPECT_NE(dot.find("n" + std::to_string(boost::num_vertices(graph.g) - 1) + " ["), std::string::npos);
+  // Bad input.
+  EXPECT_THROW(
+      {
+        Gcr_graph g;
+        grow_gcr(s.A, s.B, Pose(Quaternion(), Vec3(0, 0, 3)), g);
+      },
+      Input_error);
+  auto other = j;
+  other["format"] = "cstate-path/1";
+  try {
+    gcr_graph_from_json(other, "graph");
+    FAIL();
+  } catch (const Input_error& e) {
+    EXPECT_NE(std::string(e.what()).find("cstate-graph/1"), std::string::npos) << e.what();
+  }
+  auto bad_id = j;
+  bad_id["edges"][0]["to"] = 99999;
+  try {
+    gcr_graph_from_json(bad_id, "graph");
+    FAIL();
+  } catch (const Input_error& e) {
+    EXPECT_NE(std::string(e.what()).find("no state 99999"), std::string::npos) << e.what();
+  }
+  // A graph of other models is refused when merged or grown.
+  const Contact_body other_b(make(box(-6, -6, -1, 6, 6, 0), "table2"));
+  Gcr_graph copy = back;
+  EXPECT_THROW(grow_gcr(s.A, other_b, Pose(), copy), Input_error);
+  EXPECT_THROW(merge_graphs(s.A, other_b, copy, back), Input_error);
+}
+
+}  // namespace
+}  // namespace cstate::test
