@@ -214,7 +214,10 @@ std::string to_graphml(const Gcr_graph& graph) {
     << "  <graph id=\"gcr\" edgedefault=\"directed\">\n";
   for (auto v : boost::make_iterator_range(boost::vertices(g))) {
     std::string nj;
-    for (auto x : g[v].not_joined) nj += (nj.empty() ? "" : " ") + std::to_string(x);
+    for (auto x : g[v].not_joined) {
+      if (!nj.empty()) nj += ' ';
+      nj += std::to_string(x);
+    }
     o << "    <node id=\"n" << v << "\"><data key=\"cf\">" << xml(to_string(g[v].cf)) << "</data><data key=\"dof\">"
       << g[v].dof << "</data><data key=\"pcs\">" << g[v].cf.size() << "</data><data key=\"seed\">"
       << (g[v].seed ? "true" : "false") << "</data><data key=\"depth\">" << g[v].depth
