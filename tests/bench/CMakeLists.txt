@@ -34,3 +34,8 @@ if(fcl_FOUND)
 else()
   message(STATUS "FCL (libfcl-dev) not found: cstate_bench_motion skips its FCL continuousCollide benchmarks")
 endif()
+
+# GCR growth per node (1-, 2-, 3-PC seeds), split into pruning, motion search and joining.
+add_executable(cstate_bench_gcr bench_gcr.cpp)
+target_link_libraries(cstate_bench_gcr PRIVATE cstate::graph benchmark::benchmark cstate_warnings)
+target_compile_definitions(cstate_bench_gcr PRIVATE CSTATE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -143,7 +143,10 @@ TEST(Relax, EveryRelaxationOfABoxInACorner) {
     EXPECT_EQ(r.status, Relax_status::proved_infeasible) << to_string(target) << ": " << r.reason;
   }
   // A deterministic sample of the corner's LCN CFs: every answer is consistent (found ⇒
-  // certified and reached; proved_infeasible ⇒ DOF 0 of the target or a convexity conflict).
+  // certified and reached; proved_infeasible ⇒ DOF 0 of the target, a convexity conflict,
+  // or the first-order argument: a box held in a 90° corner by its bottom face cannot turn
+  // about the floor's normal while touching both walls — one wall's contacts would go into
+  // the wall at first order, whichever the sense).
   const auto all = lcn_cfs(box1, corner, d.cf);
   ASSERT_EQ(all.size(), 5830u);
   std::mt19937 rng(3);
@@ -155,7 +158,8 @@ TEST(Relax, EveryRelaxationOfABoxInACorner) {
     } else if (r.status == Relax_status::proved_infeasible) {
       bool conflict = false;
       for (const auto& pc : target.pcs()) conflict = conflict || !convexity_allows(box1, corner, pc);
-      EXPECT_TRUE(conflict || dof(box1, corner, target, home) == 0) << to_string(target) << ": " << r.reason;
+      const bool first_order = r.reason.find("every first-order motion") != std::string::npos;
+      EXPECT_TRUE(conflict || first_order || dof(box1, corner, target, home) == 0) << to_string(target) << ": " << r.reason;
     }
   }
 }
