@@ -353,6 +353,8 @@ std::vector<State_id> merge_graphs(const Contact_body& a, const Contact_body& b,
 }
 
 Plan plan(const Contact_body& a, const Contact_body& b, const Gcr_graph& graph, State_id from, State_id to) {
+  if (graph.hash_a != model_hash(a.polyhedron()) || graph.hash_b != model_hash(b.polyhedron()))
+    throw Input_error("the graph belongs to other models ('" + graph.model_a + "', '" + graph.model_b + "')");
   const auto& g = graph.g;
   const std::size_t n = boost::num_vertices(g);
   if (from >= n || to >= n)

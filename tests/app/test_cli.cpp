@@ -50,7 +50,7 @@ void expect_one_line_error(const Result& r, int status, const std::string& needl
 
 TEST(Cli, HelpOnEverySubcommand) {
   for (const char* sub : {"", "inspect ", "penetrates ", "detect ", "lcn ", "mcn ", "dof ", "certify ", "events ", "relax ",
-                          "sample ", "connect "}) {
+                          "sample ", "connect ", "gcr ", "grow ", "merge ", "plan "}) {
     Result r = run(std::string(sub) + "--help");
     EXPECT_EQ(r.status, 0) << sub;
     EXPECT_NE(r.out.find("Usage"), std::string::npos) << r.out;
@@ -316,4 +316,56 @@ TEST(Cli, MotionErrors) {
   expect_one_line_error(
       run("connect " + m + "cube.off " + m + "box.off --from \"" + kFlat + "\" --to \"q=1,0,0,0 t=0,0,5\""), 1,
       "different states");
+}
+
+TEST(Cli, GcrPlanMergeGrow) {
+  const std::string m = models();
+  const std::string dir = std::string(::testing::TempDir());
+  const std::string g = dir + "cli_gcr.json", gml = dir + "cli_gcr.graphml", svg = dir + "cli_gcr.svg";
+  // The cube flat on the table's top (table.off, seed f-f): the main job's graph.
+  Result r = run("gcr " + m + "cube.off " + m + "table.off --seed \"q=1,0,0,0 t=0,0,0\" -o " + g + " --graphml " + gml +
+                 " --svg " + svg);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("states "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("hypotheses "), std::string::npos) << r.out;
+  const auto j = nlohmann::json::parse(slurp(g));
+  EXPECT_EQ(j["format"], "cstate-graph/1");
+  EXPECT_EQ(j["nodes"][0]["text"], "f-f(f4,f5)");
+  EXPECT_TRUE(j["nodes"][0]["seed"].get<bool>());
+  EXPECT_NE(slurp(gml).find("<graphml"), std::string::npos);
+  EXPECT_NE(slurp(svg).find("<svg"), std::string::npos);
+  // Plan from the seed to free space: certified end to end, the motion written as a path.
+  std::size_t free_id = 0;
+  for (const auto& n : j["nodes"])
+    if (n["cf"].empty()) free_id = n["id"].get<std::size_t>();
+  ASSERT_NE(free_id, 0u);
+  const std::string path = dir + "cli_plan.json";
+  Result p = run("plan " + m + "cube.off " + m + "table.off " + g + " --from 0 --to " + std::to_string(free_id) + " -o " +
+                 path + " --json");
+  ASSERT_EQ(p.status, 0) << p.err;
+  const auto pj = nlohmann::json::parse(p.out);
+  EXPECT_EQ(pj["result"], "found");
+  EXPECT_TRUE(pj["certified"].get<bool>());
+  EXPECT_EQ(run("certify " + m + "cube.off " + m + "table.off " + path).status, 0);
+  // Merging the graph with itself joins every state to itself: the same states.
+  const std::string merged = dir + "cli_merged.json";
+  Result mg = run("merge " + m + "cube.off " + m + "table.off " + g + " " + g + " -o " + merged + " -q");
+  ASSERT_EQ(mg.status, 0) << mg.err;
+  EXPECT_EQ(nlohmann::json::parse(slurp(merged))["nodes"].size(), j["nodes"].size());
+  // Growing the seed again into the graph adds nothing (it joins the expanded seed state).
+  const std::string grown = dir + "cli_grown.json";
+  Result gr = run("grow " + m + "cube.off " + m + "table.off " + g + " --seed \"q=1,0,0,0 t=1,1,0\" -o " + grown + " -q");
+  ASSERT_EQ(gr.status, 0) << gr.err;
+  EXPECT_EQ(nlohmann::json::parse(slurp(grown))["nodes"].size(), j["nodes"].size());
+  // Bad input: a seed not in contact, a graph of other models, unknown ids, another format;
+  // no partial output file is left behind.
+  const std::string none = dir + "cli_none.json";
+  expect_one_line_error(run("gcr " + m + "cube.off " + m + "table.off --seed \"q=1,0,0,0 t=0,0,3\" -o " + none), 1,
+                        "not a contact state");
+  std::ifstream left(none);
+  EXPECT_FALSE(left.good()) << "no output file on failure";
+  expect_one_line_error(run("plan " + m + "cube.off " + m + "box.off " + g + " --from 0 --to 1"), 1, "other models");
+  expect_one_line_error(run("plan " + m + "cube.off " + m + "table.off " + g + " --from 0 --to 99999"), 1, "no state 99999");
+  expect_one_line_error(run("merge " + m + "cube.off " + m + "table.off " + g + " " + path + " -o " + merged), 1,
+                        "cstate-graph/1");
 }
