@@ -592,7 +592,7 @@ Relax_result relax(const Contact_body& a, const Contact_body& b, const Pose& pos
   std::mt19937_64 rng(options.seed);
   int tried = 0;
   // Tries translations from `from` (reached by `prefix`, a certified CF_i path from `pose`).
-  auto by_translation = [&](const Pose& from, const Contact_path& prefix, bool transition_here) -> bool {
+  auto by_translation = [&](const Pose& from, const Contact_path& prefix, bool transition_here, int budget) -> bool {
     if (transition_here && !prefix.segments.empty()) {
       if (auto seg = search.transition(from, cf_i, target)) {
         Contact_path p = prefix;
@@ -619,7 +619,7 @@ Relax_result relax(const Contact_body& a, const Contact_body& b, const Pose& pos
       fractions.push_back(Rational(static_cast<long>(rng() % 4096) + 1, 2048));
     for (const auto& mv : moves)
       for (const auto& f : fractions) {
-        if (tried >= options.reconfiguration_targets) return false;
+        if (budget-- <= 0) return false;
         ++tried;
         ++out.stats.reconfigurations_tried;
         const Vec3 dt = f * mv;
@@ -640,7 +640,7 @@ Relax_result relax(const Contact_body& a, const Contact_body& b, const Pose& pos
     return false;
   };
   const Contact_path empty{pose, cf_i, {}};
-  if (by_translation(pose, empty, false)) return out;
+  if (by_translation(pose, empty, false, options.reconfiguration_targets)) return out;
   {
     const Keeping_axes K = keeping_axes(s.pa, s.pb, cf_i, pose);
     std::vector<Vec3> axes = K.directions;
@@ -651,7 +651,7 @@ Relax_result relax(const Contact_body& a, const Contact_body& b, const Pose& pos
     const int budget = options.reconfiguration_targets;
     for (const auto& k0 : axes)
       for (const auto& turn : turns) {
-        if (tried >= 2 * budget) break;
+        if (tried >= 2 * budget) break;  // one budget for the translations, one for the turns
         ++tried;
         ++out.stats.reconfigurations_tried;
         const auto fam = solved_family(s, cf_i, pose, k0);
@@ -666,11 +666,9 @@ Relax_result relax(const Contact_body& a, const Contact_body& b, const Pose& pos
         p.segments.push_back(std::move(seg));
         ++out.stats.certifications;
         if (!certify(a, b, p, &out.stats.certify).certified) continue;
-        const int saved = tried;
-        tried = 0;  // a fresh translation budget from the rotated pose
-        const bool ok = by_translation(there, p, true);
-        tried = saved;
-        if (ok) return out;
+        // From the turned pose: the transition, then a few translations (budget shared).
+        const int left = 2 * budget - tried;
+        if (by_translation(there, p, true, std::min(left, 4))) return out;
       }
   }
   out.status = Relax_status::not_found;
