@@ -51,9 +51,13 @@ nlohmann::json without_times(nlohmann::json j) {
 // whose elements lie in the closures of the two faces — bottom: 1 face, 4 edges, 4 vertices;
 // table top likewise — or free space. Counting by element pairs and type (all elements
 // convex, so every type is admissible): f-f 1; f-e 1·4; f-v 1·4; e-f 4·1; v-f 4·1; e-e-cross
-// and e-e-touch 4·4 each; e-v, v-e, v-v 4·4 each; none 1: 114 CFs at most. The 17 direct
-// relaxations of the seed (its 16 LCN PCs and free space) must all appear (test_relax.cpp
-// derives each motion).
+// and e-e-touch 4·4 each; e-v, v-e, v-v 4·4 each; none 1: 1 + 16 + 80 + 1 = 98 CFs. Each is
+// reachable: the 17 direct relaxations (test_relax.cpp derives each motion); an edge or a
+// vertex on the table reaches each table edge and corner by sliding (e-v, v-e, v-v, and
+// e-e-touch for a parallel pair), turning a quarter about the table's normal first makes a
+// perpendicular pair parallel (e-e-touch) or a parallel pair crossing (e-e-cross), and an
+// edge crossing a table edge lifts off about that edge's line (e-e-cross). So the graph has
+// exactly these 98 CFs.
 TEST(Gcr, CubeOnATableFromItsFaceSeed) {
   Cube_table s;
   const Gcr_graph& graph = cube_graph();
@@ -77,7 +81,7 @@ TEST(Gcr, CubeOnATableFromItsFaceSeed) {
     EXPECT_TRUE(in_closure(s.cube, pc.a_ref(), {Element_kind::face, s.bottom})) << to_string(pc);
     EXPECT_TRUE(in_closure(s.table, pc.b_ref(), {Element_kind::face, s.top})) << to_string(pc);
   }
-  EXPECT_LE(cfs.size(), 114u);
+  EXPECT_EQ(cfs.size(), 98u);
   EXPECT_EQ(free_states, 1u) << "free space is one state (joined through a far pose)";
   auto must = lcn_cfs(s.cube, s.table, g[0].cf);
   must.push_back(Contact_formation());
@@ -92,7 +96,7 @@ TEST(Gcr, CubeOnATableFromItsFaceSeed) {
   EXPECT_EQ(by_type[Pc_type::e_f], 4u);
   EXPECT_EQ(by_type[Pc_type::v_f], 4u);
   for (Pc_type t : {Pc_type::e_e_cross, Pc_type::e_e_touch, Pc_type::e_v, Pc_type::v_e, Pc_type::v_v})
-    EXPECT_LE(by_type[t], 16u) << to_string(t);
+    EXPECT_EQ(by_type[t], 16u) << to_string(t);
   // Every hypothesis is accounted for: an edge or a rejection.
   const Graph_stats& st = graph.stats;
   EXPECT_EQ(st.hypotheses, st.pruned_convexity + st.pruned_isolated + st.found + st.proved_infeasible + st.not_found +
