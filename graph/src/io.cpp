@@ -89,11 +89,8 @@ nlohmann::json to_json(const Gcr_graph& graph) {
                 {"not_found", s.not_found},
                 {"budget_stops", s.budget_stops},
                 {"joins_tried", s.joins_tried},
-                {"joins_proved", s.joins_proved},
-                {"seconds", s.seconds},
-                {"seconds_pruning", s.seconds_pruning},
-                {"seconds_motion", s.seconds_motion},
-                {"seconds_joining", s.seconds_joining}};
+                {"joins_proved", s.joins_proved}};
+  // Times stay out of the file (the summary prints them): the same input gives the same bytes.
   return {{"format", "cstate-graph/1"},
           {"models", {{"a", {{"name", graph.model_a}, {"hash", graph.hash_a}}}, {"b", {{"name", graph.model_b}, {"hash", graph.hash_b}}}}},
           {"nodes", nodes},

@@ -42,11 +42,6 @@ bool in_closure(const Polyhedron& p, const Element_ref& r, const Element_ref& of
   return std::find(bd.begin(), bd.end(), r) != bd.end();
 }
 
-nlohmann::json without_times(nlohmann::json j) {
-  j.erase("stats");
-  return j;
-}
-
 // Every CF of the graph relaxes the seed f-f(bottom, top) step by step, so each is one PC
 // whose elements lie in the closures of the two faces — bottom: 1 face, 4 edges, 4 vertices;
 // table top likewise — or free space. Counting by element pairs and type (all elements
@@ -127,7 +122,7 @@ TEST(Gcr, GrowthIsDeterministic) {
   Cube_table s;
   Gcr_graph again;
   grow_gcr(s.A, s.B, Pose(), again);
-  EXPECT_EQ(without_times(to_json(again)).dump(), without_times(to_json(cube_graph())).dump());
+  EXPECT_EQ(to_json(again).dump(), to_json(cube_graph()).dump());  // the same bytes
 }
 
 // The box A = [0,1]³ in the concave corner of corner_block(): three f-f, DOF 0. Expanding
