@@ -4,6 +4,7 @@
 #include "cstate/contact/certify.hpp"
 #include "cstate/contact/constraints.hpp"
 #include "cstate/contact/neighbours.hpp"
+#include "cstate/contact/roadmap.hpp"
 #include "cstate/contact/validity.hpp"
 #include "cstate/kernel/error.hpp"
 
@@ -70,7 +71,7 @@ struct Join {
   std::vector<State_id> tried;
 };
 Join find_join(const Contact_body& a, const Contact_body& b, const Gcr_graph& graph, const Contact_formation& cf,
-               const Pose& pose, Graph_stats& st) {
+               const Pose& pose, Graph_stats& st, std::size_t roadmap_samples = 0, std::size_t roadmap_edges = 0) {
   Join out;
   const auto t0 = Clock::now();
   for (auto v : boost::make_iterator_range(boost::vertices(graph.g))) {
@@ -89,13 +90,26 @@ Join find_join(const Contact_body& a, const Contact_body& b, const Gcr_graph& gr
       ++st.joins_proved;
       break;
     }
-    if (cf.empty())
+    if (cf.empty()) {
       if (auto p = free_space_join(a, b, pose, graph.g[v].pose)) {
         out.state = v;
         out.path = std::move(*p);
         ++st.joins_proved;
         break;
       }
+    } else if (roadmap_edges > 0) {
+      Roadmap_options ro;
+      ro.max_samples = roadmap_samples;
+      ro.samples_per_round = std::max<std::size_t>(1, roadmap_samples / 2);
+      ro.max_edge_attempts = roadmap_edges;
+      const Roadmap_result r = plan_in_cf(a, b, pose, graph.g[v].pose, ro);
+      if (r.status == Roadmap_status::found) {
+        out.state = v;
+        out.path = r.path;
+        ++st.joins_proved;
+        break;
+      }
+    }
     out.tried.push_back(v);
   }
   st.seconds_joining += since(t0);
@@ -164,7 +178,7 @@ State_id grow_gcr(const Contact_body& a, const Contact_body& b, const Pose& seed
 
   // A state for (cf, pose): an existing one joined by a certified path, or a new one.
   auto state_for = [&](const Contact_formation& cf, const Pose& pose, int depth, Contact_path* incoming) -> State_id {
-    Join j = find_join(a, b, graph, cf, pose, st);
+    Join j = find_join(a, b, graph, cf, pose, st, options.join_roadmap_samples, options.join_roadmap_edges);
     if (j.state) {
       if (incoming) *incoming = concatenated(*incoming, j.path);
       if (visitor) visitor->state_joined(graph, *j.state);

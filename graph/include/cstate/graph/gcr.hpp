@@ -30,6 +30,11 @@ struct Gcr_options {
   std::size_t max_motion_searches = 100000;
   std::size_t max_expanded = 1000000;    ///< expand at most this many states (the rest stay unexpanded)
   bool include_free_space = true;        ///< hypothesize "none" (separation) too
+  /// Identity checks: after the straight-line connect() fails, a roadmap of exact samples
+  /// (plan_in_cf) with at most this many samples and connect() attempts; 0 disables it.
+  /// Off by default: measured on the cube/table graph, 8 samples / 16 edges joined 3 more
+  /// states of 185 for 4x the time.
+  std::size_t join_roadmap_samples = 8, join_roadmap_edges = 0;
 };
 
 /// Grows the GCR graph of the seed pose (breadth first) into `graph` (which may already
