@@ -14,6 +14,7 @@
 #include <iostream>
 #include <memory>
 #include <sstream>
+#include <unistd.h>
 
 namespace cstate::cli {
 namespace {
@@ -36,20 +37,23 @@ class Progress : public Gcr_visitor {
   void state_expanded(const Gcr_graph& g, State_id) override {
     ++expanded_;
     const auto now = std::chrono::steady_clock::now();
-    if (now - start_ < std::chrono::seconds(1) || now - last_ < std::chrono::milliseconds(500)) return;
+    // On a terminal one line rewritten twice a second; in a log a line every 5 s.
+    const auto every = tty_ ? std::chrono::milliseconds(500) : std::chrono::milliseconds(5000);
+    if (now - start_ < std::chrono::seconds(1) || now - last_ < every) return;
     last_ = now;
-    std::cerr << "\rcstate: " << boost::num_vertices(g.g) << " states, " << expanded_ << " expanded, "
-              << g.stats.motion_searches << " motion searches" << std::flush;
+    std::cerr << (tty_ ? "\r" : "") << "cstate: " << boost::num_vertices(g.g) << " states, " << expanded_
+              << " expanded, " << g.stats.motion_searches << " motion searches" << (tty_ ? "" : "\n") << std::flush;
     shown_ = true;
   }
   ~Progress() override {
-    if (shown_) std::cerr << "\n";
+    if (shown_ && tty_) std::cerr << "\n";
   }
 
  private:
   std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now(), last_ = start_;
   std::size_t expanded_ = 0;
   bool shown_ = false;
+  bool tty_ = ::isatty(2) != 0;
 };
 
 struct Outputs {
