@@ -9,6 +9,8 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <sys/stat.h>
 #include <map>
 #include <set>
 
@@ -25,12 +27,27 @@ struct Cube_table {
   int top = face_with(table, Vec3(0, 0, 1), 0);
 };
 
-// The cube's GCR graph from the flat f-f seed, grown once for the tests below.
+// The cube's GCR graph from the flat f-f seed, grown once for the tests below: ctest runs
+// each test in its own process, so the first one writes it (atomically) into the build tree
+// and the others read it back (GrowthIsDeterministic grows it again and compares bytes).
 const Gcr_graph& cube_graph() {
   static const Gcr_graph g = [] {
     Cube_table s;
+    // Keyed by this executable's modification time, so a rebuilt library never reads a
+    // graph grown by an older one.
+    struct stat exe {};
+    ::stat("/proc/self/exe", &exe);
+    const std::string file = std::string(CSTATE_BINARY_DIR) + "/tests/graph/cube_table_gcr_" +
+                             std::to_string(static_cast<long long>(exe.st_mtime)) + ".json";
+    if (std::ifstream in(file); in) {
+      try {
+        return gcr_graph_from_json(nlohmann::json::parse(in), file, &s.cube, &s.table);
+      } catch (const std::exception&) {  // a stale or partial file: grow again
+      }
+    }
     Gcr_graph out;
     grow_gcr(s.A, s.B, Pose(), out);
+    write_file_atomically(file, to_json(out).dump());
     return out;
   }();
   return g;
