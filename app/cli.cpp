@@ -1,5 +1,8 @@
 #include "cli.hpp"
 
+#include "cstate/kernel/error.hpp"
+
+#include <fstream>
 #include <iostream>
 
 namespace cstate::cli {
@@ -14,5 +17,15 @@ void add_pose(CLI::App* sub, std::string& pose_text, const std::string& what) {
 }
 
 void emit(const std::string& text) { std::cout << text << std::flush; }
+
+nlohmann::json read_json_file(const std::string& file) {
+  std::ifstream in(file);
+  if (!in) throw Input_error("cannot open '" + excerpt(file) + "'");
+  try {
+    return nlohmann::json::parse(in);
+  } catch (const nlohmann::json::parse_error& e) {
+    throw Input_error("'" + excerpt(file) + "' is not valid JSON: " + e.what());
+  }
+}
 
 }  // namespace cstate::cli

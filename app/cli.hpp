@@ -10,6 +10,7 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
 
 #include <functional>
 #include <string>
@@ -37,5 +38,8 @@ void add_pose(CLI::App* sub, std::string& pose_text, const std::string& what = "
 
 /// Writes the whole output to stdout at once.
 void emit(const std::string& text);
+
+/// Reads a JSON file; Input_error naming the file when it cannot be opened or parsed.
+nlohmann::json read_json_file(const std::string& file);
 
 }  // namespace cstate::cli

@@ -21,15 +21,6 @@ namespace {
 
 using nlohmann::json;
 
-json read_json(const std::string& file) {
-  std::ifstream in(file);
-  if (!in) throw Input_error("cannot open '" + excerpt(file) + "'");
-  try {
-    return json::parse(in);
-  } catch (const json::parse_error& e) {
-    throw Input_error("'" + excerpt(file) + "' is not valid JSON: " + e.what());
-  }
-}
 
 // Progress on stderr for runs longer than a second (one line, rewritten).
 class Progress : public Gcr_visitor {
@@ -115,7 +106,7 @@ int run_gcr(const Gcr_cli& o) {
 int run_grow(const Gcr_cli& o) {
   const Pose seed = parse_pose(o.seed);
   const Contact_body a(read_polyhedron(o.a)), b(read_polyhedron(o.b));
-  Gcr_graph g = gcr_graph_from_json(read_json(o.graph_in), o.graph_in, &a.polyhedron(), &b.polyhedron());
+  Gcr_graph g = gcr_graph_from_json(read_json_file(o.graph_in), o.graph_in, &a.polyhedron(), &b.polyhedron());
   {
     Progress progress;
     grow_gcr(a, b, seed, g, options_of(o), &progress);
@@ -131,8 +122,8 @@ struct Merge_cli {
 
 int run_merge(const Merge_cli& o) {
   const Contact_body a(read_polyhedron(o.a)), b(read_polyhedron(o.b));
-  Gcr_graph g1 = gcr_graph_from_json(read_json(o.g1), o.g1, &a.polyhedron(), &b.polyhedron());
-  const Gcr_graph g2 = gcr_graph_from_json(read_json(o.g2), o.g2, &a.polyhedron(), &b.polyhedron());
+  Gcr_graph g1 = gcr_graph_from_json(read_json_file(o.g1), o.g1, &a.polyhedron(), &b.polyhedron());
+  const Gcr_graph g2 = gcr_graph_from_json(read_json_file(o.g2), o.g2, &a.polyhedron(), &b.polyhedron());
   merge_graphs(a, b, g1, g2);
   write_outputs(g1, o.out);
   return 0;
@@ -146,7 +137,7 @@ struct Plan_cli {
 
 int run_plan(const Plan_cli& o) {
   const Contact_body a(read_polyhedron(o.a)), b(read_polyhedron(o.b));
-  const Gcr_graph g = gcr_graph_from_json(read_json(o.graph), o.graph, &a.polyhedron(), &b.polyhedron());
+  const Gcr_graph g = gcr_graph_from_json(read_json_file(o.graph), o.graph, &a.polyhedron(), &b.polyhedron());
   const Plan p = plan(a, b, g, o.from, o.to);
   json j = {{"result", p.found ? (p.certified ? "found" : "failed") : "not_found"}};
   if (p.found) {

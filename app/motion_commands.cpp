@@ -27,15 +27,6 @@ struct Path_options {
   bool json = false;
 };
 
-json read_json_file(const std::string& file) {
-  std::ifstream in(file);
-  if (!in) throw Input_error("cannot open '" + excerpt(file) + "'");
-  try {
-    return json::parse(in);
-  } catch (const json::parse_error& e) {
-    throw Input_error("'" + excerpt(file) + "' is not valid JSON: " + e.what());
-  }
-}
 
 std::string parameter_text(const Real_root& r) { return r.to_string(); }
 

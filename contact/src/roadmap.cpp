@@ -119,7 +119,7 @@ class Roadmap {
     tried_.insert(std::minmax(u, v));
     ++stats_.edges_tried;
     Connect_result r = connect(a_, b_, g_[u].pose, g_[v].pose);
-    add_stats(stats_.certify, r.stats);
+    stats_.certify += r.stats;
     if (!r.found) return false;
     if (r.path.start != g_[u].pose || segment_start_poses(r.path).back() != g_[v].pose) return false;
     for (const auto& s : r.path.segments)
@@ -226,17 +226,6 @@ class Roadmap {
   }
 
  private:
-  static void add_stats(Certify_stats& s, const Certify_stats& t) {
-    s.segments += t.segments;
-    s.cells += t.cells;
-    s.candidate_pairs += t.candidate_pairs;
-    s.polynomials += t.polynomials;
-    s.polynomials_with_roots += t.polynomials_with_roots;
-    s.roots += t.roots;
-    s.algebraic_instants += t.algebraic_instants;
-    s.filtered_pair_tests += t.filtered_pair_tests;
-    s.exact_pair_tests += t.exact_pair_tests;
-  }
 
   const Contact_body& a_;
   const Contact_body& b_;

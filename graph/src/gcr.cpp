@@ -347,22 +347,12 @@ std::vector<State_id> merge_graphs(const Contact_body& a, const Contact_body& b,
     r.from = map[r.from];
     g1.rejected.push_back(std::move(r));
   }
-  auto& s1 = g1.stats;
-  const Graph_stats& s2 = g2.stats;
-  s1.hypotheses += s2.hypotheses;
-  s1.pruned_convexity += s2.pruned_convexity;
-  s1.pruned_isolated += s2.pruned_isolated;
-  s1.motion_searches += s2.motion_searches;
-  s1.found += s2.found;
-  s1.proved_infeasible += s2.proved_infeasible;
-  s1.not_found += s2.not_found;
-  s1.budget_stops += s2.budget_stops;
-  s1.joins_tried += s2.joins_tried + st.joins_tried;
-  s1.joins_proved += s2.joins_proved + st.joins_proved;
-  s1.seconds += s2.seconds + since(t0);
-  s1.seconds_pruning += s2.seconds_pruning;
-  s1.seconds_motion += s2.seconds_motion;
-  s1.seconds_joining += s2.seconds_joining + st.seconds_joining;
+  st.seconds_joining = 0;  // counted below with the rest of the merge's time
+  g1.stats += g2.stats;
+  g1.stats.joins_tried += st.joins_tried;
+  g1.stats.joins_proved += st.joins_proved;
+  g1.stats.seconds += since(t0);
+  g1.stats.seconds_joining += since(t0);
   return map;
 }
 

@@ -77,6 +77,19 @@ struct Certify_stats {
   /// on the whole cell), and those that needed the exact polynomial test.
   std::uint64_t filtered_pair_tests = 0;
   std::uint64_t exact_pair_tests = 0;
+
+  Certify_stats& operator+=(const Certify_stats& o) {
+    segments += o.segments;
+    cells += o.cells;
+    candidate_pairs += o.candidate_pairs;
+    polynomials += o.polynomials;
+    polynomials_with_roots += o.polynomials_with_roots;
+    roots += o.roots;
+    algebraic_instants += o.algebraic_instants;
+    filtered_pair_tests += o.filtered_pair_tests;
+    exact_pair_tests += o.exact_pair_tests;
+    return *this;
+  }
 };
 
 struct Certify_result {

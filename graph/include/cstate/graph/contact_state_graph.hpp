@@ -77,6 +77,24 @@ struct Graph_stats {
   std::uint64_t budget_stops = 0;
   double seconds = 0;
   double seconds_pruning = 0, seconds_motion = 0, seconds_joining = 0;
+
+  Graph_stats& operator+=(const Graph_stats& o) {
+    hypotheses += o.hypotheses;
+    pruned_convexity += o.pruned_convexity;
+    pruned_isolated += o.pruned_isolated;
+    motion_searches += o.motion_searches;
+    found += o.found;
+    proved_infeasible += o.proved_infeasible;
+    not_found += o.not_found;
+    joins_tried += o.joins_tried;
+    joins_proved += o.joins_proved;
+    budget_stops += o.budget_stops;
+    seconds += o.seconds;
+    seconds_pruning += o.seconds_pruning;
+    seconds_motion += o.seconds_motion;
+    seconds_joining += o.seconds_joining;
+    return *this;
+  }
 };
 
 /// A contact state graph with what a growth left behind: the rejected hypotheses, the
