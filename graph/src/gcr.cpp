@@ -307,13 +307,9 @@ std::vector<State_id> merge_graphs(const Contact_body& a, const Contact_body& b,
   const std::size_t n1 = boost::num_vertices(g1.g);
   for (auto v2 : boost::make_iterator_range(boost::vertices(g2.g))) {
     const Contact_state& s2 = g2.g[v2];
-    Join j;
-    {
-      // Only states of g1 as it was: g2's own copies are distinct states of g2.
-      Gcr_graph view;
-      j = find_join(a, b, g1, s2.cf, s2.pose, st);
-      if (j.state && *j.state >= n1) j.state.reset();
-    }
+    // Only states of g1 as it was: g2's own copies are distinct states of g2.
+    Join j = find_join(a, b, g1, s2.cf, s2.pose, st);
+    if (j.state && *j.state >= n1) j.state.reset();
     if (j.state) {
       map[v2] = *j.state;
       join[v2] = j.path;
