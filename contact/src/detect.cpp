@@ -18,6 +18,7 @@
 #include <CGAL/gmpxx.h>
 
 #include <algorithm>
+#include <cstdint>
 #include <array>
 #include <limits>
 #include <numeric>
@@ -185,17 +186,78 @@ namespace {
 // Per-thread scratch reused across calls (no allocation in steady state).
 struct Scratch {
   World<Interval> wa, wb;
-  World<internal::Int128> za, zb;
   World<double> da, db;
   std::vector<Box> boxes;
 };
+
+using internal::Int128;
+
+// A body's elements in the 128-bit frame of one query, placed on first use (a query reads
+// only the elements of its candidate pairs); storage and validity stamps are reused across
+// queries, so a query allocates nothing in steady state.
+class Lazy_world_128 {
+ public:
+  void reset(const Polyhedron& p, const internal::Body_coords<Int128>& bi, const internal::Placement_t<Int128>& pl) {
+    p_ = &p;
+    bi_ = &bi;
+    pl_ = pl;
+    if (v_.size() != bi.vertices.size() || f_.size() != bi.normals.size()) {
+      v_.assign(bi.vertices.size(), {});
+      vs_.assign(bi.vertices.size(), 0u);
+      f_.clear();
+      f_.resize(bi.normals.size());
+      fs_.assign(bi.normals.size(), 0u);
+      gen_ = 0;
+    }
+    if (++gen_ == 0) {  // wrapped: clear every stamp
+      std::fill(vs_.begin(), vs_.end(), 0u);
+      std::fill(fs_.begin(), fs_.end(), 0u);
+      gen_ = 1;
+    }
+  }
+  const P3<Int128>& vertex(int i) const {
+    const std::size_t k = static_cast<std::size_t>(i);
+    if (vs_[k] != gen_) {
+      v_[k] = internal::place_point<Int128>(pl_, bi_->vertices[k]);  // throws on overflow
+      vs_[k] = gen_;
+    }
+    return v_[k];
+  }
+  const internal::Face_geom<Int128>& face(int i) const {
+    const std::size_t k = static_cast<std::size_t>(i);
+    if (fs_[k] != gen_) {
+      internal::fill_face_geom(f_[k], *p_, i, *this, internal::place_normal<Int128>(pl_, bi_->normals[k]),
+                               internal::place_point<Int128>(pl_, bi_->interiors[k]));
+      fs_[k] = gen_;
+    }
+    return f_[k];
+  }
+
+ private:
+  const Polyhedron* p_ = nullptr;
+  const internal::Body_coords<Int128>* bi_ = nullptr;
+  internal::Placement_t<Int128> pl_;
+  std::uint32_t gen_ = 0;
+  mutable std::vector<P3<Int128>> v_;
+  mutable std::vector<internal::Face_geom<Int128>> f_;
+  mutable std::vector<std::uint32_t> vs_, fs_;
+};
+
+struct Scratch128 {
+  Lazy_world_128 a, b;
+};
+Scratch128& scratch128() {
+  static thread_local Scratch128 s;
+  return s;
+}
 
 // Boxes of A's elements from the 128-bit world: real coordinate x = v / D. The doubles of v
 // and D and their quotient are each within one ulp (relative 2^-52, in any rounding mode;
 // no overflow or underflow at these magnitudes), so x lies within 3 · 2^-52 |x̃| of the
 // computed x̃; widening by 2^-48 |x̃| covers that and the rounding of the widening itself.
 // The boxes only filter candidate pairs, never decide a contact.
-void element_boxes_128(const Polyhedron& p, const World<internal::Int128>& w, const internal::Int128& D,
+template <class W>
+void element_boxes_128(const Polyhedron& p, const W& w, const internal::Int128& D,
                        std::vector<Box>& out) {
   const double d = static_cast<double>(D.v);
   out.clear();
@@ -255,9 +317,10 @@ bool place_128(const Contact_body& A, const Contact_body& B, const Pose& pose, S
   if (!Access::impl(A).small || !Access::impl(B).small) return false;
   try {
     const auto f = internal::query_frame_in<internal::Int128>(Access::integers(A), Access::integers(B), pose);
-    internal::place_world(A.polyhedron(), *Access::impl(A).small, f.a, sc.za);
-    internal::place_world(B.polyhedron(), *Access::impl(B).small, f.b, sc.zb);
-    element_boxes_128(A.polyhedron(), sc.za, f.D, sc.boxes);
+    Scratch128& z = scratch128();
+    z.a.reset(A.polyhedron(), *Access::impl(A).small, f.a);
+    z.b.reset(B.polyhedron(), *Access::impl(B).small, f.b);
+    element_boxes_128(A.polyhedron(), z.a, f.D, sc.boxes);  // places every vertex of A
     return true;
   } catch (const CGAL::Uncertain_conversion_exception&) {  // a number too large
     return false;
@@ -268,11 +331,12 @@ bool place_128(const Contact_body& A, const Contact_body& B, const Pose& pose, S
 // checked 128-bit integers (GMP on an overflow). Otherwise intervals filter first and the
 // pairs they leave open are decided on GMP integers.
 std::vector<Principal_contact> touching_filtered(const Contact_body& A, const Contact_body& B, const Pose& ex_pose,
-                                                 const Exact_pair& ex, Detect_stats* st) {
+                                                 const Exact_pair& ex, Detect_stats* st, bool* used128 = nullptr) {
   const Polyhedron& pa = A.polyhedron();
   const Polyhedron& pb = B.polyhedron();
   Scratch& sc = scratch();
   const bool use128 = place_128(A, B, ex_pose, sc);
+  if (used128) *used128 = use128;
   if (!use128) {
     CGAL::Protect_FPU_rounding<true> guard;
     const auto f = internal::query_frame_in<Interval>(Access::integers(A), Access::integers(B), ex_pose);
@@ -293,7 +357,7 @@ std::vector<Principal_contact> touching_filtered(const Contact_body& A, const Co
       bool decided = false;
       try {
         if (use128) {
-          t = touch<internal::Int128>(pa, sc.za, e, pb, sc.zb, f);
+          t = touch<internal::Int128>(pa, scratch128().a, e, pb, scratch128().b, f);
           ++by128;
         } else {
           CGAL::Protect_FPU_rounding<true> guard;
@@ -335,7 +399,16 @@ Detect_result detect(const Contact_body& a, const Contact_body& b, const Pose& p
   if (stats) ++stats->calls;
   if (auto r = without_contact(relation(a.body(), b.body(), pose_of_a))) return *r;
   const Exact_pair ex(a, b, pose_of_a);
-  const auto pairs = touching_filtered(a, b, pose_of_a, ex, stats);
+  bool used128 = false;
+  const auto pairs = touching_filtered(a, b, pose_of_a, ex, stats, &used128);
+  if (used128) {  // the rules' few plane tests on the same lazy 128-bit worlds; GMP on an overflow
+    try {
+      return formation<Int128>(
+          a.polyhedron(), [&]() -> const Lazy_world_128& { return scratch128().a; }, b.polyhedron(),
+          [&]() -> const Lazy_world_128& { return scratch128().b; }, pairs, pose_of_a);
+    } catch (const CGAL::Uncertain_conversion_exception&) {
+    }
+  }
   return formation<Integer>(
       a.polyhedron(), [&]() -> const internal::Exact_world& { return ex.a(); }, b.polyhedron(),
       [&]() -> const internal::Exact_world& { return ex.b(); }, pairs, pose_of_a);

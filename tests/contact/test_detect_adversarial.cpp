@@ -1,0 +1,139 @@
+// Adversarial test of detect()'s staged pair tests (box tree, checked 128-bit integers with
+// lazily placed elements, intervals, GMP): exact contact poses moved by tiny offsets
+// 0, ±2^-40, ±2^-44, …, ±2^-60 along a face normal of B, an edge direction of B and a random
+// rational direction. At every pose that does not penetrate, the touching pairs of the staged
+// path equal the GMP-only brute force (internal::touching_pairs_exhaustive, every element
+// pair); and detect() agrees with relation(). Rotations are small (the 128-bit stage runs)
+// or large (intervals and GMP run).
+#include "cstate/contact/detect.hpp"
+#include "cstate/contact/internal/detect_internal.hpp"
+#include "scenes.hpp"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+using namespace cstate;
+namespace T = cstate::test;
+
+namespace {
+
+Rational frac(long n, long d) { return Rational(n) / d; }
+Rational pow2(int k) {  // 2^-k
+  Rational r(1);
+  for (int i = 0; i < k; ++i) r /= 2;
+  return r;
+}
+
+Quaternion random_quaternion(std::mt19937_64& g, int range) {
+  std::uniform_int_distribution<int> c(-range, range);
+  for (;;) {
+    int w = c(g), x = c(g), y = c(g), z = c(g);
+    if (w || x || y || z) return Quaternion(w, x, y, z);
+  }
+}
+
+// An exact contact: A's lowest vertex along a face normal of B put into that face plane at a
+// point of the face's outer loop, or a vertex / edge point of A onto a vertex / edge point of B.
+Pose contact_pose(const Polyhedron& a, const Polyhedron& b, const Quaternion& q, std::mt19937_64& g) {
+  Pose rot(q, Vec3());
+  auto pick = [&](std::size_t n) { return std::uniform_int_distribution<std::size_t>(0, n - 1)(g); };
+  auto edge_point = [&](const Polyhedron& p, int e, const Pose& m) {
+    Rational s = frac(static_cast<long>(g() % 5), 4);
+    return m.apply(p.edge_source(e)) + s * (m.apply(p.edge_target(e)) - m.apply(p.edge_source(e)));
+  };
+  Vec3 from, to;
+  switch (g() % 3) {
+    case 0: {
+      const auto& f = b.faces()[pick(b.faces().size())];
+      Rational lo;
+      bool first = true;
+      for (const auto& v : a.vertices()) {
+        Vec3 x = rot.apply(v.point);
+        if (first || dot(f.normal, x) < lo) {
+          lo = dot(f.normal, x);
+          from = x;
+          first = false;
+        }
+      }
+      const auto& loop = f.loops[0];
+      const Vec3& p0 = b.vertex(loop[pick(loop.size())]).point;
+      const Vec3& p1 = b.vertex(loop[pick(loop.size())]).point;
+      to = p0 + frac(static_cast<long>(g() % 3), 2) * (p1 - p0);
+      break;
+    }
+    case 1:
+      from = rot.apply(a.vertices()[pick(a.vertices().size())].point);
+      to = g() % 2 ? b.vertices()[pick(b.vertices().size())].point
+                   : edge_point(b, static_cast<int>(pick(b.edges().size())), Pose());
+      break;
+    default:
+      from = edge_point(a, static_cast<int>(pick(a.edges().size())), rot);
+      to = edge_point(b, static_cast<int>(pick(b.edges().size())), Pose());
+      break;
+  }
+  return Pose(q, to - from);
+}
+
+struct Pair {
+  const char* name;
+  T::Mesh a, b;
+};
+
+}  // namespace
+
+TEST(DetectAdversarial, NearContactsEqualGmpBruteForce) {
+  const std::vector<Pair> pairs = {{"cube/box", T::box(0, 0, 0, 1, 1, 1), T::box(0, 0, 0, 2, 2, 1)},
+                                   {"L/L", T::l_block(), T::l_block()},
+                                   {"cube/slot", T::box(0, 0, 0, 1, 1, 1), T::u_slot()},
+                                   {"diamond/groove", T::diamond_prism(0, 2), T::v_groove(1)}};
+  std::mt19937_64 g(2026);
+  std::uint64_t checked = 0, touching = 0, separated = 0, by128 = 0, by_intervals = 0;
+  for (const auto& pr : pairs) {
+    Contact_body A(T::make(pr.a, "A")), B(T::make(pr.b, "B"));
+    const Polyhedron& pb = B.polyhedron();
+    for (int k = 0; k < 40; ++k) {
+      const Quaternion q = k % 4 == 3 ? random_quaternion(g, 3000) : random_quaternion(g, k % 2 ? 6 : 1);
+      const Pose base = contact_pose(A.polyhedron(), pb, q, g);
+      const auto& f = pb.faces()[g() % pb.faces().size()];
+      const int e = static_cast<int>(g() % pb.edges().size());
+      const Vec3 dirs[] = {f.normal, pb.edge_target(e) - pb.edge_source(e),
+                           Vec3(frac(static_cast<long>(g() % 7) - 3, 1), frac(static_cast<long>(g() % 7) - 3, 1), 1)};
+      for (const Vec3& d : dirs)
+        for (int ex = 40; ex <= 60; ex += 4)
+          for (int s : {-1, 0, 1}) {
+            if (s == 0 && ex != 40) continue;
+            const Pose pose(q, base.translation() + (Rational(s) * pow2(ex)) * d);
+            const Relation rel = relation(A.body(), B.body(), pose);
+            const Detect_result r = detect(A, B, pose);
+            ++checked;
+            if (rel == Relation::penetrating) {
+              ASSERT_EQ(r.status, Detect_status::penetrating) << pr.name << " at " << to_string(pose);
+              continue;
+            }
+            Detect_stats st;
+            const auto fast = internal::touching_pairs(A, B, pose, &st);
+            by128 += st.int128_tests;
+            by_intervals += st.candidate_pairs - st.int128_tests;
+            const auto slow = internal::touching_pairs_exhaustive(A, B, pose);
+            ASSERT_EQ(Contact_formation(fast), Contact_formation(slow)) << pr.name << " at " << to_string(pose);
+            if (rel == Relation::separated) {
+              ++separated;
+              ASSERT_EQ(r.status, Detect_status::separated);
+              ASSERT_TRUE(slow.empty()) << pr.name << " at " << to_string(pose);
+            } else {
+              ++touching;
+              ASSERT_EQ(r.status, Detect_status::contact);
+              ASSERT_FALSE(slow.empty()) << pr.name << " at " << to_string(pose);
+            }
+          }
+    }
+  }
+  EXPECT_GE(touching, 200u);
+  EXPECT_GE(separated, 200u);
+  EXPECT_GT(by128, 0u);
+  EXPECT_GT(by_intervals, 0u);
+  RecordProperty("poses", static_cast<int>(checked));
+  RecordProperty("touching", static_cast<int>(touching));
+  RecordProperty("separated", static_cast<int>(separated));
+}
