@@ -116,7 +116,8 @@ class Poly_world {
  public:
   Poly_world(const Polyhedron& p, const internal::Body_integers& bi, internal::Placement_t<T> pl)
       : p_(&p), bi_(&bi), pl_(std::move(pl)), v_(bi.vertices.size()), interior_(bi.normals.size()),
-        normal_(bi.normals.size()), f_(bi.normals.size()), f_epoch_(bi.normals.size(), 0) {}
+        normal_(bi.normals.size()), f_(bi.normals.size()), f_epoch_(bi.normals.size(), 0),
+        f_built_(bi.normals.size(), 0) {}
   const P3<T>& vertex(int i) const {
     auto& slot = v_[ix(i)];
     if (!slot) slot = internal::place_point<T>(pl_, lift(bi_->vertices[ix(i)]));
@@ -128,7 +129,25 @@ class Poly_world {
         interior_[ix(i)] = internal::place_point<T>(pl_, lift(bi_->interiors[ix(i)]));
         normal_[ix(i)] = internal::place_normal<T>(pl_, lift(bi_->normals[ix(i)]));
       }
-      internal::fill_face_geom(f_[ix(i)], *p_, i, *this, *normal_[ix(i)], *interior_[ix(i)]);
+      Face_geom<T>& g = f_[ix(i)];
+      if (!f_built_[ix(i)]) {
+        internal::fill_face_geom(g, *p_, i, *this, *normal_[ix(i)], *interior_[ix(i)]);
+        f_built_[ix(i)] = 1;
+      } else {
+        // n, d and interior do not depend on the point; the projection axis is chosen again
+        // (the same signs fill_face_geom asks, in the same order) and the projected loops
+        // are rebuilt only when it differs.
+        const int drop = internal::nonzero_axis(g.n);
+        if (drop != g.drop) {
+          const Face& F = p_->faces()[ix(i)];
+          g.drop = drop;
+          for (std::size_t k = 0; k < F.loops.size(); ++k) {
+            auto& l = g.loops[k];
+            l.clear();
+            for (int v : F.loops[k]) l.push_back(internal::project(vertex(v), drop));
+          }
+        }
+      }
       f_epoch_[ix(i)] = epoch_;
     }
     return f_[ix(i)];
@@ -157,6 +176,7 @@ class Poly_world {
   mutable std::vector<std::optional<P3<T>>> interior_, normal_;
   mutable std::vector<Face_geom<T>> f_;
   mutable std::vector<unsigned> f_epoch_;
+  mutable std::vector<char> f_built_;  // f_[i] holds n, d, interior and loops for some axis
   unsigned epoch_ = 1;
 };
 using Sigma_world = Poly_world<Sigma>;
@@ -189,19 +209,39 @@ using Box = internal::Box3;
 
 // Boxes of A's elements (vertices, edges, faces, the order of element_list) enclosing every
 // position over σ in [0, S].
-std::vector<Box> swept_boxes(const Polyhedron& pa, const Sigma_world& wa, const Sigma& D, const Rational& S) {
+Interval range(const internal::Sigma_range& p, const Interval& s) {
+  Interval v(0);
+  for (int i = p.size() - 1; i >= 0; --i) v = v * s + p[i];
+  return v;
+}
+
+// The vertex boxes come from the interval placement (Range_world: interval coefficients
+// enclosing the exact ones, so Horner over [0, S] encloses every position); the exact
+// polynomials of a vertex are built only when a pair needs them (its exact test). A vertex
+// whose interval polynomials cannot be formed (degree above Sigma_range's capacity) uses
+// its exact polynomials.
+std::vector<Box> swept_boxes(const Polyhedron& pa, const Range_world& ra, const Sigma_world& wa, const Sigma& D,
+                             const Rational& S) {
   CGAL::Protect_FPU_rounding<true> guard;
   const Interval s(0, CGAL::to_interval(S).second);
   const Interval d = range(D.polynomial(), s);
   if (!(d.inf() > 0)) throw Internal_error("certify: the segment's denominator is not positive on [0, S]");
   std::vector<Box> out;
+  out.reserve(pa.vertices().size() + pa.edges().size() + pa.faces().size());
   for (std::size_t v = 0; v < pa.vertices().size(); ++v) {
-    const auto& q = wa.vertex(static_cast<int>(v));
     Box b;
+    std::array<Interval, 3> x;
+    try {
+      const auto& q = ra.vertex(static_cast<int>(v));
+      for (int k = 0; k < 3; ++k) x[ix(k)] = range(q[k], s);
+    } catch (const CGAL::Uncertain_conversion_exception&) {
+      const auto& q = wa.vertex(static_cast<int>(v));
+      for (int k = 0; k < 3; ++k) x[ix(k)] = range(q[k].polynomial(), s);
+    }
     for (int k = 0; k < 3; ++k) {
-      const Interval x = range(q[k].polynomial(), s) / d;
-      b.lo[ix(k)] = x.inf();
-      b.hi[ix(k)] = x.sup();
+      const Interval y = x[ix(k)] / d;
+      b.lo[ix(k)] = y.inf();
+      b.hi[ix(k)] = y.sup();
     }
     out.push_back(b);
   }
@@ -221,19 +261,27 @@ class Root_cache {
  public:
   explicit Root_cache(Rational S) : S_(std::move(S)) {}
   const std::vector<Real_root>& roots(const Polynomial& p, Certify_stats& st) {
+    // The same polynomial is asked again and again (a pair on several gaps, several pairs):
+    // look it up as it is before forming its primitive part.
+    auto raw = raw_.find(p.coefficients());
+    if (raw != raw_.end()) return *raw->second;
     Polynomial key = p.primitive_part();
     auto it = cache_.find(key.coefficients());
-    if (it != cache_.end()) return it->second;
-    ++st.polynomials;
-    std::vector<Real_root> r;
-    if (has_root(key, Rational(0), S_)) r = real_roots(key, Rational(0), S_);
-    if (!r.empty()) ++st.polynomials_with_roots;
-    return cache_.emplace(key.coefficients(), std::move(r)).first->second;
+    if (it == cache_.end()) {
+      ++st.polynomials;
+      std::vector<Real_root> r;
+      if (has_root(key, Rational(0), S_)) r = real_roots(key, Rational(0), S_);
+      if (!r.empty()) ++st.polynomials_with_roots;
+      it = cache_.emplace(key.coefficients(), std::move(r)).first;
+    }
+    raw_.emplace(p.coefficients(), &it->second);  // map nodes are stable
+    return it->second;
   }
 
  private:
   Rational S_;
   std::map<std::vector<Integer>, std::vector<Real_root>> cache_;
+  std::map<std::vector<Integer>, const std::vector<Real_root>*> raw_;
 };
 
 // A rational strictly between l < h (refines them as needed): the midpoint of the
@@ -259,7 +307,7 @@ class Segment_analysis {
     wb_.emplace(b.polyhedron(), Access::integers(b), frame_.b);
     ra_.emplace(a.polyhedron(), Access::integers(a), to_ranges(frame_.a));
     rb_.emplace(b.polyhedron(), Access::integers(b), to_ranges(frame_.b));
-    const auto boxes = swept_boxes(a.polyhedron(), *wa_, frame_.D, c.length);
+    const auto boxes = swept_boxes(a.polyhedron(), *ra_, *wa_, frame_.D, c.length);
     const auto ea = internal::element_list(a.polyhedron());
     const auto eb = internal::element_list(b.polyhedron());
     const auto& tree = Access::element_tree(b);
@@ -351,18 +399,28 @@ class Segment_analysis {
 
   // The status of pair k on the whole interval `range` when the filter decides it.
   std::optional<std::optional<Pc_type>> filtered(std::size_t k, const Interval& range, double approx_at) {
+    // Deferred mode: an uncertain sign marks the point instead of throwing (sigma.hpp); the
+    // answer is kept only when no sign was uncertain, i.e. when every sign asked was
+    // certain on the whole interval (the same run as in throwing mode).
     const auto& [e, f] = pairs_[k];
+    CGAL::Protect_FPU_rounding<true> guard;
+    ra_->next_epoch();
+    rb_->next_epoch();
+    internal::Sigma_range_point rp(range, approx_at, true);
+    std::optional<Pc_type> t;
     try {
-      CGAL::Protect_FPU_rounding<true> guard;
-      ra_->next_epoch();
-      rb_->next_epoch();
-      internal::Sigma_range_point rp(range, approx_at);
-      auto t = internal::touch<internal::Sigma_range>(A_.polyhedron(), *ra_, e, B_.polyhedron(), *rb_, f);
-      ++st_.filtered_pair_tests;
-      return t;
+      t = internal::touch<internal::Sigma_range>(A_.polyhedron(), *ra_, e, B_.polyhedron(), *rb_, f);
     } catch (const CGAL::Uncertain_conversion_exception&) {
       return std::nullopt;
+    } catch (const Internal_error&) {
+      // A consequence of an uncertain sign answered 0 (e.g. no certainly nonzero normal
+      // component): not an error of the run itself.
+      if (rp.uncertain()) return std::nullopt;
+      throw;
     }
+    if (rp.uncertain()) return std::nullopt;
+    ++st_.filtered_pair_tests;
+    return t;
   }
   // The status of pair k at the current Sigma_point, exactly.
   std::optional<Pc_type> exact(std::size_t k) {

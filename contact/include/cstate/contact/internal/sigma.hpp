@@ -149,9 +149,20 @@ class Sigma_range {
 };
 
 /// Where Sigma_range signs are taken: over the σ-interval s (approximations at `at`).
+///
+/// Deferred mode (`defer` true): an uncertain sign_of does not throw; it marks the point
+/// (`uncertain()`) and answers 0 (so that `less` answers false: a comparison that holds
+/// only when certainly true stays irreflexive and asymmetric, which std::sort needs).
+/// try_sign stays three-valued (nothing when uncertain) in both modes. The caller runs the whole test and then discards its answer
+/// when the point is marked — the answer is used only when every sign asked was certain, so
+/// it is the same answer as in throwing mode. Other failures (degree above capacity) still
+/// throw.
 class Sigma_range_point {
  public:
-  Sigma_range_point(CGAL::Interval_nt<false> s, double at) : s_(s), at_(at), prev_(current()) { current() = this; }
+  Sigma_range_point(CGAL::Interval_nt<false> s, double at, bool defer = false)
+      : s_(s), at_(at), prev_(current()), defer_(defer) {
+    current() = this;
+  }
   ~Sigma_range_point() { current() = prev_; }
   Sigma_range_point(const Sigma_range_point&) = delete;
   Sigma_range_point& operator=(const Sigma_range_point&) = delete;
@@ -170,6 +181,10 @@ class Sigma_range_point {
     for (int i = p.size() - 1; i >= 0; --i) v = v * at_ + CGAL::to_double(p[i]);
     return v;
   }
+  /// Deferred mode: whether some sign asked since construction was uncertain.
+  bool deferring() const { return defer_; }
+  bool uncertain() const { return uncertain_; }
+  void mark_uncertain() { uncertain_ = true; }
 
  private:
   static Sigma_range_point*& current() {
@@ -179,21 +194,33 @@ class Sigma_range_point {
   CGAL::Interval_nt<false> s_;
   double at_;
   Sigma_range_point* prev_;
+  bool defer_ = false;
+  bool uncertain_ = false;
 };
 
-inline std::optional<int> try_sign(const Sigma_range& x) {
+// The sign when certain, nothing otherwise (in either mode).
+inline std::optional<int> certain_sign(const Sigma_range& x, const Sigma_range_point& at) {
   bool zero = true;
   for (int i = 0; i < x.size(); ++i)
-    if (!(x[i].inf() == 0 && x[i].sup() == 0)) zero = false;
+    if (!(x[i].inf() == 0 && x[i].sup() == 0)) {
+      zero = false;
+      break;
+    }
   if (zero) return 0;
-  const CGAL::Interval_nt<false> r = Sigma_range_point::get().range(x);
+  const CGAL::Interval_nt<false> r = at.range(x);
   if (r.inf() > 0) return 1;
   if (r.sup() < 0) return -1;
   return std::nullopt;
 }
+// Three-valued in both modes (all_zero answers false from one certain nonzero part, and
+// calls internal::uncertain(), which throws, otherwise).
+inline std::optional<int> try_sign(const Sigma_range& x) { return certain_sign(x, Sigma_range_point::get()); }
 inline int sign_of(const Sigma_range& x) {
-  if (auto s = try_sign(x)) return *s;
-  throw CGAL::Uncertain_conversion_exception("Sigma_range: sign not certain on the interval");
+  Sigma_range_point& at = Sigma_range_point::get();
+  if (auto s = certain_sign(x, at)) return *s;
+  if (!at.deferring()) throw CGAL::Uncertain_conversion_exception("Sigma_range: sign not certain on the interval");
+  at.mark_uncertain();
+  return 0;
 }
 inline double approx(const Sigma_range& x) { return Sigma_range_point::get().approx(x); }
 
