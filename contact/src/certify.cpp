@@ -25,6 +25,7 @@
 #include <algorithm>
 #include <iterator>
 #include <map>
+#include <memory>
 #include <sstream>
 
 namespace cstate {
@@ -107,6 +108,28 @@ Sigma_frame frame_of(const Segment_curve& c, const internal::Body_integers& ia, 
   return f;
 }
 
+// A slot allocated on first use: a body's element slots cost a pointer each until used
+// (Sigma and Sigma_range hold their coefficients inline; a 200-face body's slots would
+// otherwise be a megabyte of fresh memory per segment).
+template <class X>
+class Slot {
+ public:
+  explicit operator bool() const { return p_ != nullptr; }
+  X& operator*() const { return *p_; }
+  Slot& operator=(X x) {
+    if (p_) *p_ = std::move(x);
+    else p_ = std::make_unique<X>(std::move(x));
+    return *this;
+  }
+  X& emplace() {
+    p_ = std::make_unique<X>();
+    return *p_;
+  }
+
+ private:
+  std::unique_ptr<X> p_;
+};
+
 // A body's elements in the segment frame, over T = Sigma (exact) or Sigma_range (filter):
 // vertex and face-interior polynomials are kept for the whole segment; face geometry (which
 // holds a projection axis chosen where it was built) is rebuilt at every evaluation point
@@ -129,7 +152,8 @@ class Poly_world {
         interior_[ix(i)] = internal::place_point<T>(pl_, lift(bi_->interiors[ix(i)]));
         normal_[ix(i)] = internal::place_normal<T>(pl_, lift(bi_->normals[ix(i)]));
       }
-      Face_geom<T>& g = f_[ix(i)];
+      if (!f_[ix(i)]) f_[ix(i)].emplace();
+      Face_geom<T>& g = *f_[ix(i)];
       if (!f_built_[ix(i)]) {
         internal::fill_face_geom(g, *p_, i, *this, *normal_[ix(i)], *interior_[ix(i)]);
         f_built_[ix(i)] = 1;
@@ -150,7 +174,7 @@ class Poly_world {
       }
       f_epoch_[ix(i)] = epoch_;
     }
-    return f_[ix(i)];
+    return *f_[ix(i)];
   }
   /// A new evaluation point: face geometry is rebuilt on next use.
   void next_epoch() { ++epoch_; }
@@ -172,9 +196,9 @@ class Poly_world {
   const Polyhedron* p_;
   const internal::Body_integers* bi_;
   internal::Placement_t<T> pl_;
-  mutable std::vector<std::optional<P3<T>>> v_;
-  mutable std::vector<std::optional<P3<T>>> interior_, normal_;
-  mutable std::vector<Face_geom<T>> f_;
+  mutable std::vector<Slot<P3<T>>> v_;
+  mutable std::vector<Slot<P3<T>>> interior_, normal_;
+  mutable std::vector<Slot<Face_geom<T>>> f_;
   mutable std::vector<unsigned> f_epoch_;
   mutable std::vector<char> f_built_;  // f_[i] holds n, d, interior and loops for some axis
   unsigned epoch_ = 1;

@@ -2,7 +2,8 @@
 // checked 128-bit coefficients, falling back to GMP on overflow — beside the GMP-only one.
 // On many random segments (rotations, translations, screws of the cube over the table and of
 // a box in a concave corner, from poses in contact, near contact and apart), segment_cells
-// gives the same cells (same ends, same instants) and the same states both ways.
+// gives the same cells (same ends, same instants) and the same states both ways; some
+// starts have large quaternion entries, so that coefficients cross the 128-bit boundary.
 #include "cstate/contact/certify.hpp"
 
 #include "constraint_scenes.hpp"
@@ -68,6 +69,11 @@ TEST(CertifySmall, FastAndGmpScalarsGiveTheSameCellsOnRandomSegments) {
     if (trial % 3 == 2) {
       int x = q(rng), y = q(rng), z = q(rng);
       r = Quaternion(8, x, y, z);
+    } else if (trial % 6 == 1) {
+      // Large quaternion entries: coefficients around and beyond 125 bits (the boundary
+      // between the 128-bit and the GMP representations).
+      const Integer big = Integer(1) << (20 + trial % 24);
+      r = Quaternion(big * 8 + q(rng), big * q(rng), big * q(rng) + 1, big * q(rng));
     }
     const Rational h = Rational(lift(rng)) / 10;
     const Pose from(r, Vec3(0, 0, h));

@@ -9,6 +9,7 @@
 #pragma once
 
 #include "cstate/kernel/error.hpp"
+#include "cstate/kernel/internal/int128.hpp"
 #include "cstate/kernel/number.hpp"
 #include "cstate/kernel/polynomial.hpp"
 
@@ -17,6 +18,7 @@
 #include <CGAL/Interval_nt.h>
 #include <CGAL/Uncertain.h>
 
+#include <algorithm>
 #include <array>
 #include <optional>
 #include <utility>
@@ -24,23 +26,217 @@
 
 namespace cstate::internal {
 
+/// Sigma's values are polynomials over Z. Small ones (every coefficient within checked
+/// 128-bit integers, degree below `small_capacity`) are held in a fixed array and combined
+/// with overflow-checked 128-bit arithmetic (no allocation); an operation that would
+/// overflow, or any operand held as a GMP Polynomial, gives a GMP Polynomial. Either way the
+/// value is the same integer polynomial (every operation is exact), so every sign is the
+/// same; polynomial() gives it as a Polynomial (built once for a small value). The small
+/// representation can be switched off per thread (`Sigma::small_enabled() = false`, tests:
+/// the GMP-only path).
+__extension__ using u128 = unsigned __int128;
+
 class Sigma {
  public:
-  Sigma() = default;
-  Sigma(int c) : p_(Polynomial::constant(Integer(c))) {}  // NOLINT: literals in the tests
-  explicit Sigma(const Integer& c) : p_(Polynomial::constant(c)) {}
-  explicit Sigma(Polynomial p) : p_(std::move(p)) {}
-  const Polynomial& polynomial() const { return p_; }
+  using i128 = internal::int128_t;
+  static constexpr int small_capacity = 17;  // degree <= 16
+  static bool& small_enabled() {
+    static thread_local bool on = true;
+    return on;
+  }
 
-  Sigma& operator+=(const Sigma& o) { p_ += o.p_; return *this; }
-  Sigma& operator-=(const Sigma& o) { p_ -= o.p_; return *this; }
+  Sigma() : small_(small_enabled()) {}
+  Sigma(int c) : small_(small_enabled()) {  // NOLINT: literals in the tests
+    if (small_) {
+      n_ = c == 0 ? 0 : 1;
+      c_[0] = c;
+    } else {
+      p_ = Polynomial::constant(Integer(c));
+    }
+  }
+  explicit Sigma(const Integer& c) {
+    if (small_enabled()) {
+      if (auto v = internal::to_int128(c, 125)) {
+        small_ = true;
+        n_ = v->v == 0 ? 0 : 1;
+        c_[0] = v->v;
+        return;
+      }
+    }
+    p_ = Polynomial::constant(c);
+  }
+  explicit Sigma(Polynomial p) {
+    const auto& c = p.coefficients();
+    if (small_enabled() && static_cast<int>(c.size()) <= small_capacity) {
+      bool fits = true;
+      for (std::size_t i = 0; i < c.size() && fits; ++i) {
+        if (auto v = internal::to_int128(c[i], 125)) c_[i] = v->v;
+        else fits = false;
+      }
+      if (fits) {
+        small_ = true;
+        n_ = static_cast<int>(c.size());
+        cached_ = true;
+      }
+    }
+    p_ = std::move(p);
+  }
+  Sigma(const Sigma& o) : small_(o.small_), n_(o.n_) {
+    if (small_) std::copy(o.c_, o.c_ + n_, c_);
+    else p_ = o.p_;
+  }
+  Sigma(Sigma&& o) noexcept : p_(std::move(o.p_)), small_(o.small_), cached_(o.cached_), n_(o.n_) {
+    if (small_) std::copy(o.c_, o.c_ + n_, c_);
+  }
+  Sigma& operator=(const Sigma& o) {
+    if (this == &o) return *this;
+    small_ = o.small_;
+    n_ = o.n_;
+    cached_ = false;
+    if (small_) std::copy(o.c_, o.c_ + n_, c_);
+    else p_ = o.p_;
+    return *this;
+  }
+  Sigma& operator=(Sigma&& o) noexcept {
+    if (this == &o) return *this;
+    small_ = o.small_;
+    n_ = o.n_;
+    cached_ = o.cached_;
+    p_ = std::move(o.p_);
+    if (small_) std::copy(o.c_, o.c_ + n_, c_);
+    return *this;
+  }
+  ~Sigma() = default;
+
+  /// The value as a GMP polynomial.
+  const Polynomial& polynomial() const {
+    if (small_ && !cached_) {
+      std::vector<Integer> c(static_cast<std::size_t>(n_));
+      for (int i = 0; i < n_; ++i) c[static_cast<std::size_t>(i)] = to_integer(c_[i]);
+      p_ = Polynomial(std::move(c));
+      cached_ = true;
+    }
+    return p_;
+  }
+  bool is_small() const { return small_; }
+  int degree() const { return small_ ? n_ - 1 : p_.degree(); }
+  /// The sign of the constant term (meaningful for degree() <= 0).
+  int constant_sign() const {
+    if (small_) return n_ == 0 ? 0 : (c_[0] > 0) - (c_[0] < 0);
+    return p_.degree() < 0 ? 0 : sgn(p_.coefficients()[0]);
+  }
+  /// A double near the value at x (proposals only).
+  double approx_at(double x) const {
+    if (!small_) {
+      double v = 0;
+      const auto& c = p_.coefficients();
+      for (auto it = c.rbegin(); it != c.rend(); ++it) v = v * x + it->get_d();
+      return v;
+    }
+    double v = 0;
+    for (int i = n_ - 1; i >= 0; --i) v = v * x + static_cast<double>(c_[i]);
+    return v;
+  }
+
+  Sigma& operator+=(const Sigma& o) { return add(o, false); }
+  Sigma& operator-=(const Sigma& o) { return add(o, true); }
   friend Sigma operator+(Sigma a, const Sigma& b) { return a += b; }
   friend Sigma operator-(Sigma a, const Sigma& b) { return a -= b; }
-  friend Sigma operator*(const Sigma& a, const Sigma& b) { return Sigma(a.p_ * b.p_); }
-  friend Sigma operator-(Sigma a) { return Sigma(-std::move(a.p_)); }
+  friend Sigma operator*(const Sigma& a, const Sigma& b) {
+    if (a.small_ && b.small_) {
+      Sigma r;
+      r.small_ = true;
+      if (a.n_ == 0 || b.n_ == 0) {
+        r.n_ = 0;
+        return r;
+      }
+      const int n = a.n_ + b.n_ - 1;
+      if (n <= small_capacity) {
+        bool ok = true;
+        for (int k = 0; k < n; ++k) r.c_[k] = 0;
+        for (int i = 0; i < a.n_ && ok; ++i)
+          for (int j = 0; j < b.n_; ++j) {
+            i128 m;
+            if (__builtin_mul_overflow(a.c_[i], b.c_[j], &m) || __builtin_add_overflow(r.c_[i + j], m, &r.c_[i + j])) {
+              ok = false;
+              break;
+            }
+          }
+        if (ok) {
+          r.n_ = n;  // the leading product is nonzero (no overflow)
+          return r;
+        }
+      }
+    }
+    return big(a.polynomial() * b.polynomial());
+  }
+  friend Sigma operator-(Sigma a) {
+    if (a.small_) {
+      const i128 lowest = static_cast<i128>(static_cast<u128>(1) << 127);
+      bool ok = true;
+      for (int i = 0; i < a.n_; ++i)
+        if (a.c_[i] == lowest) ok = false;
+      if (ok) {
+        for (int i = 0; i < a.n_; ++i) a.c_[i] = -a.c_[i];
+        a.cached_ = false;
+        return a;
+      }
+      return big(-a.polynomial());
+    }
+    return big(-std::move(a.p_));
+  }
 
  private:
-  Polynomial p_;
+  static Sigma big(Polynomial p) {
+    Sigma r;
+    r.small_ = false;
+    r.n_ = 0;
+    r.p_ = std::move(p);
+    return r;
+  }
+  Sigma& add(const Sigma& o, bool subtract) {
+    if (small_ && o.small_) {
+      const int n = std::max(n_, o.n_);
+      i128 t[small_capacity];
+      bool ok = true;
+      for (int i = 0; i < n; ++i) {
+        const i128 x = i < n_ ? c_[i] : 0, y = i < o.n_ ? o.c_[i] : 0;
+        if (subtract ? __builtin_sub_overflow(x, y, &t[i]) : __builtin_add_overflow(x, y, &t[i])) {
+          ok = false;
+          break;
+        }
+      }
+      if (ok) {
+        int m = n;
+        while (m > 0 && t[m - 1] == 0) --m;
+        std::copy(t, t + m, c_);
+        n_ = m;
+        cached_ = false;
+        return *this;
+      }
+    }
+    Polynomial q = polynomial();
+    if (subtract) q -= o.polynomial();
+    else q += o.polynomial();
+    *this = big(std::move(q));
+    return *this;
+  }
+  static Integer to_integer(i128 v) {
+    const bool neg = v < 0;
+    u128 u = neg ? static_cast<u128>(0) - static_cast<u128>(v)
+                              : static_cast<u128>(v);
+    const unsigned long long limbs[2] = {static_cast<unsigned long long>(u), static_cast<unsigned long long>(u >> 64)};
+    Integer z;
+    mpz_import(z.get_mpz_t(), 2, -1, sizeof(unsigned long long), 0, 0, limbs);
+    if (neg) mpz_neg(z.get_mpz_t(), z.get_mpz_t());
+    return z;
+  }
+
+  mutable Polynomial p_;  // the value when !small_; a cache of it when small_ && cached_
+  bool small_ = false;
+  mutable bool cached_ = false;
+  int n_ = 0;  // small: coefficients c_[0..n_), c_[n_-1] != 0
+  i128 c_[small_capacity];
 };
 
 /// Where Sigma signs are taken: a rational σ or a real algebraic one; optionally records
@@ -71,6 +267,7 @@ class Sigma_point {
     for (auto it = c.rbegin(); it != c.rend(); ++it) v = v * approx_ + it->get_d();
     return v;
   }
+  double approx_value() const { return approx_; }
   static Sigma_point& get() {
     if (!current()) throw Internal_error("Sigma sign asked outside a Sigma_point");
     return *current();
@@ -88,10 +285,14 @@ class Sigma_point {
   double approx_ = 0;
 };
 
-inline int sign_of(const Sigma& x) { return Sigma_point::get().sign(x.polynomial()); }
+inline int sign_of(const Sigma& x) {
+  Sigma_point& at = Sigma_point::get();
+  if (x.degree() <= 0) return x.constant_sign();  // constants are not recorded
+  return at.sign(x.polynomial());
+}
 inline std::optional<int> try_sign(const Sigma& x) { return sign_of(x); }
 /// A double near the value at the current point: proposals only (projection axes).
-inline double approx(const Sigma& x) { return Sigma_point::get().approx(x.polynomial()); }
+inline double approx(const Sigma& x) { return x.approx_at(Sigma_point::get().approx_value()); }
 
 }  // namespace cstate::internal
 
