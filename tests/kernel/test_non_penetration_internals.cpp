@@ -159,6 +159,14 @@ TEST(Int128, ConversionAndOverflow) {
   EXPECT_TRUE(*x * Int128(2) - *p100 == Int128(24690));
   EXPECT_TRUE(*y + *x == Int128(0));
   EXPECT_THROW((void)(*p100 * *p100), CGAL::Uncertain_conversion_exception);            // 2^200
+  // 126 bits: 2^125 + 2^64 + 7 survives (its high limb does not fit a long), and so does its
+  // negative; 2^126 is refused.
+  const Integer b126 = (Integer(1) << 125) + (Integer(1) << 64) + 7;
+  const auto z = cstate::internal::to_int128(b126, 126), nz = cstate::internal::to_int128(-b126, 126);
+  ASSERT_TRUE(z && nz);
+  EXPECT_TRUE(*z + *nz == Int128(0));
+  EXPECT_TRUE(z->v == (static_cast<cstate::internal::int128_t>(1) << 125) + (static_cast<cstate::internal::int128_t>(1) << 64) + 7);
+  EXPECT_FALSE(cstate::internal::to_int128(Integer(1) << 126, 126).has_value());
   const Int128 max = Int128::raw(~(static_cast<cstate::internal::int128_t>(1) << 127));  // 2^127 − 1
   EXPECT_THROW((void)(max + Int128(1)), CGAL::Uncertain_conversion_exception);
   EXPECT_THROW((void)(-max - Int128(2)), CGAL::Uncertain_conversion_exception);

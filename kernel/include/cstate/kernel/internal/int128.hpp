@@ -16,6 +16,7 @@ namespace cstate::internal {
 
 // The GCC/Clang extension type, named once here (so -Wpedantic says nothing elsewhere).
 __extension__ using int128_t = __int128;
+__extension__ using uint128_t = unsigned __int128;
 
 /// Exact integers in 128 bits with checked +, −, ×.
 struct Int128 {
@@ -48,14 +49,16 @@ inline Int128 operator*(const Int128& a, const Int128& b) {
 inline bool operator<(const Int128& a, const Int128& b) { return a.v < b.v; }
 inline bool operator==(const Int128& a, const Int128& b) { return a.v == b.v; }
 
-/// z as an Int128 when it has at most `bits` bits (<= 126), nothing otherwise.
+/// z as an Int128 when it has at most `bits` bits (bits <= 126), nothing otherwise.
 inline std::optional<Int128> to_int128(const Integer& z, std::size_t bits = 62) {
+  if (bits > 126) bits = 126;
   if (mpz_sizeinbase(z.get_mpz_t(), 2) > bits) return std::nullopt;
   if (mpz_fits_slong_p(z.get_mpz_t())) return Int128::raw(static_cast<int128_t>(z.get_si()));
-  // |z| < 2^bits but wider than a long: assemble from 64-bit limbs of |z|.
-  Integer a = abs(z);
-  Integer lo_part = a % (Integer(1) << 62), hi_part = a >> 62;
-  int128_t r = (static_cast<int128_t>(hi_part.get_si()) << 62) + static_cast<int128_t>(lo_part.get_si());
+  // |z| < 2^126 but wider than a long: its two low 64-bit limbs (GMP stores |z| in limbs).
+  static_assert(GMP_NUMB_BITS == 64, "64-bit GMP limbs expected");
+  const uint128_t mag = (static_cast<uint128_t>(mpz_getlimbn(z.get_mpz_t(), 1)) << 64) |
+                        static_cast<uint128_t>(mpz_getlimbn(z.get_mpz_t(), 0));
+  const int128_t r = static_cast<int128_t>(mag);
   return Int128::raw(sgn(z) < 0 ? -r : r);
 }
 
