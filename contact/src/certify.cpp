@@ -543,8 +543,7 @@ class Segment_analysis {
     const Polyhedron& pb = B_.polyhedron();
     Polynomial p;
     {
-      // The polynomial does not depend on the point; a Sigma_point is needed only for the
-      // projection axis of face geometry (not used here).
+      // Built from vertices and placed normals only: no sign is asked, no Sigma_point needed.
       if (e.kind == K::vertex && f.kind == K::face) {
         const P3<Sigma>& v = wa_->vertex(e.index);
         p = plane_value(pb, *wb_, f.index, v);
