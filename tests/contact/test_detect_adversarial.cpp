@@ -7,6 +7,7 @@
 // or large (intervals and GMP run).
 #include "cstate/contact/detect.hpp"
 #include "cstate/contact/internal/detect_internal.hpp"
+#include "contact_poses.hpp"
 #include "scenes.hpp"
 
 #include <gtest/gtest.h>
@@ -33,47 +34,6 @@ Quaternion random_quaternion(std::mt19937_64& g, int range) {
   }
 }
 
-// An exact contact: A's lowest vertex along a face normal of B put into that face plane at a
-// point of the face's outer loop, or a vertex / edge point of A onto a vertex / edge point of B.
-Pose contact_pose(const Polyhedron& a, const Polyhedron& b, const Quaternion& q, std::mt19937_64& g) {
-  Pose rot(q, Vec3());
-  auto pick = [&](std::size_t n) { return std::uniform_int_distribution<std::size_t>(0, n - 1)(g); };
-  auto edge_point = [&](const Polyhedron& p, int e, const Pose& m) {
-    Rational s = frac(static_cast<long>(g() % 5), 4);
-    return m.apply(p.edge_source(e)) + s * (m.apply(p.edge_target(e)) - m.apply(p.edge_source(e)));
-  };
-  Vec3 from, to;
-  switch (g() % 3) {
-    case 0: {
-      const auto& f = b.faces()[pick(b.faces().size())];
-      Rational lo;
-      bool first = true;
-      for (const auto& v : a.vertices()) {
-        Vec3 x = rot.apply(v.point);
-        if (first || dot(f.normal, x) < lo) {
-          lo = dot(f.normal, x);
-          from = x;
-          first = false;
-        }
-      }
-      const auto& loop = f.loops[0];
-      const Vec3& p0 = b.vertex(loop[pick(loop.size())]).point;
-      const Vec3& p1 = b.vertex(loop[pick(loop.size())]).point;
-      to = p0 + frac(static_cast<long>(g() % 3), 2) * (p1 - p0);
-      break;
-    }
-    case 1:
-      from = rot.apply(a.vertices()[pick(a.vertices().size())].point);
-      to = g() % 2 ? b.vertices()[pick(b.vertices().size())].point
-                   : edge_point(b, static_cast<int>(pick(b.edges().size())), Pose());
-      break;
-    default:
-      from = edge_point(a, static_cast<int>(pick(a.edges().size())), rot);
-      to = edge_point(b, static_cast<int>(pick(b.edges().size())), Pose());
-      break;
-  }
-  return Pose(q, to - from);
-}
 
 struct Pair {
   const char* name;
@@ -94,7 +54,7 @@ TEST(DetectAdversarial, NearContactsEqualGmpBruteForce) {
     const Polyhedron& pb = B.polyhedron();
     for (int k = 0; k < 40; ++k) {
       const Quaternion q = k % 4 == 3 ? random_quaternion(g, 3000) : random_quaternion(g, k % 2 ? 6 : 1);
-      const Pose base = contact_pose(A.polyhedron(), pb, q, g);
+      const Pose base = T::contact_pose_at(A.polyhedron(), pb, q, g);
       const auto& f = pb.faces()[g() % pb.faces().size()];
       const int e = static_cast<int>(g() % pb.edges().size());
       const Vec3 dirs[] = {f.normal, pb.edge_target(e) - pb.edge_source(e),
