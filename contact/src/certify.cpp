@@ -374,12 +374,7 @@ class Segment_analysis {
       const Rational smp = rational_between(g.lo, g.hi);
       std::vector<Polynomial> asked;
       const Path_state state = at_sample(smp, &asked);
-      std::vector<Real_root> inside;
-      for (const auto& p : asked)
-        for (const Real_root& r0 : cache_.roots(p, st_)) {
-          Real_root r = r0;
-          if (compare(r, g.lo) > 0 && compare(r, g.hi) < 0) insert_sorted(inside, std::move(r));
-        }
+      std::vector<Real_root> inside = roots_inside(asked, g.lo, g.hi);
       if (inside.empty()) {
         done.push_back(open_cell(g.lo, g.hi, state));
         continue;
@@ -489,12 +484,7 @@ class Segment_analysis {
         Sigma_point at(smp, &asked);
         t = exact(k);
       }
-      std::vector<Real_root> inside;
-      for (const auto& p : asked)
-        for (const Real_root& r0 : cache_.roots(p, st_)) {
-          Real_root r = r0;
-          if (compare(r, g.lo) > 0 && compare(r, g.hi) < 0) insert_sorted(inside, std::move(r));
-        }
+      std::vector<Real_root> inside = roots_inside(asked, g.lo, g.hi);
       if (inside.empty()) {
         pieces.push_back({g.lo, g.hi, t});
         continue;
@@ -642,6 +632,17 @@ class Segment_analysis {
   }
 
   // An interval of doubles holding [lo, hi] (ends rational or algebraic).
+  // The distinct roots, strictly between lo and hi, of the polynomials in `asked`, sorted.
+  std::vector<Real_root> roots_inside(const std::vector<Polynomial>& asked, Real_root& lo, Real_root& hi) {
+    std::vector<Real_root> inside;
+    for (const auto& p : asked)
+      for (const Real_root& r0 : cache_.roots(p, st_)) {
+        Real_root r = r0;
+        if (compare(r, lo) > 0 && compare(r, hi) < 0) insert_sorted(inside, std::move(r));
+      }
+    return inside;
+  }
+
   static Interval enclosure(const Real_root& lo, const Real_root& hi) {
     const double l = CGAL::to_interval(lo.is_rational() ? lo.rational() : lo.lo()).first;
     const double h = CGAL::to_interval(hi.is_rational() ? hi.rational() : hi.hi()).second;
