@@ -23,6 +23,7 @@
 #include <CGAL/Interval_nt.h>
 
 #include <algorithm>
+#include <chrono>
 #include <iterator>
 #include <map>
 #include <memory>
@@ -793,6 +794,13 @@ std::vector<Path_cell> segment_cells(const Contact_body& a, const Contact_body& 
 Certify_result certify(const Contact_body& a, const Contact_body& b, const Contact_path& path, Certify_stats* stats) {
   Certify_stats local;
   Certify_stats& st = stats ? *stats : local;
+  ++st.calls;
+  const auto t0 = std::chrono::steady_clock::now();
+  struct Timer {
+    Certify_stats& st;
+    std::chrono::steady_clock::time_point t0;
+    ~Timer() { st.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); }
+  } timer{st, t0};
   Certify_result out;
   {
     const Detect_result d = detect(a, b, path.start);

@@ -135,25 +135,30 @@ Contact_path moved(const Contact_path& path, const Pose& g) {
   return out;
 }
 
-Path_segment screw_segment(const Pose& from, const Vec3& p, const Vec3& a, const Vec3& d, const Rational& S,
-                           Contact_formation cf, std::optional<Contact_formation> end_cf) {
-  if (a.is_zero()) throw Input_error("rotation axis must be nonzero");
+Path_segment anchored_segment(const Pose& from, const Vec3& c, const Vec3& a, const Vec3& w, const Vec3& d,
+                              const Rational& S, Contact_formation cf, std::optional<Contact_formation> end_cf) {
   if (sgn(S) <= 0) throw Input_error("segment length S must be > 0, got " + to_string(S));
   const auto M = rotation_numerator(a);
-  const Vec3 r = from.translation() - p;
+  const Vec3 r = c - from.translation();
   const Coeffs den{1, 0, dot(a, a)};
   Path_segment seg;
   seg.axis = a;
   seg.length = S;
   for (int i = 0; i < 3; ++i) {
-    Coeffs n{0};
-    for (int j = 0; j < 3; ++j) n = add(std::move(n), scaled(M[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)], r[j]));
-    n = add(std::move(n), mul(den, Coeffs{p[i], d[i]}));
+    Coeffs n = mul(den, Coeffs{c[i], d[i]});
+    for (int j = 0; j < 3; ++j)
+      n = add(std::move(n), mul(M[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)], Coeffs{-r[j], -w[j]}));
     seg.t[static_cast<std::size_t>(i)] = trimmed(std::move(n));
   }
   seg.cf = std::move(cf);
   if (end_cf && *end_cf != seg.cf) seg.end_cf = std::move(end_cf);
   return seg;
+}
+
+Path_segment screw_segment(const Pose& from, const Vec3& p, const Vec3& a, const Vec3& d, const Rational& S,
+                           Contact_formation cf, std::optional<Contact_formation> end_cf) {
+  if (a.is_zero()) throw Input_error("rotation axis must be nonzero");
+  return anchored_segment(from, p, a, Vec3(), d, S, std::move(cf), std::move(end_cf));
 }
 
 Path_segment rotation_segment(const Pose& from, const Vec3& p, const Vec3& a, const Rational& S, Contact_formation cf,

@@ -15,6 +15,7 @@
 #include <CGAL/QP_models.h>
 
 #include <algorithm>
+#include <cmath>
 #include <optional>
 #include <random>
 #include <utility>
@@ -260,6 +261,16 @@ struct Search {
   // first violation. Returns the certified segment.
   std::optional<Path_segment> shorten_until_certified(const Pose& pose, const Contact_formation& start_cf,
                                                       Path_segment seg) {
+    // A probe first: the claimed CF at σ = S / 2^max_shortenings (detect() at one pose, far
+    // cheaper than certify()). When it is wrong there, the first violation lies below it,
+    // where the shortenings below cannot reach either: the candidate is given up.
+    {
+      Rational probe = seg.length;
+      mpq_div_2exp(probe.get_mpq_t(), probe.get_mpq_t(), static_cast<mp_bitcnt_t>(std::max(opt.max_shortenings, 0)));
+      const Detect_result d = detect(s.A, s.B, curve_from(pose, seg).at(probe));
+      if (d.status != Detect_status::contact && !(d.status == Detect_status::separated && seg.cf.empty())) return std::nullopt;
+      if (d.status == Detect_status::contact && d.cf != seg.cf) return std::nullopt;
+    }
     for (int i = 0; i <= opt.max_shortenings; ++i) {
       Contact_path p;
       p.start = pose;
@@ -270,6 +281,9 @@ struct Search {
       if (r.certified) return seg;
       const Path_violation& v = *r.violation;
       if (v.kind == Violation_kind::discontinuity || v.kind == Violation_kind::wrong_start_cf) return std::nullopt;
+      // Wrong on the open cell right after σ = 0: every shorter piece of the same curve
+      // starts with that cell, so shortening cannot help.
+      if (!v.instant && v.where.is_rational() && sgn(v.where.rational()) == 0) return std::nullopt;
       // Shorter than the first bad σ (which is > 0): half of it, or half of S.
       Rational next = seg.length / 2;
       const Rational below = v.where.is_rational() ? v.where.rational() : v.where.lo();
@@ -679,14 +693,266 @@ Relax_result relax(const Contact_body& a, const Contact_body& b, const Pose& pos
   return out;
 }
 
+namespace {
+
+// ---- connect for one-PC CFs: a contact point kept on both elements -------------------------
+
+// A contact point of pc at the pose: the world point and the material point of A there.
+struct Anchor {
+  Vec3 world, material;
+};
+
+// One point of the PC's contact (a vertex of either element, the crossing of two edges) or,
+// for line and face contacts, a point that keeps the contact's line or plane: a point of A's
+// element (f-f, e-f) or of B's edge (f-e, e-e-touch). Interpolating two anchors linearly, in
+// A's frame and in the world, keeps it on both elements' lines or planes (they are convex).
+std::optional<Anchor> anchor_of(const Scene& s, const Principal_contact& pc, const Pose& pose) {
+  const Element_ref ra = pc.a_ref(), rb = pc.b_ref();
+  const Pose inv = pose.inverse();
+  if (ra.kind == Element_kind::vertex) {
+    const Vec3 x = s.pa.vertex(ra.index).point;
+    return Anchor{pose.apply(x), x};
+  }
+  if (rb.kind == Element_kind::vertex) {
+    const Vec3& c = s.pb.vertex(rb.index).point;
+    return Anchor{c, inv.apply(c)};
+  }
+  switch (pc.type) {
+    case Pc_type::e_e_cross: {
+      const Vec3 pA = pose.apply(s.pa.edge_source(pc.a)), uA = pose.apply_to_vector(s.pa.edge_direction(pc.a));
+      const Vec3 pB = s.pb.edge_source(pc.b), uB = s.pb.edge_direction(pc.b);
+      const Vec3 g = cross(uA, uB);
+      const Rational den = dot(cross(uB, uA), g);
+      if (sgn(den) == 0) return std::nullopt;
+      const Vec3 c = pB + (dot(cross(pA - pB, uA), g) / den) * uB;
+      return Anchor{c, inv.apply(c)};
+    }
+    case Pc_type::f_f: case Pc_type::e_f: {
+      const Vec3 x = ra.kind == Element_kind::edge ? s.pa.edge_source(ra.index) : s.interiors_a[static_cast<std::size_t>(ra.index)];
+      return Anchor{pose.apply(x), x};
+    }
+    case Pc_type::f_e: case Pc_type::e_e_touch: {
+      const Vec3 c = s.pb.edge_source(rb.index);
+      return Anchor{c, inv.apply(c)};
+    }
+    default: return std::nullopt;
+  }
+}
+
+// Appends the Cayley steps from q to q2 (one step; two when the relative rotation is a half
+// turn, which (1, σa) cannot reach at finite σ), each about a fixed axis.
+void add_steps(std::vector<Quaternion>& out, const Quaternion& q, const Quaternion& q2) {
+  const Quaternion rel = q2 * q.conjugate();
+  if (rel.is_identity()) return;
+  if (sgn(rel.w()) == 0) {
+    const Vec3 v(Rational(rel.x()), Rational(rel.y()), Rational(rel.z()));
+    out.push_back(unit_step(v, Rational(1)) * q);
+  }
+  out.push_back(q2);
+}
+
+// The orientations a one-PC CF's compliant rotation passes through from q0 to q1: with an
+// orientation equality, first a turn about B's fixed vector that aligns A's constrained
+// vector (e-f: about n_B, taking R0 u_A to R1 u_A; f-e: about u_B, taking R0 n_A to R1 n_A),
+// then the rest, a turn about that aligned vector (which keeps it: e-f about R1 u_A, f-e
+// about R1 n_A; f-f and e-e-touch need only this one, about n_B or u_B).
+std::optional<std::vector<Quaternion>> one_pc_orientations(const Scene& s, const Principal_contact& pc, const Quaternion& q0,
+                                                           const Quaternion& q1) {
+  std::vector<Quaternion> steps;
+  std::optional<Vec3> x_a, y_b;  // A's constrained vector; B's fixed axis of the first turn
+  switch (pc.type) {
+    case Pc_type::e_f: x_a = s.pa.edge_direction(pc.a); y_b = s.pb.face(pc.b).normal; break;
+    case Pc_type::f_e: x_a = s.pa.face(pc.a).normal; y_b = s.pb.edge_direction(pc.b); break;
+    case Pc_type::f_f: case Pc_type::e_e_touch: {
+      const Quaternion rel = q1 * q0.conjugate();
+      const Vec3 axis(Rational(rel.x()), Rational(rel.y()), Rational(rel.z()));
+      const Vec3 keep = pc.type == Pc_type::f_f ? s.pb.face(pc.b).normal : s.pb.edge_direction(pc.b);
+      if (!axis.is_zero() && !parallel(axis, keep)) return std::nullopt;  // other components
+      add_steps(steps, q0, q1);
+      return steps;
+    }
+    default: add_steps(steps, q0, q1); return steps;
+  }
+  const Rotation_matrix R0(q0), R1(q1);
+  const Vec3 u = R0.apply(*x_a), v = R1.apply(*x_a);
+  Quaternion mid = q0;
+  if (!parallel(u, v) || sgn(dot(u, v)) < 0) {
+    const Vec3 c = cross(u, v);
+    if (c.is_zero()) {  // a half turn about B's axis: two steps
+      steps.push_back(unit_step(*y_b, Rational(1)) * q0);
+      mid = Quaternion::from_rationals(Rational(0), y_b->x, y_b->y, y_b->z) * q0;
+    } else {
+      mid = Quaternion::from_rationals(dot(u, u) + dot(u, v), c.x, c.y, c.z) * q0;
+    }
+    steps.push_back(mid);
+  }
+  add_steps(steps, mid, q1);
+  return steps;
+}
+
+// connect() for a CF of one PC: the orientation steps above, the anchor turned with A in
+// all but the last step, and moved linearly (in A's frame and in the world) in the last.
+std::optional<Contact_path> connect_one_pc(const Scene& s, const Principal_contact& pc, const Contact_formation& cf,
+                                           const Pose& from, const Pose& to, std::string& reason) {
+  const auto a0 = anchor_of(s, pc, from), a1 = anchor_of(s, pc, to);
+  const auto steps = one_pc_orientations(s, pc, from.rotation(), to.rotation());
+  if (!a0 || !a1 || !steps) {
+    reason = "the two poses turn the CF's orientation equalities differently (no compliant rotation joins them)";
+    return std::nullopt;
+  }
+  Contact_path p{from, cf, {}};
+  Pose cur = from;
+  const std::size_t n = std::max<std::size_t>(steps->size(), 1);
+  for (std::size_t i = 0; i < n; ++i) {
+    const bool last = i + 1 == n;
+    Vec3 axis;
+    if (!steps->empty()) {
+      const Quaternion rel = (*steps)[i] * cur.rotation().conjugate();
+      if (!rel.is_identity())
+        axis = Vec3(Rational(rel.x()), Rational(rel.y()), Rational(rel.z())) / Rational(rel.w());
+    }
+    const Vec3 w = last ? cur.apply_to_vector(a1->material - a0->material) : Vec3();
+    const Vec3 d = last ? a1->world - a0->world : Vec3();
+    if (axis.is_zero() && w == d) continue;  // nothing moves in this step
+    p.segments.push_back(anchored_segment(cur, a0->world, axis, w, d, Rational(1), cf));
+    cur = traversal_end(cur, p.segments.back());
+  }
+  if (cur != to) throw Internal_error("connect: the anchored path ends at '" + to_string(cur) + "', not at '" + to_string(to) + "'");
+  return p;
+}
+
+
+// A waypoint for connect_one_pc when the direct path meets another contact: A turned about
+// the anchor so that the sum of its element's outward normals points nearly against B's
+// (the middle of the PC's free orientations, where other contacts are farthest). The turn's
+// angle is proposed in floating point (a rational cosine-like weight); the waypoint is used
+// only when detect() confirms the CF there and both halves certify.
+std::optional<Pose> turned_waypoint(const Scene& s, const Principal_contact& pc, const Pose& pose) {
+  const auto anchor = anchor_of(s, pc, pose);
+  if (!anchor) return std::nullopt;
+  const Vec3 u = pose.apply_to_vector(normal_sum(s.pa, pc.a_ref())), v = -normal_sum(s.pb, pc.b_ref());
+  const Vec3 c = cross(u, v);
+  if (c.is_zero()) return std::nullopt;
+  const double norms = std::sqrt(to_double(dot(u, u)) * to_double(dot(v, v)));
+  const Rational w = Rational(static_cast<long>(std::floor(norms * 64))) / 64 + dot(u, v);
+  if (sgn(w) <= 0) return std::nullopt;
+  const Quaternion turn = Quaternion::from_rationals(w, c.x, c.y, c.z);
+  const Pose rot(turn, Vec3());
+  // x ↦ T(R x + t − c) + c: the anchor stays where it is.
+  const Quaternion q = turn * pose.rotation();
+  return Pose(q, rot.apply(pose.translation() - anchor->world) + anchor->world);
+}
+
+}  // namespace
+
+bool orientation_fixed(const Polyhedron& a, const Polyhedron& b, const Contact_formation& cf, const Pose& pose) {
+  std::vector<std::array<Vec3, 2>> rows;
+  for (const auto& pc : cf.pcs())
+    for (const auto& e : equalities(a, b, pc, pose).orientation)
+      rows.push_back({cross(pose.apply_to_vector(e.a_vector), e.b_vector), Vec3()});
+  return exact_rank(rows) == 3;
+}
+
+namespace {
+// The vertices (body frame) whose convex hull is element r: the vertex, the edge's two ends,
+// the face's outer loop.
+std::vector<Vec3> hull_points(const Polyhedron& p, const Element_ref& r) {
+  switch (r.kind) {
+    case Element_kind::vertex: return {p.vertex(r.index).point};
+    case Element_kind::edge: return {p.edge_source(r.index), p.edge_target(r.index)};
+    case Element_kind::face: {
+      std::vector<Vec3> out;
+      for (int v : p.face(r.index).loops.at(0)) out.push_back(p.vertex(v).point);
+      return out;
+    }
+  }
+  return {};
+}
+}  // namespace
+
+bool elements_can_meet(const Polyhedron& a, const Polyhedron& b, const std::vector<Principal_contact>& pcs,
+                       const Quaternion& rotation) {
+  if (pcs.empty()) return true;
+  const Rotation_matrix R(rotation);
+  // Variables: t (3, free), then for each PC the weights λ of A's points and μ of B's (≥ 0).
+  // Rows per PC: Σ λ_i R a_i + t − Σ μ_j b_j = 0 (3), Σ λ = 1, Σ μ = 1.
+  Program lp(CGAL::EQUAL, true, 0, false, 0);
+  for (int c = 0; c < 3; ++c) lp.set_l(c, false);
+  int var = 3, row = 0;
+  auto set_row = [&](int r, const std::vector<std::pair<int, Rational>>& terms, const Rational& rhs) {
+    Integer L = rhs.get_den();
+    for (const auto& [j, x] : terms) mpz_lcm(L.get_mpz_t(), L.get_mpz_t(), x.get_den_mpz_t());
+    for (const auto& [j, x] : terms)
+      if (sgn(x) != 0) lp.set_a(j, r, gz(Integer(Rational(x * L))));
+    lp.set_b(r, gz(Integer(Rational(rhs * L))));
+  };
+  for (const auto& pc : pcs) {
+    const auto pa = hull_points(a, pc.a_ref()), pb = hull_points(b, pc.b_ref());
+    std::vector<Vec3> ra;
+    for (const auto& x : pa) ra.push_back(R.apply(x));
+    const int la = var, mb = var + static_cast<int>(pa.size());
+    var = mb + static_cast<int>(pb.size());
+    for (int c = 0; c < 3; ++c) {
+      std::vector<std::pair<int, Rational>> terms{{c, Rational(1)}};
+      for (std::size_t i = 0; i < ra.size(); ++i) terms.emplace_back(la + static_cast<int>(i), ra[i][c]);
+      for (std::size_t j = 0; j < pb.size(); ++j) terms.emplace_back(mb + static_cast<int>(j), -pb[j][c]);
+      set_row(row++, terms, Rational(0));
+    }
+    std::vector<std::pair<int, Rational>> sa, sb;
+    for (std::size_t i = 0; i < pa.size(); ++i) sa.emplace_back(la + static_cast<int>(i), Rational(1));
+    for (std::size_t j = 0; j < pb.size(); ++j) sb.emplace_back(mb + static_cast<int>(j), Rational(1));
+    set_row(row++, sa, Rational(1));
+    set_row(row++, sb, Rational(1));
+  }
+  const Solution sol = CGAL::solve_linear_program(lp, CGAL::Gmpzf());
+  return !sol.is_infeasible();
+}
+
 Connect_result connect(const Contact_body& a, const Contact_body& b, const Pose& from, const Pose& to) {
   const Scene s(a, b);
   const Detect_result d0 = detect(a, b, from), d1 = detect(a, b, to);
   if (d0.status != d1.status || d0.cf != d1.cf)
     throw Input_error("connect: the two poses are in different states ('" + to_string(Path_state{d0.status, d0.cf}) +
                       "' and '" + to_string(Path_state{d1.status, d1.cf}) + "')");
-  const Contact_formation& cf = d0.cf;
   Connect_result out;
+  if (from == to) {
+    out.found = true;
+    out.path = Contact_path{from, d0.cf, {}};
+    return out;
+  }
+  if (d0.cf.size() == 1) {
+    auto p = connect_one_pc(s, d0.cf.pcs().front(), d0.cf, from, to, out.reason);
+    if (!p) return out;
+    const Certify_result r = certify(a, b, *p, &out.stats);
+    if (r.certified) {
+      out.found = true;
+      out.path = std::move(*p);
+      return out;
+    }
+    out.reason = "the path keeping a contact point of the PC on both elements leaves the CF: " + r.violation->message;
+    // Through a waypoint turned towards the middle of the PC's free orientations, made at
+    // either end.
+    const Principal_contact& pc = d0.cf.pcs().front();
+    for (const Pose* end : {&from, &to}) {
+      const auto wp = turned_waypoint(s, pc, *end);
+      if (!wp) continue;
+      const Detect_result dw = detect(a, b, *wp);
+      if (dw.status != Detect_status::contact || dw.cf != d0.cf) continue;
+      std::string why;
+      auto p1 = connect_one_pc(s, pc, d0.cf, from, *wp, why);
+      auto p2 = connect_one_pc(s, pc, d0.cf, *wp, to, why);
+      if (!p1 || !p2) continue;
+      p1->segments.insert(p1->segments.end(), p2->segments.begin(), p2->segments.end());
+      if (certify(a, b, *p1, &out.stats).certified) {
+        out.found = true;
+        out.path = std::move(*p1);
+        out.reason.clear();
+        return out;
+      }
+    }
+    return out;
+  }
+  const Contact_formation& cf = d0.cf;
   Contact_path p;
   p.start = from;
   p.start_cf = cf;

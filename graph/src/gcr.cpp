@@ -84,6 +84,8 @@ Join find_join(const Contact_body& a, const Contact_body& b, const Gcr_graph& gr
       break;
     }
     const Connect_result c = connect(a, b, pose, graph.g[v].pose);
+    st.certifications += c.stats.calls;
+    st.seconds_certifying += c.stats.seconds;
     if (c.found) {
       out.state = v;
       out.path = c.path;
@@ -103,6 +105,8 @@ Join find_join(const Contact_body& a, const Contact_body& b, const Gcr_graph& gr
       ro.samples_per_round = std::max<std::size_t>(1, roadmap_samples / 2);
       ro.max_edge_attempts = roadmap_edges;
       const Roadmap_result r = plan_in_cf(a, b, pose, graph.g[v].pose, ro);
+      st.certifications += r.stats.certify.calls;
+      st.seconds_certifying += r.stats.certify.seconds;
       if (r.status == Roadmap_status::found) {
         out.state = v;
         out.path = r.path;
@@ -131,6 +135,7 @@ const char* to_string(Rejection r) {
   switch (r) {
     case Rejection::pruned_convexity: return "pruned_convexity";
     case Rejection::pruned_isolated: return "pruned_isolated";
+    case Rejection::pruned_unreachable: return "pruned_unreachable";
     case Rejection::proved_infeasible: return "proved_infeasible";
     case Rejection::not_found: return "not_found";
     case Rejection::budget: return "budget";
@@ -220,6 +225,33 @@ State_id grow_gcr(const Contact_body& a, const Contact_body& b, const Pose& seed
     std::vector<Contact_formation> hyps = lcn_cfs(pa, pb, cf);
     if (options.include_free_space) hyps.push_back(Contact_formation());
     st.seconds_pruning += since(t0);
+    // The unreachable filter (states of DOF > 0 whose rotation is fixed): a transition to h
+    // starts at a pose of the state's region or its closure (reconfiguration stays in the
+    // region), where the rotation is the state's and the elements of every PC of cf and of h
+    // meet; elements_can_meet decides that exactly over their convex hulls. PCs new in h are
+    // tested one at a time first (cached), then together.
+    const bool fixed_rotation = dof_s > 0 && orientation_fixed(pa, pb, cf, pose);
+    std::map<Principal_contact, bool> meets_alone;
+    auto reachable = [&](const Contact_formation& h) {
+      std::vector<Principal_contact> added;
+      for (const auto& pc : h.pcs())
+        if (!cf.contains(pc)) added.push_back(pc);
+      for (const auto& pc : added) {
+        auto it = meets_alone.find(pc);
+        if (it == meets_alone.end()) {
+          std::vector<Principal_contact> pcs = cf.pcs();
+          pcs.push_back(pc);
+          ++st.element_lps;
+          it = meets_alone.emplace(pc, elements_can_meet(pa, pb, pcs, pose.rotation())).first;
+        }
+        if (!it->second) return false;
+      }
+      if (added.size() < 2) return true;
+      std::vector<Principal_contact> pcs = cf.pcs();
+      pcs.insert(pcs.end(), added.begin(), added.end());
+      ++st.element_lps;
+      return elements_can_meet(pa, pb, pcs, pose.rotation());
+    };
     auto reject = [&](const Contact_formation& h, Rejection why, std::string text) {
       graph.rejected.push_back({s, h, why, std::move(text)});
       if (visitor) visitor->hypothesis_rejected(graph, graph.rejected.back());
@@ -251,12 +283,21 @@ State_id grow_gcr(const Contact_body& a, const Contact_body& b, const Pose& seed
         if (!pruned && dof(pa, pb, h, pose) == 0)
           pruned = "the state's region is one pose (DOF 0) and the equalities of the hypothesis have rank 6 there";
       }
-      st.seconds_pruning += since(t0);
       if (pruned) {
+        st.seconds_pruning += since(t0);
         ++st.pruned_isolated;
         reject(h, Rejection::pruned_isolated, *pruned);
         continue;
       }
+      if (fixed_rotation && !h.empty() && !reachable(h)) {
+        st.seconds_pruning += since(t0);
+        ++st.pruned_unreachable;
+        reject(h, Rejection::pruned_unreachable,
+               "the state's rotation is fixed (its orientation equalities have rank 3) and at that rotation no "
+               "translation makes the elements of every PC of the state and of the hypothesis meet");
+        continue;
+      }
+      st.seconds_pruning += since(t0);
       if (st.motion_searches >= options.max_motion_searches || boost::num_vertices(g) >= options.max_states) {
         ++st.budget_stops;
         reject(h, Rejection::budget, "the growth budget ran out before this hypothesis was tried");
@@ -266,6 +307,8 @@ State_id grow_gcr(const Contact_body& a, const Contact_body& b, const Pose& seed
       t0 = Clock::now();
       const Relax_result r = relax(a, b, pose, h, options.relax);
       st.seconds_motion += since(t0);
+      st.certifications += r.stats.certify.calls;
+      st.seconds_certifying += r.stats.certify.seconds;
       if (r.status == Relax_status::proved_infeasible) {
         ++st.proved_infeasible;
         reject(h, Rejection::proved_infeasible, r.reason);
@@ -416,14 +459,18 @@ std::string summary(const Gcr_graph& graph) {
   for (const auto& [d, k] : by_dof) o << "  " << d << ": " << k;
   o << "\n  states by PC count:";
   for (const auto& [p, k] : by_pcs) o << "  " << p << ": " << k;
-  o << "\n  hypotheses " << s.hypotheses << ": pruned " << (s.pruned_convexity + s.pruned_isolated) << " (convexity "
-    << s.pruned_convexity << ", isolated region " << s.pruned_isolated << "), motion searches " << s.motion_searches
+  o << "\n  hypotheses " << s.hypotheses << ": pruned " << (s.pruned_convexity + s.pruned_isolated + s.pruned_unreachable)
+    << " (convexity " << s.pruned_convexity << ", isolated region " << s.pruned_isolated << ", unreachable "
+    << s.pruned_unreachable << " by " << s.element_lps << " exact LPs), motion searches " << s.motion_searches
     << " (found " << s.found << ", proved infeasible " << s.proved_infeasible << ", not found " << s.not_found
     << "), not tried (budget) " << s.budget_stops << "\n";
   o << "  identity checks " << s.joins_tried << " (joined " << s.joins_proved << ")\n";
-  char t[160];
-  std::snprintf(t, sizeof t, "  time %.3f s (pruning %.3f s, motion search %.3f s, joining %.3f s)\n", s.seconds,
-                s.seconds_pruning, s.seconds_motion, s.seconds_joining);
+  char t[240];
+  std::snprintf(t, sizeof t,
+                "  time %.3f s (pruning %.3f s, motion search %.3f s, joining %.3f s; of the last two, %llu "
+                "certifications %.3f s)\n",
+                s.seconds, s.seconds_pruning, s.seconds_motion, s.seconds_joining,
+                static_cast<unsigned long long>(s.certifications), s.seconds_certifying);
   o << t;
   return o.str();
 }

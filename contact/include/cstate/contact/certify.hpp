@@ -77,8 +77,12 @@ struct Certify_stats {
   /// on the whole cell), and those that needed the exact polynomial test.
   std::uint64_t filtered_pair_tests = 0;
   std::uint64_t exact_pair_tests = 0;
+  std::uint64_t calls = 0;               ///< certify() calls
+  double seconds = 0;                    ///< wall time in certify() (not in the JSON: not deterministic)
 
   Certify_stats& operator+=(const Certify_stats& o) {
+    calls += o.calls;
+    seconds += o.seconds;
     segments += o.segments;
     cells += o.cells;
     candidate_pairs += o.candidate_pairs;

@@ -94,5 +94,14 @@ Path_segment translation_segment(const Pose& from, const Vec3& d, const Rational
 /// (a screw when d ∥ a): N(σ) = M(σ)(t_k − p) + (1 + σ²|a|²)(p + σ d).
 Path_segment screw_segment(const Pose& from, const Vec3& p, const Vec3& a, const Vec3& d, const Rational& S,
                            Contact_formation cf, std::optional<Contact_formation> end_cf = std::nullopt);
+/// A rotation (1, σa) ⊗ q_k with a moving anchor: the material point of A that is at world
+/// point c at the start, displaced within A by w (expressed in the start's world frame:
+/// R_k X(σ) = c − t_k + σ w), is at world point c + σ d. So
+/// N(σ) = (1 + σ²|a|²)(c + σ d) − M(σ)(c − t_k + σ w), cubic in σ; a may be zero (then a
+/// translation). screw_segment is the case w = 0. CF-compliant motions keep a contact point
+/// of a PC on both elements this way (relax.hpp, connect). Throws Input_error if S ≤ 0.
+Path_segment anchored_segment(const Pose& from, const Vec3& c, const Vec3& a, const Vec3& w, const Vec3& d,
+                              const Rational& S, Contact_formation cf,
+                              std::optional<Contact_formation> end_cf = std::nullopt);
 
 }  // namespace cstate

@@ -79,4 +79,19 @@ struct Connect_result {
 };
 Connect_result connect(const Contact_body& a, const Contact_body& b, const Pose& from, const Pose& to);
 
+// ---- exact necessary conditions for a relaxation (cheap filters before a motion search) ----
+
+/// Whether the CF's orientation equalities fix the rotation wherever the CF holds near the
+/// pose: the vectors R a × b of its orientation equalities (R a)·b = 0 have rank 3 at the
+/// pose, so R is an isolated solution and every pose of the pose's CF-connected region has
+/// this rotation (a connected set of isolated solutions is one point).
+bool orientation_fixed(const Polyhedron& a, const Polyhedron& b, const Contact_formation& cf, const Pose& pose);
+
+/// Whether some translation t puts A (rotated by `rotation`) so that the elements of every
+/// PC of `pcs` meet at once — decided exactly by an LP over the convex hulls of the elements
+/// (so false proves they cannot all meet at that rotation; true proves nothing about
+/// non-convex faces or penetration).
+bool elements_can_meet(const Polyhedron& a, const Polyhedron& b, const std::vector<Principal_contact>& pcs,
+                       const Quaternion& rotation);
+
 }  // namespace cstate

@@ -50,6 +50,7 @@ using State_id = Contact_state_graph::vertex_descriptor;
 enum class Rejection {
   pruned_convexity,       ///< a PC cannot hold without penetration (neighbours.hpp)
   pruned_isolated,        ///< the state's region is one pose and the hypothesis is not next to it
+  pruned_unreachable,     ///< the state's rotation is fixed and no translation makes all the elements meet
   proved_infeasible,      ///< relax() proved it
   not_found,              ///< relax() found nothing within its budget
   budget,                 ///< not tried: the growth budget ran out
@@ -68,6 +69,8 @@ struct Graph_stats {
   std::uint64_t hypotheses = 0;          ///< LCN CFs hypothesized (topological)
   std::uint64_t pruned_convexity = 0;
   std::uint64_t pruned_isolated = 0;
+  std::uint64_t pruned_unreachable = 0;
+  std::uint64_t element_lps = 0;         ///< exact LPs of the unreachable filter
   std::uint64_t motion_searches = 0;     ///< relax() calls
   std::uint64_t found = 0;
   std::uint64_t proved_infeasible = 0;
@@ -76,12 +79,18 @@ struct Graph_stats {
   std::uint64_t joins_proved = 0;
   std::uint64_t budget_stops = 0;
   double seconds = 0;
+  std::uint64_t certifications = 0;      ///< certify() calls (motion searches and joins)
   double seconds_pruning = 0, seconds_motion = 0, seconds_joining = 0;
+  double seconds_certifying = 0;         ///< of motion search and joining, the time in certify()
 
   Graph_stats& operator+=(const Graph_stats& o) {
     hypotheses += o.hypotheses;
     pruned_convexity += o.pruned_convexity;
     pruned_isolated += o.pruned_isolated;
+    pruned_unreachable += o.pruned_unreachable;
+    element_lps += o.element_lps;
+    certifications += o.certifications;
+    seconds_certifying += o.seconds_certifying;
     motion_searches += o.motion_searches;
     found += o.found;
     proved_infeasible += o.proved_infeasible;
