@@ -105,5 +105,29 @@ TEST(CertifySmall, FastAndGmpScalarsGiveTheSameCellsOnRandomSegments) {
   EXPECT_GT(total, 700);
 }
 
+// anchored_segment: the material point X0 of A at world c moves inside A by w (in the start
+// frame) and in the world by d. With q0 = (2, 1, 0, 0) (a turn of 2·atan(1/2) about x), the
+// step axis a = (0, 1/3, 0) and X1 = X0 + R0ᵀ w: at every σ, R(σ)(X0 + σ R0ᵀ w) + t(σ) is
+// c + σ d, where R(σ) = R(1, σa) R0 (the defining identity, checked exactly at σ = 0, 1/2, 1).
+TEST(Path, AnchoredSegmentKeepsTheMovingAnchorOnItsLine) {
+  const Pose from(Quaternion(2, 1, 0, 0), Vec3(1, Rational(-2, 3), 5));
+  const Vec3 X0(Rational(1, 2), 0, Rational(1, 4)), w(Rational(1, 5), -1, 0), d(3, 0, Rational(-1, 7)), a(0, Rational(1, 3), 0);
+  const Vec3 c = from.apply(X0);
+  const Path_segment seg = anchored_segment(from, c, a, w, d, Rational(1), Contact_formation());
+  const Vec3 Rtw = from.inverse().apply_to_vector(w);  // R0ᵀ w: the displacement in A's frame
+  const Segment_curve curve = curve_from(from, seg);
+  for (const Rational& sigma : {Rational(0), Rational(1, 2), Rational(1)}) {
+    const Pose p = curve.at(sigma);
+    EXPECT_EQ(p.apply(X0 + sigma * Rtw), c + sigma * d) << "sigma " << to_string(sigma);
+    EXPECT_EQ(p.rotation(), Quaternion::from_rationals(Rational(1), sigma * a.x, sigma * a.y, sigma * a.z) * from.rotation());
+  }
+  EXPECT_EQ(curve.at(Rational(0)), from);
+  // w = 0 is screw_segment (the same numerators), a = 0 a translation by d − w.
+  EXPECT_EQ(anchored_segment(from, c, a, Vec3(), d, Rational(1), Contact_formation()).t,
+            screw_segment(from, c, a, d, Rational(1), Contact_formation()).t);
+  const Pose moved = traversal_end(from, anchored_segment(from, c, Vec3(), w, d, Rational(1), Contact_formation()));
+  EXPECT_EQ(moved, Pose(from.rotation(), from.translation() + d - w));
+}
+
 }  // namespace
 }  // namespace cstate::test

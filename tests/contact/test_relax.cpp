@@ -239,5 +239,62 @@ TEST(Connect, TheStraightLineOverAHoleIsNotFound) {
   EXPECT_THROW(connect(A, B, p0, Pose(Quaternion(), Vec3(0, 0, 5))), Input_error);
 }
 
+// connect for one PC: the cube's bottom face (z = 0 in its frame, outward normal −z) resting
+// on the table's corner vertex v = (5, 5, 0), tilted about the horizontal axis (−1, 1, 0).
+// With q = (k, −1, 1, 0) the face normal R(−z) points down and towards the table's inside
+// (−, −, −) for k = 4 and k = 3, so every table vertex x has n·(x − v) ≥ 0 with equality
+// at v only: the table lies on the far side of the face plane, which it touches at v, and v
+// is inside the face (the material points (1/2, 1/2, 0) and (1/4, 1/2, 0)): f-v at both
+// poses, and at every pose between them turned about the same axis with the contact point
+// moving linearly across the face. The former planner (the translation solved from the
+// equalities along the rotation) refused it: the face plane turns with the rotation.
+TEST(Connect, OneVertexOnATurningFace) {
+  const Polyhedron cube = make(box(0, 0, 0, 1, 1, 1), "cube"), table = make(box(-5, -5, -1, 5, 5, 0), "table");
+  const Contact_body A(cube), B(table);
+  const Vec3 v(5, 5, 0);
+  auto on_vertex = [&](const Quaternion& q, const Vec3& x) {
+    const Pose r(q, Vec3());
+    return Pose(q, v - r.apply(x));
+  };
+  const Pose p0 = on_vertex(Quaternion(4, -1, 1, 0), Vec3(Rational(1, 2), Rational(1, 2), 0));
+  const Pose p1 = on_vertex(Quaternion(3, -1, 1, 0), Vec3(Rational(1, 4), Rational(1, 2), 0));
+  const Contact_formation fv({{Pc_type::f_v, face_with(cube, Vec3(0, 0, -1), 0), vertex_at(table, v)}});
+  ASSERT_EQ(detect(A, B, p0).cf, fv);
+  ASSERT_EQ(detect(A, B, p1).cf, fv);
+  const auto r = connect(A, B, p0, p1);
+  ASSERT_TRUE(r.found) << r.reason;
+  EXPECT_EQ(r.path.segments.size(), 1u);  // one turn about (−1, 1, 0), the anchor moving
+  EXPECT_EQ(segment_start_poses(r.path).back(), p1);
+  EXPECT_TRUE(certify(A, B, r.path).certified);
+}
+
+// The filters before a motion search. The cube at the identity on the table [−5,5]² × [−1,0]:
+//  * orientation_fixed: f-f alone leaves the turn about the table normal (rank 2); the floor
+//    and a wall of a corner fix it (rank 3), as do three faces.
+//  * elements_can_meet at the identity rotation: the bottom face meets the top face (t = 0)
+//    and the top face's edge x = 5 (t = (9/2, 0, 0)), both at once too; the edge x = 5 of
+//    the bottom face z = −1 needs t_z = −1, the top face t_z = 0: not together.
+TEST(RelaxFilters, FixedOrientationAndElementsThatCanMeet) {
+  const Polyhedron cube = make(box(0, 0, 0, 1, 1, 1), "cube"), table = make(box(-5, -5, -1, 5, 5, 0), "table");
+  const int bottom = face_with(cube, Vec3(0, 0, -1), 0), top = face_with(table, Vec3(0, 0, 1), 0);
+  const int side = face_with(cube, Vec3(-1, 0, 0), 0);
+  const Principal_contact ff{Pc_type::f_f, bottom, top};
+  EXPECT_FALSE(orientation_fixed(cube, table, Contact_formation({ff}), Pose()));
+  const int top_edge = edge_between(table, Vec3(5, -5, 0), Vec3(5, 5, 0));
+  const int low_edge = edge_between(table, Vec3(5, -5, -1), Vec3(5, 5, -1));
+  const Principal_contact fe_top{Pc_type::f_e, bottom, top_edge}, fe_low{Pc_type::f_e, bottom, low_edge};
+  EXPECT_TRUE(elements_can_meet(cube, table, {ff}, Quaternion()));
+  EXPECT_TRUE(elements_can_meet(cube, table, {fe_top}, Quaternion()));
+  EXPECT_TRUE(elements_can_meet(cube, table, {ff, fe_top}, Quaternion()));
+  EXPECT_TRUE(elements_can_meet(cube, table, {fe_low}, Quaternion()));
+  EXPECT_FALSE(elements_can_meet(cube, table, {ff, fe_low}, Quaternion()));
+  // The corner block of the scenes: floor z = 0 and walls x = 0, y = 0 hold the cube at the identity.
+  const Polyhedron corner = make(ct::corner_block(), "corner");
+  const int floor = face_with(corner, Vec3(0, 0, 1), 0), wall = face_with(corner, Vec3(1, 0, 0), 0);
+  const Contact_formation two({{Pc_type::f_f, bottom, floor}, {Pc_type::f_f, side, wall}});
+  ASSERT_EQ(detect(Contact_body(cube), Contact_body(corner), Pose(Quaternion(), Vec3(0, Rational(1, 2), 0))).cf, two);
+  EXPECT_TRUE(orientation_fixed(cube, corner, two, Pose()));
+}
+
 }  // namespace
 }  // namespace cstate::test

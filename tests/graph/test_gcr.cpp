@@ -111,9 +111,22 @@ TEST(Gcr, CubeOnATableFromItsFaceSeed) {
     EXPECT_EQ(by_type[t], 16u) << to_string(t);
   // Every hypothesis is accounted for: an edge or a rejection.
   const Graph_stats& st = graph.stats;
-  EXPECT_EQ(st.hypotheses, st.pruned_convexity + st.pruned_isolated + st.found + st.proved_infeasible + st.not_found +
-                               st.budget_stops);
-  EXPECT_EQ(st.found, boost::num_edges(g) + (st.found - boost::num_edges(g)));
+  EXPECT_EQ(st.hypotheses, st.pruned_convexity + st.pruned_isolated + st.pruned_unreachable + st.found +
+                               st.proved_infeasible + st.not_found + st.budget_stops);
+  EXPECT_GE(st.found, boost::num_edges(g)) << "every edge is a found relaxation (two may give one edge)";
+  // Identity: the cube and the table are convex, so every CF of one PC here is one region,
+  // except e-e-cross: two convex edges cross with one of two senses (the sign of
+  // (R u_A × u_B)·g_B, g_B in the interior of B's edge normal cone, never changes within a
+  // region — the contact normal stays inside that cone — and flips only through parallel
+  // edges, which is e-e-touch, another CF). So a CF has at most one state, an e-e-cross CF
+  // at most two, and the joins (connect, a contact point kept on both elements) must find
+  // the rest.
+  std::map<Contact_formation, std::size_t> states_of;
+  for (auto v : boost::make_iterator_range(boost::vertices(g))) ++states_of[g[v].cf];
+  for (const auto& [cf, n] : states_of) {
+    if (!cf.empty() && cf.pcs()[0].type == Pc_type::e_e_cross) EXPECT_LE(n, 2u) << to_string(cf);
+    else EXPECT_EQ(n, 1u) << to_string(cf) << " was reached as several states that connect() did not join";
+  }
 }
 
 TEST(Gcr, EveryEdgeIsACertifiedRelaxationBetweenRepresentativePoses) {
