@@ -607,13 +607,19 @@ Relax_result relax(const Contact_body& a, const Contact_body& b, const Pose& pos
   int tried = 0;
   // Tries translations from `from` (reached by `prefix`, a certified CF_i path from `pose`).
   auto by_translation = [&](const Pose& from, const Contact_path& prefix, bool transition_here, int budget) -> bool {
+    // `prefix` is not certified yet: it is certified with the move that follows it, once a
+    // transition from the end of the move has been found (failures stay cheap).
     if (transition_here && !prefix.segments.empty()) {
       if (auto seg = search.transition(from, cf_i, target)) {
-        Contact_path p = prefix;
-        p.segments.push_back(std::move(*seg));
-        out.reconfigured = true;
-        finish(std::move(p));
-        return true;
+        ++out.stats.certifications;
+        if (certify(a, b, prefix, &out.stats.certify).certified) {
+          Contact_path p = prefix;
+          p.segments.push_back(std::move(*seg));
+          out.reconfigured = true;
+          finish(std::move(p));
+          return true;
+        }
+        return false;  // the turn itself leaves CF_i: nothing from here
       }
     }
     const auto touching = internal::touching_pairs(a, b, from);
@@ -640,16 +646,17 @@ Relax_result relax(const Contact_body& a, const Contact_body& b, const Pose& pos
         const Pose there(from.rotation(), from.translation() + dt);
         const Detect_result dd = detect(a, b, there);
         if (dd.status != Detect_status::contact || dd.cf != cf_i) continue;
+        // The transition from there first (its failures are cheap: probes), then the move.
+        auto seg = search.transition(there, cf_i, target);
+        if (!seg) continue;
         Contact_path p = prefix;
         p.segments.push_back(translation_segment(from, dt, Rational(1), cf_i));
         ++out.stats.certifications;
         if (!certify(a, b, p, &out.stats.certify).certified) continue;
-        if (auto seg = search.transition(there, cf_i, target)) {
-          p.segments.push_back(std::move(*seg));
-          out.reconfigured = true;
-          finish(std::move(p));
-          return true;
-        }
+        p.segments.push_back(std::move(*seg));
+        out.reconfigured = true;
+        finish(std::move(p));
+        return true;
       }
     return false;
   };
@@ -678,9 +685,8 @@ Relax_result relax(const Contact_body& a, const Contact_body& b, const Pose& pos
         if (dd.status != Detect_status::contact || dd.cf != cf_i) continue;
         Contact_path p = empty;
         p.segments.push_back(std::move(seg));
-        ++out.stats.certifications;
-        if (!certify(a, b, p, &out.stats.certify).certified) continue;
-        // From the turned pose: the transition, then a few translations (budget shared).
+        // From the turned pose: the transition, then a few translations (budget shared); the
+        // turn is certified with whatever follows it.
         const int left = 2 * budget - tried;
         if (by_translation(there, p, true, std::min(left, 4))) return out;
       }
