@@ -77,6 +77,7 @@ struct Gcr_cli {
   std::string a, b, seed, graph_in;
   Outputs out;
   std::size_t max_states = 2000, max_searches = 100000;
+  int max_depth = -1;
   int shortenings = 12, targets = 12;
   std::uint64_t rng = 1;
 };
@@ -85,6 +86,7 @@ Gcr_options options_of(const Gcr_cli& o) {
   Gcr_options opt;
   opt.max_states = o.max_states;
   opt.max_motion_searches = o.max_searches;
+  if (o.max_depth >= 0) opt.max_depth = o.max_depth;
   opt.relax.max_shortenings = o.shortenings;
   opt.relax.reconfiguration_targets = o.targets;
   opt.relax.seed = o.rng;
@@ -168,6 +170,9 @@ void add_graph_commands(CLI::App& app, Registry& out) {
   auto budgets = [](CLI::App* c, Gcr_cli& o) {
     c->add_option("--max-states", o.max_states, "Budget: states discovered")->capture_default_str();
     c->add_option("--max-motion-searches", o.max_searches, "Budget: relax() calls")->capture_default_str();
+    c->add_option("--max-depth", o.max_depth,
+                  "Budget: expand only states fewer than this many relaxations from a seed (default: no limit)")
+        ->check(CLI::Range(0, 1000000));
     c->add_option("--max-shortenings", o.shortenings, "Budget per motion search: shorter segments tried")
         ->capture_default_str()
         ->check(CLI::Range(0, 1000));

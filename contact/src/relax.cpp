@@ -958,6 +958,21 @@ Connect_result connect(const Contact_body& a, const Contact_body& b, const Pose&
     }
     return out;
   }
+  // Several PCs: first the anchored path of each PC in turn, claiming the whole CF (it holds
+  // when the rotation keeps the other PCs' equalities too, e.g. contacts on one plane turned
+  // about its normal); then the solved family below.
+  if (d0.cf.size() > 1 && to.rotation() != from.rotation()) {
+    for (const auto& pc : d0.cf.pcs()) {
+      std::string why;
+      auto p = connect_one_pc(s, pc, d0.cf, from, to, why);
+      if (!p) continue;
+      if (certify(a, b, *p, &out.stats).certified) {
+        out.found = true;
+        out.path = std::move(*p);
+        return out;
+      }
+    }
+  }
   const Contact_formation& cf = d0.cf;
   Contact_path p;
   p.start = from;

@@ -211,7 +211,7 @@ State_id grow_gcr(const Contact_body& a, const Contact_body& b, const Pose& seed
   while (!queue.empty() && expanded_here < options.max_expanded) {
     const State_id s = queue.front();
     queue.pop_front();
-    if (g[s].expanded) continue;
+    if (g[s].expanded || g[s].depth >= options.max_depth) continue;
     g[s].expanded = true;
     ++expanded_here;
     const Contact_formation cf = g[s].cf;
@@ -439,8 +439,9 @@ std::string summary(const Gcr_graph& graph) {
   const auto& g = graph.g;
   std::map<int, std::size_t> by_dof, by_pcs;
   std::map<Contact_formation, std::size_t> cfs;
-  std::size_t seeds = 0, not_joined = 0;
+  std::size_t seeds = 0, not_joined = 0, expanded = 0;
   for (auto v : boost::make_iterator_range(boost::vertices(g))) {
+    expanded += g[v].expanded ? 1 : 0;
     ++by_dof[g[v].dof];
     ++by_pcs[static_cast<int>(g[v].cf.size())];
     ++cfs[g[v].cf];
@@ -455,6 +456,9 @@ std::string summary(const Gcr_graph& graph) {
   o << "  states " << boost::num_vertices(g) << " (" << seeds << " seed" << (seeds == 1 ? "" : "s") << "), CFs "
     << cfs.size() << " (" << multi << " with several states, " << not_joined << " states marked not joined), edges "
     << boost::num_edges(g) << "\n";
+  o << "  states expanded " << expanded << " of " << boost::num_vertices(g);
+  if (expanded < boost::num_vertices(g)) o << " (the others are beyond a budget: the graph is partial)";
+  o << "\n";
   o << "  states by DOF:";
   for (const auto& [d, k] : by_dof) o << "  " << d << ": " << k;
   o << "\n  states by PC count:";

@@ -6,7 +6,8 @@
 //    the states it discovers, expanded up to a budget of 40 states;
 //  * bm_gcr_3pc: cube.off in the corner of corner.off (3 f-f), the seed's expansion.
 // Counters: ms_per_node (total CPU per state of the graph), nodes, hypotheses,
-// motion_searches, and the shares of pruning, motion search and joining.
+// motion_searches, certifications, and the shares of pruning, motion search, joining and
+// (inside the last two) certification.
 //
 // Run: build/tests/bench/cstate_bench_gcr --benchmark_min_time=1
 #include "cstate/graph/gcr.hpp"
@@ -39,6 +40,8 @@ void run(benchmark::State& state, const char* b_name, const Pose& seed, std::siz
     total.seconds_pruning += g.stats.seconds_pruning;
     total.seconds_motion += g.stats.seconds_motion;
     total.seconds_joining += g.stats.seconds_joining;
+    total.seconds_certifying += g.stats.seconds_certifying;
+    total.certifications += g.stats.certifications;
     total.hypotheses += g.stats.hypotheses;
     total.motion_searches += g.stats.motion_searches;
   }
@@ -49,6 +52,9 @@ void run(benchmark::State& state, const char* b_name, const Pose& seed, std::siz
   state.counters["share_pruning"] = total.seconds_pruning / total.seconds;
   state.counters["share_motion"] = total.seconds_motion / total.seconds;
   state.counters["share_joining"] = total.seconds_joining / total.seconds;
+  // Of motion search and joining, the time inside certify().
+  state.counters["share_certify"] = total.seconds_certifying / total.seconds;
+  state.counters["certifications"] = static_cast<double>(total.certifications) / static_cast<double>(runs);
 }
 
 void bm_gcr_1pc(benchmark::State& s) { run(s, "table", Pose(), 1000000); }

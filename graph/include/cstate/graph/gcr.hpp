@@ -29,6 +29,10 @@ struct Gcr_options {
   std::size_t max_states = 2000;         ///< stop discovering states beyond this many
   std::size_t max_motion_searches = 100000;
   std::size_t max_expanded = 1000000;    ///< expand at most this many states (the rest stay unexpanded)
+  /// Expand only states whose depth (relaxation steps from their seed) is below this: with
+  /// k, every state within k relaxations of the seed that the searches find is discovered,
+  /// and those at depth k stay unexpanded (the graph is the GCR graph to depth k).
+  int max_depth = 1000000;
   bool include_free_space = true;        ///< hypothesize "none" (separation) too
   /// Identity checks: after the straight-line connect() fails, a roadmap of exact samples
   /// (plan_in_cf) with at most this many samples and connect() attempts; 0 disables it.
