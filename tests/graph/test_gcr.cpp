@@ -199,6 +199,45 @@ TEST(Gcr, BoxInACornerSeedExpansion) {
   const Graph_stats& st = graph.stats;
   EXPECT_EQ(st.hypotheses, 5830u + 1u);  // the topological LCN CFs and free space
   EXPECT_GT(st.pruned_convexity + st.pruned_isolated, 0u);
+  // max_depth 1 expands the seed only: the same graph, byte for byte.
+  Gcr_graph by_depth;
+  Gcr_options d1;
+  d1.max_depth = 1;
+  grow_gcr(A, B, Pose(), by_depth, d1);
+  EXPECT_EQ(to_json(by_depth).dump(), to_json(graph).dump());
+}
+
+// The unreachable filter. The cube at t = (0, 1/2, 0) touches the corner's floor z = 0 and
+// wall x = 0 (f-f twice, DOF 1: it slides along y; the rotation is fixed, rank 3). Its
+// region keeps x ∈ [0, 1] for the cube, so the bottom face never reaches the floor's far
+// edge x = 2 (from (2,0,0) to (2,2,0)): every hypothesis with f-e(bottom, that edge) is
+// pruned_unreachable — with the wall contact kept or dropped (the transition starts in the
+// region) — and never tried by a motion search; the near edge y = 2 is reachable (slide to
+// y ∈ [1, 2]) and is not pruned so.
+TEST(Gcr, FixedRotationStatesPruneUnreachableElements) {
+  const Polyhedron box1 = make(box(0, 0, 0, 1, 1, 1), "box"), corner = make(ct::corner_block(), "corner");
+  const Contact_body A(box1), B(corner);
+  Gcr_graph graph;
+  Gcr_options opt;
+  opt.max_depth = 1;
+  grow_gcr(A, B, Pose(Quaternion(), Vec3(0, Rational(1, 2), 0)), graph, opt);
+  ASSERT_EQ(graph.g[0].cf.size(), 2u);
+  EXPECT_EQ(graph.g[0].dof, 1);
+  const int bottom = ct::face_with(box1, Vec3(0, 0, -1), 0);
+  const Principal_contact far_edge{Pc_type::f_e, bottom, ct::edge_between(corner, Vec3(2, 0, 0), Vec3(2, 2, 0))};
+  const Principal_contact near_edge{Pc_type::f_e, bottom, ct::edge_between(corner, Vec3(0, 2, 0), Vec3(2, 2, 0))};
+  std::size_t far = 0;
+  for (const auto& r : graph.rejected) {
+    if (r.cf.contains(far_edge)) {
+      ++far;
+      EXPECT_TRUE(r.reason == Rejection::pruned_unreachable || r.reason == Rejection::pruned_convexity)
+          << to_string(r.cf) << ": " << to_string(r.reason);
+    }
+    if (r.cf.contains(near_edge)) EXPECT_NE(r.reason, Rejection::pruned_unreachable) << to_string(r.cf);
+  }
+  EXPECT_GE(far, 2u);  // f-e alone and with the wall's f-f
+  EXPECT_GT(graph.stats.pruned_unreachable, 0u);
+  EXPECT_GT(graph.stats.element_lps, 0u);
 }
 
 // The cube on its vertex (1,0,0) (a v-f state of the f-f graph) grows a GCR graph whose
