@@ -213,7 +213,7 @@ TEST(Gcr, BoxInACornerSeedExpansion) {
 // edge x = 2 (from (2,0,0) to (2,2,0)): every hypothesis with f-e(bottom, that edge) is
 // pruned_unreachable — with the wall contact kept or dropped (the transition starts in the
 // region) — and never tried by a motion search; the near edge y = 2 is reachable (slide to
-// y ∈ [1, 2]) and is not pruned so.
+// y ∈ [1, 2]), alone or with the wall, and is not pruned so (with other PCs it may be).
 TEST(Gcr, FixedRotationStatesPruneUnreachableElements) {
   const Polyhedron box1 = make(box(0, 0, 0, 1, 1, 1), "box"), corner = make(ct::corner_block(), "corner");
   const Contact_body A(box1), B(corner);
@@ -233,9 +233,14 @@ TEST(Gcr, FixedRotationStatesPruneUnreachableElements) {
       EXPECT_TRUE(r.reason == Rejection::pruned_unreachable || r.reason == Rejection::pruned_convexity)
           << to_string(r.cf) << ": " << to_string(r.reason);
     }
-    if (r.cf.contains(near_edge)) EXPECT_NE(r.reason, Rejection::pruned_unreachable) << to_string(r.cf);
+    bool near_only = r.cf.contains(near_edge);  // the near edge with the seed's PCs at most
+    for (const auto& pc : r.cf.pcs()) near_only = near_only && (pc == near_edge || graph.g[0].cf.contains(pc));
+    if (near_only) EXPECT_NE(r.reason, Rejection::pruned_unreachable) << to_string(r.cf);
   }
   EXPECT_GE(far, 2u);  // f-e alone and with the wall's f-f
+  bool reached_near = false;  // slid to the floor's near end and tipped over its edge
+  for (auto v : boost::make_iterator_range(boost::vertices(graph.g))) reached_near = reached_near || graph.g[v].cf.contains(near_edge);
+  EXPECT_TRUE(reached_near);
   EXPECT_GT(graph.stats.pruned_unreachable, 0u);
   EXPECT_GT(graph.stats.element_lps, 0u);
 }
