@@ -977,10 +977,21 @@ Connect_result connect(const Contact_body& a, const Contact_body& b, const Pose&
   Contact_path p;
   p.start = from;
   p.start_cf = cf;
-  // The rotation steps: q_to ⊗ conj(q_from) = (w, v); (1, v/w) when w ≠ 0, else two steps.
+  // The rotation steps. When one PC alone carries orientation equalities (e-f + v-f, f-f +
+  // v-f, ...), its compliant turns (one_pc_orientations: about B's fixed vector, then about
+  // the aligned one) keep them, and the others' coefficients do not turn; otherwise
+  // q_to ⊗ conj(q_from) = (w, v): (1, v/w) when w ≠ 0, else two steps.
   std::vector<Quaternion> targets;
+  {
+    std::vector<const Principal_contact*> oriented;
+    for (const auto& pc : cf.pcs())
+      if (!equalities(s.pa, s.pb, pc, from).orientation.empty()) oriented.push_back(&pc);
+    if (oriented.size() == 1)
+      if (auto steps = one_pc_orientations(s, *oriented.front(), from.rotation(), to.rotation())) targets = *steps;
+  }
   const Quaternion rel = to.rotation() * from.rotation().conjugate();
-  if (rel.is_identity()) {
+  if (!targets.empty()) {
+  } else if (rel.is_identity()) {
     targets.push_back(to.rotation());
   } else if (sgn(rel.w()) != 0) {
     targets.push_back(to.rotation());
