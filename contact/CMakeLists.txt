@@ -11,6 +11,7 @@ add_library(cstate_contact
   src/sampling.cpp
   src/relax.cpp
   src/roadmap.cpp
+  src/regions.cpp
 )
 add_library(cstate::contact ALIAS cstate_contact)
 target_include_directories(cstate_contact PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

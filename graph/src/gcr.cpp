@@ -4,6 +4,7 @@
 #include "cstate/contact/certify.hpp"
 #include "cstate/contact/constraints.hpp"
 #include "cstate/contact/neighbours.hpp"
+#include "cstate/contact/regions.hpp"
 #include "cstate/contact/roadmap.hpp"
 #include "cstate/contact/validity.hpp"
 #include "cstate/kernel/error.hpp"
@@ -69,6 +70,7 @@ struct Join {
   std::optional<State_id> state;
   Contact_path path;  // pose → state's pose
   std::vector<State_id> tried;
+  std::vector<State_id> distinct;  // proved other regions (not tried)
 };
 Join find_join(const Contact_body& a, const Contact_body& b, const Gcr_graph& graph, const Contact_formation& cf,
                const Pose& pose, Graph_stats& st, std::size_t roadmap_samples = 0, std::size_t roadmap_edges = 0) {
@@ -76,6 +78,11 @@ Join find_join(const Contact_body& a, const Contact_body& b, const Gcr_graph& gr
   const auto t0 = Clock::now();
   for (auto v : boost::make_iterator_range(boost::vertices(graph.g))) {
     if (graph.g[v].cf != cf) continue;
+    if (!cf.empty() && proved_different_regions(a.polyhedron(), b.polyhedron(), cf, pose, graph.g[v].pose)) {
+      ++st.proved_distinct;
+      out.distinct.push_back(v);
+      continue;
+    }
     ++st.joins_tried;
     if (graph.g[v].pose == pose) {
       out.state = v;
@@ -120,10 +127,32 @@ Join find_join(const Contact_body& a, const Contact_body& b, const Gcr_graph& gr
   return out;
 }
 
+// Whether the equalities of pc hold at the pose (CF equalities are closed conditions, so
+// they hold where a transition into the CF starts): its orientation equalities (they do not
+// depend on t), and its translational ones too when `translational`. An e-e-cross whose
+// edges are parallel at the pose can be the limit of crossings: not decided (true).
+bool start_equalities_hold(const Polyhedron& a, const Polyhedron& b, const Principal_contact& pc, const Pose& pose,
+                           bool translational) {
+  if (pc.type == Pc_type::e_e_cross) {
+    if (!translational || parallel(pose.apply_to_vector(a.edge_direction(pc.a)), b.edge_direction(pc.b))) return true;
+    return equalities_hold(a, b, pc, pose);
+  }
+  if (translational) return equalities_hold(a, b, pc, pose);
+  for (const auto& o : equalities(a, b, pc, pose).orientation)
+    if (sgn(dot(pose.apply_to_vector(o.a_vector), o.b_vector)) != 0) return false;
+  return true;
+}
+
 void mark_not_joined(Gcr_graph& graph, State_id v, const std::vector<State_id>& others) {
   for (auto o : others) {
     graph.g[v].not_joined.push_back(o);
     graph.g[o].not_joined.push_back(v);
+  }
+}
+void mark_distinct(Gcr_graph& graph, State_id v, const std::vector<State_id>& others) {
+  for (auto o : others) {
+    graph.g[v].distinct.push_back(o);
+    graph.g[o].distinct.push_back(v);
   }
 }
 
@@ -196,6 +225,7 @@ State_id grow_gcr(const Contact_body& a, const Contact_body& b, const Pose& seed
     s.depth = depth;
     const State_id v = boost::add_vertex(s, g);
     mark_not_joined(graph, v, j.tried);
+    mark_distinct(graph, v, j.distinct);
     queue.push_back(v);
     if (visitor) visitor->state_discovered(graph, v);
     return v;
@@ -275,11 +305,16 @@ State_id grow_gcr(const Contact_body& a, const Contact_body& b, const Pose& seed
         // The region is this one pose: a transition starts here, so every PC of h must have
         // its elements in contact here (closed condition), and h's equalities must leave
         // freedom (rank < 6).
-        for (const auto& pc : h.pcs())
+        for (const auto& pc : h.pcs()) {
           if (!is_valid(a, b, pc, pose)) {
             pruned = "the state's region is one pose (DOF 0), where the elements of " + to_string(pc) + " do not meet";
             break;
           }
+          if (!start_equalities_hold(pa, pb, pc, pose, true)) {
+            pruned = "the state's region is one pose (DOF 0), where the equalities of " + to_string(pc) + " do not hold";
+            break;
+          }
+        }
         if (!pruned && dof(pa, pb, h, pose) == 0)
           pruned = "the state's region is one pose (DOF 0) and the equalities of the hypothesis have rank 6 there";
       }
@@ -288,6 +323,20 @@ State_id grow_gcr(const Contact_body& a, const Contact_body& b, const Pose& seed
         ++st.pruned_isolated;
         reject(h, Rejection::pruned_isolated, *pruned);
         continue;
+      }
+      if (fixed_rotation && !h.empty()) {
+        for (const auto& pc : h.pcs())
+          if (!cf.contains(pc) && !start_equalities_hold(pa, pb, pc, pose, false)) {
+            pruned = "the state's rotation is fixed (its orientation equalities have rank 3) and the orientation "
+                     "equalities of " + to_string(pc) + " do not hold at it";
+            break;
+          }
+        if (pruned) {
+          st.seconds_pruning += since(t0);
+          ++st.pruned_unreachable;
+          reject(h, Rejection::pruned_unreachable, *pruned);
+          continue;
+        }
       }
       if (fixed_rotation && !h.empty() && !reachable(h)) {
         st.seconds_pruning += since(t0);
@@ -362,6 +411,7 @@ std::vector<State_id> merge_graphs(const Contact_body& a, const Contact_body& b,
     }
     Contact_state copy = s2;
     copy.not_joined.clear();
+    copy.distinct.clear();
     const State_id v = boost::add_vertex(copy, g1.g);
     map[v2] = v;
     join[v2] = Contact_path{s2.pose, s2.cf, {}};
@@ -369,12 +419,21 @@ std::vector<State_id> merge_graphs(const Contact_body& a, const Contact_body& b,
     for (auto t : j.tried)
       if (t < n1) tried.push_back(t);
     mark_not_joined(g1, v, tried);
+    std::vector<State_id> distinct;
+    for (auto t : j.distinct)
+      if (t < n1) distinct.push_back(t);
+    mark_distinct(g1, v, distinct);
   }
-  for (auto v2 : boost::make_iterator_range(boost::vertices(g2.g)))
+  for (auto v2 : boost::make_iterator_range(boost::vertices(g2.g))) {
     for (auto o : g2.g[v2].not_joined) {
       auto& nj = g1.g[map[v2]].not_joined;
       if (map[v2] != map[o] && std::find(nj.begin(), nj.end(), map[o]) == nj.end()) nj.push_back(map[o]);
     }
+    for (auto o : g2.g[v2].distinct) {
+      auto& ds = g1.g[map[v2]].distinct;
+      if (map[v2] != map[o] && std::find(ds.begin(), ds.end(), map[o]) == ds.end()) ds.push_back(map[o]);
+    }
+  }
   for (auto e : boost::make_iterator_range(boost::edges(g2.g))) {
     const State_id u = map[boost::source(e, g2.g)], w = map[boost::target(e, g2.g)];
     if (u == w || boost::edge(u, w, g1.g).second) continue;
@@ -390,6 +449,7 @@ std::vector<State_id> merge_graphs(const Contact_body& a, const Contact_body& b,
   g1.stats += g2.stats;
   g1.stats.joins_tried += st.joins_tried;
   g1.stats.joins_proved += st.joins_proved;
+  g1.stats.proved_distinct += st.proved_distinct;
   g1.stats.seconds += since(t0);
   g1.stats.seconds_joining += since(t0);
   return map;
@@ -439,7 +499,7 @@ std::string summary(const Gcr_graph& graph) {
   const auto& g = graph.g;
   std::map<int, std::size_t> by_dof, by_pcs;
   std::map<Contact_formation, std::size_t> cfs;
-  std::size_t seeds = 0, not_joined = 0, expanded = 0;
+  std::size_t seeds = 0, not_joined = 0, expanded = 0, distinct = 0;
   for (auto v : boost::make_iterator_range(boost::vertices(g))) {
     expanded += g[v].expanded ? 1 : 0;
     ++by_dof[g[v].dof];
@@ -447,6 +507,7 @@ std::string summary(const Gcr_graph& graph) {
     ++cfs[g[v].cf];
     seeds += g[v].seed ? 1 : 0;
     not_joined += g[v].not_joined.empty() ? 0 : 1;
+    distinct += g[v].distinct.empty() ? 0 : 1;
   }
   std::size_t multi = 0;
   for (const auto& [cf, k] : cfs) multi += k > 1 ? 1 : 0;
@@ -454,7 +515,8 @@ std::string summary(const Gcr_graph& graph) {
   std::ostringstream o;
   o << "GCR graph of A = " << graph.model_a << ", B = " << graph.model_b << "\n";
   o << "  states " << boost::num_vertices(g) << " (" << seeds << " seed" << (seeds == 1 ? "" : "s") << "), CFs "
-    << cfs.size() << " (" << multi << " with several states, " << not_joined << " states marked not joined), edges "
+    << cfs.size() << " (" << multi << " with several states: " << distinct << " states proved distinct regions, "
+    << not_joined << " marked not joined), edges "
     << boost::num_edges(g) << "\n";
   o << "  states expanded " << expanded << " of " << boost::num_vertices(g);
   if (expanded < boost::num_vertices(g)) o << " (the others are beyond a budget: the graph is partial)";
@@ -468,7 +530,8 @@ std::string summary(const Gcr_graph& graph) {
     << s.pruned_unreachable << " by " << s.element_lps << " exact LPs), motion searches " << s.motion_searches
     << " (found " << s.found << ", proved infeasible " << s.proved_infeasible << ", not found " << s.not_found
     << "), not tried (budget) " << s.budget_stops << "\n";
-  o << "  identity checks " << s.joins_tried << " (joined " << s.joins_proved << ")\n";
+  o << "  identity checks " << s.joins_tried << " (joined " << s.joins_proved << "), proved distinct without a check "
+    << s.proved_distinct << "\n";
   char t[240];
   std::snprintf(t, sizeof t,
                 "  time %.3f s (pruning %.3f s, motion search %.3f s, joining %.3f s; of the last two, %llu "

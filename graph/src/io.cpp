@@ -62,6 +62,8 @@ nlohmann::json to_json(const Gcr_graph& graph) {
     const Contact_state& s = g[v];
     json nj = json::array();
     for (auto o : s.not_joined) nj.push_back(o);
+    json ds = json::array();
+    for (auto o : s.distinct) ds.push_back(o);
     nodes.push_back({{"id", v},
                      {"cf", to_json(s.cf)},
                      {"text", to_string(s.cf)},
@@ -70,7 +72,8 @@ nlohmann::json to_json(const Gcr_graph& graph) {
                      {"seed", s.seed},
                      {"depth", s.depth},
                      {"expanded", s.expanded},
-                     {"not_joined", nj}});
+                     {"not_joined", nj},
+                     {"distinct", ds}});
   }
   for (auto e : boost::make_iterator_range(boost::edges(g)))
     edges.push_back({{"from", boost::source(e, g)},
@@ -92,7 +95,8 @@ nlohmann::json to_json(const Gcr_graph& graph) {
                 {"not_found", s.not_found},
                 {"budget_stops", s.budget_stops},
                 {"joins_tried", s.joins_tried},
-                {"joins_proved", s.joins_proved}};
+                {"joins_proved", s.joins_proved},
+                {"proved_distinct", s.proved_distinct}};
   // Times stay out of the file (the summary prints them): the same input gives the same bytes.
   return {{"format", "cstate-graph/1"},
           {"models", {{"a", {{"name", graph.model_a}, {"hash", graph.hash_a}}}, {"b", {{"name", graph.model_b}, {"hash", graph.hash_b}}}}},
@@ -144,6 +148,12 @@ Gcr_graph gcr_graph_from_json(const nlohmann::json& j, std::string_view where, c
       for (std::size_t k = 0; k < nj.size(); ++k)
         s.not_joined.push_back(index_of(nj[k], wn + ".not_joined[" + std::to_string(k) + "]", n));
     }
+    if (x.contains("distinct")) {
+      const auto& ds = x["distinct"];
+      if (!ds.is_array()) throw Input_error(at(wn + ".distinct") + "expected an array of state ids");
+      for (std::size_t k = 0; k < ds.size(); ++k)
+        s.distinct.push_back(index_of(ds[k], wn + ".distinct[" + std::to_string(k) + "]", n));
+    }
     boost::add_vertex(s, out.g);
   }
   const auto& edges = member(j, "edges", w);
@@ -193,6 +203,7 @@ Gcr_graph gcr_graph_from_json(const nlohmann::json& j, std::string_view where, c
     t.budget_stops = u64("budget_stops");
     t.joins_tried = u64("joins_tried");
     t.joins_proved = u64("joins_proved");
+    t.proved_distinct = u64("proved_distinct");
     t.seconds = dbl("seconds");
     t.seconds_pruning = dbl("seconds_pruning");
     t.seconds_motion = dbl("seconds_motion");
@@ -212,19 +223,24 @@ std::string to_graphml(const Gcr_graph& graph) {
     << "  <key id=\"seed\" for=\"node\" attr.name=\"seed\" attr.type=\"boolean\"/>\n"
     << "  <key id=\"depth\" for=\"node\" attr.name=\"depth\" attr.type=\"int\"/>\n"
     << "  <key id=\"not_joined\" for=\"node\" attr.name=\"not_joined\" attr.type=\"string\"/>\n"
+    << "  <key id=\"distinct\" for=\"node\" attr.name=\"distinct\" attr.type=\"string\"/>\n"
     << "  <key id=\"relation\" for=\"edge\" attr.name=\"relation\" attr.type=\"string\"/>\n"
     << "  <key id=\"segments\" for=\"edge\" attr.name=\"segments\" attr.type=\"int\"/>\n"
     << "  <graph id=\"gcr\" edgedefault=\"directed\">\n";
   for (auto v : boost::make_iterator_range(boost::vertices(g))) {
-    std::string nj;
-    for (auto x : g[v].not_joined) {
-      if (!nj.empty()) nj += ' ';
-      nj += std::to_string(x);
-    }
+    auto ids = [](const std::vector<std::size_t>& v) {
+      std::string out;
+      for (auto x : v) {
+        if (!out.empty()) out += ' ';
+        out += std::to_string(x);
+      }
+      return out;
+    };
     o << "    <node id=\"n" << v << "\"><data key=\"cf\">" << xml(to_string(g[v].cf)) << "</data><data key=\"dof\">"
       << g[v].dof << "</data><data key=\"pcs\">" << g[v].cf.size() << "</data><data key=\"seed\">"
       << (g[v].seed ? "true" : "false") << "</data><data key=\"depth\">" << g[v].depth
-      << "</data><data key=\"not_joined\">" << nj << "</data></node>\n";
+      << "</data><data key=\"not_joined\">" << ids(g[v].not_joined) << "</data><data key=\"distinct\">"
+      << ids(g[v].distinct) << "</data></node>\n";
   }
   for (auto e : boost::make_iterator_range(boost::edges(g)))
     o << "    <edge source=\"n" << boost::source(e, g) << "\" target=\"n" << boost::target(e, g)

@@ -7,6 +7,7 @@ cstate_add_test(test_contact_detect_independent test_detect_independent.cpp lp_c
 cstate_add_test(test_contact_certify test_certify.cpp LIBS cstate::contact)
 cstate_add_test(test_contact_sampling test_sampling.cpp LIBS cstate::contact)
 cstate_add_test(test_contact_relax test_relax.cpp LIBS cstate::contact)
+cstate_add_test(test_contact_regions test_regions.cpp LIBS cstate::contact)
 cstate_add_test(test_contact_roadmap test_roadmap.cpp LIBS cstate::contact cstate::contact_io)
 cstate_add_test(test_contact_detect_adversarial test_detect_adversarial.cpp LIBS cstate::contact)
 cstate_add_test(test_contact_sigma_range test_sigma_range.cpp LIBS cstate::contact)

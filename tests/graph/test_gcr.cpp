@@ -127,6 +127,12 @@ TEST(Gcr, CubeOnATableFromItsFaceSeed) {
     if (!cf.empty() && cf.pcs()[0].type == Pc_type::e_e_cross) EXPECT_LE(n, 2u) << to_string(cf);
     else EXPECT_EQ(n, 1u) << to_string(cf) << " was reached as several states that connect() did not join";
   }
+  // And the two senses are proved (regions.hpp), not merely "not joined": every state of a
+  // CF with two states lists the other as distinct, and no state is left not joined.
+  for (auto v : boost::make_iterator_range(boost::vertices(g))) {
+    EXPECT_TRUE(g[v].not_joined.empty()) << "state " << v << " " << to_string(g[v].cf);
+    EXPECT_EQ(g[v].distinct.size(), states_of[g[v].cf] - 1) << "state " << v << " " << to_string(g[v].cf);
+  }
 }
 
 TEST(Gcr, EveryEdgeIsACertifiedRelaxationBetweenRepresentativePoses) {

@@ -32,6 +32,9 @@ struct Contact_state {
   /// Other states with the same CF that could not be joined to this one by a certified
   /// CF-compliant path within the budget ("not joined": they may still be one region).
   std::vector<std::size_t> not_joined;
+  /// Other states with the same CF proved to be other regions by an exact invariant
+  /// (contact/regions.hpp: e-e-cross edges crossing with the opposite sense).
+  std::vector<std::size_t> distinct;
 };
 
 enum class Transition_relation { lcn };  ///< stored direction: source relaxes to target
@@ -77,6 +80,7 @@ struct Graph_stats {
   std::uint64_t not_found = 0;
   std::uint64_t joins_tried = 0;         ///< same-CF identity checks (connect)
   std::uint64_t joins_proved = 0;
+  std::uint64_t proved_distinct = 0;     ///< same-CF pairs proved different regions (no connect tried)
   std::uint64_t budget_stops = 0;
   double seconds = 0;
   std::uint64_t certifications = 0;      ///< certify() calls (motion searches and joins)
@@ -97,6 +101,7 @@ struct Graph_stats {
     not_found += o.not_found;
     joins_tried += o.joins_tried;
     joins_proved += o.joins_proved;
+    proved_distinct += o.proved_distinct;
     budget_stops += o.budget_stops;
     seconds += o.seconds;
     seconds_pruning += o.seconds_pruning;
