@@ -184,12 +184,18 @@ std::optional<Translation_set> translations_at(const Scene& s, const Contact_for
   return t.set;
 }
 
-std::optional<Solved_family> solved_family(const Scene& s, const Contact_formation& cf, const Pose& pose, const Vec3& k) {
+// `at_pose`: the translation set at the pose's own rotation (σ = 0), when already known.
+std::optional<Solved_family> solved_family(const Scene& s, const Contact_formation& cf, const Pose& pose, const Vec3& k,
+                                           const std::optional<Translation_set>& at_pose = std::nullopt) {
   Solved_family f;
   std::array<Vec3, 4> pts;
   for (int i = 0; i < 4; ++i) {
+    if (k.is_zero() && i > 0) {  // no rotation: the same set at every σ
+      pts[static_cast<std::size_t>(i)] = pts[0];
+      continue;
+    }
     const Quaternion q = k.is_zero() ? pose.rotation() : unit_step(k, Rational(i)) * pose.rotation();
-    auto set = translations_at(s, cf, q);
+    auto set = i == 0 && at_pose ? at_pose : translations_at(s, cf, q);
     if (!set) return std::nullopt;
     if (i == 0) f.free = set->directions;
     else if (set->directions.size() != f.free.size()) return std::nullopt;
@@ -313,12 +319,15 @@ struct Search {
   // Family A: for the translation (k = 0) and each keeping direction, the LP picks λ and w.
   std::optional<Path_segment> family_a(const Pose& pose, const Contact_formation& cf_i, const Contact_formation& target,
                                        const std::vector<Witness>& breaking) {
+    if (breaking.empty()) return std::nullopt;  // every candidate's LP has no row to separate
     std::vector<Vec3> dirs{Vec3()};
     for (const auto& k : candidate_directions(pose, target)) dirs.push_back(k);
+    const auto at_pose = translations_at(s, target, pose.rotation());
+    if (!at_pose) return std::nullopt;  // target's equalities have no solution at this rotation
     int tried = 0;
     for (const Vec3& k : dirs) {
       if (tried++ >= opt.max_candidates) break;
-      const auto fam = solved_family(s, target, pose, k);
+      const auto fam = solved_family(s, target, pose, k, at_pose);
       if (!fam) continue;
       const bool rot = !k.is_zero();
       const Vec3 tau(fam->Np[0].size() > 1 ? fam->Np[0][1] : 0, fam->Np[1].size() > 1 ? fam->Np[1][1] : 0,
@@ -393,8 +402,18 @@ struct Search {
       int sign = 0;
       bool ok = !breaking.empty();
       for (const auto& wv : breaking) {
-        const int r = sgn(dot(wv.normal, cross(k, wv.point - p)));
-        if (r == 0 || (sign != 0 && r != sign)) {
+        const Vec3 d = wv.point - p;
+        const int r = sgn(dot(wv.normal, cross(k, d)));
+        if (r == 0) {
+          // No first-order rate: the point moves on a circle about the line, and its signed
+          // distance along g is (1 − cos θ)(−g·d⊥) (d⊥ the part of d across the line): it
+          // leaves at second order, for either sense, iff g·d⊥ < 0.
+          const Vec3 across = d - (dot(d, k) / dot(k, k)) * k;
+          if (sgn(dot(wv.normal, across)) < 0) continue;
+          ok = false;
+          break;
+        }
+        if (sign != 0 && r != sign) {
           ok = false;
           break;
         }
@@ -402,7 +421,7 @@ struct Search {
       }
       if (!ok) continue;
       ++st.candidates;
-      const Vec3 a = sign > 0 ? k : -k;
+      const Vec3 a = sign >= 0 ? k : -k;
       if (auto seg = shorten_until_certified(pose, cf_i, rotation_segment(pose, p, a, Rational(1), target, target)))
         return seg;
     }

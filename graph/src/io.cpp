@@ -259,6 +259,7 @@ std::string to_dot(const Gcr_graph& graph) {
     o << "  n" << v << " [label=\"" << v << ": " << dot_label(text) << "\\nDOF " << g[v].dof << "\"";
     if (g[v].seed) o << ", style=\"bold,filled\", fillcolor=\"#ffe9a8\"";
     else if (!g[v].not_joined.empty()) o << ", style=dashed";
+    else if (!g[v].distinct.empty()) o << ", style=filled, fillcolor=\"#dde8ff\"";  // one of a CF's proved regions
     o << "];\n";
   }
   for (auto e : boost::make_iterator_range(boost::edges(g)))
