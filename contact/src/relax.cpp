@@ -63,6 +63,13 @@ struct Scene {
   Scene(const Contact_body& a, const Contact_body& b)
       : A(a), B(b), pa(a.polyhedron()), pb(b.polyhedron()), interiors_a(internal::face_interior_points(pa)),
         interiors_b(internal::face_interior_points(pb)) {}
+  // The touching pairs at one pose (the start of the relaxations), computed once.
+  std::optional<Pose> cached_pose;
+  std::vector<Principal_contact> cached_touching;
+  std::vector<Principal_contact> touching(const Pose& pose) const {
+    if (cached_pose && *cached_pose == pose) return cached_touching;
+    return internal::touching_pairs(A, B, pose);
+  }
 };
 
 // Sum of the outward normals of the faces incident to r (r itself when a face): a direction
@@ -78,7 +85,7 @@ Vec3 normal_sum(const Polyhedron& p, const Element_ref& r) {
 std::vector<Witness> breaking_witnesses(const Scene& s, const Pose& pose, const Contact_formation& target,
                                         bool exact_only = false) {
   std::vector<Witness> out;
-  const auto touching = internal::touching_pairs(s.A, s.B, pose);
+  const auto touching = s.touching(pose);
   for (const auto& pc : touching) {
     const Element_ref ra = pc.a_ref(), rb = pc.b_ref();
     const bool kept = std::any_of(target.pcs().begin(), target.pcs().end(), [&](const Principal_contact& k) {
@@ -561,14 +568,39 @@ const char* to_string(Relax_status s) {
   return "?";
 }
 
+struct Relax_start::Impl {
+  Scene s;
+  Pose pose;
+  Detect_result d;
+  int dof_i = 0;
+  Impl(const Contact_body& a, const Contact_body& b, const Pose& p) : s(a, b), pose(p), d(detect(a, b, p)) {
+    if (d.status != Detect_status::contact)
+      throw Input_error("relax: A is " + std::string(to_string(d.status)) + " at pose '" + to_string(pose) +
+                        "' (it must be in contact: the start of a relaxation is a contact state)");
+    dof_i = cstate::dof(s.pa, s.pb, d.cf, pose);
+    s.cached_touching = internal::touching_pairs(a, b, pose);
+    s.cached_pose = pose;
+  }
+};
+
+Relax_start::Relax_start(const Contact_body& a, const Contact_body& b, const Pose& pose)
+    : impl_(std::make_shared<const Impl>(a, b, pose)) {}
+const Pose& Relax_start::pose() const { return impl_->pose; }
+const Contact_formation& Relax_start::cf() const { return impl_->d.cf; }
+int Relax_start::dof() const { return impl_->dof_i; }
+
 Relax_result relax(const Contact_body& a, const Contact_body& b, const Pose& pose, const Contact_formation& target,
                    const Relax_options& options) {
-  const Scene s(a, b);
-  const Detect_result d = detect(a, b, pose);
-  if (d.status != Detect_status::contact)
-    throw Input_error("relax: A is " + std::string(to_string(d.status)) + " at pose '" + to_string(pose) +
-                      "' (it must be in contact: the start of a relaxation is a contact state)");
-  const Contact_formation& cf_i = d.cf;
+  return relax(Relax_start(a, b, pose), target, options);
+}
+
+Relax_result relax(const Relax_start& start, const Contact_formation& target, const Relax_options& options) {
+  const Scene& s = start.impl().s;
+  const Contact_body& a = s.A;
+  const Contact_body& b = s.B;
+  const Pose& pose = start.impl().pose;
+  const int dof_i = start.impl().dof_i;
+  const Contact_formation& cf_i = start.impl().d.cf;
   if (!target.empty() && !is_lcn_cf(s.pa, s.pb, target, cf_i))
     throw Input_error("relax: '" + to_string(target) + "' is not an LCN CF of the CF at the pose, '" + to_string(cf_i) + "'");
   Relax_result out;
@@ -583,7 +615,7 @@ Relax_result relax(const Contact_body& a, const Contact_body& b, const Pose& pos
   // region is this one pose) and CF_j's equalities — which hold wherever CF_i's do, CF_j
   // relaxing CF_i — have rank 6 too, every pose of CF_j near the region satisfies them only
   // at the pose itself, whose CF is CF_i: no motion reaches CF_j from the region.
-  if (!target.empty() && dof(s.pa, s.pb, cf_i, pose) == 0 && dof(s.pa, s.pb, target, pose) == 0) {
+  if (!target.empty() && dof_i == 0 && dof(s.pa, s.pb, target, pose) == 0) {
     out.status = Relax_status::proved_infeasible;
     out.reason = "'" + to_string(cf_i) + "' has DOF 0 (its region is this one pose) and the equalities of '" +
                  to_string(target) + "' have rank 6 there too: their only solution near the pose is the pose itself";
@@ -595,7 +627,7 @@ Relax_result relax(const Contact_body& a, const Contact_body& b, const Pose& pos
   // contact (a vertex in an open face, a face on a vertex, two crossing open edges) move
   // into the other body at first order (rate g·V(ξ) < 0), no motion reaches CF_j; with
   // CF_i's region being this pose (DOF 0), CF_j is not next to it at all.
-  if (!target.empty() && dof(s.pa, s.pb, cf_i, pose) == 0 && first_order_blocked(s, pose, target, out.stats)) {
+  if (!target.empty() && dof_i == 0 && first_order_blocked(s, pose, target, out.stats)) {
     out.status = Relax_status::proved_infeasible;
     out.reason = "'" + to_string(cf_i) + "' has DOF 0 (its region is this one pose) and every first-order motion "
                  "keeping the equalities of '" + to_string(target) + "' drives a breaking contact into penetration";
@@ -641,7 +673,7 @@ Relax_result relax(const Contact_body& a, const Contact_body& b, const Pose& pos
         return false;  // the turn itself leaves CF_i: nothing from here
       }
     }
-    const auto touching = internal::touching_pairs(a, b, from);
+    const auto touching = s.touching(from);
     const auto free = translations_at(s, cf_i, from.rotation());
     std::vector<Vec3> moves;
     if (free && !free->directions.empty())

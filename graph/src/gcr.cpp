@@ -282,6 +282,7 @@ State_id grow_gcr(const Contact_body& a, const Contact_body& b, const Pose& seed
       ++st.element_lps;
       return elements_can_meet(pa, pb, pcs, pose.rotation());
     };
+    std::optional<Relax_start> start;
     auto reject = [&](const Contact_formation& h, Rejection why, std::string text) {
       graph.rejected.push_back({s, h, why, std::move(text)});
       if (visitor) visitor->hypothesis_rejected(graph, graph.rejected.back());
@@ -354,7 +355,8 @@ State_id grow_gcr(const Contact_body& a, const Contact_body& b, const Pose& seed
       }
       ++st.motion_searches;
       t0 = Clock::now();
-      const Relax_result r = relax(a, b, pose, h, options.relax);
+      if (!start) start.emplace(a, b, pose);  // detect, DOF and touching pairs once per state
+      const Relax_result r = relax(*start, h, options.relax);
       st.seconds_motion += since(t0);
       st.certifications += r.stats.certify.calls;
       st.seconds_certifying += r.stats.certify.seconds;

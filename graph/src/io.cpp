@@ -224,6 +224,7 @@ std::string to_graphml(const Gcr_graph& graph) {
     << "  <key id=\"depth\" for=\"node\" attr.name=\"depth\" attr.type=\"int\"/>\n"
     << "  <key id=\"not_joined\" for=\"node\" attr.name=\"not_joined\" attr.type=\"string\"/>\n"
     << "  <key id=\"distinct\" for=\"node\" attr.name=\"distinct\" attr.type=\"string\"/>\n"
+    << "  <key id=\"expanded\" for=\"node\" attr.name=\"expanded\" attr.type=\"boolean\"/>\n"
     << "  <key id=\"relation\" for=\"edge\" attr.name=\"relation\" attr.type=\"string\"/>\n"
     << "  <key id=\"segments\" for=\"edge\" attr.name=\"segments\" attr.type=\"int\"/>\n"
     << "  <graph id=\"gcr\" edgedefault=\"directed\">\n";
@@ -240,7 +241,8 @@ std::string to_graphml(const Gcr_graph& graph) {
       << g[v].dof << "</data><data key=\"pcs\">" << g[v].cf.size() << "</data><data key=\"seed\">"
       << (g[v].seed ? "true" : "false") << "</data><data key=\"depth\">" << g[v].depth
       << "</data><data key=\"not_joined\">" << ids(g[v].not_joined) << "</data><data key=\"distinct\">"
-      << ids(g[v].distinct) << "</data></node>\n";
+      << ids(g[v].distinct) << "</data><data key=\"expanded\">" << (g[v].expanded ? "true" : "false")
+      << "</data></node>\n";
   }
   for (auto e : boost::make_iterator_range(boost::edges(g)))
     o << "    <edge source=\"n" << boost::source(e, g) << "\" target=\"n" << boost::target(e, g)

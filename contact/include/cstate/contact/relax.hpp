@@ -28,6 +28,7 @@
 #include "cstate/contact/path.hpp"
 
 #include <cstdint>
+#include <memory>
 #include <string>
 
 namespace cstate {
@@ -60,11 +61,29 @@ struct Relax_result {
   Relax_stats stats;
 };
 
+/// The start of relaxations from one pose: its CF (detected exactly), DOF and touching pairs,
+/// computed once and shared by every relax() from it (a graph tries every LCN CF of a state
+/// from the same pose). Throws Input_error when A is not in contact at the pose. Cheap to copy.
+class Relax_start {
+ public:
+  Relax_start(const Contact_body& a, const Contact_body& b, const Pose& pose);
+  const Pose& pose() const;
+  const Contact_formation& cf() const;
+  int dof() const;
+  struct Impl;  ///< opaque (relax.cpp)
+  const Impl& impl() const { return *impl_; }
+
+ private:
+  std::shared_ptr<const Impl> impl_;
+};
+
 /// From `pose` (whose CF, CF_i, is detected exactly) to the LCN CF `target`. Throws
 /// Input_error when A is not in contact at the pose, or when `target` is not an LCN CF of
 /// CF_i (the message names both); target may be "none" (separation), an LCN of every CF.
 Relax_result relax(const Contact_body& a, const Contact_body& b, const Pose& pose, const Contact_formation& target,
                    const Relax_options& options = {});
+/// The same from a prepared start (the bodies it was made with must outlive it).
+Relax_result relax(const Relax_start& start, const Contact_formation& target, const Relax_options& options = {});
 
 /// A CF-compliant path between two poses of one CF (the paper's straight-line planner in
 /// the CF's parameterization: a rotation about a keeping axis that takes one orientation
