@@ -28,5 +28,7 @@ foreach(class Degrees Components Paths Regions Compare BadInput)
            COMMAND "${CSTATE_PYTHON3}" "${CMAKE_CURRENT_SOURCE_DIR}/test_analytics.py"
                    --scripts "${PROJECT_SOURCE_DIR}/graph/analytics"
                    --cube-table "${dir}/cube_table.graphml" --corner "${dir}/corner_d1.graphml" ${class})
-  set_tests_properties(analytics_${name} PROPERTIES FIXTURES_REQUIRED analytics_graphs TIMEOUT 120)
+  # No __pycache__ written into graph/analytics/ by a test run.
+  set_tests_properties(analytics_${name} PROPERTIES FIXTURES_REQUIRED analytics_graphs TIMEOUT 120
+                       ENVIRONMENT PYTHONDONTWRITEBYTECODE=1)
 endforeach()
