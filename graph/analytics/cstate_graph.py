@@ -102,6 +102,9 @@ def read_graph(path):
             data["seed"] = _boolean(data["seed"])
             data["depth"] = int(data["depth"])
             data["not_joined"] = _ids(data.get("not_joined"))
+            # Optional (newer exports): same-CF states proved other regions; unexpanded states.
+            data["distinct"] = _ids(data.get("distinct"))
+            data["expanded"] = _boolean(data["expanded"]) if "expanded" in data else True
         except (TypeError, ValueError):
             raise InputError(f"{not_cstate}: state {v} has an attribute of the wrong type")
     return g

@@ -28,40 +28,47 @@ def analyse(g):
     for cf, vs in several.items():
         types.setdefault(cg.pc_types(cf), []).append(
             {"cf": cf, "states": [{"id": v, "dof": g.nodes[v]["dof"], "depth": g.nodes[v]["depth"],
-                                   "not_joined": g.nodes[v]["not_joined"]} for v in vs]})
+                                   "not_joined": g.nodes[v]["not_joined"],
+                                   "distinct": g.nodes[v]["distinct"]} for v in vs]})
     by_type = [{"type": t, "cfs": len(cfs), "states": sum(len(c["states"]) for c in cfs), "entries": cfs}
                for t, cfs in types.items()]
     by_type.sort(key=lambda t: (-t["states"], t["type"]))
     inconsistent = []
-    for v in sorted(g):
-        for w in g.nodes[v]["not_joined"]:
-            if w not in g:
-                inconsistent.append({"state": v, "lists": w, "problem": "no such state"})
-            elif g.nodes[w]["cf"] != g.nodes[v]["cf"]:
-                inconsistent.append({"state": v, "lists": w, "problem": "another CF"})
-            elif v not in g.nodes[w]["not_joined"]:
-                inconsistent.append({"state": v, "lists": w, "problem": "not listed back"})
-    unmarked = [[v, w] for vs in several.values() for v, w in itertools.combinations(vs, 2)
-                if w not in g.nodes[v]["not_joined"] and v not in g.nodes[w]["not_joined"]]
+    for key in ("not_joined", "distinct"):
+        tag = "" if key == "not_joined" else "distinct: "
+        for v in sorted(g):
+            for w in g.nodes[v][key]:
+                if w not in g:
+                    inconsistent.append({"state": v, "lists": w, "problem": f"{tag}no such state"})
+                elif g.nodes[w]["cf"] != g.nodes[v]["cf"]:
+                    inconsistent.append({"state": v, "lists": w, "problem": f"{tag}another CF"})
+                elif v not in g.nodes[w][key]:
+                    inconsistent.append({"state": v, "lists": w, "problem": f"{tag}not listed back"})
+
+    def marked(v, w):
+        return any(w in g.nodes[v][k] or v in g.nodes[w][k] for k in ("not_joined", "distinct"))
+    unmarked = [[v, w] for vs in several.values() for v, w in itertools.combinations(vs, 2) if not marked(v, w)]
     return {"states": g.number_of_nodes(), "cfs": len(by_cf), "cfs_with_several_states": len(several),
             "states_in_them": sum(len(vs) for vs in several.values()),
             "states_marked_not_joined": sum(1 for v in g if g.nodes[v]["not_joined"]),
+            "states_proved_distinct": sum(1 for v in g if g.nodes[v]["distinct"]),
             "by_type": by_type, "inconsistent": inconsistent, "unmarked_pairs": unmarked}
 
 
 def text(r):
     out = [f"states {r['states']}, CFs {r['cfs']}: {r['cfs_with_several_states']} CFs with several states "
-           f"({r['states_in_them']} states), {r['states_marked_not_joined']} states marked not joined"]
+           f"({r['states_in_them']} states), {r['states_marked_not_joined']} states marked not joined, "
+           f"{r['states_proved_distinct']} proved distinct regions"]
     if r["by_type"]:
         out += ["", cg.table(["PC type", "CFs", "states"], [[t["type"], t["cfs"], t["states"]] for t in r["by_type"]])]
     for t in r["by_type"]:
         out += ["", f"{t['type']}:",
-                cg.table(["CF", "state", "DOF", "depth", "not joined with"],
+                cg.table(["CF", "state", "DOF", "depth", "not joined with", "proved distinct from"],
                          [[c["cf"] if i == 0 else "", s["id"], s["dof"], s["depth"],
-                           cg.ids_text(s["not_joined"])]
+                           cg.ids_text(s["not_joined"]), cg.ids_text(s["distinct"])]
                           for c in t["entries"] for i, s in enumerate(c["states"])])]
     if r["inconsistent"]:
-        out += ["", "inconsistent not_joined lists:",
+        out += ["", "inconsistent not_joined / distinct lists:",
                 cg.table(["state", "lists", "problem"],
                          [[x["state"], x["lists"], x["problem"]] for x in r["inconsistent"]])]
     if r["unmarked_pairs"]:

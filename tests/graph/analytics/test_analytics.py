@@ -185,10 +185,10 @@ class Degrees(Case):
 
     def test_corner(self):
         r = self.json("degrees.py", ARGS.corner)
-        self.assertEqual((r["states"], r["edges"]), (38, 37))  # the seed's 37 LCN states, one edge each
-        self.assertEqual(self.hist(r["out_degree"]), {0: 37, 37: 1})  # only the seed is expanded (depth 1)
-        self.assertEqual(self.hist(r["in_degree"]), {0: 1, 1: 37})  # each LCN state is entered from the seed
-        self.assertEqual(self.hist(r["depth"]), {0: 1, 1: 37})  # --max-depth 1
+        self.assertEqual((r["states"], r["edges"]), (41, 40))  # the seed's 40 LCN states, one edge each
+        self.assertEqual(self.hist(r["out_degree"]), {0: 40, 40: 1})  # only the seed is expanded (depth 1)
+        self.assertEqual(self.hist(r["in_degree"]), {0: 1, 1: 40})  # each LCN state is entered from the seed
+        self.assertEqual(self.hist(r["depth"]), {0: 1, 1: 40})  # --max-depth 1
         self.assertEqual(self.hist(r["dof"])[0], 1)  # three f-f fix the seed; each LCN state drops a constraint
         # 3 PCs: the seed, and for each of its 3 f-f the cube turned either way about that
         # face's normal, two of its edges on the other two walls (f-f + e-f + e-f): 1 + 3 * 2.
@@ -228,8 +228,8 @@ class Components(Case):
 
     def test_corner(self):
         r = self.json("components.py", ARGS.corner)
-        self.assertEqual([c["size"] for c in r["weak"]], [38])  # a star: every edge at the seed
-        self.assertEqual(self.hist(r["strong_sizes"]), {1: 38})  # a star has no cycle
+        self.assertEqual([c["size"] for c in r["weak"]], [41])  # a star: every edge at the seed
+        self.assertEqual(self.hist(r["strong_sizes"]), {1: 41})  # a star has no cycle
         # Free space: the seed lifts off; free space is never expanded.
         self.assertEqual([(f["in_degree"], f["out_degree"]) for f in r["free_space"]], [(1, 0)])
         self.assertEqual(r["isolated"], [])
@@ -285,9 +285,9 @@ class Paths(Case):
 
     def test_corner(self):
         r = self.json("paths.py", ARGS.corner, "--from", 1, "--to", 2, "--all")
-        self.assertEqual([c["diameter"] for c in r["components"]], [2])  # a star of 37 leaves
+        self.assertEqual([c["diameter"] for c in r["components"]], [2])  # a star of 40 leaves
         self.assertEqual((r["seeds"][0]["eccentricity"], self.hist(r["seeds"][0]["distances"])),
-                         (1, {0: 1, 1: 37}))  # the centre of the star
+                         (1, {0: 1, 1: 40}))  # the centre of the star
         # Two leaves: the one path through the seed, making contact back to it, relaxing again.
         self.assertEqual([[(x["id"], x["step"]) for x in path] for path in r["path"]["paths"]],
                          [[(1, None), (0, "contact"), (2, "relax")]])
@@ -321,19 +321,20 @@ class Regions(Case):
     def test_cube_table(self):
         r = self.json("regions.py", ARGS.cube_table)
         # graph/README.md: 98 CFs; only e-e-cross CFs have two states (their two crossing
-        # senses), each marked not joined with the other.
+        # senses), each proved distinct from the other (contact/regions.hpp), none not joined.
         self.assertEqual((r["states"], r["cfs"]), (102, 98))
-        self.assertEqual((r["cfs_with_several_states"], r["states_in_them"], r["states_marked_not_joined"]), (4, 8, 8))
+        self.assertEqual((r["cfs_with_several_states"], r["states_in_them"], r["states_marked_not_joined"],
+                          r["states_proved_distinct"]), (4, 8, 0, 8))
         self.assertEqual([(t["type"], t["cfs"], t["states"]) for t in r["by_type"]], [("e-e-cross", 4, 8)])
         for c in r["by_type"][0]["entries"]:
-            (a, na), (b, nb) = [(s["id"], s["not_joined"]) for s in c["states"]]
+            (a, na), (b, nb) = [(s["id"], s["distinct"]) for s in c["states"]]
             self.assertEqual((na, nb), ([b], [a]))  # each lists the other
         self.assertEqual((r["inconsistent"], r["unmarked_pairs"]), ([], []))
 
     def test_corner(self):
         r = self.json("regions.py", ARGS.corner)
-        # The seed's LCN CFs are distinct, one state each (38 CFs, 38 states).
-        self.assertEqual((r["cfs"], r["cfs_with_several_states"], r["by_type"]), (38, 0, []))
+        # The seed's LCN CFs are distinct, one state each (41 CFs, 41 states).
+        self.assertEqual((r["cfs"], r["cfs_with_several_states"], r["by_type"]), (41, 0, []))
 
     def test_toy(self):
         r = self.json("regions.py", self.toy)
@@ -375,9 +376,9 @@ class Compare(Case):
     def test_cube_table_and_corner(self):
         r = self.json("compare.py", ARGS.cube_table, ARGS.corner)
         c = self.counts(r)
-        self.assertEqual(c["states"], (102, 38, -64))  # the two graphs' states (README, --max-depth 1)
-        self.assertEqual(c["cfs"], (98, 38, -60))
-        self.assertEqual(c["edges"], (447, 37, -410))
+        self.assertEqual(c["states"], (102, 41, -61))  # the two graphs' states (README, --max-depth 1)
+        self.assertEqual(c["cfs"], (98, 41, -57))
+        self.assertEqual(c["edges"], (447, 40, -407))
         self.assertEqual((c["seeds"], c["free_space"]), ((1, 1, 0), (1, 1, 0)))  # one seed, one free space each
         # Free space ("none") is the one CF text certainly in both; the other texts name
         # elements of different models.
