@@ -263,6 +263,35 @@ Vec3 project(const Vec3& d, const std::vector<Vec3>& dirs) {
 }
 
 
+// Some x with a_i·x = b_i for all i (exact Gauss–Jordan over Q), or none when inconsistent.
+std::optional<Vec3> solve_any(std::vector<std::pair<Vec3, Rational>> eqs) {
+  std::vector<std::array<Rational, 4>> m;
+  for (const auto& [a, b] : eqs) m.push_back({a.x, a.y, a.z, b});
+  std::array<int, 3> pivot_row{-1, -1, -1};
+  std::size_t r = 0;
+  for (int c = 0; c < 3 && r < m.size(); ++c) {
+    std::size_t p = r;
+    while (p < m.size() && sgn(m[p][static_cast<std::size_t>(c)]) == 0) ++p;
+    if (p == m.size()) continue;
+    std::swap(m[p], m[r]);
+    const Rational inv = 1 / m[r][static_cast<std::size_t>(c)];
+    for (auto& x : m[r]) x *= inv;
+    for (std::size_t i = 0; i < m.size(); ++i) {
+      if (i == r || sgn(m[i][static_cast<std::size_t>(c)]) == 0) continue;
+      const Rational f = m[i][static_cast<std::size_t>(c)];
+      for (std::size_t k = 0; k < 4; ++k) m[i][k] -= f * m[r][k];
+    }
+    pivot_row[static_cast<std::size_t>(c)] = static_cast<int>(r);
+    ++r;
+  }
+  for (std::size_t i = r; i < m.size(); ++i)
+    if (sgn(m[i][3]) != 0) return std::nullopt;
+  Vec3 x;
+  for (int c = 0; c < 3; ++c)
+    if (pivot_row[static_cast<std::size_t>(c)] >= 0) x[c] = m[static_cast<std::size_t>(pivot_row[static_cast<std::size_t>(c)])][3];
+  return x;
+}
+
 // ---- the search ----------------------------------------------------------------------------
 
 struct Search {
@@ -331,32 +360,52 @@ struct Search {
     for (const auto& k : candidate_directions(pose, target)) dirs.push_back(k);
     const auto at_pose = translations_at(s, target, pose.rotation());
     if (!at_pose) return std::nullopt;  // target's equalities have no solution at this rotation
+    const std::vector<Vec3>& free = at_pose->directions;
+    // The first-order translation rate τ that keeps target's equalities along the rotation
+    // (1, σk): each row (j_ω, j_v) of target's Jacobian needs j_ω·2k + j_v·(τ − 2k × t0) = 0.
+    // The LP runs on it; only a direction whose LP separates gets its exact family (three
+    // more translation sets), and the free velocity is corrected by the family's own τ (the
+    // two differ by a null-space vector).
+    std::vector<std::array<Vec3, 2>> J;
+    for (const auto& pc : target.pcs())
+      for (const auto& row : jacobian_rows(s.pa, s.pb, pc, pose)) J.push_back(row);
     int tried = 0;
     for (const Vec3& k : dirs) {
       if (tried++ >= opt.max_candidates) break;
-      const auto fam = solved_family(s, target, pose, k, at_pose);
-      if (!fam) continue;
       const bool rot = !k.is_zero();
-      const Vec3 tau(fam->Np[0].size() > 1 ? fam->Np[0][1] : 0, fam->Np[1].size() > 1 ? fam->Np[1][1] : 0,
-                     fam->Np[2].size() > 1 ? fam->Np[2][1] : 0);
+      Vec3 tau;
+      if (rot) {
+        std::vector<std::pair<Vec3, Rational>> eqs;
+        const Vec3 w2 = Rational(2) * k;
+        for (const auto& [jw, jv] : J) eqs.emplace_back(jv, -dot(jw, w2) + dot(jv, cross(w2, pose.translation())));
+        const auto t = solve_any(eqs);
+        if (!t) continue;  // no first-order translation keeps the equalities along this turn
+        tau = *t;
+      }
       // Variables: λ (when rot), μ_j for free[j]. Rate of witness i:
       //   g·(λ (2k × (p − t0) + τ) + Σ μ_j free_j).
-      const std::size_t n = (rot ? 1 : 0) + fam->free.size();
+      const std::size_t n = (rot ? 1 : 0) + free.size();
       if (n == 0) continue;
       std::vector<std::vector<Rational>> rows;
       for (const auto& wv : breaking) {
         std::vector<Rational> r;
         if (rot) r.push_back(dot(wv.normal, Rational(2) * cross(k, wv.point - pose.translation()) + tau));
-        for (const auto& fd : fam->free) r.push_back(dot(wv.normal, fd));
+        for (const auto& fd : free) r.push_back(dot(wv.normal, fd));
         rows.push_back(std::move(r));
       }
-      if (rows.empty()) continue;
       ++st.lps;
       const auto [x, delta] = max_min_rate(rows, n);
       if (sgn(delta) <= 0) continue;
+      const auto fam = solved_family(s, target, pose, k, at_pose);
+      if (!fam) continue;
       const Rational lambda = rot ? x[0] : Rational(0);
       Vec3 w;
-      for (std::size_t j = 0; j < fam->free.size(); ++j) w += x[(rot ? 1 : 0) + j] * fam->free[j];
+      for (std::size_t j = 0; j < free.size(); ++j) w += x[(rot ? 1 : 0) + j] * free[j];
+      if (rot) {
+        const Vec3 tau_family(fam->Np[0].size() > 1 ? fam->Np[0][1] : 0, fam->Np[1].size() > 1 ? fam->Np[1][1] : 0,
+                              fam->Np[2].size() > 1 ? fam->Np[2][1] : 0);
+        w += lambda * (tau - tau_family);
+      }
       ++st.candidates;
       if (auto seg = shorten_until_certified(pose, cf_i, family_a_segment(pose, k, *fam, lambda, w, Rational(1), target)))
         return seg;
@@ -459,6 +508,13 @@ struct Search {
     if (!set) return std::nullopt;
     const Vec3 there = set->point + project(pose.translation() - set->point, set->directions);
     if (there == pose.translation()) return std::nullopt;
+    // Necessary, and far cheaper than certify(): target at the end, CF_i half way.
+    {
+      const Detect_result end = detect(s.A, s.B, Pose(pose.rotation(), there));
+      if (end.status != Detect_status::contact || end.cf != target) return std::nullopt;
+      const Detect_result mid = detect(s.A, s.B, Pose(pose.rotation(), (pose.translation() + there) / Rational(2)));
+      if (mid.status != Detect_status::contact || mid.cf != cf_i) return std::nullopt;
+    }
     ++st.candidates;
     Contact_path p;
     p.start = pose;
