@@ -346,9 +346,12 @@ struct Search {
       if (pc.a_ref().kind == Element_kind::edge) add_direction(d, pose.apply_to_vector(s.pa.edge_direction(pc.a)));
       if (pc.b_ref().kind == Element_kind::edge) add_direction(d, s.pb.edge_direction(pc.b));
     }
-    add_direction(d, Vec3(1, 0, 0));
-    add_direction(d, Vec3(0, 1, 0));
-    add_direction(d, Vec3(0, 0, 1));
+    // Directions made of the elements only (no world axes): the candidates, and so the
+    // answers, do not depend on the frame the scene is given in. Beyond the elements' own
+    // normals and edges, the axes across each pair of them.
+    const std::size_t own = d.size();
+    for (std::size_t i = 0; i < own; ++i)
+      for (std::size_t j = i + 1; j < own; ++j) add_direction(d, cross(d[i], d[j]));
     return d;
   }
 

@@ -455,18 +455,19 @@ TEST_P(Gcr, EveryEdgeCertifiesAndTheCfsAgreeUnderARigidMotion) {
   RecordProperty("found_vs_not_found_under_motion", budget_disagreements);
 }
 
-// Found while building this suite (reported, not fixed here): relax's answer is not invariant
-// under a rigid motion of the whole scene. The 12-gon prism stacked exactly on its twin
-// (gon12_on_twin, f-f(f0,f1), every corner of A on a corner of B), target f-v(f0,v14): B's
-// top corner v14 inside A's open bottom face, which needs a slide first (reconfiguration)
-// and then a tilt. In the file frame relax gives not_found; with the scene moved by
-// g = (q=4,2,1,-2 t=17/3,11/2,-20) it gives found (certified). Other corners go the other way
-// (f-v(f0,v18), v-f(v3,f1): found in the file frame, not_found moved), so one frame is not
-// simply better: relax's reconfiguration targets and proposals depend on the coordinates,
-// and by the 12-gon's symmetry all twelve f-v (and v-f) targets are one case up to a
-// symmetry, yet some are found and some not even in one frame. Both answers are sound
-// (not_found proves nothing); the growth's CF sets differ accordingly (Gcr test, notes).
-TEST(stress_bugs, DISABLED_RelaxAnswerChangesUnderARigidMotion) {
+// Found while building this suite: relax's answer was not invariant under a rigid motion of
+// the whole scene. The 12-gon prism stacked exactly on its twin (gon12_on_twin, f-f(f0,f1),
+// every corner of A on a corner of B), target f-v(f0,v14): B's top corner v14 inside A's
+// open bottom face, which needs a slide first (reconfiguration) and then a tilt. In the file
+// frame relax gave not_found; with the scene moved by g = (q=4,2,1,-2 t=17/3,11/2,-20) it
+// gave found. The cause: relax's candidate rotation axes included the world's x, y, z axes.
+// They are now made of the elements only (normals, edges, their cross products), and this
+// case agrees. The search still depends on the frame in smaller ways — the lengths of the
+// primitive integer directions (how far σ = 1 turns) and the null-space basis bounding its
+// LP — so found against not_found can still differ elsewhere (the Gcr test's notes); proofs
+// never do. The twelve corners of the 12-gon are not one case: its corners are rational
+// points on a circle, not a regular polygon, so they are not exactly symmetric.
+TEST(stress_bugs, RelaxAnswerIsTheSameUnderARigidMotion) {
   const Model& A = model("gon12.off");
   const Model& B = model("gon12.off");
   const Pose pose = parse_pose("q=1,0,0,0 t=0,0,2");
@@ -480,13 +481,6 @@ TEST(stress_bugs, DISABLED_RelaxAnswerChangesUnderARigidMotion) {
   const Relax_result d0 = relax(A.body, B.body, pose, target);
   const Relax_result d1 = relax(A.body, Bg.body, g.compose(pose), target);
   EXPECT_EQ(std::string(to_string(d0.status)), std::string(to_string(d1.status))) << d0.reason << " / " << d1.reason;
-  // And the twelve corners, symmetric under the 12-gon's rotations, in the file frame alone.
-  std::map<std::string, int> by_status;
-  for (int v = 12; v < 24; ++v) {
-    const auto t = parse_contact_formation("f-v(f0,v" + std::to_string(v) + ")", &A.poly, &B.poly);
-    ++by_status[to_string(relax(A.body, B.body, pose, t, small_budget()).status)];
-  }
-  EXPECT_EQ(by_status.size(), 1u) << "found " << by_status["found"] << ", not_found " << by_status["not_found"];
 }
 
 // Separated and penetrating scenes: relax and grow_gcr refuse them with Input_error (their
