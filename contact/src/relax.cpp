@@ -986,15 +986,23 @@ std::vector<Vec3> hull_points(const Polyhedron& p, const Element_ref& r) {
 }
 }  // namespace
 
-bool elements_can_meet(const Polyhedron& a, const Polyhedron& b, const std::vector<Principal_contact>& pcs,
-                       const Quaternion& rotation) {
-  if (pcs.empty()) return true;
+namespace {
+// The LP of elements_can_meet: variables t (free; or s on the line t0 + s·d when `line`),
+// then for each PC the weights λ of A's points and μ of B's (≥ 0). Rows per PC:
+// Σ λ_i R a_i + t − Σ μ_j b_j = 0 (3), Σ λ = 1, Σ μ = 1. `objective` (−1, 0, +1) minimizes
+// that multiple of s.
+// The answer is read while the program lives (CGAL's solution refers to it).
+struct Meet_answer {
+  bool infeasible = false, optimal = false;
+  Rational value;  // the objective at an optimum
+};
+Meet_answer meet_program(const Polyhedron& a, const Polyhedron& b, const std::vector<Principal_contact>& pcs,
+                         const Quaternion& rotation, const std::optional<std::pair<Vec3, Vec3>>& line, int objective) {
   const Rotation_matrix R(rotation);
-  // Variables: t (3, free), then for each PC the weights λ of A's points and μ of B's (≥ 0).
-  // Rows per PC: Σ λ_i R a_i + t − Σ μ_j b_j = 0 (3), Σ λ = 1, Σ μ = 1.
   Program lp(CGAL::EQUAL, true, 0, false, 0);
-  for (int c = 0; c < 3; ++c) lp.set_l(c, false);
-  int var = 3, row = 0;
+  const int tvars = line ? 1 : 3;
+  for (int c = 0; c < tvars; ++c) lp.set_l(c, false);
+  int var = tvars, row = 0;
   auto set_row = [&](int r, const std::vector<std::pair<int, Rational>>& terms, const Rational& rhs) {
     Integer L = rhs.get_den();
     for (const auto& [j, x] : terms) mpz_lcm(L.get_mpz_t(), L.get_mpz_t(), x.get_den_mpz_t());
@@ -1004,15 +1012,20 @@ bool elements_can_meet(const Polyhedron& a, const Polyhedron& b, const std::vect
   };
   for (const auto& pc : pcs) {
     const auto pa = hull_points(a, pc.a_ref()), pb = hull_points(b, pc.b_ref());
-    std::vector<Vec3> ra;
-    for (const auto& x : pa) ra.push_back(R.apply(x));
     const int la = var, mb = var + static_cast<int>(pa.size());
     var = mb + static_cast<int>(pb.size());
     for (int c = 0; c < 3; ++c) {
-      std::vector<std::pair<int, Rational>> terms{{c, Rational(1)}};
-      for (std::size_t i = 0; i < ra.size(); ++i) terms.emplace_back(la + static_cast<int>(i), ra[i][c]);
+      std::vector<std::pair<int, Rational>> terms;
+      Rational rhs(0);
+      if (line) {
+        terms.emplace_back(0, line->second[c]);
+        rhs = -line->first[c];
+      } else {
+        terms.emplace_back(c, Rational(1));
+      }
+      for (std::size_t i = 0; i < pa.size(); ++i) terms.emplace_back(la + static_cast<int>(i), R.apply(pa[i])[c]);
       for (std::size_t j = 0; j < pb.size(); ++j) terms.emplace_back(mb + static_cast<int>(j), -pb[j][c]);
-      set_row(row++, terms, Rational(0));
+      set_row(row++, terms, rhs);
     }
     std::vector<std::pair<int, Rational>> sa, sb;
     for (std::size_t i = 0; i < pa.size(); ++i) sa.emplace_back(la + static_cast<int>(i), Rational(1));
@@ -1020,8 +1033,33 @@ bool elements_can_meet(const Polyhedron& a, const Polyhedron& b, const std::vect
     set_row(row++, sa, Rational(1));
     set_row(row++, sb, Rational(1));
   }
+  if (objective != 0) lp.set_c(0, CGAL::Gmpz(objective));
   const Solution sol = CGAL::solve_linear_program(lp, CGAL::Gmpzf());
-  return !sol.is_infeasible();
+  Meet_answer out;
+  out.infeasible = sol.is_infeasible();
+  out.optimal = sol.is_optimal();
+  if (out.optimal) out.value = to_rational(sol.objective_value());
+  return out;
+}
+}  // namespace
+
+bool elements_can_meet(const Polyhedron& a, const Polyhedron& b, const std::vector<Principal_contact>& pcs,
+                       const Quaternion& rotation) {
+  if (pcs.empty()) return true;
+  return !meet_program(a, b, pcs, rotation, std::nullopt, 0).infeasible;
+}
+
+Meet_range elements_meet_range(const Polyhedron& a, const Polyhedron& b, const std::vector<Principal_contact>& pcs,
+                               const Quaternion& rotation, const Vec3& t0, const Vec3& d) {
+  Meet_range out;
+  const auto line = std::make_optional(std::make_pair(t0, d));
+  const Meet_answer lo = meet_program(a, b, pcs, rotation, line, 1);
+  if (lo.infeasible) return out;
+  out.feasible = true;
+  if (lo.optimal) out.lo = lo.value;
+  const Meet_answer hi = meet_program(a, b, pcs, rotation, line, -1);
+  if (hi.optimal) out.hi = -hi.value;
+  return out;
 }
 
 Connect_result connect(const Contact_body& a, const Contact_body& b, const Pose& from, const Pose& to) {

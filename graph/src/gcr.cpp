@@ -6,6 +6,7 @@
 #include "cstate/contact/neighbours.hpp"
 #include "cstate/contact/regions.hpp"
 #include "cstate/contact/roadmap.hpp"
+#include "cstate/contact/sampling.hpp"
 #include "cstate/contact/validity.hpp"
 #include "cstate/kernel/error.hpp"
 
@@ -260,26 +261,55 @@ State_id grow_gcr(const Contact_body& a, const Contact_body& b, const Pose& seed
     // region), where the rotation is the state's and the elements of every PC of cf and of h
     // meet; elements_can_meet decides that exactly over their convex hulls. PCs new in h are
     // tested one at a time first (cached), then together.
+    // When the state's translations at that rotation form a line t0 + s·d (one translational
+    // freedom, the usual case: a block sliding along a corner or a slot), each new PC gives
+    // an interval of s (two LPs, cached) and a hypothesis is reachable only if its intervals
+    // meet — no LP per hypothesis. Otherwise one joint LP per hypothesis, at most
+    // kJointLps per state (past that, hypotheses go unfiltered to the motion search).
     const bool fixed_rotation = dof_s > 0 && orientation_fixed(pa, pb, cf, pose);
+    std::optional<std::pair<Vec3, Vec3>> line;
+    if (fixed_rotation) {
+      const Cf_translations ts = cf_translations(pa, pb, cf, pose.rotation());
+      if (ts.status == Translations_status::ok && ts.set.directions.size() == 1)
+        line.emplace(ts.set.point, ts.set.directions.front());
+    }
+    constexpr std::size_t kJointLps = 256;
+    std::size_t joint_lps = 0;
+    std::map<Principal_contact, Meet_range> range_alone;
     std::map<Principal_contact, bool> meets_alone;
     auto reachable = [&](const Contact_formation& h) {
       std::vector<Principal_contact> added;
       for (const auto& pc : h.pcs())
         if (!cf.contains(pc)) added.push_back(pc);
+      std::optional<Rational> lo, hi;  // the intersection of the intervals (line states)
       for (const auto& pc : added) {
+        std::vector<Principal_contact> pcs = cf.pcs();
+        pcs.push_back(pc);
+        if (line) {
+          auto it = range_alone.find(pc);
+          if (it == range_alone.end()) {
+            st.element_lps += 2;
+            it = range_alone.emplace(pc, elements_meet_range(pa, pb, pcs, pose.rotation(), line->first, line->second)).first;
+          }
+          const Meet_range& r = it->second;
+          if (!r.feasible) return false;
+          if (r.lo && (!lo || *r.lo > *lo)) lo = r.lo;
+          if (r.hi && (!hi || *r.hi < *hi)) hi = r.hi;
+          if (lo && hi && *lo > *hi) return false;
+          continue;
+        }
         auto it = meets_alone.find(pc);
         if (it == meets_alone.end()) {
-          std::vector<Principal_contact> pcs = cf.pcs();
-          pcs.push_back(pc);
           ++st.element_lps;
           it = meets_alone.emplace(pc, elements_can_meet(pa, pb, pcs, pose.rotation())).first;
         }
         if (!it->second) return false;
       }
-      if (added.size() < 2) return true;
+      if (line || added.size() < 2 || joint_lps >= kJointLps) return true;
       std::vector<Principal_contact> pcs = cf.pcs();
       pcs.insert(pcs.end(), added.begin(), added.end());
       ++st.element_lps;
+      ++joint_lps;
       return elements_can_meet(pa, pb, pcs, pose.rotation());
     };
     std::optional<Relax_start> start;

@@ -294,6 +294,26 @@ TEST(RelaxFilters, FixedOrientationAndElementsThatCanMeet) {
   const Contact_formation two({{Pc_type::f_f, bottom, floor}, {Pc_type::f_f, side, wall}});
   ASSERT_EQ(detect(Contact_body(cube), Contact_body(corner), Pose(Quaternion(), Vec3(0, Rational(1, 2), 0))).cf, two);
   EXPECT_TRUE(orientation_fixed(cube, corner, two, Pose()));
+  // elements_meet_range on the line t = s·(1, 0, 0) (the cube sliding along x on the top):
+  // its bottom [s, s+1] meets the top face [−5, 5] for s ∈ [−6, 5], the edge x = 5 for
+  // s ∈ [4, 5], the edge x = −5 for s ∈ [−6, −5]; the two edges' ranges do not meet.
+  const int far_edge = edge_between(table, Vec3(-5, -5, 0), Vec3(-5, 5, 0));
+  const Principal_contact fe_far{Pc_type::f_e, bottom, far_edge};
+  auto range = [&](std::vector<Principal_contact> pcs) {
+    return elements_meet_range(cube, table, pcs, Quaternion(), Vec3(), Vec3(1, 0, 0));
+  };
+  const Meet_range r_ff = range({ff}), r_top = range({ff, fe_top}), r_far = range({ff, fe_far});
+  ASSERT_TRUE(r_ff.feasible && r_ff.lo && r_ff.hi);
+  EXPECT_EQ(*r_ff.lo, -6);
+  EXPECT_EQ(*r_ff.hi, 5);
+  ASSERT_TRUE(r_top.feasible && r_top.lo && r_top.hi);
+  EXPECT_EQ(*r_top.lo, 4);
+  EXPECT_EQ(*r_top.hi, 5);
+  ASSERT_TRUE(r_far.feasible && r_far.lo && r_far.hi);
+  EXPECT_EQ(*r_far.lo, -6);
+  EXPECT_EQ(*r_far.hi, -5);
+  EXPECT_FALSE(elements_can_meet(cube, table, {ff, fe_top, fe_far}, Quaternion()));  // the joint answer agrees
+  EXPECT_FALSE(range({fe_low}).feasible);  // the edge at z = −1: never on the line z = 0
 }
 
 }  // namespace

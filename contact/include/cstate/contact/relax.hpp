@@ -29,6 +29,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 
 namespace cstate {
@@ -112,5 +113,17 @@ bool orientation_fixed(const Polyhedron& a, const Polyhedron& b, const Contact_f
 /// non-convex faces or penetration).
 bool elements_can_meet(const Polyhedron& a, const Polyhedron& b, const std::vector<Principal_contact>& pcs,
                        const Quaternion& rotation);
+
+/// The same with t on the line t0 + s·d: the range of s at which the elements of every PC of
+/// `pcs` meet at once (exact LPs minimizing and maximizing s over the convex hulls); `lo` /
+/// `hi` absent when unbounded. The ranges of several PCs, each with the same base PCs, meet
+/// exactly when their intervals do: a state whose region has one translational freedom is
+/// filtered by intervals instead of one LP per hypothesis.
+struct Meet_range {
+  bool feasible = false;
+  std::optional<Rational> lo, hi;
+};
+Meet_range elements_meet_range(const Polyhedron& a, const Polyhedron& b, const std::vector<Principal_contact>& pcs,
+                               const Quaternion& rotation, const Vec3& t0, const Vec3& d);
 
 }  // namespace cstate
