@@ -263,13 +263,13 @@ Vec3 project(const Vec3& d, const std::vector<Vec3>& dirs) {
 }
 
 
-// Some x with a_i·x = b_i for all i (exact Gauss–Jordan over Q), or none when inconsistent.
-std::optional<Vec3> solve_any(std::vector<std::pair<Vec3, Rational>> eqs) {
-  std::vector<std::array<Rational, 4>> m;
-  for (const auto& [a, b] : eqs) m.push_back({a.x, a.y, a.z, b});
-  std::array<int, 3> pivot_row{-1, -1, -1};
+// Gauss–Jordan over Q on the rows of m, pivoting on the first `cols` columns (the rest ride
+// along): the reduced rows come first; returns the pivot column of each of them.
+template <std::size_t N>
+std::vector<int> reduce_rows(std::vector<std::array<Rational, N>>& m, int cols) {
+  std::vector<int> pivot_col;
   std::size_t r = 0;
-  for (int c = 0; c < 3 && r < m.size(); ++c) {
+  for (int c = 0; c < cols && r < m.size(); ++c) {
     std::size_t p = r;
     while (p < m.size() && sgn(m[p][static_cast<std::size_t>(c)]) == 0) ++p;
     if (p == m.size()) continue;
@@ -279,16 +279,23 @@ std::optional<Vec3> solve_any(std::vector<std::pair<Vec3, Rational>> eqs) {
     for (std::size_t i = 0; i < m.size(); ++i) {
       if (i == r || sgn(m[i][static_cast<std::size_t>(c)]) == 0) continue;
       const Rational f = m[i][static_cast<std::size_t>(c)];
-      for (std::size_t k = 0; k < 4; ++k) m[i][k] -= f * m[r][k];
+      for (std::size_t k = 0; k < N; ++k) m[i][k] -= f * m[r][k];
     }
-    pivot_row[static_cast<std::size_t>(c)] = static_cast<int>(r);
+    pivot_col.push_back(c);
     ++r;
   }
-  for (std::size_t i = r; i < m.size(); ++i)
+  return pivot_col;
+}
+
+// Some x with a_i·x = b_i for all i (exact), or none when inconsistent.
+std::optional<Vec3> solve_any(const std::vector<std::pair<Vec3, Rational>>& eqs) {
+  std::vector<std::array<Rational, 4>> m;
+  for (const auto& [a, b] : eqs) m.push_back({a.x, a.y, a.z, b});
+  const std::vector<int> pivots = reduce_rows(m, 3);
+  for (std::size_t i = pivots.size(); i < m.size(); ++i)
     if (sgn(m[i][3]) != 0) return std::nullopt;
-  Vec3 x;
-  for (int c = 0; c < 3; ++c)
-    if (pivot_row[static_cast<std::size_t>(c)] >= 0) x[c] = m[static_cast<std::size_t>(pivot_row[static_cast<std::size_t>(c)])][3];
+  Vec3 x;  // the free coordinates 0
+  for (std::size_t i = 0; i < pivots.size(); ++i) x[pivots[i]] = m[i][3];
   return x;
 }
 
@@ -541,23 +548,7 @@ Vec3 representative(const Polyhedron& p, const std::vector<Vec3>& interiors, con
 
 // A basis of the null space of rows (6 columns), exact (Gauss–Jordan over Q).
 std::vector<std::array<Rational, 6>> null_space(std::vector<std::array<Rational, 6>> m) {
-  std::vector<int> pivot_col;
-  std::size_t r = 0;
-  for (int c = 0; c < 6 && r < m.size(); ++c) {
-    std::size_t p = r;
-    while (p < m.size() && sgn(m[p][static_cast<std::size_t>(c)]) == 0) ++p;
-    if (p == m.size()) continue;
-    std::swap(m[p], m[r]);
-    const Rational inv = 1 / m[r][static_cast<std::size_t>(c)];
-    for (auto& x : m[r]) x *= inv;
-    for (std::size_t i = 0; i < m.size(); ++i) {
-      if (i == r || sgn(m[i][static_cast<std::size_t>(c)]) == 0) continue;
-      const Rational f = m[i][static_cast<std::size_t>(c)];
-      for (std::size_t k = 0; k < 6; ++k) m[i][k] -= f * m[r][k];
-    }
-    pivot_col.push_back(c);
-    ++r;
-  }
+  const std::vector<int> pivot_col = reduce_rows(m, 6);
   std::vector<std::array<Rational, 6>> basis;
   for (int free = 0; free < 6; ++free) {
     if (std::find(pivot_col.begin(), pivot_col.end(), free) != pivot_col.end()) continue;
