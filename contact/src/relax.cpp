@@ -1113,71 +1113,68 @@ Connect_result connect(const Contact_body& a, const Contact_body& b, const Pose&
     }
   }
   const Contact_formation& cf = d0.cf;
-  Contact_path p;
-  p.start = from;
-  p.start_cf = cf;
-  // The rotation steps. When one PC alone carries orientation equalities (e-f + v-f, f-f +
-  // v-f, ...), its compliant turns (one_pc_orientations: about B's fixed vector, then about
-  // the aligned one) keep them, and the others' coefficients do not turn; otherwise
-  // q_to ⊗ conj(q_from) = (w, v): (1, v/w) when w ≠ 0, else two steps.
-  std::vector<Quaternion> targets;
+  // The rotation steps to try, each list a path of turns about fixed axes: for each PC that
+  // carries orientation equalities, its compliant turns (one_pc_orientations: about B's
+  // fixed vector, then about the aligned one), which keep its equalities and, when it is
+  // the only such PC or the others turn alike, theirs; then the single turn of
+  // q_to ⊗ conj(q_from) = (w, v): (1, v/w) when w ≠ 0, else two steps. Along each turn the
+  // translation is solved from the CF's equalities, plus a straight move in their freedom.
+  std::vector<std::vector<Quaternion>> candidates;
+  for (const auto& pc : cf.pcs())
+    if (!equalities(s.pa, s.pb, pc, from).orientation.empty())
+      if (auto steps = one_pc_orientations(s, pc, from.rotation(), to.rotation()); steps && !steps->empty())
+        if (std::find(candidates.begin(), candidates.end(), *steps) == candidates.end()) candidates.push_back(*steps);
   {
-    std::vector<const Principal_contact*> oriented;
-    for (const auto& pc : cf.pcs())
-      if (!equalities(s.pa, s.pb, pc, from).orientation.empty()) oriented.push_back(&pc);
-    if (oriented.size() == 1)
-      if (auto steps = one_pc_orientations(s, *oriented.front(), from.rotation(), to.rotation())) targets = *steps;
-  }
-  const Quaternion rel = to.rotation() * from.rotation().conjugate();
-  if (!targets.empty()) {
-  } else if (rel.is_identity()) {
-    targets.push_back(to.rotation());
-  } else if (sgn(rel.w()) != 0) {
-    targets.push_back(to.rotation());
-  } else {
-    const Vec3 v(Rational(rel.x()), Rational(rel.y()), Rational(rel.z()));
-    targets.push_back(unit_step(v, Rational(1)) * from.rotation());
-    targets.push_back(to.rotation());
-  }
-  Pose cur = from;
-  for (std::size_t i = 0; i < targets.size(); ++i) {
-    const bool last = i + 1 == targets.size();
-    const Quaternion relq = targets[i] * cur.rotation().conjugate();
-    Vec3 k;
-    if (!relq.is_identity()) k = Vec3(Rational(relq.x()), Rational(relq.y()), Rational(relq.z())) / Rational(relq.w());
-    const auto fam = solved_family(s, cf, cur, k);
-    if (!fam) {
-      out.reason = "the CF's equalities cannot be solved along the rotation (their coefficients change with it)";
-      return out;
+    const Quaternion rel = to.rotation() * from.rotation().conjugate();
+    std::vector<Quaternion> direct;
+    if (!rel.is_identity() && sgn(rel.w()) == 0) {
+      const Vec3 v(Rational(rel.x()), Rational(rel.y()), Rational(rel.z()));
+      direct.push_back(unit_step(v, Rational(1)) * from.rotation());
     }
-    // Target translation for this step: `to`'s at the end, else the solved one.
-    if (!translations_at(s, cf, targets[i])) {
-      out.reason = "the CF's equalities have no solution at an intermediate rotation";
-      return out;
-    }
-    Path_segment seg = family_a_segment(cur, k, *fam, Rational(1), Vec3(), Rational(1), cf);
-    const Pose reached = traversal_end(cur, seg);
-    const Vec3 goal = last ? to.translation() : reached.translation();
-    const Vec3 e = goal - reached.translation();
-    // Add σ·e·(1 + σ²|k|²) to N (a straight move in the translation freedom, at unit speed).
-    const Rational k2 = dot(k, k);
-    for (int c = 0; c < 3; ++c) {
-      auto& n = seg.t[static_cast<std::size_t>(c)];
-      n.resize(std::max<std::size_t>(n.size(), 4), Rational(0));
-      n[1] += e[c];
-      n[3] += k2 * e[c];
-      while (n.size() > 1 && sgn(n.back()) == 0) n.pop_back();
-    }
-    p.segments.push_back(std::move(seg));
-    cur = traversal_end(cur, p.segments.back());
+    direct.push_back(to.rotation());
+    if (std::find(candidates.begin(), candidates.end(), direct) == candidates.end()) candidates.push_back(direct);
   }
-  const Certify_result r = certify(a, b, p, &out.stats);
-  if (!r.certified) {
-    out.reason = "the straight-line path in the CF's parameterization leaves the CF: " + r.violation->message;
+  out.reason = "the CF's equalities cannot be solved along the rotation (their coefficients change with it)";
+  for (const auto& targets : candidates) {
+    Contact_path p{from, cf, {}};
+    Pose cur = from;
+    bool built = true;
+    for (std::size_t i = 0; i < targets.size() && built; ++i) {
+      const bool last = i + 1 == targets.size();
+      const Quaternion relq = targets[i] * cur.rotation().conjugate();
+      Vec3 k;
+      if (!relq.is_identity()) k = Vec3(Rational(relq.x()), Rational(relq.y()), Rational(relq.z())) / Rational(relq.w());
+      const auto fam = solved_family(s, cf, cur, k);
+      if (!fam || !translations_at(s, cf, targets[i])) {
+        built = false;
+        break;
+      }
+      Path_segment seg = family_a_segment(cur, k, *fam, Rational(1), Vec3(), Rational(1), cf);
+      const Pose reached = traversal_end(cur, seg);
+      const Vec3 e = (last ? to.translation() : reached.translation()) - reached.translation();
+      // Add σ·e·(1 + σ²|k|²) to N (a straight move in the translation freedom, at unit speed).
+      const Rational k2 = dot(k, k);
+      for (int c = 0; c < 3; ++c) {
+        auto& n = seg.t[static_cast<std::size_t>(c)];
+        n.resize(std::max<std::size_t>(n.size(), 4), Rational(0));
+        n[1] += e[c];
+        n[3] += k2 * e[c];
+        while (n.size() > 1 && sgn(n.back()) == 0) n.pop_back();
+      }
+      p.segments.push_back(std::move(seg));
+      cur = traversal_end(cur, p.segments.back());
+    }
+    if (!built) continue;
+    const Certify_result r = certify(a, b, p, &out.stats);
+    if (!r.certified) {
+      out.reason = "the straight-line path in the CF's parameterization leaves the CF: " + r.violation->message;
+      continue;
+    }
+    out.found = true;
+    out.reason.clear();
+    out.path = std::move(p);
     return out;
   }
-  out.found = true;
-  out.path = std::move(p);
   return out;
 }
 

@@ -91,9 +91,20 @@ Join find_join(const Contact_body& a, const Contact_body& b, const Gcr_graph& gr
       ++st.joins_proved;
       break;
     }
-    const Connect_result c = connect(a, b, pose, graph.g[v].pose);
+    Connect_result c = connect(a, b, pose, graph.g[v].pose);
     st.certifications += c.stats.calls;
     st.seconds_certifying += c.stats.seconds;
+    if (!c.found && !cf.empty()) {
+      // connect() is not symmetric (its turns are built from the start's frame): the other
+      // way, reversed.
+      Connect_result back = connect(a, b, graph.g[v].pose, pose);
+      st.certifications += back.stats.calls;
+      st.seconds_certifying += back.stats.seconds;
+      if (back.found) {
+        c.found = true;
+        c.path = reversed(back.path);
+      }
+    }
     if (c.found) {
       out.state = v;
       out.path = c.path;
