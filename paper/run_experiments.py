@@ -150,7 +150,7 @@ def run(cmd, limits, label=None):
     cpu_limit, wall_limit = limits
 
     if cpu_limit:  # through the shell's ulimit (preexec_fn is unsafe with threads); exec keeps the pid
-        cmd = ["sh", "-c", 'ulimit -t "$0" && exec "$@"', str(max(1, int(round(cpu_limit))))] + list(cmd)
+        cmd = ["sh", "-c", 'ulimit -S -t "$0" && exec "$@"', str(max(1, int(round(cpu_limit))))] + list(cmd)
     t0 = time.monotonic()
     p = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     with LIVE_LOCK:
@@ -191,7 +191,7 @@ def run(cmd, limits, label=None):
     base = {"wall_s": wall, "cpu_s": cpu, "stdout": stdout}
     if killed.is_set():
         return dict(base, status="timeout", message=f"killed after {wall_limit:g} s of wall time (--timeout)")
-    if p.returncode in (-signal.SIGXCPU, -signal.SIGKILL) and cpu_limit and cpu >= cpu_limit - 0.5:
+    if p.returncode in (-signal.SIGXCPU, -signal.SIGKILL) and cpu_limit and cpu >= 0.9 * cpu_limit:
         return dict(base, status="cpu-limit", message=f"stopped after {cpu_limit:g} s of CPU time (--cpu-limit)")
     if p.returncode != 0:
         lines = [l for l in stderr.splitlines() if l.startswith("cstate: error") or "internal error" in l]
