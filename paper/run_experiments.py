@@ -23,6 +23,7 @@ import subprocess
 import sys
 import tempfile
 import threading
+import zlib
 import time
 from fractions import Fraction
 
@@ -740,8 +741,17 @@ def figure_cost(rows, out_path):
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     ok = [r for r in rows if r["status"] == "ok"]
+    stopped = [r for r in rows if r["status"] in ("cpu-limit", "timeout")]
+    groups = ["1", "2", "3", "4+"]
     fig, axs = plt.subplots(2, 2, figsize=(11, 8))
     colours = {"1": "tab:blue", "2": "tab:orange", "3": "tab:green", "4+": "tab:red"}
+
+    def xof(r, xkey):
+        if xkey == "faces":
+            return r["faces"]
+        # PC groups side by side, spread a little so that the points do not hide each other
+        return groups.index(pc_group(r["pcs"])) + 1 + 0.25 * (((zlib.crc32((r["pair"] + r["seed"]).encode()) % 1000) / 1000) - 0.5)
+
     for col, (xkey, xlabel) in enumerate((("faces", "faces of A + B"), ("pcs", "PCs of the seed CF"))):
         for row_i, (ykey, ylabel) in enumerate((("time_s", "growth time (s)"), ("ms_per_state", "ms per state"))):
             ax = axs[row_i][col]
@@ -751,17 +761,24 @@ def figure_cost(rows, out_path):
                     continue
                 full = [r for r in rs if not r["partial"]]
                 part = [r for r in rs if r["partial"]]
-                ax.scatter([r[xkey] for r in full], [max(r[ykey], 1e-3) for r in full], c=c, s=22,
+                ax.scatter([xof(r, xkey) for r in full], [max(r[ykey], 1e-3) for r in full], c=c, s=22,
                            label=f"{grp} PC, complete")
-                ax.scatter([r[xkey] for r in part], [max(r[ykey], 1e-3) for r in part], facecolors="none",
+                ax.scatter([xof(r, xkey) for r in part], [max(r[ykey], 1e-3) for r in part], facecolors="none",
                            edgecolors=c, s=22, label=f"{grp} PC, partial (budget)")
-            ax.set_xscale("log")
+            if ykey == "time_s" and stopped:
+                ax.scatter([xof(r, xkey) for r in stopped], [r["cpu_s"] for r in stopped], marker="x", c="grey",
+                           s=22, label="stopped by the CPU limit (its CPU s)")
+            if xkey == "faces":
+                ax.set_xscale("log")
+            else:
+                ax.set_xticks(range(1, len(groups) + 1))
+                ax.set_xticklabels(groups)
             ax.set_yscale("log")
             ax.set_xlabel(xlabel)
             ax.set_ylabel(ylabel)
             ax.grid(True, which="both", alpha=0.25)
     axs[0][0].legend(fontsize=7)
-    fig.suptitle("cstate GCR growth cost per seed (budgets: see figure5.md)", fontsize=10)
+    fig.suptitle("cstate GCR growth cost per seed (budgets: see figure5.md; runs that stopped with an error are not shown)", fontsize=10)
     fig.tight_layout()
     fig.savefig(out_path, dpi=110)
     plt.close(fig)
