@@ -732,7 +732,9 @@ def figure4(runner, pair, k1, k2, out_path, graphs_dir):
                       (merged, f"figure4_{pair['name']}_merged.json")):
         shutil.copyfile(src, os.path.join(graphs_dir, name))
     return {"pair": pair["name"], "seeds": [k1, k2], "g1": len(g1["nodes"]), "g2": len(g2["nodes"]), "merged": n,
-            "shared": sum(1 for v in origin.values() if v == "both"), "merge_command": display_command(cmd),
+            "shared": sum(1 for v in origin.values() if v == "both"),
+            "merge_command": display_command(cmd).replace(r1["graph"], "G1.json").replace(r2["graph"], "G2.json")
+                                                 .replace(merged, "G.json"),
             "merge_wall_s": round(res["wall_s"], 3)}
 
 
