@@ -264,7 +264,20 @@ State_id grow_gcr(const Contact_body& a, const Contact_body& b, const Pose& seed
     const Pose pose = g[s].pose;
     const int dof_s = g[s].dof;
     auto t0 = Clock::now();
-    std::vector<Contact_formation> hyps = lcn_cfs(pa, pb, cf);
+    std::vector<Contact_formation> hyps;
+    try {
+      Lcn_options lo;
+      lo.limit = options.max_hypotheses_per_state;
+      hyps = lcn_cfs(pa, pb, cf, lo);
+    } catch (const Precondition_error& e) {
+      // Too many topological LCN CFs to enumerate (a CF of many PCs): the state stays
+      // unexpanded, counted, and the graph is partial.
+      g[s].expanded = false;
+      ++st.states_over_hypothesis_limit;
+      st.seconds_pruning += since(t0);
+      if (visitor) visitor->state_expanded(graph, s);
+      continue;
+    }
     if (options.include_free_space) hyps.push_back(Contact_formation());
     st.seconds_pruning += since(t0);
     // The unreachable filter (states of DOF > 0 whose rotation is fixed): a transition to h
@@ -563,6 +576,8 @@ std::string summary(const Gcr_graph& graph) {
     << boost::num_edges(g) << "\n";
   o << "  states expanded " << expanded << " of " << boost::num_vertices(g);
   if (expanded < boost::num_vertices(g)) o << " (the others are beyond a budget: the graph is partial)";
+  if (graph.stats.states_over_hypothesis_limit > 0)
+    o << "; " << graph.stats.states_over_hypothesis_limit << " with too many LCN CFs to enumerate";
   o << "\n";
   o << "  states by DOF:";
   for (const auto& [d, k] : by_dof) o << "  " << d << ": " << k;

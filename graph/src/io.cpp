@@ -94,6 +94,7 @@ nlohmann::json to_json(const Gcr_graph& graph) {
                 {"proved_infeasible", s.proved_infeasible},
                 {"not_found", s.not_found},
                 {"budget_stops", s.budget_stops},
+                {"states_over_hypothesis_limit", s.states_over_hypothesis_limit},
                 {"joins_tried", s.joins_tried},
                 {"joins_proved", s.joins_proved},
                 {"proved_distinct", s.proved_distinct}};
@@ -201,6 +202,7 @@ Gcr_graph gcr_graph_from_json(const nlohmann::json& j, std::string_view where, c
     t.proved_infeasible = u64("proved_infeasible");
     t.not_found = u64("not_found");
     t.budget_stops = u64("budget_stops");
+    t.states_over_hypothesis_limit = u64("states_over_hypothesis_limit");
     t.joins_tried = u64("joins_tried");
     t.joins_proved = u64("joins_proved");
     t.proved_distinct = u64("proved_distinct");

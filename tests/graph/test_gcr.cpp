@@ -6,6 +6,7 @@
 #include "cstate/contact/certify.hpp"
 #include "cstate/contact/neighbours.hpp"
 #include "cstate/graph/io.hpp"
+#include "cstate/kernel/read_polyhedron.hpp"
 
 #include <gtest/gtest.h>
 
@@ -355,6 +356,23 @@ TEST(Gcr, ExportsAndBadInput) {
   Gcr_graph copy = back;
   EXPECT_THROW(grow_gcr(s.A, other_b, Pose(), copy), Input_error);
   EXPECT_THROW(merge_graphs(s.A, other_b, copy, back), Input_error);
+}
+
+// A seed of five f-f PCs (the plate of datasets/ seated over its post: the plate's bottom on
+// the post's shoulder, the four walls of its hole on the post's four sides). Each f-f of
+// these faces has at least 16 LCN PCs (the edges and vertices of either face), so the
+// keep/drop/relax choices number at least 18⁵ ≈ 1.9 million, past lcn_cfs's limit of a
+// million: the state is left unexpanded and counted, the growth ends normally (no error).
+TEST(Gcr, ASeedWithTooManyHypothesesStaysUnexpanded) {
+  const std::string dir = std::string(CSTATE_SOURCE_DIR) + "/datasets/models/";
+  const Contact_body A(read_polyhedron(dir + "plate_with_hole.off")), B(read_polyhedron(dir + "post.off"));
+  Gcr_graph graph;
+  grow_gcr(A, B, parse_pose("q=1,0,0,0 t=-3/2,-3/2,0"), graph);
+  ASSERT_EQ(boost::num_vertices(graph.g), 1u);
+  EXPECT_EQ(graph.g[0].cf.size(), 5u);
+  EXPECT_FALSE(graph.g[0].expanded);
+  EXPECT_EQ(graph.stats.states_over_hypothesis_limit, 1u);
+  EXPECT_NE(summary(graph).find("too many LCN CFs"), std::string::npos);
 }
 
 }  // namespace

@@ -82,6 +82,7 @@ struct Graph_stats {
   std::uint64_t joins_proved = 0;
   std::uint64_t proved_distinct = 0;     ///< same-CF pairs proved different regions (no connect tried)
   std::uint64_t budget_stops = 0;
+  std::uint64_t states_over_hypothesis_limit = 0;  ///< left unexpanded: too many LCN CFs to enumerate
   double seconds = 0;
   std::uint64_t certifications = 0;      ///< certify() calls (motion searches and joins)
   double seconds_pruning = 0, seconds_motion = 0, seconds_joining = 0;
@@ -103,6 +104,7 @@ struct Graph_stats {
     joins_proved += o.joins_proved;
     proved_distinct += o.proved_distinct;
     budget_stops += o.budget_stops;
+    states_over_hypothesis_limit += o.states_over_hypothesis_limit;
     seconds += o.seconds;
     seconds_pruning += o.seconds_pruning;
     seconds_motion += o.seconds_motion;

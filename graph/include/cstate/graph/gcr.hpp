@@ -33,6 +33,9 @@ struct Gcr_options {
   /// k, every state within k relaxations of the seed that the searches find is discovered,
   /// and those at depth k stay unexpanded (the graph is the GCR graph to depth k).
   int max_depth = 1000000;
+  /// A state whose CF has more keep/drop/relax choices than this (lcn_cfs's limit: the
+  /// product over its PCs of 2 + its LCN PC count) is left unexpanded and counted.
+  std::size_t max_hypotheses_per_state = 1000000;
   bool include_free_space = true;        ///< hypothesize "none" (separation) too
   /// Identity checks: after the straight-line connect() fails, a roadmap of exact samples
   /// (plan_in_cf) with at most this many samples and connect() attempts; 0 disables it.
