@@ -18,8 +18,8 @@
 //    re-certifies (`certify`). Under a random rigid motion g: `lcn_cfs` of the moved models is
 //    the same list, the same targets give the same status, and each original found path moved
 //    by g (`moved(path, g)`) certifies in the moved scene.
-//  * Gcr (contact scenes with at most 400 LCN hypotheses; the 3-PC slot's 5830 and the 4-PC
-//    peg's 104,974 are skipped: one growth of box_fills_slot spends 54 s pruning) — `grow_gcr`
+//  * Gcr (every contact scene: the 3-PC slot's 5830 LCN hypotheses and the 4-PC peg's 104,974
+//    included, since line states are pruned by intervals: 0.8 s and 4.4 s) — `grow_gcr`
 //    with max_depth 1, max_states 40, max_motion_searches 40: every state's pose has its CF,
 //    every edge's path re-certifies and runs from its source's pose to its target's; under a
 //    random rigid motion the CF sets agree.
@@ -396,9 +396,10 @@ Gcr_options tiny_growth() {
 }
 
 // The growth hypothesizes every LCN CF of the seed and prunes each with exact tests (LPs for
-// CFs with DOF > 0): scenes with more than this many are left to the Relax test (the 3-PC
-// slot has 5830, the 4-PC peg 104,974; box_fills_slot alone took 182 s with max_states 40).
-constexpr std::size_t kMaxGrowthHypotheses = 400;
+// CFs with DOF > 0): scenes with more than this many are left to the Relax test. The 3-PC
+// slot has 5830, the 4-PC peg 104,974 (box_fills_slot took 182 s with max_states 40 before
+// the interval filter of line states; now 0.8 s), so every scene runs.
+constexpr std::size_t kMaxGrowthHypotheses = 200000;
 
 // Why the growth did not reach each CF it hypothesized from the seed.
 std::map<Contact_formation, Rejection> rejections_of(const Gcr_graph& graph) {
