@@ -337,11 +337,23 @@ std::vector<Principal_contact> touching_filtered(const Contact_body& A, const Co
   Scratch& sc = scratch();
   const bool use128 = place_128(A, B, ex_pose, sc);
   if (used128) *used128 = use128;
+  // Whether the interval world could be built: a face whose normal has no component
+  // certainly nonzero in intervals (huge coordinates) has no projection axis there; then
+  // every pair goes to the exact test (the boxes need only the vertices, placed first).
+  bool intervals_ok = true;
   if (!use128) {
     CGAL::Protect_FPU_rounding<true> guard;
     const auto f = internal::query_frame_in<Interval>(Access::integers(A), Access::integers(B), ex_pose);
-    internal::place_world(pa, Access::impl(A).intervals, f.a, sc.wa);
-    internal::place_world(pb, Access::impl(B).intervals, f.b, sc.wb);
+    try {
+      internal::place_world(pa, Access::impl(A).intervals, f.a, sc.wa);
+    } catch (const CGAL::Uncertain_conversion_exception&) {
+      intervals_ok = false;
+    }
+    try {
+      internal::place_world(pb, Access::impl(B).intervals, f.b, sc.wb);
+    } catch (const CGAL::Uncertain_conversion_exception&) {
+      intervals_ok = false;
+    }
     element_boxes(pa, sc.wa, f.D, sc.boxes);
   }
   std::vector<Principal_contact> out;
@@ -359,11 +371,12 @@ std::vector<Principal_contact> touching_filtered(const Contact_body& A, const Co
         if (use128) {
           t = touch<internal::Int128>(pa, scratch128().a, e, pb, scratch128().b, f);
           ++by128;
-        } else {
+          decided = true;
+        } else if (intervals_ok) {
           CGAL::Protect_FPU_rounding<true> guard;
           t = touch<Interval>(pa, sc.wa, e, pb, sc.wb, f);
+          decided = true;
         }
-        decided = true;
       } catch (const CGAL::Uncertain_conversion_exception&) {  // 128-bit overflow or uncertain interval
       }
       if (!decided) {

@@ -97,3 +97,28 @@ TEST(DetectAdversarial, NearContactsEqualGmpBruteForce) {
   RecordProperty("touching", static_cast<int>(touching));
   RecordProperty("separated", static_cast<int>(separated));
 }
+
+// Poses whose numbers are beyond double range: the interval stage cannot even place the
+// faces (every component of a rotated normal is an infinite interval, so no projection axis
+// is certainly nonzero); detect falls back to the exact test for every pair instead of
+// failing (it reported "internal error: Undecidable conversion" before). The unit cube turned
+// about x by q = (10^400, 1, 0, 0) — an angle of 2·10^-400 — lifts its edge y = 1 by
+// sin θ > 0 and keeps the edge y = 0, z = 0 (along x) on the table top z = 0: every other
+// point is above the plane, so the CF is that edge on the top face.
+TEST(DetectAdversarial, NumbersBeyondDoubleRangeAreDecidedExactly) {
+  const Polyhedron cube = T::make(T::box(0, 0, 0, 1, 1, 1), "cube"), table = T::make(T::box(-5, -5, -1, 5, 5, 0), "table");
+  const Contact_body A(cube), B(table);
+  Integer w;
+  mpz_ui_pow_ui(w.get_mpz_t(), 10, 400);
+  const Pose pose(Quaternion(w, Integer(1), Integer(0), Integer(0)), Vec3());
+  const Detect_result d = detect(A, B, pose);
+  ASSERT_EQ(d.status, Detect_status::contact);
+  int edge = -1, top = -1;
+  for (std::size_t e = 0; e < cube.edges().size(); ++e)
+    if (cube.edge_source(static_cast<int>(e)).y == 0 && cube.edge_source(static_cast<int>(e)).z == 0 &&
+        cube.edge_target(static_cast<int>(e)).y == 0 && cube.edge_target(static_cast<int>(e)).z == 0)
+      edge = static_cast<int>(e);
+  for (std::size_t f = 0; f < table.faces().size(); ++f)
+    if (table.face(static_cast<int>(f)).normal == Vec3(0, 0, 1)) top = static_cast<int>(f);
+  EXPECT_EQ(d.cf, Contact_formation({{Pc_type::e_f, edge, top}}));
+}
