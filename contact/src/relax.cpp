@@ -941,6 +941,7 @@ std::optional<Pose> turned_waypoint(const Scene& s, const Principal_contact& pc,
   const Vec3 c = cross(u, v);
   if (c.is_zero()) return std::nullopt;
   const double norms = std::sqrt(to_double(dot(u, u)) * to_double(dot(v, v)));
+  if (!(norms < 1e15)) return std::nullopt;  // a proposal only: not for huge normals
   const Rational w = Rational(static_cast<long>(std::floor(norms * 64))) / 64 + dot(u, v);
   if (sgn(w) <= 0) return std::nullopt;
   const Quaternion turn = Quaternion::from_rationals(w, c.x, c.y, c.z);
