@@ -276,17 +276,10 @@ def check_mesh(m):
     if vol6 / 6 != m.volume or m.volume <= 0:
         raise SystemExit(f"{name}: signed volume {vol6 / 6} != {m.volume}")
     # One shell.
-    parent = list(range(len(faces)))
-
-    def find(x):
-        while parent[x] != x:
-            parent[x] = parent[parent[x]]
-            x = parent[x]
-        return x
-
+    shells = make_models.Disjoint_sets(len(faces))
     for (a, b), fi in directed.items():
-        parent[find(fi)] = find(directed[(b, a)])
-    if len({find(f) for f in range(len(faces))}) != 1:
+        shells.union(fi, directed[(b, a)])
+    if len({shells.find(f) for f in range(len(faces))}) != 1:
         raise SystemExit(f"{name}: more than one shell")
     m.directed = directed
 
@@ -297,18 +290,12 @@ def derive_elements(m):
     order, edges (maximal chains of boundary segments) sorted by their corner ids."""
     points, faces, directed = m.points, m.faces, m.directed
     normals = [primitive(newell(points, f)) for f in faces]
-    parent = list(range(len(faces)))
-
-    def find(x):
-        while parent[x] != x:
-            parent[x] = parent[parent[x]]
-            x = parent[x]
-        return x
-
+    merged_faces = make_models.Disjoint_sets(len(faces))
+    find = merged_faces.find
     for (a, b), fi in directed.items():
         fj = directed[(b, a)]
         if normals[fi] == normals[fj]:
-            parent[find(fi)] = find(fj)
+            merged_faces.union(fi, fj)
     face_of_root, merged = {}, []
     for fi in range(len(faces)):
         r = find(fi)

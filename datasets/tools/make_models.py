@@ -87,6 +87,22 @@ def dot(a, b):
     return sum(x * y for x, y in zip(a, b))
 
 
+class Disjoint_sets:
+    """Union-find over 0..n-1 (path halving); shared by the generators."""
+
+    def __init__(self, n):
+        self.parent = list(range(n))
+
+    def find(self, x):
+        while self.parent[x] != x:
+            self.parent[x] = self.parent[self.parent[x]]
+            x = self.parent[x]
+        return x
+
+    def union(self, a, b):
+        self.parent[self.find(a)] = self.find(b)
+
+
 def check(name, points, faces, expected_volume):
     directed = {}
     for fi, f in enumerate(faces):
@@ -132,17 +148,10 @@ def check(name, points, faces, expected_volume):
         n = cross(sub(points[f[1]], points[f[0]]), sub(points[f[2]], points[f[0]]))
         if n == (0, 0, 0) or any(dot(n, sub(points[v], points[f[0]])) != 0 for v in f):
             raise SystemExit(f"{name}: face {fi} degenerate or non-planar")
-    parent = list(range(len(faces)))
-
-    def find(x):
-        while parent[x] != x:
-            parent[x] = parent[parent[x]]
-            x = parent[x]
-        return x
-
+    shells = Disjoint_sets(len(faces))
     for (a, b), fi in directed.items():
-        parent[find(fi)] = find(directed[(b, a)])
-    if len({find(f) for f in range(len(faces))}) != 1:
+        shells.union(fi, directed[(b, a)])
+    if len({shells.find(f) for f in range(len(faces))}) != 1:
         raise SystemExit(f"{name}: more than one shell")
     return merged_face_count(points, faces, directed)
 
