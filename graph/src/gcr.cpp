@@ -155,16 +155,15 @@ bool start_equalities_hold(const Polyhedron& a, const Polyhedron& b, const Princ
   return true;
 }
 
-void mark_not_joined(Gcr_graph& graph, State_id v, const std::vector<State_id>& others) {
+// A same-CF relation between states (Contact_state::not_joined or ::distinct), kept
+// symmetric: v and each of `others` list each other; ids from `limit` on are skipped.
+using Same_cf_list = std::vector<std::size_t> Contact_state::*;
+void mark_pairs(Gcr_graph& graph, Same_cf_list list, State_id v, const std::vector<State_id>& others,
+                std::size_t limit = static_cast<std::size_t>(-1)) {
   for (auto o : others) {
-    graph.g[v].not_joined.push_back(o);
-    graph.g[o].not_joined.push_back(v);
-  }
-}
-void mark_distinct(Gcr_graph& graph, State_id v, const std::vector<State_id>& others) {
-  for (auto o : others) {
-    graph.g[v].distinct.push_back(o);
-    graph.g[o].distinct.push_back(v);
+    if (o >= limit) continue;
+    (graph.g[v].*list).push_back(o);
+    (graph.g[o].*list).push_back(v);
   }
 }
 
@@ -236,8 +235,8 @@ State_id grow_gcr(const Contact_body& a, const Contact_body& b, const Pose& seed
     s.dof = dof_of(pa, pb, cf, pose);
     s.depth = depth;
     const State_id v = boost::add_vertex(s, g);
-    mark_not_joined(graph, v, j.tried);
-    mark_distinct(graph, v, j.distinct);
+    mark_pairs(graph, &Contact_state::not_joined, v, j.tried);
+    mark_pairs(graph, &Contact_state::distinct, v, j.distinct);
     queue.push_back(v);
     if (visitor) visitor->state_discovered(graph, v);
     return v;
@@ -471,25 +470,15 @@ std::vector<State_id> merge_graphs(const Contact_body& a, const Contact_body& b,
     const State_id v = boost::add_vertex(copy, g1.g);
     map[v2] = v;
     join[v2] = Contact_path{s2.pose, s2.cf, {}};
-    std::vector<State_id> tried;
-    for (auto t : j.tried)
-      if (t < n1) tried.push_back(t);
-    mark_not_joined(g1, v, tried);
-    std::vector<State_id> distinct;
-    for (auto t : j.distinct)
-      if (t < n1) distinct.push_back(t);
-    mark_distinct(g1, v, distinct);
+    mark_pairs(g1, &Contact_state::not_joined, v, j.tried, n1);
+    mark_pairs(g1, &Contact_state::distinct, v, j.distinct, n1);
   }
-  for (auto v2 : boost::make_iterator_range(boost::vertices(g2.g))) {
-    for (auto o : g2.g[v2].not_joined) {
-      auto& nj = g1.g[map[v2]].not_joined;
-      if (map[v2] != map[o] && std::find(nj.begin(), nj.end(), map[o]) == nj.end()) nj.push_back(map[o]);
-    }
-    for (auto o : g2.g[v2].distinct) {
-      auto& ds = g1.g[map[v2]].distinct;
-      if (map[v2] != map[o] && std::find(ds.begin(), ds.end(), map[o]) == ds.end()) ds.push_back(map[o]);
-    }
-  }
+  for (auto v2 : boost::make_iterator_range(boost::vertices(g2.g)))
+    for (Same_cf_list list : {&Contact_state::not_joined, &Contact_state::distinct})
+      for (auto o : g2.g[v2].*list) {
+        auto& l = g1.g[map[v2]].*list;
+        if (map[v2] != map[o] && std::find(l.begin(), l.end(), map[o]) == l.end()) l.push_back(map[o]);
+      }
   for (auto e : boost::make_iterator_range(boost::edges(g2.g))) {
     const State_id u = map[boost::source(e, g2.g)], w = map[boost::target(e, g2.g)];
     if (u == w || boost::edge(u, w, g1.g).second) continue;

@@ -60,10 +60,7 @@ nlohmann::json to_json(const Gcr_graph& graph) {
   json nodes = json::array(), edges = json::array(), rejected = json::array();
   for (auto v : boost::make_iterator_range(boost::vertices(g))) {
     const Contact_state& s = g[v];
-    json nj = json::array();
-    for (auto o : s.not_joined) nj.push_back(o);
-    json ds = json::array();
-    for (auto o : s.distinct) ds.push_back(o);
+    const json nj(s.not_joined), ds(s.distinct);
     nodes.push_back({{"id", v},
                      {"cf", to_json(s.cf)},
                      {"text", to_string(s.cf)},
@@ -143,18 +140,15 @@ Gcr_graph gcr_graph_from_json(const nlohmann::json& j, std::string_view where, c
     s.seed = flag("seed");
     s.expanded = flag("expanded");
     if (x.contains("depth") && x["depth"].is_number_integer()) s.depth = x["depth"].get<int>();
-    if (x.contains("not_joined")) {
-      const auto& nj = x["not_joined"];
-      if (!nj.is_array()) throw Input_error(at(wn + ".not_joined") + "expected an array of state ids");
-      for (std::size_t k = 0; k < nj.size(); ++k)
-        s.not_joined.push_back(index_of(nj[k], wn + ".not_joined[" + std::to_string(k) + "]", n));
-    }
-    if (x.contains("distinct")) {
-      const auto& ds = x["distinct"];
-      if (!ds.is_array()) throw Input_error(at(wn + ".distinct") + "expected an array of state ids");
-      for (std::size_t k = 0; k < ds.size(); ++k)
-        s.distinct.push_back(index_of(ds[k], wn + ".distinct[" + std::to_string(k) + "]", n));
-    }
+    auto ids = [&](const char* key, std::vector<std::size_t>& out) {  // optional arrays of state ids
+      if (!x.contains(key)) return;
+      const auto& a = x[key];
+      const std::string where = wn + "." + key;
+      if (!a.is_array()) throw Input_error(at(where) + "expected an array of state ids");
+      for (std::size_t k = 0; k < a.size(); ++k) out.push_back(index_of(a[k], where + "[" + std::to_string(k) + "]", n));
+    };
+    ids("not_joined", s.not_joined);
+    ids("distinct", s.distinct);
     boost::add_vertex(s, out.g);
   }
   const auto& edges = member(j, "edges", w);
