@@ -15,20 +15,34 @@ int crossing_sense(const Polyhedron& a, const Polyhedron& b, const Principal_con
   return sgn(dot(c, g));
 }
 
+int parallel_sense(const Polyhedron& a, const Polyhedron& b, const Principal_contact& pc, const Pose& pose) {
+  if (pc.type != Pc_type::e_e_touch) return 0;
+  return sgn(dot(pose.apply_to_vector(a.edge_direction(pc.a)), b.edge_direction(pc.b)));
+}
+
+namespace {
+int sense(const Polyhedron& a, const Polyhedron& b, const Principal_contact& pc, const Pose& pose) {
+  return pc.type == Pc_type::e_e_touch ? parallel_sense(a, b, pc, pose) : crossing_sense(a, b, pc, pose);
+}
+}  // namespace
+
 std::vector<int> region_signature(const Polyhedron& a, const Polyhedron& b, const Contact_formation& cf,
                                   const Pose& pose) {
   std::vector<int> out;
-  for (const auto& pc : cf.pcs()) out.push_back(crossing_sense(a, b, pc, pose));
+  for (const auto& pc : cf.pcs()) out.push_back(sense(a, b, pc, pose));
   return out;
 }
 
 std::optional<std::string> proved_different_regions(const Polyhedron& a, const Polyhedron& b,
                                                     const Contact_formation& cf, const Pose& p, const Pose& q) {
   for (const auto& pc : cf.pcs()) {
-    const int sp = crossing_sense(a, b, pc, p), sq = crossing_sense(a, b, pc, q);
-    if (sp != 0 && sq != 0 && sp != sq)
-      return "the edges of " + to_string(pc) + " cross with opposite senses (they can change only through parallel "
-             "edges, another CF)";
+    const int sp = sense(a, b, pc, p), sq = sense(a, b, pc, q);
+    if (sp == 0 || sq == 0 || sp == sq) continue;
+    if (pc.type == Pc_type::e_e_touch)
+      return "the edges of " + to_string(pc) + " run the same way at one pose and opposite ways at the other (the "
+             "sense of two parallel edges cannot change while they stay parallel)";
+    return "the edges of " + to_string(pc) + " cross with opposite senses (they can change only through parallel "
+           "edges, another CF)";
   }
   return std::nullopt;
 }

@@ -31,11 +31,65 @@ Quaternion unit_step(const Vec3& a, const Rational& s) {
   return Quaternion::from_rationals(Rational(1), s * a.x, s * a.y, s * a.z);
 }
 
+// ---- frame covariance ------------------------------------------------------------------------
+//
+// The search proposes motions; exact certification decides them. For its answers not to
+// depend on the frame the scene is given in, every proposal is covariant: moving the whole
+// scene by a rigid motion g moves every proposed path by g, exactly. So the search uses only
+// vectors whose length is geometric (edge vectors, face area vectors, differences of points,
+// their cross products and orthogonal projections), scales them by a length that is a
+// function of their exact squared length alone (`near_unit`), and orders candidates by
+// element ids. It never uses primitive integer directions (their length depends on the
+// coordinates), world axes, coordinate pivots (Gauss–Jordan's free coordinates) or sorted
+// coordinates. Every LP it solves then has the same numbers in every frame.
+
+// A dyadic rational within 2^-7 (relative) of sqrt(q), q > 0, that depends on q alone:
+// floor(sqrt(q·4^k)) / 2^k with k chosen from q's bit lengths so that q·4^k ≈ 2^16.
+Rational length_scale(const Rational& q) {
+  const long e = static_cast<long>(mpz_sizeinbase(q.get_num_mpz_t(), 2)) -
+                 static_cast<long>(mpz_sizeinbase(q.get_den_mpz_t(), 2));
+  const long k = (16 - e) / 2;
+  Integer n = q.get_num(), d = q.get_den();
+  if (k >= 0) mpz_mul_2exp(n.get_mpz_t(), n.get_mpz_t(), static_cast<mp_bitcnt_t>(2 * k));
+  else mpz_mul_2exp(d.get_mpz_t(), d.get_mpz_t(), static_cast<mp_bitcnt_t>(-2 * k));
+  Integer m = n / d;
+  mpz_sqrt(m.get_mpz_t(), m.get_mpz_t());
+  Rational r(m);
+  if (k >= 0) mpq_div_2exp(r.get_mpq_t(), r.get_mpq_t(), static_cast<mp_bitcnt_t>(k));
+  else mpq_mul_2exp(r.get_mpq_t(), r.get_mpq_t(), static_cast<mp_bitcnt_t>(-k));
+  return r;
+}
+
+// v scaled to nearly unit length by a factor that depends on |v|² only (covariant).
+Vec3 near_unit(const Vec3& v) {
+  if (v.is_zero()) return v;
+  return v / length_scale(dot(v, v));
+}
+
+// Near-unit outward normals of the faces, from their area vectors (Newell's sum over the
+// outer loop, CCW about the outward normal): unlike the primitive integer normals, their
+// lengths do not depend on the frame.
+std::vector<Vec3> unit_normals(const Polyhedron& p) {
+  std::vector<Vec3> out;
+  out.reserve(p.faces().size());
+  for (const auto& f : p.faces()) {
+    const auto& loop = f.loops.front();
+    const Vec3& o = p.vertex(loop.front()).point;
+    Vec3 area;
+    for (std::size_t i = 1; i + 1 < loop.size(); ++i)
+      area += cross(p.vertex(loop[i]).point - o, p.vertex(loop[i + 1]).point - o);
+    if (sgn(dot(area, f.normal)) <= 0) throw Internal_error("relax: a face's outer loop is not CCW about its normal");
+    out.push_back(near_unit(area));
+  }
+  return out;
+}
+
 bool contains_line(const std::vector<Vec3>& v, const Vec3& d) {
   return std::any_of(v.begin(), v.end(), [&](const Vec3& x) { return parallel(x, d); });
 }
+// Appends near_unit(d) unless d is zero or parallel to a direction already there.
 void add_direction(std::vector<Vec3>& v, const Vec3& d) {
-  if (!d.is_zero() && !contains_line(v, d)) v.push_back(line_direction(d));
+  if (!d.is_zero() && !contains_line(v, d)) v.push_back(near_unit(d));
 }
 
 // Whether element r of p lies in the closure of element of (r itself or a boundary element).
@@ -60,9 +114,12 @@ struct Scene {
   const Polyhedron& pa;
   const Polyhedron& pb;
   std::vector<Vec3> interiors_a, interiors_b;  // face interior points, body frames
+  std::vector<Vec3> normals_a, normals_b;      // near-unit outward face normals, body frames
   Scene(const Contact_body& a, const Contact_body& b)
       : A(a), B(b), pa(a.polyhedron()), pb(b.polyhedron()), interiors_a(internal::face_interior_points(pa)),
-        interiors_b(internal::face_interior_points(pb)) {}
+        interiors_b(internal::face_interior_points(pb)), normals_a(unit_normals(pa)), normals_b(unit_normals(pb)) {}
+  const Vec3& normal_b(int f) const { return normals_b[static_cast<std::size_t>(f)]; }
+  Vec3 normal_a(int f, const Pose& pose) const { return pose.apply_to_vector(normals_a[static_cast<std::size_t>(f)]); }
   // The touching pairs at one pose (the start of the relaxations), computed once.
   std::optional<Pose> cached_pose;
   std::vector<Principal_contact> cached_touching;
@@ -74,9 +131,10 @@ struct Scene {
 
 // Sum of the outward normals of the faces incident to r (r itself when a face): a direction
 // in the interior of the normal cone of a convex element.
-Vec3 normal_sum(const Polyhedron& p, const Element_ref& r) {
+// (Near-unit normals: covariant, see above.)
+Vec3 normal_sum(const Polyhedron& p, const std::vector<Vec3>& normals, const Element_ref& r) {
   Vec3 s;
-  for (int f : p.incident_faces(r)) s += p.face(f).normal;
+  for (int f : p.incident_faces(r)) s += normals[static_cast<std::size_t>(f)];
   return s;
 }
 
@@ -94,10 +152,10 @@ std::vector<Witness> breaking_witnesses(const Scene& s, const Pose& pose, const 
     if (kept) continue;
     switch (pc.type) {
       case Pc_type::v_f:
-        out.push_back({pose.apply(s.pa.vertex(pc.a).point), s.pb.face(pc.b).normal});
+        out.push_back({pose.apply(s.pa.vertex(pc.a).point), s.normal_b(pc.b)});
         break;
       case Pc_type::f_v:
-        out.push_back({s.pb.vertex(pc.b).point, -pose.apply_to_vector(s.pa.face(pc.a).normal)});
+        out.push_back({s.pb.vertex(pc.b).point, -s.normal_a(pc.a, pose)});
         break;
       case Pc_type::e_e_cross: {
         // The crossing point c = pB + s uB on A's line; g = ±(R uA × uB) towards A's side.
@@ -113,7 +171,7 @@ std::vector<Witness> breaking_witnesses(const Scene& s, const Pose& pose, const 
                        pose.apply(s.interiors_a[static_cast<std::size_t>(e.face_right)]);
         const int side = sgn(dot(g, m - Rational(2) * c));
         if (side == 0 || sgn(gg) == 0) break;
-        out.push_back({c, side > 0 ? g : -g});
+        out.push_back({c, near_unit(side > 0 ? g : -g)});
         break;
       }
       case Pc_type::e_f: case Pc_type::f_e: case Pc_type::f_f:
@@ -122,7 +180,7 @@ std::vector<Witness> breaking_witnesses(const Scene& s, const Pose& pose, const 
         if (exact_only) break;  // their directions are a heuristic, not a first-order condition
         // Degenerate: leave B's convex element along the interior of its normal cone (and
         // away from A's).
-        const Vec3 g = normal_sum(s.pb, rb) - pose.apply_to_vector(normal_sum(s.pa, ra));
+        const Vec3 g = near_unit(normal_sum(s.pb, s.normals_b, rb) - pose.apply_to_vector(normal_sum(s.pa, s.normals_a, ra)));
         Vec3 p;
         if (ra.kind == Element_kind::vertex) p = pose.apply(s.pa.vertex(ra.index).point);
         else if (rb.kind == Element_kind::vertex) p = s.pb.vertex(rb.index).point;
@@ -173,68 +231,29 @@ std::pair<std::vector<Rational>, Rational> max_min_rate(const std::vector<std::v
   return {x, delta};
 }
 
-// ---- candidate transition segments ---------------------------------------------------------
-
-// Family A: rotation about direction k (through A's origin) with the translation solved
-// from target's equalities at every σ, plus a free velocity w in their null space.
-// N_p(σ) = (1 + σ²|k|²) t_p(σ) is quadratic when the equalities' coefficients do not
-// change under the rotation; it is interpolated at σ = 0, 1, 2 and checked at σ = 3.
-struct Solved_family {
-  std::array<Coeffs, 3> Np;     // quadratic coefficients per coordinate (axis k)
-  std::vector<Vec3> free;       // null-space basis of the equalities
-};
-
-std::optional<Translation_set> translations_at(const Scene& s, const Contact_formation& cf, const Quaternion& q) {
-  if (cf.empty()) return Translation_set{Vec3(), {Vec3(1, 0, 0), Vec3(0, 1, 0), Vec3(0, 0, 1)}};
-  const Cf_translations t = cf_translations(s.pa, s.pb, cf, q);
-  if (t.status != Translations_status::ok) return std::nullopt;
-  return t.set;
-}
-
-// `at_pose`: the translation set at the pose's own rotation (σ = 0), when already known.
-std::optional<Solved_family> solved_family(const Scene& s, const Contact_formation& cf, const Pose& pose, const Vec3& k,
-                                           const std::optional<Translation_set>& at_pose = std::nullopt) {
-  Solved_family f;
-  std::array<Vec3, 4> pts;
-  for (int i = 0; i < 4; ++i) {
-    if (k.is_zero() && i > 0) {  // no rotation: the same set at every σ
-      pts[static_cast<std::size_t>(i)] = pts[0];
-      continue;
+// Covariant vectors of the elements of cfs' PCs at the pose (world frame, near-unit, no two
+// parallel), in PC order: for each PC, the normals of the faces incident to B's element, then
+// to A's, then the edges of B's element (its own, its boundary's, a vertex's), then of A's.
+// For any element they span the space (a vertex's edges do; a face's edges and normal do; an
+// edge and its faces' normals do).
+std::vector<Vec3> element_vectors(const Scene& s, const Pose& pose, std::initializer_list<const Contact_formation*> cfs) {
+  auto edges_of = [](const Polyhedron& p, const Element_ref& r) -> std::vector<int> {
+    switch (r.kind) {
+      case Element_kind::vertex: return p.vertex(r.index).edges;
+      case Element_kind::edge: return {r.index};
+      case Element_kind::face: return p.face(r.index).edges;
     }
-    const Quaternion q = k.is_zero() ? pose.rotation() : unit_step(k, Rational(i)) * pose.rotation();
-    auto set = i == 0 && at_pose ? at_pose : translations_at(s, cf, q);
-    if (!set) return std::nullopt;
-    if (i == 0) f.free = set->directions;
-    else if (set->directions.size() != f.free.size()) return std::nullopt;
-    pts[static_cast<std::size_t>(i)] = set->point * (1 + Rational(i * i) * dot(k, k));
-  }
-  for (int c = 0; c < 3; ++c) {
-    // Through (0, y0), (1, y1), (2, y2): y = y0 + (−3y0/2 + 2y1 − y2/2)σ + (y0/2 − y1 + y2/2)σ².
-    const Rational y0 = pts[0][c], y1 = pts[1][c], y2 = pts[2][c];
-    Coeffs q{y0, -Rational(3, 2) * y0 + 2 * y1 - y2 / 2, y0 / 2 - y1 + y2 / 2};
-    if (q[0] + 3 * q[1] + 9 * q[2] != pts[3][c]) return std::nullopt;  // not quadratic: coefficients vary
-    f.Np[static_cast<std::size_t>(c)] = std::move(q);
-  }
-  return f;
-}
-
-// The segment of family A for a = λ k and free velocity w.
-Path_segment family_a_segment(const Pose& pose, const Vec3& k, const Solved_family& f, const Rational& lambda,
-                              const Vec3& w, const Rational& S, const Contact_formation& target) {
-  Path_segment seg;
-  seg.axis = lambda * k;
-  seg.length = S;
-  const Rational L2 = lambda * lambda * dot(k, k);
-  for (int c = 0; c < 3; ++c) {
-    const auto& q = f.Np[static_cast<std::size_t>(c)];
-    const Rational cc = pose.translation()[c] - q[0];
-    // N_p(λσ) + (1 + L2 σ²)(cc + σ w).
-    Coeffs n{q[0] + cc, lambda * q[1] + w[c], lambda * lambda * q[2] + L2 * cc, L2 * w[c]};
-    while (n.size() > 1 && sgn(n.back()) == 0) n.pop_back();
-    seg.t[static_cast<std::size_t>(c)] = std::move(n);
-  }
-  seg.cf = target;
-  return seg;
+    return {};
+  };
+  std::vector<Vec3> out;
+  for (const Contact_formation* cf : cfs)
+    for (const auto& pc : cf->pcs()) {
+      for (int f : s.pb.incident_faces(pc.b_ref())) add_direction(out, s.normal_b(f));
+      for (int f : s.pa.incident_faces(pc.a_ref())) add_direction(out, s.normal_a(f, pose));
+      for (int e : edges_of(s.pb, pc.b_ref())) add_direction(out, s.pb.edge_direction(e));
+      for (int e : edges_of(s.pa, pc.a_ref())) add_direction(out, pose.apply_to_vector(s.pa.edge_direction(e)));
+    }
+  return out;
 }
 
 // The component of d in the span of `dirs` (exact orthogonal projection).
@@ -299,6 +318,143 @@ std::optional<Vec3> solve_any(const std::vector<std::pair<Vec3, Rational>>& eqs)
   return x;
 }
 
+// The keeping axes K of cf (keeping_axes: primitive, sorted by coordinates) as covariant
+// vectors: cf's element vectors parallel to one, in element order. Every keeping axis is a
+// face normal or an edge of cf's elements, so the last loop adds nothing (a safeguard).
+std::vector<Vec3> covariant_axes(const Scene& s, const Pose& pose, const Contact_formation& cf, const Keeping_axes& K) {
+  std::vector<Vec3> out;
+  for (const Vec3& v : element_vectors(s, pose, {&cf}))
+    if (contains_line(K.directions, v)) add_direction(out, v);
+  for (const Vec3& k : K.directions) add_direction(out, k);
+  return out;
+}
+
+// A covariant basis of span(dirs): the projections onto it of the covariant vectors `cands`,
+// in order, each kept when independent of those before, near-unit. (dirs itself, a basis
+// from Gauss–Jordan over the world's coordinates, depends on the frame.) When cands do not
+// span the space (not expected: element_vectors does), dirs is returned as it is.
+std::vector<Vec3> covariant_basis(const std::vector<Vec3>& dirs, const std::vector<Vec3>& cands) {
+  std::vector<Vec3> out;
+  for (const Vec3& c : cands) {
+    if (out.size() == dirs.size()) break;
+    const Vec3 p = dirs.size() == 3 ? c : project(c, dirs);
+    if (p.is_zero()) continue;
+    const bool independent = out.empty() || (out.size() == 1 ? !parallel(out[0], p) : sgn(dot(cross(out[0], out[1]), p)) != 0);
+    if (independent) out.push_back(near_unit(p));
+  }
+  return out.size() == dirs.size() ? out : dirs;
+}
+
+// The point x of the affine set (point + span(directions)) with F0ᵀ(x − t0) = 0, F0 a basis
+// of a space of the same dimension that is not orthogonal to the set's: a choice that does
+// not depend on which point and basis of the set Gauss–Jordan returned. None when the
+// dimensions differ or F0 is degenerate against the set.
+std::optional<Vec3> point_across(const Translation_set& set, const std::vector<Vec3>& F0, const Vec3& t0) {
+  const std::size_t m = set.directions.size();
+  if (m != F0.size()) return std::nullopt;
+  if (m == 0) return set.point;
+  // (F0ᵀ F) c = F0ᵀ (t0 − point); the coefficients in columns 0..m−1, the right side in 3.
+  std::vector<std::array<Rational, 4>> M(m);
+  for (std::size_t i = 0; i < m; ++i) {
+    for (std::size_t j = 0; j < m; ++j) M[i][j] = dot(F0[i], set.directions[j]);
+    M[i][3] = dot(F0[i], t0 - set.point);
+  }
+  const std::vector<int> piv = reduce_rows(M, static_cast<int>(m));
+  if (piv.size() != m) return std::nullopt;
+  Vec3 x = set.point;
+  for (std::size_t i = 0; i < m; ++i) x += M[i][3] * set.directions[static_cast<std::size_t>(piv[i])];
+  return x;
+}
+
+// ---- candidate transition segments ---------------------------------------------------------
+
+// Family A: rotation about direction k (through A's origin) with the translation solved
+// from target's equalities at every σ, plus a free velocity w in their null space.
+// t_p(σ) is the solution of the equalities with free·(t_p − t0) = 0 (point_across, for
+// a covariant basis `free` of their null space at σ = 0): N_p(σ) = (1 + σ²|k|²) t_p(σ) is
+// quadratic when the equalities' coefficients do not change under the rotation; it is
+// interpolated at σ = 0, 1, 2 and checked at σ = 3.
+struct Solved_family {
+  std::array<Coeffs, 3> Np;     // quadratic coefficients per coordinate (axis k)
+  std::vector<Vec3> free;       // covariant null-space basis of the equalities (at σ = 0)
+};
+
+std::optional<Translation_set> translations_at(const Scene& s, const Contact_formation& cf, const Quaternion& q) {
+  if (cf.empty()) return Translation_set{Vec3(), {Vec3(1, 0, 0), Vec3(0, 1, 0), Vec3(0, 0, 1)}};
+  const Cf_translations t = cf_translations(s.pa, s.pb, cf, q);
+  if (t.status != Translations_status::ok) return std::nullopt;
+  return t.set;
+}
+
+// `cands`: covariant vectors for the basis (element_vectors); `at_pose`: the translation set
+// at the pose's own rotation (σ = 0), when already known.
+std::optional<Solved_family> solved_family(const Scene& s, const Contact_formation& cf, const Pose& pose, const Vec3& k,
+                                           const std::vector<Vec3>& cands,
+                                           const std::optional<Translation_set>& at_pose = std::nullopt) {
+  Solved_family f;
+  std::array<Vec3, 4> pts;
+  for (int i = 0; i < 4; ++i) {
+    if (k.is_zero() && i > 0) {  // no rotation: the same set at every σ
+      pts[static_cast<std::size_t>(i)] = pts[0];
+      continue;
+    }
+    const Quaternion q = k.is_zero() ? pose.rotation() : unit_step(k, Rational(i)) * pose.rotation();
+    auto set = i == 0 && at_pose ? at_pose : translations_at(s, cf, q);
+    if (!set) return std::nullopt;
+    if (i == 0) f.free = covariant_basis(set->directions, cands);
+    const auto x = point_across(*set, f.free, pose.translation());
+    if (!x) return std::nullopt;
+    pts[static_cast<std::size_t>(i)] = *x * (1 + Rational(i * i) * dot(k, k));
+  }
+  for (int c = 0; c < 3; ++c) {
+    // Through (0, y0), (1, y1), (2, y2): y = y0 + (−3y0/2 + 2y1 − y2/2)σ + (y0/2 − y1 + y2/2)σ².
+    const Rational y0 = pts[0][c], y1 = pts[1][c], y2 = pts[2][c];
+    Coeffs q{y0, -Rational(3, 2) * y0 + 2 * y1 - y2 / 2, y0 / 2 - y1 + y2 / 2};
+    if (q[0] + 3 * q[1] + 9 * q[2] != pts[3][c]) return std::nullopt;  // not quadratic: coefficients vary
+    f.Np[static_cast<std::size_t>(c)] = std::move(q);
+  }
+  return f;
+}
+
+// The segment of family A for a = λ k and free velocity w.
+Path_segment family_a_segment(const Pose& pose, const Vec3& k, const Solved_family& f, const Rational& lambda,
+                              const Vec3& w, const Rational& S, const Contact_formation& target) {
+  Path_segment seg;
+  seg.axis = lambda * k;
+  seg.length = S;
+  const Rational L2 = lambda * lambda * dot(k, k);
+  for (int c = 0; c < 3; ++c) {
+    const auto& q = f.Np[static_cast<std::size_t>(c)];
+    const Rational cc = pose.translation()[c] - q[0];
+    // N_p(λσ) + (1 + L2 σ²)(cc + σ w).
+    Coeffs n{q[0] + cc, lambda * q[1] + w[c], lambda * lambda * q[2] + L2 * cc, L2 * w[c]};
+    while (n.size() > 1 && sgn(n.back()) == 0) n.pop_back();
+    seg.t[static_cast<std::size_t>(c)] = std::move(n);
+  }
+  seg.cf = target;
+  return seg;
+}
+
+// A rational in (w − S/2^k, w] ∩ (0, S] for the first bad σ = w of a segment of length S:
+// w itself when rational (S when w ≤ 0), else the largest multiple of S/2^k below it (k = 10, 20, ... 60,
+// the first that gives one). A function of w's value, not of its isolating interval (which
+// depends on the polynomial, and so on the frame). None when w is below S/2^60.
+std::optional<Rational> dyadic_below(Real_root w, const Rational& S) {
+  if (w.is_rational()) return sgn(w.rational()) > 0 ? std::min(w.rational(), S) : S;
+  if (compare(w, S) >= 0) return S;
+  for (int k = 10; k <= 60; k += 10) {
+    Rational grid = S;
+    mpq_div_2exp(grid.get_mpq_t(), grid.get_mpq_t(), static_cast<mp_bitcnt_t>(k));
+    w.refine_until_width_below(grid);
+    if (w.is_rational()) return w.rational();
+    Integer m = sgn(w.lo()) > 0 ? Integer(w.lo() / grid) : Integer(0);  // floor: lo ≥ 0 here
+    if (compare(w, Rational(m + 1) * grid) > 0) m += 1;                   // (lo, hi) holds one grid point at most
+    if (compare(w, Rational(m) * grid) <= 0) m -= 1;
+    if (sgn(m) > 0) return Rational(m) * grid;
+  }
+  return std::nullopt;
+}
+
 // ---- the search ----------------------------------------------------------------------------
 
 struct Search {
@@ -334,10 +490,9 @@ struct Search {
       // starts with that cell, so shortening cannot help.
       if (!v.instant && v.where.is_rational() && sgn(v.where.rational()) == 0) return std::nullopt;
       // Shorter than the first bad σ (which is > 0): half of it, or half of S.
-      Rational next = seg.length / 2;
-      const Rational below = v.where.is_rational() ? v.where.rational() : v.where.lo();
-      if (sgn(below) > 0 && below < seg.length && below / 2 < next) next = below / 2;
-      seg.length = next;
+      const auto below = dyadic_below(v.where, seg.length);
+      if (!below) return std::nullopt;
+      seg.length = std::min(seg.length / 2, *below / 2);
       // Family A segments are parameterized in σ directly: S is all that changes.
     }
     return std::nullopt;
@@ -345,11 +500,11 @@ struct Search {
 
   std::vector<Vec3> candidate_directions(const Pose& pose, const Contact_formation& target) {
     const Keeping_axes K = target.empty() ? Keeping_axes{true, {}} : keeping_axes(s.pa, s.pb, target, pose);
-    if (!K.any) return K.directions;
+    if (!K.any) return covariant_axes(s, pose, target, K);
     std::vector<Vec3> d;
     for (const auto& pc : target.pcs()) {
-      for (int f : s.pb.incident_faces(pc.b_ref())) add_direction(d, s.pb.face(f).normal);
-      for (int f : s.pa.incident_faces(pc.a_ref())) add_direction(d, pose.apply_to_vector(s.pa.face(f).normal));
+      for (int f : s.pb.incident_faces(pc.b_ref())) add_direction(d, s.normal_b(f));
+      for (int f : s.pa.incident_faces(pc.a_ref())) add_direction(d, s.normal_a(f, pose));
       if (pc.a_ref().kind == Element_kind::edge) add_direction(d, pose.apply_to_vector(s.pa.edge_direction(pc.a)));
       if (pc.b_ref().kind == Element_kind::edge) add_direction(d, s.pb.edge_direction(pc.b));
     }
@@ -370,7 +525,8 @@ struct Search {
     for (const auto& k : candidate_directions(pose, target)) dirs.push_back(k);
     const auto at_pose = translations_at(s, target, pose.rotation());
     if (!at_pose) return std::nullopt;  // target's equalities have no solution at this rotation
-    const std::vector<Vec3>& free = at_pose->directions;
+    const std::vector<Vec3> cands = element_vectors(s, pose, {&target, &cf_i});
+    const std::vector<Vec3> free = covariant_basis(at_pose->directions, cands);
     // The first-order translation rate τ that keeps target's equalities along the rotation
     // (1, σk): each row (j_ω, j_v) of target's Jacobian needs j_ω·2k + j_v·(τ − 2k × t0) = 0.
     // The LP runs on it; only a direction whose LP separates gets its exact family (three
@@ -388,6 +544,7 @@ struct Search {
         std::vector<std::pair<Vec3, Rational>> eqs;
         const Vec3 w2 = Rational(2) * k;
         for (const auto& [jw, jv] : J) eqs.emplace_back(jv, -dot(jw, w2) + dot(jv, cross(w2, pose.translation())));
+        for (const auto& fd : free) eqs.emplace_back(fd, Rational(0));  // τ across the freedom: unique, covariant
         const auto t = solve_any(eqs);
         if (!t) continue;  // no first-order translation keeps the equalities along this turn
         tau = *t;
@@ -406,7 +563,7 @@ struct Search {
       ++st.lps;
       const auto [x, delta] = max_min_rate(rows, n);
       if (sgn(delta) <= 0) continue;
-      const auto fam = solved_family(s, target, pose, k, at_pose);
+      const auto fam = solved_family(s, target, pose, k, cands, at_pose);
       if (!fam) continue;
       const Rational lambda = rot ? x[0] : Rational(0);
       Vec3 w;
@@ -435,15 +592,15 @@ struct Search {
     for (const auto& pc : target.pcs()) {
       const Element_ref ra = pc.a_ref(), rb = pc.b_ref();
       if (ra.kind == Element_kind::edge)
-        lines.emplace_back(pose.apply(s.pa.edge_source(pc.a)), pose.apply_to_vector(s.pa.edge_direction(pc.a)));
-      if (rb.kind == Element_kind::edge) lines.emplace_back(s.pb.edge_source(pc.b), s.pb.edge_direction(pc.b));
+        lines.emplace_back(pose.apply(s.pa.edge_source(pc.a)), near_unit(pose.apply_to_vector(s.pa.edge_direction(pc.a))));
+      if (rb.kind == Element_kind::edge) lines.emplace_back(s.pb.edge_source(pc.b), near_unit(s.pb.edge_direction(pc.b)));
       if (ra.kind == Element_kind::vertex) {
         // Through the vertex: in-plane directions perpendicular to its edges and to the
         // directions to its faces' interiors (lift everything else off the plane).
         const Vec3 p = pose.apply(s.pa.vertex(pc.a).point);
         std::vector<Vec3> extra;
         for (int f : s.pb.incident_faces(rb)) {
-          const Vec3& nb = s.pb.face(f).normal;
+          const Vec3& nb = s.normal_b(f);
           for (int e : s.pa.vertex(pc.a).edges) add_direction(extra, cross(nb, pose.apply_to_vector(s.pa.edge_direction(e))));
           for (int fa : s.pa.vertex(pc.a).faces)
             add_direction(extra, cross(nb, pose.apply(s.interiors_a[static_cast<std::size_t>(fa)]) - p));
@@ -454,7 +611,7 @@ struct Search {
         const Vec3& p = s.pb.vertex(pc.b).point;
         std::vector<Vec3> extra;
         for (int fa : s.pa.incident_faces(ra)) {
-          const Vec3 na = pose.apply_to_vector(s.pa.face(fa).normal);
+          const Vec3 na = s.normal_a(fa, pose);
           for (int e : s.pb.vertex(pc.b).edges) add_direction(extra, cross(na, s.pb.edge_direction(e)));
           for (int fb : s.pb.vertex(pc.b).faces)
             add_direction(extra, cross(na, s.interiors_b[static_cast<std::size_t>(fb)] - p));
@@ -765,21 +922,25 @@ Relax_result relax(const Relax_start& start, const Contact_formation& target, co
   if (by_translation(pose, empty, false, options.reconfiguration_targets)) return out;
   {
     const Keeping_axes K = keeping_axes(s.pa, s.pb, cf_i, pose);
-    std::vector<Vec3> axes = K.directions;
+    std::vector<Vec3> axes;
     if (K.any)
       for (const auto& pc : cf_i.pcs())
-        for (int f : s.pb.incident_faces(pc.b_ref())) add_direction(axes, s.pb.face(f).normal);
+        for (int f : s.pb.incident_faces(pc.b_ref())) add_direction(axes, s.normal_b(f));
+    else
+      axes = covariant_axes(s, pose, cf_i, K);
+    const std::vector<Vec3> cands = element_vectors(s, pose, {&cf_i});
     const std::vector<Rational> turns{Rational(1), Rational(-1), Rational(1, 4), Rational(-1, 4)};
     const int budget = options.reconfiguration_targets;
-    for (const auto& k0 : axes)
+    for (const auto& k0 : axes) {
+      if (tried >= 2 * budget) break;  // one budget for the translations, one for the turns
+      const auto fam = solved_family(s, cf_i, pose, k0, cands);
+      if (!fam) continue;
       for (const auto& turn : turns) {
-        if (tried >= 2 * budget) break;  // one budget for the translations, one for the turns
+        if (tried >= 2 * budget) break;
         ++tried;
         ++out.stats.reconfigurations_tried;
-        const auto fam = solved_family(s, cf_i, pose, k0);
-        if (!fam) break;
-        // tan(θ/2) = turn·|k|: scale k to a unit-length-free rational multiple is not
-        // needed: (1, turn·k) with k primitive gives a quarter turn only for |k| = 1.
+        // tan(θ/2) = turn·|k| with |k| within 2^-7 of 1 (near_unit): about a quarter turn,
+        // and tan(θ/2) = 1/4, about 28°.
         Path_segment seg = family_a_segment(pose, k0, *fam, turn, Vec3(), Rational(1), cf_i);
         const Pose there = traversal_end(pose, seg);
         const Detect_result dd = detect(a, b, there);
@@ -791,6 +952,7 @@ Relax_result relax(const Relax_start& start, const Contact_formation& target, co
         const int left = 2 * budget - tried;
         if (by_translation(there, p, true, std::min(left, 4))) return out;
       }
+    }
   }
   out.status = Relax_status::not_found;
   out.reason = "no certified transition to '" + to_string(target) + "' from the pose (" +
@@ -846,15 +1008,33 @@ std::optional<Anchor> anchor_of(const Scene& s, const Principal_contact& pc, con
   }
 }
 
+// The first step of a half turn about v: a quarter turn (about) about v, in the sense that
+// B's element of pc orients covariantly (the quaternion's canonical sign and scale depend on
+// the frame): v is turned to have a positive dot product with the first of the element's
+// face normals and edges that is not orthogonal to it (they span the space).
+Quaternion quarter_turn(const Scene& s, const Principal_contact& pc, Vec3 v) {
+  std::vector<Vec3> orient;
+  for (int f : s.pb.incident_faces(pc.b_ref())) orient.push_back(s.normal_b(f));
+  const Element_ref rb = pc.b_ref();
+  if (rb.kind == Element_kind::edge) orient.push_back(s.pb.edge_direction(rb.index));
+  for (int e : rb.kind == Element_kind::vertex ? s.pb.vertex(rb.index).edges
+                                               : (rb.kind == Element_kind::face ? s.pb.face(rb.index).edges : std::vector<int>{}))
+    orient.push_back(s.pb.edge_direction(e));
+  for (const Vec3& o : orient)
+    if (const int d = sgn(dot(o, v)); d != 0) {
+      if (d < 0) v = -v;
+      break;
+    }
+  return unit_step(near_unit(v), Rational(1));
+}
+
 // Appends the Cayley steps from q to q2 (one step; two when the relative rotation is a half
 // turn, which (1, σa) cannot reach at finite σ), each about a fixed axis.
-void add_steps(std::vector<Quaternion>& out, const Quaternion& q, const Quaternion& q2) {
+void add_steps(const Scene& s, const Principal_contact& pc, std::vector<Quaternion>& out, const Quaternion& q,
+               const Quaternion& q2) {
   const Quaternion rel = q2 * q.conjugate();
   if (rel.is_identity()) return;
-  if (sgn(rel.w()) == 0) {
-    const Vec3 v(Rational(rel.x()), Rational(rel.y()), Rational(rel.z()));
-    out.push_back(unit_step(v, Rational(1)) * q);
-  }
+  if (sgn(rel.w()) == 0) out.push_back(quarter_turn(s, pc, Vec3(Rational(rel.x()), Rational(rel.y()), Rational(rel.z()))) * q);
   out.push_back(q2);
 }
 
@@ -868,17 +1048,17 @@ std::optional<std::vector<Quaternion>> one_pc_orientations(const Scene& s, const
   std::vector<Quaternion> steps;
   std::optional<Vec3> x_a, y_b;  // A's constrained vector; B's fixed axis of the first turn
   switch (pc.type) {
-    case Pc_type::e_f: x_a = s.pa.edge_direction(pc.a); y_b = s.pb.face(pc.b).normal; break;
-    case Pc_type::f_e: x_a = s.pa.face(pc.a).normal; y_b = s.pb.edge_direction(pc.b); break;
+    case Pc_type::e_f: x_a = s.pa.edge_direction(pc.a); y_b = s.normal_b(pc.b); break;
+    case Pc_type::f_e: x_a = s.normals_a[static_cast<std::size_t>(pc.a)]; y_b = near_unit(s.pb.edge_direction(pc.b)); break;
     case Pc_type::f_f: case Pc_type::e_e_touch: {
       const Quaternion rel = q1 * q0.conjugate();
       const Vec3 axis(Rational(rel.x()), Rational(rel.y()), Rational(rel.z()));
       const Vec3 keep = pc.type == Pc_type::f_f ? s.pb.face(pc.b).normal : s.pb.edge_direction(pc.b);
       if (!axis.is_zero() && !parallel(axis, keep)) return std::nullopt;  // other components
-      add_steps(steps, q0, q1);
+      add_steps(s, pc, steps, q0, q1);
       return steps;
     }
-    default: add_steps(steps, q0, q1); return steps;
+    default: add_steps(s, pc, steps, q0, q1); return steps;
   }
   const Rotation_matrix R0(q0), R1(q1);
   const Vec3 u = R0.apply(*x_a), v = R1.apply(*x_a);
@@ -893,7 +1073,7 @@ std::optional<std::vector<Quaternion>> one_pc_orientations(const Scene& s, const
     }
     steps.push_back(mid);
   }
-  add_steps(steps, mid, q1);
+  add_steps(s, pc, steps, mid, q1);
   return steps;
 }
 
@@ -937,7 +1117,7 @@ std::optional<Contact_path> connect_one_pc(const Scene& s, const Principal_conta
 std::optional<Pose> turned_waypoint(const Scene& s, const Principal_contact& pc, const Pose& pose) {
   const auto anchor = anchor_of(s, pc, pose);
   if (!anchor) return std::nullopt;
-  const Vec3 u = pose.apply_to_vector(normal_sum(s.pa, pc.a_ref())), v = -normal_sum(s.pb, pc.b_ref());
+  const Vec3 u = pose.apply_to_vector(normal_sum(s.pa, s.normals_a, pc.a_ref())), v = -normal_sum(s.pb, s.normals_b, pc.b_ref());
   const Vec3 c = cross(u, v);
   if (c.is_zero()) return std::nullopt;
   const double norms = std::sqrt(to_double(dot(u, u)) * to_double(dot(v, v)));
@@ -1130,7 +1310,7 @@ Connect_result connect(const Contact_body& a, const Contact_body& b, const Pose&
     std::vector<Quaternion> direct;
     if (!rel.is_identity() && sgn(rel.w()) == 0) {
       const Vec3 v(Rational(rel.x()), Rational(rel.y()), Rational(rel.z()));
-      direct.push_back(unit_step(v, Rational(1)) * from.rotation());
+      direct.push_back((cf.empty() ? unit_step(near_unit(v), Rational(1)) : quarter_turn(s, cf.pcs().front(), v)) * from.rotation());
     }
     direct.push_back(to.rotation());
     if (std::find(candidates.begin(), candidates.end(), direct) == candidates.end()) candidates.push_back(direct);
@@ -1145,7 +1325,7 @@ Connect_result connect(const Contact_body& a, const Contact_body& b, const Pose&
       const Quaternion relq = targets[i] * cur.rotation().conjugate();
       Vec3 k;
       if (!relq.is_identity()) k = Vec3(Rational(relq.x()), Rational(relq.y()), Rational(relq.z())) / Rational(relq.w());
-      const auto fam = solved_family(s, cf, cur, k);
+      const auto fam = solved_family(s, cf, cur, k, element_vectors(s, cur, {&cf}));
       if (!fam || !translations_at(s, cf, targets[i])) {
         built = false;
         break;

@@ -1,4 +1,4 @@
-// Region invariants (contact/regions.hpp): the crossing sense of e-e-cross.
+// Region invariants (contact/regions.hpp): the crossing sense of e-e-cross, the sense of e-e-touch.
 #include "cstate/contact/regions.hpp"
 
 #include "constraint_scenes.hpp"
@@ -55,6 +55,36 @@ TEST(Regions, CrossingSensesSplitAnEdgeEdgeCf) {
   EXPECT_EQ(crossing_sense(cube, table, {Pc_type::f_f, face_with(cube, Vec3(0, 0, -1), 0), face_with(table, Vec3(0, 0, 1), 0)},
                            Pose()),
             0);
+}
+
+// The cube's bottom edge (0,0,0)–(1,0,0), u_A = (1,0,0), along the table's top edge x = −5,
+// u_B = (0,10,0) (from (−5,−5,0) to (−5,5,0)). Two poses of e-e-touch found by the cube's
+// growth: q = (2,1,1,2) (|q|² = 10) and q = (2,1,−1,−2), with R u_A = (w²+x²−y²−z², 2(xy+wz),
+// 2(xz−wy))/|q|²: (4+1−1−4, 2(1+4), 2(2−2))/10 = (0,1,0) and (0, 2(−1−4), 2(−2+2))/10 =
+// (0,−1,0). So (R u_A)·u_B = 10 and −10: the edges run the same way at one pose and opposite
+// ways at the other; the two are a half turn about z apart, and no rotation that keeps the
+// edges parallel turns one into the other, so connect() cannot join them.
+TEST(Regions, ParallelEdgesRunTheSameWayOrOppositeWays) {
+  const Polyhedron cube = make(box(0, 0, 0, 1, 1, 1), "cube"), table = make(box(-5, -5, -1, 5, 5, 0), "table");
+  const Contact_body A(cube), B(table);
+  const int ea = edge_between(cube, Vec3(0, 0, 0), Vec3(1, 0, 0));
+  const int eb = edge_between(table, Vec3(-5, -5, 0), Vec3(-5, 5, 0));
+  const Principal_contact pc{Pc_type::e_e_touch, ea, eb};
+  const Contact_formation cf({pc});
+  const Pose same = parse_pose("q=2,1,1,2 t=-5,0,0"), opposite = parse_pose("q=2,1,-1,-2 t=-5,-1/3,0");
+  ASSERT_EQ(detect(A, B, same).cf, cf);
+  ASSERT_EQ(detect(A, B, opposite).cf, cf);
+  const int sign_b = sgn(table.edge_direction(eb).y);  // the table's edge may run either way
+  EXPECT_EQ(parallel_sense(cube, table, pc, same), sign_b);
+  EXPECT_EQ(parallel_sense(cube, table, pc, opposite), -sign_b);
+  EXPECT_EQ(region_signature(cube, table, cf, same), std::vector<int>{sign_b});
+  const auto why = proved_different_regions(cube, table, cf, same, opposite);
+  ASSERT_TRUE(why.has_value());
+  EXPECT_NE(why->find("opposite ways"), std::string::npos) << *why;
+  EXPECT_FALSE(connect(A, B, same, opposite).found);
+  // Poses of one sense: nothing proved (a slide along the edge joins them).
+  EXPECT_FALSE(proved_different_regions(cube, table, cf, same, parse_pose("q=2,1,1,2 t=-5,1,0")).has_value());
+  EXPECT_EQ(parallel_sense(cube, table, {Pc_type::e_e_cross, ea, eb}, same), 0);
 }
 
 }  // namespace

@@ -116,16 +116,19 @@ TEST(Gcr, CubeOnATableFromItsFaceSeed) {
                                st.proved_infeasible + st.not_found + st.budget_stops);
   EXPECT_GE(st.found, boost::num_edges(g)) << "every edge is a found relaxation (two may give one edge)";
   // Identity: the cube and the table are convex, so every CF of one PC here is one region,
-  // except e-e-cross: two convex edges cross with one of two senses (the sign of
-  // (R u_A × u_B)·g_B, g_B in the interior of B's edge normal cone, never changes within a
-  // region — the contact normal stays inside that cone — and flips only through parallel
-  // edges, which is e-e-touch, another CF). So a CF has at most one state, an e-e-cross CF
-  // at most two, and the joins (connect, a contact point kept on both elements) must find
-  // the rest.
+  // except the two with a sense. e-e-cross: two convex edges cross with one of two senses
+  // (the sign of (R u_A × u_B)·g_B, g_B in the interior of B's edge normal cone, never
+  // changes within a region — the contact normal stays inside that cone — and flips only
+  // through parallel edges, which is e-e-touch, another CF). e-e-touch: the parallel edges
+  // run the same way or opposite ways (sgn((R u_A)·u_B) ≠ 0 while they stay parallel; a
+  // half turn about the contact normal flips it). So a CF has at most one state, an
+  // e-e-cross or e-e-touch CF at most two, and the joins (connect, a contact point kept on
+  // both elements) must find the rest.
   std::map<Contact_formation, std::size_t> states_of;
   for (auto v : boost::make_iterator_range(boost::vertices(g))) ++states_of[g[v].cf];
   for (const auto& [cf, n] : states_of) {
-    if (!cf.empty() && cf.pcs()[0].type == Pc_type::e_e_cross) EXPECT_LE(n, 2u) << to_string(cf);
+    if (!cf.empty() && (cf.pcs()[0].type == Pc_type::e_e_cross || cf.pcs()[0].type == Pc_type::e_e_touch))
+      EXPECT_LE(n, 2u) << to_string(cf);
     else EXPECT_EQ(n, 1u) << to_string(cf) << " was reached as several states that connect() did not join";
   }
   // And the two senses are proved (regions.hpp), not merely "not joined": every state of a

@@ -1,6 +1,6 @@
 # The stress suite over the degenerate scenes (test_stress.cpp; datasets/README.md,
 # "Degenerate scenes").
-cstate_add_test(test_stress test_stress.cpp LIBS cstate::graph nlohmann_json::nlohmann_json)
+cstate_add_test(test_stress test_stress.cpp LIBS cstate::graph cstate::contact_io nlohmann_json::nlohmann_json)
 
 # The generator is deterministic: regenerating into the build tree reproduces the committed
 # models and manifest byte for byte (and writes nothing else).

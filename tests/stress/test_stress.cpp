@@ -16,21 +16,21 @@
 //    small budget. Each answer is found / proved_infeasible / not_found and never throws;
 //    every found path starts at the pose, ends at `reached` with the target CF, and
 //    re-certifies (`certify`). Under a random rigid motion g: `lcn_cfs` of the moved models is
-//    the same list, the same targets give the same status, and each original found path moved
-//    by g (`moved(path, g)`) certifies in the moved scene.
+//    the same list, the same targets give the same status, and each found path is the
+//    original one moved by g (`moved(path, g)`), exactly.
 //  * Gcr (every contact scene: the 3-PC slot's 5830 LCN hypotheses and the 4-PC peg's 104,974
 //    included, since line states are pruned by intervals: 0.8 s and 4.4 s) — `grow_gcr`
 //    with max_depth 1, max_states 40, max_motion_searches 40: every state's pose has its CF,
 //    every edge's path re-certifies and runs from its source's pose to its target's; under a
-//    random rigid motion the CF sets agree.
+//    random rigid motion the graph is the same graph moved by g: states (CF, pose moved by g,
+//    DOF, depth, joins), edges (paths moved by g) and rejected hypotheses (same reasons).
 //  * NonContact (separated and penetrating scenes): relax and grow_gcr refuse them with
 //    Input_error (their documented precondition).
 //
-// Agreement under rigid motions: proofs must agree exactly (found in one frame and
-// proved_infeasible, or pruned, in the other fails). found in one frame and not_found (or a
-// growth budget) in the other is printed as a "note:" line and counted in the test's
-// property found_vs_not_found_under_motion: relax's budgeted search depends on the
-// coordinates (the 12-gon scenes; DISABLED_ test stress_bugs below, reported).
+// Agreement under rigid motions is exact, budgeted searches included: relax proposes only
+// covariant motions (relax.cpp, "frame covariance"), so found, not_found and the paths
+// themselves are the same in every frame. (Until 2026-12-16 found against not_found could
+// differ on the 12-gon scenes; stress_bugs below.)
 // An exception other than Input_error anywhere fails the test with the scene's name.
 //
 // Measured (Release, one core of this shared machine): the executable alone 45 s — Detect
@@ -40,6 +40,7 @@
 #include "../contact/constraint_scenes.hpp"
 #include "cstate/contact/certify.hpp"
 #include "cstate/contact/detect.hpp"
+#include "cstate/contact/io/json.hpp"
 #include "cstate/contact/neighbours.hpp"
 #include "cstate/contact/path.hpp"
 #include "cstate/contact/relax.hpp"
@@ -336,35 +337,18 @@ TEST_P(Relax, EveryAnswerCertifiesAndAgreesUnderARigidMotion) {
   guarded(GetParam() + ": lcn_cfs moved", [&] { all_g = lcn_cfs(A.poly, Bg.poly, cf); });
   all_g.push_back(Contact_formation());
   EXPECT_EQ(all_g, all) << "the LCN CFs depend on the topology and convexity only";
-  int budget_disagreements = 0;
   for (std::size_t i = 0; i < targets.size(); ++i) {
     SCOPED_TRACE(GetParam() + " -> " + cf_text(targets[i]) + " (moved scene)");
     Relax_result r;
     guarded(GetParam() + " relax moved", [&] { r = relax(A.body, Bg.body, pg, targets[i], small_budget()); });
-    const Relax_status s0 = answers[i].status, s1 = r.status;
-    if (s0 != s1 && s0 != Relax_status::proved_infeasible && s1 != Relax_status::proved_infeasible) {
-      // found in one frame, not_found in the other: relax's budgeted search is not invariant
-      // under rigid motions (DISABLED_ test below, reported); both answers are still sound.
-      ++budget_disagreements;
-      std::cout << "note: " << GetParam() << " -> " << cf_text(targets[i]) << ": " << to_string(s0) << ", moved by "
-                << to_string(g) << ": " << to_string(s1) << "\n";
-    } else {
-      EXPECT_EQ(std::string(to_string(s1)), std::string(to_string(s0)))
-          << "a proof in one frame and not in the other; moved: " << r.reason << " / original: " << answers[i].reason;
-    }
-    if (s1 == Relax_status::found) expect_certified_relaxation(A.body, Bg.body, pg, targets[i], r);
-    if (s0 == Relax_status::found) {
-      const Certify_result c = certify(A.body, Bg.body, moved(answers[i].path, g));
-      EXPECT_TRUE(c.certified) << "the original path moved by g: " << (c.violation ? c.violation->message : std::string());
-    }
+    // The search is covariant (relax.cpp, "frame covariance"): the same answer, and a found
+    // path is the original one moved by g, exactly.
+    EXPECT_EQ(std::string(to_string(r.status)), std::string(to_string(answers[i].status)))
+        << "moved: " << r.reason << " / original: " << answers[i].reason;
+    if (r.status == Relax_status::found) expect_certified_relaxation(A.body, Bg.body, pg, targets[i], r);
+    if (answers[i].status == Relax_status::found && r.status == Relax_status::found)
+      EXPECT_EQ(to_json(r.path).dump(), to_json(moved(answers[i].path, g)).dump()) << "the path is not the original moved by g";
   }
-  RecordProperty("found_vs_not_found_under_motion", budget_disagreements);
-}
-
-std::set<Contact_formation> cfs_of(const Gcr_graph& graph) {
-  std::set<Contact_formation> out;
-  for (auto v : boost::make_iterator_range(boost::vertices(graph.g))) out.insert(graph.g[v].cf);
-  return out;
 }
 
 void expect_certified_graph(const Contact_body& a, const Contact_body& b, const Gcr_graph& graph) {
@@ -401,17 +385,7 @@ Gcr_options tiny_growth() {
 // the interval filter of line states; now 0.8 s), so every scene runs.
 constexpr std::size_t kMaxGrowthHypotheses = 200000;
 
-// Why the growth did not reach each CF it hypothesized from the seed.
-std::map<Contact_formation, Rejection> rejections_of(const Gcr_graph& graph) {
-  std::map<Contact_formation, Rejection> out;
-  for (const auto& r : graph.rejected)
-    if (r.from == 0) out.emplace(r.cf, r.reason);
-  return out;
-}
-
-bool definite(Rejection r) { return r != Rejection::not_found && r != Rejection::budget; }
-
-TEST_P(Gcr, EveryEdgeCertifiesAndTheCfsAgreeUnderARigidMotion) {
+TEST_P(Gcr, EveryEdgeCertifiesAndTheGraphIsCovariantUnderARigidMotion) {
   const Contact_formation cf = parse_contact_formation(s.at("cf").get<std::string>(), &A.poly, &B.poly);
   const std::size_t hypotheses = lcn_cfs(A.poly, B.poly, cf).size() + 1;
   if (hypotheses > kMaxGrowthHypotheses) GTEST_SKIP() << hypotheses << " LCN hypotheses: beyond the suite's time budget";
@@ -430,30 +404,33 @@ TEST_P(Gcr, EveryEdgeCertifiesAndTheCfsAgreeUnderARigidMotion) {
   Gcr_graph moved_graph;
   guarded(GetParam() + ": grow_gcr moved", [&] { grow_gcr(A.body, Bg.body, g.compose(pose), moved_graph, tiny_growth()); });
   expect_certified_graph(A.body, Bg.body, moved_graph);
-  // The same CFs, except where one search found a motion and the other gave up within its
-  // budget (not_found, budget: proves nothing; reported). A CF reached in one frame and
-  // pruned or proved infeasible in the other is a contradiction.
-  const auto c0 = cfs_of(graph), c1 = cfs_of(moved_graph);
-  const auto r0 = rejections_of(graph), r1 = rejections_of(moved_graph);
-  int budget_disagreements = 0;
-  auto compare = [&](const std::set<Contact_formation>& reached, const std::set<Contact_formation>& other,
-                     const std::map<Contact_formation, Rejection>& other_rejected, const char* where) {
-    for (const auto& c : reached) {
-      if (other.count(c)) continue;
-      const auto it = other_rejected.find(c);
-      if (it != other_rejected.end() && !definite(it->second)) {
-        ++budget_disagreements;
-        std::cout << "note: " << GetParam() << ": " << cf_text(c) << " reached only in the " << where
-                  << " scene's graph (the other: " << to_string(it->second) << "), g = " << to_string(g) << "\n";
-        continue;
-      }
-      ADD_FAILURE() << cf_text(c) << " reached only in the " << where << " scene's graph; the other: "
-                    << (it == other_rejected.end() ? std::string("not hypothesized") : std::string(to_string(it->second)));
-    }
-  };
-  compare(c0, c1, r1, "original");
-  compare(c1, c0, r0, "moved");
-  RecordProperty("found_vs_not_found_under_motion", budget_disagreements);
+  // Growth is covariant (relax.cpp, "frame covariance"; the filters are exact): the moved
+  // scene's graph is this graph moved by g, state by state and edge by edge, exactly.
+  ASSERT_EQ(boost::num_vertices(moved_graph.g), boost::num_vertices(graph.g));
+  for (std::size_t v = 0; v < boost::num_vertices(graph.g); ++v) {
+    const Contact_state &x = graph.g[v], &y = moved_graph.g[v];
+    EXPECT_EQ(y.cf, x.cf) << "state " << v;
+    EXPECT_EQ(y.pose, g.compose(x.pose)) << "state " << v;
+    EXPECT_EQ(y.dof, x.dof) << "state " << v;
+    EXPECT_EQ(y.depth, x.depth) << "state " << v;
+    EXPECT_EQ(y.expanded, x.expanded) << "state " << v;
+    EXPECT_EQ(y.not_joined, x.not_joined) << "state " << v;
+    EXPECT_EQ(y.distinct, x.distinct) << "state " << v;
+  }
+  ASSERT_EQ(boost::num_edges(moved_graph.g), boost::num_edges(graph.g));
+  auto e1 = boost::edges(moved_graph.g).first;
+  for (auto [e, end] = boost::edges(graph.g); e != end; ++e, ++e1) {
+    EXPECT_EQ(boost::source(*e1, moved_graph.g), boost::source(*e, graph.g));
+    EXPECT_EQ(boost::target(*e1, moved_graph.g), boost::target(*e, graph.g));
+    EXPECT_EQ(to_json(moved_graph.g[*e1].path).dump(), to_json(moved(graph.g[*e].path, g)).dump());
+  }
+  ASSERT_EQ(moved_graph.rejected.size(), graph.rejected.size());
+  for (std::size_t i = 0; i < graph.rejected.size(); ++i) {
+    EXPECT_EQ(moved_graph.rejected[i].from, graph.rejected[i].from);
+    EXPECT_EQ(moved_graph.rejected[i].cf, graph.rejected[i].cf);
+    EXPECT_EQ(std::string(to_string(moved_graph.rejected[i].reason)), std::string(to_string(graph.rejected[i].reason)))
+        << cf_text(graph.rejected[i].cf);
+  }
 }
 
 // Found while building this suite: relax's answer was not invariant under a rigid motion of
@@ -463,10 +440,11 @@ TEST_P(Gcr, EveryEdgeCertifiesAndTheCfsAgreeUnderARigidMotion) {
 // frame relax gave not_found; with the scene moved by g = (q=4,2,1,-2 t=17/3,11/2,-20) it
 // gave found. The cause: relax's candidate rotation axes included the world's x, y, z axes.
 // They are now made of the elements only (normals, edges, their cross products), and this
-// case agrees. The search still depends on the frame in smaller ways — the lengths of the
-// primitive integer directions (how far σ = 1 turns) and the null-space basis bounding its
-// LP — so found against not_found can still differ elsewhere (the Gcr test's notes); proofs
-// never do. The twelve corners of the 12-gon are not one case: its corners are rational
+// case agrees. The search then still depended on the frame in smaller ways — the lengths of
+// the primitive integer directions (how far σ = 1 turns), the Gauss–Jordan basis and point of
+// the translation sets bounding its LP, quaternions' canonical signs — so found against
+// not_found still differed on three Gcr hypotheses of the 12-gon scenes. Every proposal is
+// now covariant, and the Relax and Gcr tests require exact agreement. The twelve corners of the 12-gon are not one case: its corners are rational
 // points on a circle, not a regular polygon, so they are not exactly symmetric.
 TEST(stress_bugs, RelaxAnswerIsTheSameUnderARigidMotion) {
   const Model& A = model("gon12.off");

@@ -157,8 +157,10 @@ class Degrees(Case):
     def test_cube_table(self):
         r = self.json("degrees.py", ARGS.cube_table)
         nodes, edges = read_graphml(ARGS.cube_table)
-        self.assertEqual(r["states"], 102)  # graph/README.md: the whole graph, 102 states
-        self.assertEqual(r["edges"], 447)  # ... and 447 edges
+        # graph/README.md: the whole graph, 106 states (98 CFs; 4 e-e-cross and 4 e-e-touch CFs
+        # reached in both of their senses, contact/regions.hpp) and 473 edges.
+        self.assertEqual(r["states"], 106)
+        self.assertEqual(r["edges"], 473)
         self.assertEqual(r["seeds"], [0])  # one seed, state 0 (ids in order of discovery)
         # The seed relaxes to its 16 LCN contacts (the bottom face's 4 edges and 4 corners on
         # the table top, the top's 4 edges and 4 corners on the bottom face) and free space.
@@ -168,27 +170,27 @@ class Degrees(Case):
         self.assertEqual(self.hist(r["out_degree"])[0], 1)
         # Only the seed has in-degree 0: every state is a single PC and none relaxes to f-f.
         self.assertEqual(self.hist(r["in_degree"])[0], 1)
-        # Free space is entered from each of the 101 contact states (each lifts off).
+        # Free space is entered from each of the 105 contact states (each lifts off).
         free = [v for v, d in nodes.items() if d["cf"] == "none"]
-        self.assertEqual(r["max_in_degree"], {"value": 101, "states": free})
+        self.assertEqual(r["max_in_degree"], {"value": 105, "states": free})
         # Convex A and B touch in one convex set: every CF is a single PC (and free space none).
-        self.assertEqual(self.hist(r["pcs"]), {0: 1, 1: 101})
+        self.assertEqual(self.hist(r["pcs"]), {0: 1, 1: 105})
         # Each state's DOF is that of its PC type (DOF_BY_TYPE, by hand).
         expected = collections.Counter(DOF_BY_TYPE[pc_type(d["cf"])] for d in nodes.values())
         self.assertEqual(self.hist(r["dof"]), dict(sorted(expected.items())))
-        # The seed at depth 0, the 17 states it relaxes to at 1, the other 84 at 2.
-        self.assertEqual(self.hist(r["depth"]), {0: 1, 1: 17, 2: 84})
+        # The seed at depth 0, the 17 states it relaxes to at 1, the other 88 at 2.
+        self.assertEqual(self.hist(r["depth"]), {0: 1, 1: 17, 2: 88})
         # Degree sums: every edge counts once in and once out.
-        self.assertEqual(sum(k * n for k, n in self.hist(r["in_degree"]).items()), 447)
-        self.assertEqual(sum(k * n for k, n in self.hist(r["degree"]).items()), 2 * 447)
-        self.assertAlmostEqual(r["mean_out_degree"], 447 / 102, places=3)
+        self.assertEqual(sum(k * n for k, n in self.hist(r["in_degree"]).items()), 473)
+        self.assertEqual(sum(k * n for k, n in self.hist(r["degree"]).items()), 2 * 473)
+        self.assertAlmostEqual(r["mean_out_degree"], 473 / 106, places=3)
 
     def test_corner(self):
         r = self.json("degrees.py", ARGS.corner)
-        self.assertEqual((r["states"], r["edges"]), (41, 40))  # the seed's 40 LCN states, one edge each
-        self.assertEqual(self.hist(r["out_degree"]), {0: 40, 40: 1})  # only the seed is expanded (depth 1)
-        self.assertEqual(self.hist(r["in_degree"]), {0: 1, 1: 40})  # each LCN state is entered from the seed
-        self.assertEqual(self.hist(r["depth"]), {0: 1, 1: 40})  # --max-depth 1
+        self.assertEqual((r["states"], r["edges"]), (47, 46))  # the seed's 46 LCN states, one edge each
+        self.assertEqual(self.hist(r["out_degree"]), {0: 46, 46: 1})  # only the seed is expanded (depth 1)
+        self.assertEqual(self.hist(r["in_degree"]), {0: 1, 1: 46})  # each LCN state is entered from the seed
+        self.assertEqual(self.hist(r["depth"]), {0: 1, 1: 46})  # --max-depth 1
         self.assertEqual(self.hist(r["dof"])[0], 1)  # three f-f fix the seed; each LCN state drops a constraint
         # 3 PCs: the seed, and for each of its 3 f-f the cube turned either way about that
         # face's normal, two of its edges on the other two walls (f-f + e-f + e-f): 1 + 3 * 2.
@@ -207,7 +209,7 @@ class Degrees(Case):
 
     def test_text(self):
         out = self.ok("degrees.py", ARGS.cube_table)
-        self.assertTrue(out.startswith("states 102, edges 447, seeds 0"), out[:200])
+        self.assertTrue(out.startswith("states 106, edges 473, seeds 0"), out[:200])
         for header in ("in-degree", "out-degree", "degree", "DOF", "PCs", "depth"):
             self.assertRegex(out, rf"(?m)^{header} +states +%$")
 
@@ -216,20 +218,20 @@ class Components(Case):
     def test_cube_table(self):
         r = self.json("components.py", ARGS.cube_table)
         # One weak component: every contact state has an edge to free space.
-        self.assertEqual([(c["size"], c["seeds"]) for c in r["weak"]], [(102, [0])])
+        self.assertEqual([(c["size"], c["seeds"]) for c in r["weak"]], [(106, [0])])
         # Each relaxation lowers the dimension of the touching elements: no cycle, so every
         # strong component is one state.
         self.assertTrue(r["acyclic"])
-        self.assertEqual(self.hist(r["strong_sizes"]), {1: 102})
-        # Free space: entered from the 101 contact states, relaxes to nothing.
+        self.assertEqual(self.hist(r["strong_sizes"]), {1: 106})
+        # Free space: entered from the 105 contact states, relaxes to nothing.
         self.assertEqual([(f["in_degree"], f["out_degree"], f["weak_component"]) for f in r["free_space"]],
-                         [(101, 0, 0)])
+                         [(105, 0, 0)])
         self.assertEqual(r["isolated"], [])  # every state has its lift-off edge
 
     def test_corner(self):
         r = self.json("components.py", ARGS.corner)
-        self.assertEqual([c["size"] for c in r["weak"]], [41])  # a star: every edge at the seed
-        self.assertEqual(self.hist(r["strong_sizes"]), {1: 41})  # a star has no cycle
+        self.assertEqual([c["size"] for c in r["weak"]], [47])  # a star: every edge at the seed
+        self.assertEqual(self.hist(r["strong_sizes"]), {1: 47})  # a star has no cycle
         # Free space: the seed lifts off; free space is never expanded.
         self.assertEqual([(f["in_degree"], f["out_degree"]) for f in r["free_space"]], [(1, 0)])
         self.assertEqual(r["isolated"], [])
@@ -258,10 +260,10 @@ class Paths(Case):
         r = self.json("paths.py", ARGS.cube_table)
         # Diameter 2: free space is adjacent to every state (so <= 2); the seed is adjacent
         # to its 17 successors only (in-degree 0), not to the depth-2 states (so >= 2).
-        self.assertEqual(r["components"], [{"component": 0, "size": 102, "diameter": 2}])
+        self.assertEqual(r["components"], [{"component": 0, "size": 106, "diameter": 2}])
         s = r["seeds"][0]
         self.assertEqual((s["id"], s["eccentricity"], s["unreachable"]), (0, 2, 0))  # as above
-        self.assertEqual(self.hist(s["distances"]), {0: 1, 1: 17, 2: 84})  # its successors, then the rest
+        self.assertEqual(self.hist(s["distances"]), {0: 1, 1: 17, 2: 88})  # its successors, then the rest
         # The two states of one e-e-cross CF (two crossing senses): not adjacent (a CF is not
         # its own LCN), so 2 steps, through a state adjacent to both; free space is one such.
         by_cf = collections.defaultdict(list)
@@ -285,9 +287,9 @@ class Paths(Case):
 
     def test_corner(self):
         r = self.json("paths.py", ARGS.corner, "--from", 1, "--to", 2, "--all")
-        self.assertEqual([c["diameter"] for c in r["components"]], [2])  # a star of 40 leaves
+        self.assertEqual([c["diameter"] for c in r["components"]], [2])  # a star of 46 leaves
         self.assertEqual((r["seeds"][0]["eccentricity"], self.hist(r["seeds"][0]["distances"])),
-                         (1, {0: 1, 1: 40}))  # the centre of the star
+                         (1, {0: 1, 1: 46}))  # the centre of the star
         # Two leaves: the one path through the seed, making contact back to it, relaxing again.
         self.assertEqual([[(x["id"], x["step"]) for x in path] for path in r["path"]["paths"]],
                          [[(1, None), (0, "contact"), (2, "relax")]])
@@ -320,21 +322,24 @@ class Paths(Case):
 class Regions(Case):
     def test_cube_table(self):
         r = self.json("regions.py", ARGS.cube_table)
-        # graph/README.md: 98 CFs; only e-e-cross CFs have two states (their two crossing
-        # senses), each proved distinct from the other (contact/regions.hpp), none not joined.
-        self.assertEqual((r["states"], r["cfs"]), (102, 98))
+        # graph/README.md: 98 CFs; only e-e-cross and e-e-touch CFs have two states (their two
+        # crossing senses; parallel edges running the same way or opposite ways), each proved
+        # distinct from the other (contact/regions.hpp), none not joined.
+        self.assertEqual((r["states"], r["cfs"]), (106, 98))
         self.assertEqual((r["cfs_with_several_states"], r["states_in_them"], r["states_marked_not_joined"],
-                          r["states_proved_distinct"]), (4, 8, 0, 8))
-        self.assertEqual([(t["type"], t["cfs"], t["states"]) for t in r["by_type"]], [("e-e-cross", 4, 8)])
-        for c in r["by_type"][0]["entries"]:
-            (a, na), (b, nb) = [(s["id"], s["distinct"]) for s in c["states"]]
-            self.assertEqual((na, nb), ([b], [a]))  # each lists the other
+                          r["states_proved_distinct"]), (8, 16, 0, 16))
+        self.assertEqual([(t["type"], t["cfs"], t["states"]) for t in r["by_type"]],
+                         [("e-e-cross", 4, 8), ("e-e-touch", 4, 8)])
+        for t in r["by_type"]:
+            for c in t["entries"]:
+                (a, na), (b, nb) = [(s["id"], s["distinct"]) for s in c["states"]]
+                self.assertEqual((na, nb), ([b], [a]))  # each lists the other
         self.assertEqual((r["inconsistent"], r["unmarked_pairs"]), ([], []))
 
     def test_corner(self):
         r = self.json("regions.py", ARGS.corner)
-        # The seed's LCN CFs are distinct, one state each (41 CFs, 41 states).
-        self.assertEqual((r["cfs"], r["cfs_with_several_states"], r["by_type"]), (41, 0, []))
+        # The seed's LCN CFs are distinct, one state each (47 CFs, 47 states).
+        self.assertEqual((r["cfs"], r["cfs_with_several_states"], r["by_type"]), (47, 0, []))
 
     def test_toy(self):
         r = self.json("regions.py", self.toy)
@@ -376,9 +381,9 @@ class Compare(Case):
     def test_cube_table_and_corner(self):
         r = self.json("compare.py", ARGS.cube_table, ARGS.corner)
         c = self.counts(r)
-        self.assertEqual(c["states"], (102, 41, -61))  # the two graphs' states (README, --max-depth 1)
-        self.assertEqual(c["cfs"], (98, 41, -57))
-        self.assertEqual(c["edges"], (447, 40, -407))
+        self.assertEqual(c["states"], (106, 47, -59))  # the two graphs' states (README, --max-depth 1)
+        self.assertEqual(c["cfs"], (98, 47, -51))
+        self.assertEqual(c["edges"], (473, 46, -427))
         self.assertEqual((c["seeds"], c["free_space"]), ((1, 1, 0), (1, 1, 0)))  # one seed, one free space each
         # Free space ("none") is the one CF text certainly in both; the other texts name
         # elements of different models.

@@ -26,7 +26,15 @@ namespace cstate {
 /// or no contact: another CF). 0 when B's edge is concave or the PC is not e-e-cross.
 int crossing_sense(const Polyhedron& a, const Polyhedron& b, const Principal_contact& pc, const Pose& pose);
 
-/// The crossing senses of the CF's PCs (in PC order), one entry per PC.
+/// The sense of an e-e-touch PC: sgn((R u_A) · u_B), ±1 (the edges run the same way or
+/// opposite ways). Why it is invariant: the PC's orientation equality R u_A ∥ u_B holds on
+/// the whole region, so (R u_A) · u_B = ±|u_A||u_B| never vanishes and, being continuous,
+/// keeps its sign; rotations about u_B keep it, and the opposite sense is a half turn away
+/// (another component of the equality's orientations). 0 when the PC is not e-e-touch.
+int parallel_sense(const Polyhedron& a, const Polyhedron& b, const Principal_contact& pc, const Pose& pose);
+
+/// The senses of the CF's PCs (in PC order), one entry per PC: crossing_sense for e-e-cross,
+/// parallel_sense for e-e-touch, 0 otherwise.
 std::vector<int> region_signature(const Polyhedron& a, const Polyhedron& b, const Contact_formation& cf,
                                   const Pose& pose);
 
