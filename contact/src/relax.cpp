@@ -16,6 +16,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
+#include <mutex>
 #include <optional>
 #include <random>
 #include <utility>
@@ -67,22 +69,36 @@ Vec3 near_unit(const Vec3& v) {
 }
 
 // Near-unit outward normals of the faces, from their area vectors (Newell's sum over the
-// outer loop, CCW about the outward normal): unlike the primitive integer normals, their
-// lengths do not depend on the frame.
-std::vector<Vec3> unit_normals(const Polyhedron& p) {
-  std::vector<Vec3> out;
-  out.reserve(p.faces().size());
-  for (const auto& f : p.faces()) {
-    const auto& loop = f.loops.front();
-    const Vec3& o = p.vertex(loop.front()).point;
-    Vec3 area;
-    for (std::size_t i = 1; i + 1 < loop.size(); ++i)
-      area += cross(p.vertex(loop[i]).point - o, p.vertex(loop[i + 1]).point - o);
-    if (sgn(dot(area, f.normal)) <= 0) throw Internal_error("relax: a face's outer loop is not CCW about its normal");
-    out.push_back(near_unit(area));
+// outer loop, CCW about the outward normal), and near-unit edge vectors: unlike the primitive
+// integer normals, their lengths do not depend on the frame. Computed when first asked for
+// (a scene is made per relax start and per connect; bodies may have thousands of faces).
+class Unit_vectors {
+ public:
+  explicit Unit_vectors(const Polyhedron& p) : p_(p), normals_(p.faces().size()), edges_(p.edges().size()) {}
+  const Vec3& normal(int f) const {
+    auto& n = normals_[static_cast<std::size_t>(f)];
+    if (!n) {
+      const Face& face = p_.face(f);
+      const auto& loop = face.loops.front();
+      const Vec3& o = p_.vertex(loop.front()).point;
+      Vec3 area;
+      for (std::size_t i = 1; i + 1 < loop.size(); ++i)
+        area += cross(p_.vertex(loop[i]).point - o, p_.vertex(loop[i + 1]).point - o);
+      if (sgn(dot(area, face.normal)) <= 0) throw Internal_error("relax: a face's outer loop is not CCW about its normal");
+      n = near_unit(area);
+    }
+    return *n;
   }
-  return out;
-}
+  const Vec3& edge(int e) const {
+    auto& d = edges_[static_cast<std::size_t>(e)];
+    if (!d) d = near_unit(p_.edge_direction(e));
+    return *d;
+  }
+
+ private:
+  const Polyhedron& p_;
+  mutable std::vector<std::optional<Vec3>> normals_, edges_;
+};
 
 bool contains_line(const std::vector<Vec3>& v, const Vec3& d) {
   return std::any_of(v.begin(), v.end(), [&](const Vec3& x) { return parallel(x, d); });
@@ -114,12 +130,20 @@ struct Scene {
   const Polyhedron& pa;
   const Polyhedron& pb;
   std::vector<Vec3> interiors_a, interiors_b;  // face interior points, body frames
-  std::vector<Vec3> normals_a, normals_b;      // near-unit outward face normals, body frames
+  Unit_vectors units_a, units_b;               // near-unit face normals and edges, body frames
   Scene(const Contact_body& a, const Contact_body& b)
       : A(a), B(b), pa(a.polyhedron()), pb(b.polyhedron()), interiors_a(internal::face_interior_points(pa)),
-        interiors_b(internal::face_interior_points(pb)), normals_a(unit_normals(pa)), normals_b(unit_normals(pb)) {}
-  const Vec3& normal_b(int f) const { return normals_b[static_cast<std::size_t>(f)]; }
-  Vec3 normal_a(int f, const Pose& pose) const { return pose.apply_to_vector(normals_a[static_cast<std::size_t>(f)]); }
+        interiors_b(internal::face_interior_points(pb)), units_a(pa), units_b(pb) {}
+  const Vec3& normal_b(int f) const { return units_b.normal(f); }
+  // (|R v| = |v| exactly, so R near_unit(v) = near_unit(R v).)
+  Vec3 normal_a(int f, const Pose& pose) const { return pose.apply_to_vector(units_a.normal(f)); }
+  // The translation sets of CFs at rotations (translations_at): a relaxation asks for the
+  // same ones many times (every reconfiguration move keeps the rotation; every target from
+  // one start shares the start CF's), and so do the relaxations from one start. Guarded, as
+  // a Relax_start may be shared.
+  using Translation_key = std::pair<Contact_formation, std::array<Integer, 4>>;
+  mutable std::mutex translations_mutex;
+  mutable std::map<Translation_key, std::optional<Translation_set>> translations;
   // The touching pairs at one pose (the start of the relaxations), computed once.
   std::optional<Pose> cached_pose;
   std::vector<Principal_contact> cached_touching;
@@ -132,9 +156,9 @@ struct Scene {
 // Sum of the outward normals of the faces incident to r (r itself when a face): a direction
 // in the interior of the normal cone of a convex element.
 // (Near-unit normals: covariant, see above.)
-Vec3 normal_sum(const Polyhedron& p, const std::vector<Vec3>& normals, const Element_ref& r) {
+Vec3 normal_sum(const Polyhedron& p, const Unit_vectors& units, const Element_ref& r) {
   Vec3 s;
-  for (int f : p.incident_faces(r)) s += normals[static_cast<std::size_t>(f)];
+  for (int f : p.incident_faces(r)) s += units.normal(f);
   return s;
 }
 
@@ -180,7 +204,7 @@ std::vector<Witness> breaking_witnesses(const Scene& s, const Pose& pose, const 
         if (exact_only) break;  // their directions are a heuristic, not a first-order condition
         // Degenerate: leave B's convex element along the interior of its normal cone (and
         // away from A's).
-        const Vec3 g = near_unit(normal_sum(s.pb, s.normals_b, rb) - pose.apply_to_vector(normal_sum(s.pa, s.normals_a, ra)));
+        const Vec3 g = near_unit(normal_sum(s.pb, s.units_b, rb) - pose.apply_to_vector(normal_sum(s.pa, s.units_a, ra)));
         Vec3 p;
         if (ra.kind == Element_kind::vertex) p = pose.apply(s.pa.vertex(ra.index).point);
         else if (rb.kind == Element_kind::vertex) p = s.pb.vertex(rb.index).point;
@@ -231,27 +255,27 @@ std::pair<std::vector<Rational>, Rational> max_min_rate(const std::vector<std::v
   return {x, delta};
 }
 
-// Covariant vectors of the elements of cfs' PCs at the pose (world frame, near-unit, no two
-// parallel), in PC order: for each PC, the normals of the faces incident to B's element, then
-// to A's, then the edges of B's element (its own, its boundary's, a vertex's), then of A's.
-// For any element they span the space (a vertex's edges do; a face's edges and normal do; an
-// edge and its faces' normals do).
-std::vector<Vec3> element_vectors(const Scene& s, const Pose& pose, std::initializer_list<const Contact_formation*> cfs) {
-  auto edges_of = [](const Polyhedron& p, const Element_ref& r) -> std::vector<int> {
-    switch (r.kind) {
-      case Element_kind::vertex: return p.vertex(r.index).edges;
-      case Element_kind::edge: return {r.index};
-      case Element_kind::face: return p.face(r.index).edges;
-    }
-    return {};
-  };
+// The edges of element r: an edge itself, a face's bounding edges, a vertex's edges.
+std::vector<int> edges_of(const Polyhedron& p, const Element_ref& r) {
+  switch (r.kind) {
+    case Element_kind::vertex: return p.vertex(r.index).edges;
+    case Element_kind::edge: return {r.index};
+    case Element_kind::face: return p.face(r.index).edges;
+  }
+  return {};
+}
+
+// Covariant vectors for bases (world frame = B's frame, near-unit), in PC order: for each PC
+// of the CFs, the normals of the faces incident to B's element, then B's element's edges.
+// They span the space for any element (a vertex's edges do; an edge and its faces' normals
+// do; a face's normal and edges do), and they do not depend on A's pose. Parallel ones are
+// not removed (covariant_basis skips dependent vectors anyway).
+std::vector<Vec3> basis_vectors(const Scene& s, std::initializer_list<const Contact_formation*> cfs) {
   std::vector<Vec3> out;
   for (const Contact_formation* cf : cfs)
     for (const auto& pc : cf->pcs()) {
-      for (int f : s.pb.incident_faces(pc.b_ref())) add_direction(out, s.normal_b(f));
-      for (int f : s.pa.incident_faces(pc.a_ref())) add_direction(out, s.normal_a(f, pose));
-      for (int e : edges_of(s.pb, pc.b_ref())) add_direction(out, s.pb.edge_direction(e));
-      for (int e : edges_of(s.pa, pc.a_ref())) add_direction(out, pose.apply_to_vector(s.pa.edge_direction(e)));
+      for (int f : s.pb.incident_faces(pc.b_ref())) out.push_back(s.normal_b(f));
+      for (int e : edges_of(s.pb, pc.b_ref())) out.push_back(s.units_b.edge(e));
     }
   return out;
 }
@@ -319,12 +343,21 @@ std::optional<Vec3> solve_any(const std::vector<std::pair<Vec3, Rational>>& eqs)
 }
 
 // The keeping axes K of cf (keeping_axes: primitive, sorted by coordinates) as covariant
-// vectors: cf's element vectors parallel to one, in element order. Every keeping axis is a
-// face normal or an edge of cf's elements, so the last loop adds nothing (a safeguard).
+// vectors, in PC order: the near-unit face normals and edges of each PC's elements (B's
+// normals, A's normals, B's edge, A's edge) parallel to one. Every keeping axis is one of
+// these (keeping_axes takes them from the PCs' elements), so the last loop adds nothing (a
+// safeguard).
 std::vector<Vec3> covariant_axes(const Scene& s, const Pose& pose, const Contact_formation& cf, const Keeping_axes& K) {
   std::vector<Vec3> out;
-  for (const Vec3& v : element_vectors(s, pose, {&cf}))
-    if (contains_line(K.directions, v)) add_direction(out, v);
+  auto offer = [&](const Vec3& v) {
+    if (out.size() < K.directions.size() && contains_line(K.directions, v) && !contains_line(out, v)) out.push_back(v);
+  };
+  for (const auto& pc : cf.pcs()) {
+    for (int f : s.pb.incident_faces(pc.b_ref())) offer(s.normal_b(f));
+    for (int f : s.pa.incident_faces(pc.a_ref())) offer(s.normal_a(f, pose));
+    if (pc.b_ref().kind == Element_kind::edge) offer(s.units_b.edge(pc.b));
+    if (pc.a_ref().kind == Element_kind::edge) offer(pose.apply_to_vector(s.units_a.edge(pc.a)));
+  }
   for (const Vec3& k : K.directions) add_direction(out, k);
   return out;
 }
@@ -332,7 +365,7 @@ std::vector<Vec3> covariant_axes(const Scene& s, const Pose& pose, const Contact
 // A covariant basis of span(dirs): the projections onto it of the covariant vectors `cands`,
 // in order, each kept when independent of those before, near-unit. (dirs itself, a basis
 // from Gauss–Jordan over the world's coordinates, depends on the frame.) When cands do not
-// span the space (not expected: element_vectors does), dirs is returned as it is.
+// span the space (not expected: basis_vectors do), dirs is returned as it is.
 std::vector<Vec3> covariant_basis(const std::vector<Vec3>& dirs, const std::vector<Vec3>& cands) {
   std::vector<Vec3> out;
   for (const Vec3& c : cands) {
@@ -381,12 +414,20 @@ struct Solved_family {
 
 std::optional<Translation_set> translations_at(const Scene& s, const Contact_formation& cf, const Quaternion& q) {
   if (cf.empty()) return Translation_set{Vec3(), {Vec3(1, 0, 0), Vec3(0, 1, 0), Vec3(0, 0, 1)}};
+  Scene::Translation_key key{cf, {q.w(), q.x(), q.y(), q.z()}};
+  {
+    const std::lock_guard<std::mutex> lock(s.translations_mutex);
+    if (const auto it = s.translations.find(key); it != s.translations.end()) return it->second;
+  }
   const Cf_translations t = cf_translations(s.pa, s.pb, cf, q);
-  if (t.status != Translations_status::ok) return std::nullopt;
-  return t.set;
+  std::optional<Translation_set> out;
+  if (t.status == Translations_status::ok) out = t.set;
+  const std::lock_guard<std::mutex> lock(s.translations_mutex);
+  s.translations.emplace(std::move(key), out);
+  return out;
 }
 
-// `cands`: covariant vectors for the basis (element_vectors); `at_pose`: the translation set
+// `cands`: covariant vectors for the basis (basis_vectors); `at_pose`: the translation set
 // at the pose's own rotation (σ = 0), when already known.
 std::optional<Solved_family> solved_family(const Scene& s, const Contact_formation& cf, const Pose& pose, const Vec3& k,
                                            const std::vector<Vec3>& cands,
@@ -519,13 +560,13 @@ struct Search {
 
   // Family A: for the translation (k = 0) and each keeping direction, the LP picks λ and w.
   std::optional<Path_segment> family_a(const Pose& pose, const Contact_formation& cf_i, const Contact_formation& target,
-                                       const std::vector<Witness>& breaking) {
+                                       const std::vector<Witness>& breaking, const std::vector<Vec3>& axes) {
     if (breaking.empty()) return std::nullopt;  // every candidate's LP has no row to separate
     std::vector<Vec3> dirs{Vec3()};
-    for (const auto& k : candidate_directions(pose, target)) dirs.push_back(k);
+    for (const auto& k : axes) dirs.push_back(k);
     const auto at_pose = translations_at(s, target, pose.rotation());
     if (!at_pose) return std::nullopt;  // target's equalities have no solution at this rotation
-    const std::vector<Vec3> cands = element_vectors(s, pose, {&target, &cf_i});
+    const std::vector<Vec3> cands = basis_vectors(s, {&target, &cf_i});
     const std::vector<Vec3> free = covariant_basis(at_pose->directions, cands);
     // The first-order translation rate τ that keeps target's equalities along the rotation
     // (1, σk): each row (j_ω, j_v) of target's Jacobian needs j_ω·2k + j_v·(τ − 2k × t0) = 0.
@@ -582,9 +623,8 @@ struct Search {
 
   // Family B: rotations about lines through the kept contacts (a vertex, an edge's line).
   std::optional<Path_segment> family_b(const Pose& pose, const Contact_formation& cf_i, const Contact_formation& target,
-                                       const std::vector<Witness>& breaking) {
+                                       const std::vector<Witness>& breaking, const std::vector<Vec3>& dirs) {
     std::vector<std::pair<Vec3, Vec3>> lines;  // (point, direction)
-    const std::vector<Vec3> dirs = candidate_directions(pose, target);
     auto through_point = [&](const Vec3& p, const std::vector<Vec3>& extra) {
       for (const auto& k : dirs) lines.emplace_back(p, k);
       for (const auto& k : extra) lines.emplace_back(p, k);
@@ -658,8 +698,9 @@ struct Search {
                                       [&](const Principal_contact& pc) { return is_valid(s.A, s.B, pc, pose); });
     if (adjacent) {
       const auto breaking = breaking_witnesses(s, pose, target);
-      if (auto seg = family_a(pose, cf_i, target, breaking)) return seg;
-      if (auto seg = family_b(pose, cf_i, target, breaking)) return seg;
+      const std::vector<Vec3> axes = candidate_directions(pose, target);
+      if (auto seg = family_a(pose, cf_i, target, breaking, axes)) return seg;
+      if (auto seg = family_b(pose, cf_i, target, breaking, axes)) return seg;
     }
     return reach(pose, cf_i, target);
   }
@@ -788,6 +829,49 @@ struct Relax_start::Impl {
     s.cached_touching = internal::touching_pairs(a, b, pose);
     s.cached_pose = pose;
   }
+
+  // The reconfiguration turns within CF_i (relax, step 3): about each keeping axis of CF_i
+  // (B's normals when any axis keeps them), a quarter turn and a turn of tan(θ/2) = 1/4 each
+  // way (|k| within 2^-7 of 1: near_unit), the translation solved from CF_i's equalities;
+  // `keeps` when detect() gives CF_i at the end. They do not depend on the target, so every
+  // relaxation from this start shares them (made at the first that needs them).
+  struct Turn {
+    Path_segment seg;
+    Pose there;
+    bool keeps = false;
+  };
+  const std::vector<Turn>& turns() const {
+    const std::lock_guard<std::mutex> lock(turns_mutex);
+    if (turns_) return *turns_;
+    const Contact_formation& cf_i = d.cf;
+    const Keeping_axes K = keeping_axes(s.pa, s.pb, cf_i, pose);
+    std::vector<Vec3> axes;
+    if (K.any)
+      for (const auto& pc : cf_i.pcs())
+        for (int f : s.pb.incident_faces(pc.b_ref())) add_direction(axes, s.normal_b(f));
+    else
+      axes = covariant_axes(s, pose, cf_i, K);
+    const std::vector<Vec3> cands = basis_vectors(s, {&cf_i});
+    std::vector<Turn> out;
+    for (const auto& k0 : axes) {
+      const auto fam = solved_family(s, cf_i, pose, k0, cands);
+      if (!fam) continue;
+      for (const Rational& turn : {Rational(1), Rational(-1), Rational(1, 4), Rational(-1, 4)}) {
+        Turn t;
+        t.seg = family_a_segment(pose, k0, *fam, turn, Vec3(), Rational(1), cf_i);
+        t.there = traversal_end(pose, t.seg);
+        const Detect_result dd = detect(s.A, s.B, t.there);
+        t.keeps = dd.status == Detect_status::contact && dd.cf == cf_i;
+        out.push_back(std::move(t));
+      }
+    }
+    turns_ = std::move(out);
+    return *turns_;
+  }
+
+ private:
+  mutable std::mutex turns_mutex;
+  mutable std::optional<std::vector<Turn>> turns_;
 };
 
 Relax_start::Relax_start(const Contact_body& a, const Contact_body& b, const Pose& pose)
@@ -921,37 +1005,18 @@ Relax_result relax(const Relax_start& start, const Contact_formation& target, co
   const Contact_path empty{pose, cf_i, {}};
   if (by_translation(pose, empty, false, options.reconfiguration_targets)) return out;
   {
-    const Keeping_axes K = keeping_axes(s.pa, s.pb, cf_i, pose);
-    std::vector<Vec3> axes;
-    if (K.any)
-      for (const auto& pc : cf_i.pcs())
-        for (int f : s.pb.incident_faces(pc.b_ref())) add_direction(axes, s.normal_b(f));
-    else
-      axes = covariant_axes(s, pose, cf_i, K);
-    const std::vector<Vec3> cands = element_vectors(s, pose, {&cf_i});
-    const std::vector<Rational> turns{Rational(1), Rational(-1), Rational(1, 4), Rational(-1, 4)};
     const int budget = options.reconfiguration_targets;
-    for (const auto& k0 : axes) {
+    for (const auto& turn : start.impl().turns()) {
       if (tried >= 2 * budget) break;  // one budget for the translations, one for the turns
-      const auto fam = solved_family(s, cf_i, pose, k0, cands);
-      if (!fam) continue;
-      for (const auto& turn : turns) {
-        if (tried >= 2 * budget) break;
-        ++tried;
-        ++out.stats.reconfigurations_tried;
-        // tan(θ/2) = turn·|k| with |k| within 2^-7 of 1 (near_unit): about a quarter turn,
-        // and tan(θ/2) = 1/4, about 28°.
-        Path_segment seg = family_a_segment(pose, k0, *fam, turn, Vec3(), Rational(1), cf_i);
-        const Pose there = traversal_end(pose, seg);
-        const Detect_result dd = detect(a, b, there);
-        if (dd.status != Detect_status::contact || dd.cf != cf_i) continue;
-        Contact_path p = empty;
-        p.segments.push_back(std::move(seg));
-        // From the turned pose: the transition, then a few translations (budget shared); the
-        // turn is certified with whatever follows it.
-        const int left = 2 * budget - tried;
-        if (by_translation(there, p, true, std::min(left, 4))) return out;
-      }
+      ++tried;
+      ++out.stats.reconfigurations_tried;
+      if (!turn.keeps) continue;
+      Contact_path p = empty;
+      p.segments.push_back(turn.seg);
+      // From the turned pose: the transition, then a few translations (budget shared); the
+      // turn is certified with whatever follows it.
+      const int left = 2 * budget - tried;
+      if (by_translation(turn.there, p, true, std::min(left, 4))) return out;
     }
   }
   out.status = Relax_status::not_found;
@@ -1049,7 +1114,7 @@ std::optional<std::vector<Quaternion>> one_pc_orientations(const Scene& s, const
   std::optional<Vec3> x_a, y_b;  // A's constrained vector; B's fixed axis of the first turn
   switch (pc.type) {
     case Pc_type::e_f: x_a = s.pa.edge_direction(pc.a); y_b = s.normal_b(pc.b); break;
-    case Pc_type::f_e: x_a = s.normals_a[static_cast<std::size_t>(pc.a)]; y_b = near_unit(s.pb.edge_direction(pc.b)); break;
+    case Pc_type::f_e: x_a = s.units_a.normal(pc.a); y_b = near_unit(s.pb.edge_direction(pc.b)); break;
     case Pc_type::f_f: case Pc_type::e_e_touch: {
       const Quaternion rel = q1 * q0.conjugate();
       const Vec3 axis(Rational(rel.x()), Rational(rel.y()), Rational(rel.z()));
@@ -1117,7 +1182,7 @@ std::optional<Contact_path> connect_one_pc(const Scene& s, const Principal_conta
 std::optional<Pose> turned_waypoint(const Scene& s, const Principal_contact& pc, const Pose& pose) {
   const auto anchor = anchor_of(s, pc, pose);
   if (!anchor) return std::nullopt;
-  const Vec3 u = pose.apply_to_vector(normal_sum(s.pa, s.normals_a, pc.a_ref())), v = -normal_sum(s.pb, s.normals_b, pc.b_ref());
+  const Vec3 u = pose.apply_to_vector(normal_sum(s.pa, s.units_a, pc.a_ref())), v = -normal_sum(s.pb, s.units_b, pc.b_ref());
   const Vec3 c = cross(u, v);
   if (c.is_zero()) return std::nullopt;
   const double norms = std::sqrt(to_double(dot(u, u)) * to_double(dot(v, v)));
@@ -1325,7 +1390,7 @@ Connect_result connect(const Contact_body& a, const Contact_body& b, const Pose&
       const Quaternion relq = targets[i] * cur.rotation().conjugate();
       Vec3 k;
       if (!relq.is_identity()) k = Vec3(Rational(relq.x()), Rational(relq.y()), Rational(relq.z())) / Rational(relq.w());
-      const auto fam = solved_family(s, cf, cur, k, element_vectors(s, cur, {&cf}));
+      const auto fam = solved_family(s, cf, cur, k, basis_vectors(s, {&cf}));
       if (!fam || !translations_at(s, cf, targets[i])) {
         built = false;
         break;
