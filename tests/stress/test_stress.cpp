@@ -33,10 +33,10 @@
 // differ on the 12-gon scenes; stress_bugs below.)
 // An exception other than Input_error anywhere fails the test with the scene's name.
 //
-// Measured (Release, one core of this shared machine): the executable alone 45 s — Detect
-// 1.4 s for 33 scenes x 4 motions, Relax 18 s (the 12-gon twins 4.8 s each), Gcr 25 s
-// (gon12_on_twin 11 s); `ctest -R "stress|degenerate"` (124 tests, one process each, with
-// the generator's determinism check, 1 s) 60 s.
+// Measured (Release, one core of this shared machine, 2026-12-16): the executable alone
+// 23 s (45 s before the relaxation's covariant proposals and caches); `ctest -R
+// "stress|degenerate"` (124 tests, one process each, with the generator's determinism
+// check, 1 s) about 40 s.
 #include "../contact/constraint_scenes.hpp"
 #include "cstate/contact/certify.hpp"
 #include "cstate/contact/detect.hpp"
