@@ -185,23 +185,56 @@ TEST(Relax, BadInputIsRefusedWithAMessage) {
   }
 }
 
+// Two paths are the same path: the same start, CFs and segment data, exactly.
+void expect_same_path(const Contact_path& p, const Contact_path& q) {
+  EXPECT_EQ(p.start, q.start);
+  EXPECT_EQ(p.start_cf, q.start_cf);
+  ASSERT_EQ(p.segments.size(), q.segments.size());
+  for (std::size_t i = 0; i < p.segments.size(); ++i) {
+    const Path_segment &a = p.segments[i], &b = q.segments[i];
+    EXPECT_EQ(a.axis, b.axis) << "segment " << i;
+    EXPECT_EQ(a.length, b.length) << "segment " << i;
+    EXPECT_EQ(a.t, b.t) << "segment " << i;
+    EXPECT_EQ(a.cf, b.cf) << "segment " << i;
+    EXPECT_EQ(a.end_cf, b.end_cf) << "segment " << i;
+    EXPECT_EQ(a.reversed, b.reversed) << "segment " << i;
+  }
+}
+
 TEST(Relax, TheSameAnswersUnderRandomRigidMotions) {
-  // Moving the scene by g (B's points by g, the start pose to g ∘ pose) keeps every answer.
+  // Moving the scene by g (B's points by g, the start pose to g ∘ pose) keeps every answer,
+  // and the motions found are the original ones moved by g, exactly: relax proposes only
+  // covariant motions (contact/README.md, "Frame covariance"). So does connect: the two
+  // poses of the flat cube of TwoPosesOfOneFaceContact (a quarter turn and a half turn
+  // about the table normal, the latter in two steps whose sense comes from B's element).
   const Mesh table_mesh = box(-5, -5, -1, 5, 5, 0);
   const Polyhedron cube = make(box(0, 0, 0, 1, 1, 1), "cube");
   const Contact_body A(cube);
   const Polyhedron table = make(table_mesh, "table");
+  const Contact_body B(table);
   const Contact_formation cf({{Pc_type::f_f, face_with(cube, Vec3(0, 0, -1), 0), face_with(table, Vec3(0, 0, 1), 0)}});
   auto targets = lcn_cfs(cube, table, cf);
   targets.push_back(Contact_formation());
+  std::vector<Relax_result> original;
+  for (std::size_t i = 0; i < targets.size(); i += 3) original.push_back(relax(A, B, Pose(), targets[i]));
+  const Pose p1(Quaternion(1, 0, 0, 1), Vec3(2, -1, 0)), p2(Quaternion(0, 0, 0, 1), Vec3(1, 1, 0));
+  const auto c1 = connect(A, B, Pose(), p1), c2 = connect(A, B, Pose(), p2);
+  ASSERT_TRUE(c1.found && c2.found);
   std::mt19937 rng(11);
-  for (int trial = 0; trial < 2; ++trial) {
+  for (int trial = 0; trial < 3; ++trial) {
     const Pose g = ct::random_motion(rng);
+    SCOPED_TRACE("g = " + to_string(g));
     const Contact_body Bg(make(ct::moved(table_mesh, g), "table"));
-    for (std::size_t i = 0; i < targets.size(); i += 3) {
+    for (std::size_t i = 0, k = 0; i < targets.size(); i += 3, ++k) {
       const auto r = relax(A, Bg, g, targets[i]);
       expect_found(A, Bg, g, targets[i], r);
+      ASSERT_EQ(original[k].status, Relax_status::found);
+      expect_same_path(r.path, moved(original[k].path, g));
     }
+    const auto m1 = connect(A, Bg, g, g.compose(p1)), m2 = connect(A, Bg, g, g.compose(p2));
+    ASSERT_TRUE(m1.found && m2.found);
+    expect_same_path(m1.path, moved(c1.path, g));
+    expect_same_path(m2.path, moved(c2.path, g));
   }
 }
 
