@@ -1196,6 +1196,35 @@ std::optional<Pose> turned_waypoint(const Scene& s, const Principal_contact& pc,
   return Pose(q, rot.apply(pose.translation() - anchor->world) + anchor->world);
 }
 
+// The slid waypoints of connect() for a one-PC CF: pairs of poses (from + d₀, to + d₁) where
+// d_E moves the anchor of pose E, within the CF's translation set at E's rotation, to (the
+// projection of) a point of B's element: its representative point (an interior point, an
+// edge's midpoint), then, for each of the element's vertices in id order, the point 3/4 of
+// the way from the representative to it (a corner of a wall may have the room to turn
+// that the wall's middle lacks). None when B's element is a vertex (nowhere to slide).
+std::optional<std::vector<std::pair<Pose, Pose>>> slid_waypoints(const Scene& s, const Principal_contact& pc,
+                                                                const Contact_formation& cf, const Pose& from,
+                                                                const Pose& to) {
+  const Element_ref rb = pc.b_ref();
+  if (rb.kind == Element_kind::vertex) return std::nullopt;
+  const Vec3 centre = representative(s.pb, s.interiors_b, rb);
+  std::vector<Vec3> targets{centre};
+  const std::vector<int> corners =
+      rb.kind == Element_kind::face ? s.pb.face(rb.index).vertices
+                                    : std::vector<int>{s.pb.edge(rb.index).vertices[0], s.pb.edge(rb.index).vertices[1]};
+  for (int v : corners) targets.push_back(centre + Rational(3, 4) * (s.pb.vertex(v).point - centre));
+  const auto a0 = anchor_of(s, pc, from), a1 = anchor_of(s, pc, to);
+  const auto t0 = translations_at(s, cf, from.rotation()), t1 = translations_at(s, cf, to.rotation());
+  if (!a0 || !a1 || !t0 || !t1 || t0->directions.empty() || t1->directions.empty()) return std::nullopt;
+  std::vector<std::pair<Pose, Pose>> out;
+  for (const Vec3& x : targets) {
+    const Vec3 d0 = project(x - a0->world, t0->directions), d1 = project(x - a1->world, t1->directions);
+    if (d0.is_zero() && d1.is_zero()) continue;
+    out.emplace_back(Pose(from.rotation(), from.translation() + d0), Pose(to.rotation(), to.translation() + d1));
+  }
+  return out;
+}
+
 }  // namespace
 
 bool orientation_fixed(const Polyhedron& a, const Polyhedron& b, const Contact_formation& cf, const Pose& pose) {
@@ -1299,7 +1328,8 @@ Meet_range elements_meet_range(const Polyhedron& a, const Polyhedron& b, const s
   return out;
 }
 
-Connect_result connect(const Contact_body& a, const Contact_body& b, const Pose& from, const Pose& to) {
+Connect_result connect(const Contact_body& a, const Contact_body& b, const Pose& from, const Pose& to,
+                       const Connect_options& options) {
   const Scene s(a, b);
   const Detect_result d0 = detect(a, b, from), d1 = detect(a, b, to);
   if (d0.status != d1.status || d0.cf != d1.cf)
@@ -1321,6 +1351,7 @@ Connect_result connect(const Contact_body& a, const Contact_body& b, const Pose&
       return out;
     }
     out.reason = "the path keeping a contact point of the PC on both elements leaves the CF: " + r.violation->message;
+    if (!options.waypoints) return out;
     // Through a waypoint turned towards the middle of the PC's free orientations, made at
     // either end.
     const Principal_contact& pc = d0.cf.pcs().front();
@@ -1339,6 +1370,31 @@ Connect_result connect(const Contact_body& a, const Contact_body& b, const Pose&
         out.path = std::move(*p1);
         out.reason.clear();
         return out;
+      }
+    }
+    // Through two slid waypoints: each end translated within the CF (its translation set at
+    // that rotation) so that the anchor moves towards a point inside B's element (its
+    // interior point, an edge's midpoint), away from the element's boundary, where other
+    // contacts begin (the cube's edge on a wall, turning near the floor); the turn happens
+    // there, then the slide back. All of it claims the CF and is certified as one path.
+    if (const auto slid = slid_waypoints(s, pc, d0.cf, from, to)) {
+      for (const auto& [w0, w1] : *slid) {
+        const Detect_result e0 = detect(a, b, w0), e1 = detect(a, b, w1);
+        if (e0.status != Detect_status::contact || e0.cf != d0.cf || e1.status != Detect_status::contact || e1.cf != d0.cf)
+          continue;
+        std::string why;
+        auto mid = connect_one_pc(s, pc, d0.cf, w0, w1, why);
+        if (!mid) continue;
+        Contact_path p{from, d0.cf, {}};
+        if (w0 != from) p.segments.push_back(translation_segment(from, w0.translation() - from.translation(), Rational(1), d0.cf));
+        p.segments.insert(p.segments.end(), mid->segments.begin(), mid->segments.end());
+        if (w1 != to) p.segments.push_back(translation_segment(w1, to.translation() - w1.translation(), Rational(1), d0.cf));
+        if (certify(a, b, p, &out.stats).certified) {
+          out.found = true;
+          out.path = std::move(p);
+          out.reason.clear();
+          return out;
+        }
       }
     }
     return out;

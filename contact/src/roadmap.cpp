@@ -118,7 +118,9 @@ class Roadmap {
   bool try_edge(Node_id u, Node_id v) {
     tried_.insert(std::minmax(u, v));
     ++stats_.edges_tried;
-    Connect_result r = connect(a_, b_, g_[u].pose, g_[v].pose);
+    Connect_options local;  // the local planner: no detours (the samples are the detours)
+    local.waypoints = false;
+    Connect_result r = connect(a_, b_, g_[u].pose, g_[v].pose, local);
     stats_.certify += r.stats;
     if (!r.found) return false;
     if (r.path.start != g_[u].pose || segment_start_poses(r.path).back() != g_[v].pose) return false;

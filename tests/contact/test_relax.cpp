@@ -259,15 +259,32 @@ TEST(Connect, TwoPosesOfOneFaceContact) {
 TEST(Connect, TheStraightLineOverAHoleIsNotFound) {
   // A cube of side 1/2 on the plate [0,3]² × [0,1] with the hole [1,2]²: at y ∈ [5/4, 7/4],
   // sliding from x ∈ [1/4, 3/4] to x ∈ [9/4, 11/4] passes x ∈ [1, 3/2] where its whole
-  // bottom is over the hole (separated): the straight line leaves f-f.
+  // bottom is over the hole (separated): the straight line leaves f-f. Without waypoints
+  // that is connect's answer, with the violation as the reason.
   const Polyhedron small = make(box(0, 0, 0, Rational(1, 2), Rational(1, 2), Rational(1, 2)), "small");
   const Polyhedron plate = make(plate_with_hole(), "plate");
   const Contact_body A(small), B(plate);
   const Pose p0(Quaternion(), Vec3(Rational(1, 4), Rational(5, 4), 1)), p1(Quaternion(), Vec3(Rational(9, 4), Rational(5, 4), 1));
   ASSERT_EQ(detect(A, B, p0).cf, detect(A, B, p1).cf);
-  const auto r = connect(A, B, p0, p1);
+  Connect_options straight;
+  straight.waypoints = false;
+  const auto r = connect(A, B, p0, p1, straight);
   EXPECT_FALSE(r.found);
   EXPECT_NE(r.reason.find("leaves the CF"), std::string::npos) << r.reason;
+  // With waypoints (the default) connect slides both ends within f-f to one point of the
+  // plate's top face (both ends have the same rotation, so the anchors meet and nothing
+  // turns) and back: two straight slides through a point of the face. The plate's frame
+  // [0,3]² minus the hole is a ring 1 wide, so from y ∈ [5/4,7/4] at the left the ring's
+  // corners are reachable without crossing the hole; the answer is a certified detour of
+  // two or three segments, from p0 to p1, never over the hole.
+  const auto d = connect(A, B, p0, p1);
+  ASSERT_TRUE(d.found) << d.reason;
+  EXPECT_GE(d.path.segments.size(), 2u);
+  EXPECT_LE(d.path.segments.size(), 3u);
+  EXPECT_EQ(d.path.start, p0);
+  EXPECT_EQ(segment_start_poses(d.path).back(), p1);
+  for (const auto& seg : d.path.segments) EXPECT_TRUE(seg.axis.is_zero()) << "a slide, not a turn";
+  EXPECT_TRUE(certify(A, B, d.path).certified);
   // Poses in different CFs are refused.
   EXPECT_THROW(connect(A, B, p0, Pose(Quaternion(), Vec3(0, 0, 5))), Input_error);
 }

@@ -89,12 +89,16 @@ TEST(Roadmap, TheStraightLineServesAFlatCubeOnATable) {
 // Across the hole. A detour exists (derived with the rule above): the corner path
 // (1/4,5/4) → (1/4,1/4) → (9/4,1/4) → (9/4,5/4) keeps x = 1/4 < 1 on the first leg, y = 1/4 < 1
 // on the second, x = 9/4 > 3/2 on the third: never in [1,3/2]², so connect() certifies each
-// leg (checked first). The roadmap must find some certified way round.
+// leg (checked first). The roadmap's local planner (connect without waypoints: its samples
+// are the detours) cannot join p0 and p1 directly; the roadmap must find some certified way
+// round.
 TEST(Roadmap, FindsAWayAroundTheHole) {
   const Hole_scene s;
   ASSERT_EQ(detect(s.A, s.B, s.p0).cf, s.ff);
   ASSERT_EQ(detect(s.A, s.B, s.p1).cf, s.ff);
-  ASSERT_FALSE(connect(s.A, s.B, s.p0, s.p1).found);
+  Connect_options local;
+  local.waypoints = false;
+  ASSERT_FALSE(connect(s.A, s.B, s.p0, s.p1, local).found);
   const Pose w1 = Hole_scene::at(Rational(1, 4), Rational(1, 4)), w2 = Hole_scene::at(Rational(9, 4), Rational(1, 4));
   EXPECT_TRUE(connect(s.A, s.B, s.p0, w1).found);
   EXPECT_TRUE(connect(s.A, s.B, w1, w2).found);

@@ -86,18 +86,27 @@ Relax_result relax(const Contact_body& a, const Contact_body& b, const Pose& pos
 /// The same from a prepared start (the bodies it was made with must outlive it).
 Relax_result relax(const Relax_start& start, const Contact_formation& target, const Relax_options& options = {});
 
-/// A CF-compliant path between two poses of one CF (the paper's straight-line planner in
-/// the CF's parameterization: a rotation about a keeping axis that takes one orientation
-/// to the other with the translation solved from the CF's equalities, plus a straight move
-/// in the translation freedom), certified; or not found. Throws Input_error when the two
-/// poses do not have the same CF.
+/// A CF-compliant path between two poses of one CF, certified; or not found (contact/README.md,
+/// "Relaxation"). One PC: a contact point kept on both elements (compliant turns, the anchor
+/// moved linearly), then, when that meets another contact and `waypoints` is on, the same
+/// through a turned waypoint, or through slid waypoints (each end slid within the CF towards
+/// a point inside B's element, turned there, slid back). Several PCs: the anchored path of
+/// each PC, then the paper's straight line in the CF's parameterization (a rotation with the
+/// translation solved from the CF's equalities plus a straight move in their freedom).
+/// Throws Input_error when the two poses do not have the same CF.
+struct Connect_options {
+  /// Detours through waypoints for one-PC CFs. A roadmap's local planner turns them off
+  /// (its samples are the detours).
+  bool waypoints = true;
+};
 struct Connect_result {
   bool found = false;
   Contact_path path;
   std::string reason;
   Certify_stats stats;
 };
-Connect_result connect(const Contact_body& a, const Contact_body& b, const Pose& from, const Pose& to);
+Connect_result connect(const Contact_body& a, const Contact_body& b, const Pose& from, const Pose& to,
+                       const Connect_options& options = {});
 
 // ---- exact necessary conditions for a relaxation (cheap filters before a motion search) ----
 
