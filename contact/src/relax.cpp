@@ -15,6 +15,7 @@
 #include <CGAL/QP_models.h>
 
 #include <algorithm>
+#include <climits>
 #include <cmath>
 #include <map>
 #include <mutex>
@@ -231,18 +232,39 @@ Rational to_rational(const CGAL::Gmpzf& f) {
 }
 Rational to_rational(const CGAL::Quotient<CGAL::Gmpzf>& q) { return to_rational(q.numerator()) / to_rational(q.denominator()); }
 
-// max δ s.t. rows[i]·x ≥ δ, |x_j| ≤ 1, δ ≤ 1. Returns (x, δ) at an optimum (exact).
+// max δ s.t. r_i·x ≥ δ, |x_j| ≤ 1, δ ≤ 1, for the rows r_i rounded at one common scale:
+// every entry to the nearest multiple of 2^-e, e chosen from the largest |entry| so that it
+// becomes about 2^24. Returns (x, δ) at an optimum of that LP (exact). A proposal only (the
+// motion it picks is certified afterwards): the exact rows have long numerators and
+// denominators (near-unit vectors), on which CGAL's exact solver is slow, and rounding them
+// is a function of their exact values alone, so the proposal stays covariant.
 std::pair<std::vector<Rational>, Rational> max_min_rate(const std::vector<std::vector<Rational>>& rows, std::size_t n) {
-  // Variables x_0..x_{n-1}, δ = x_n. Constraint i: rows[i]·x − δ ≥ 0, scaled to integers.
+  // Variables x_0..x_{n-1}, δ = x_n. Constraint i: round(2^e r_i)·x − 2^e δ ≥ 0.
   Program lp(CGAL::LARGER, true, -1, true, 1);
   const int d = static_cast<int>(n);
   lp.set_l(d, false);
   lp.set_u(d, true, 1);
+  long top = LONG_MIN;  // ≈ log2 of the largest |entry| (bit lengths: a function of the value)
+  for (const auto& r : rows)
+    for (const auto& x : r)
+      if (sgn(x) != 0)
+        top = std::max(top, static_cast<long>(mpz_sizeinbase(x.get_num_mpz_t(), 2)) -
+                                static_cast<long>(mpz_sizeinbase(x.get_den_mpz_t(), 2)));
+  if (top == LONG_MIN) top = 0;
+  const long e = 24 - top;
+  auto scaled = [e](const Rational& x) {  // round(x · 2^e), halves up
+    Rational y = x;
+    if (e >= 0) mpq_mul_2exp(y.get_mpq_t(), y.get_mpq_t(), static_cast<mp_bitcnt_t>(e));
+    else mpq_div_2exp(y.get_mpq_t(), y.get_mpq_t(), static_cast<mp_bitcnt_t>(-e));
+    y += Rational(1, 2);
+    Integer z;
+    mpz_fdiv_q(z.get_mpz_t(), y.get_num_mpz_t(), y.get_den_mpz_t());
+    return z;
+  };
+  const Integer unit = scaled(Rational(1));
   for (std::size_t i = 0; i < rows.size(); ++i) {
-    Integer L = 1;
-    for (const auto& x : rows[i]) mpz_lcm(L.get_mpz_t(), L.get_mpz_t(), x.get_den_mpz_t());
-    for (std::size_t j = 0; j < n; ++j) lp.set_a(static_cast<int>(j), static_cast<int>(i), gz(Integer(Rational(rows[i][j] * L))));
-    lp.set_a(d, static_cast<int>(i), gz(Integer(-L)));
+    for (std::size_t j = 0; j < n; ++j) lp.set_a(static_cast<int>(j), static_cast<int>(i), gz(scaled(rows[i][j])));
+    lp.set_a(d, static_cast<int>(i), gz(Integer(-unit)));
     lp.set_b(static_cast<int>(i), CGAL::Gmpz(0));
   }
   lp.set_c(d, CGAL::Gmpz(-1));
