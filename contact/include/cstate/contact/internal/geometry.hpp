@@ -17,6 +17,7 @@
 
 #include <algorithm>
 #include <optional>
+#include <type_traits>
 #include <vector>
 
 namespace cstate::internal {
@@ -48,6 +49,14 @@ inline std::optional<int> try_sign(const Interval& x) {
   if (x.inf() == 0 && x.sup() == 0) return 0;
   return std::nullopt;
 }
+/// The scalar types evaluated at one point (not the path certifier's polynomials in σ, whose
+/// asked signs are recorded): for these, locate and boundary_hits skip signs that cannot
+/// change their answer (the same answers; certify keeps asking exactly the signs it asked).
+template <class T>
+inline constexpr bool pointwise_scalar_v = std::is_same_v<T, double> || std::is_same_v<T, Int128> ||
+                                           std::is_same_v<T, Integer> || std::is_same_v<T, Interval> ||
+                                           std::is_same_v<T, Rational>;
+
 /// The filter's "cannot decide": the caller re-runs the whole test exactly.
 [[noreturn]] inline void uncertain() { throw CGAL::Uncertain_conversion_exception("uncertain sign"); }
 
@@ -136,20 +145,47 @@ enum class Where { outside, boundary, inside };
 /// the orientation of the loops does not matter).
 template <class T>
 Where locate(const std::vector<std::vector<P2<T>>>& loops, const H2<T>& q) {
-  int winding = 0;
-  for (const auto& loop : loops) {
-    const std::size_t n = loop.size();
-    for (std::size_t i = 0; i < n; ++i) {
-      const P2<T>& a = loop[i];
-      const P2<T>& b = loop[(i + 1) % n];
-      if (on_closed_segment(a, b, q)) return Where::boundary;
-      const bool a_below = sign_of(T(q.v - q.w * a.v)) >= 0;  // a.v <= q.v
-      const bool b_below = sign_of(T(q.v - q.w * b.v)) >= 0;
-      if (a_below && !b_below && orient2(a, b, q) > 0) ++winding;
-      if (!a_below && b_below && orient2(a, b, q) < 0) --winding;
+  if constexpr (pointwise_scalar_v<T>) {
+    // An edge whose two ends lie strictly on one side of the line v = q.v neither holds q nor
+    // crosses that line: it is skipped after one sign per vertex (each vertex's sign is
+    // computed once and reused by the next edge). The other edges get the full tests.
+    int winding = 0;
+    for (const auto& loop : loops) {
+      const std::size_t n = loop.size();
+      if (n == 0) continue;
+      const int s0 = sign_of(T(q.v - q.w * loop[0].v));  // > 0: loop[0].v < q.v
+      int sa = s0;
+      for (std::size_t i = 0; i < n; ++i) {
+        const P2<T>& a = loop[i];
+        const P2<T>& b = loop[(i + 1) % n];
+        const int sb = i + 1 == n ? s0 : sign_of(T(q.v - q.w * b.v));
+        const int s = sa;
+        sa = sb;
+        if ((s > 0 && sb > 0) || (s < 0 && sb < 0)) continue;
+        if (on_closed_segment(a, b, q)) return Where::boundary;
+        const bool a_below = s >= 0;  // a.v <= q.v
+        const bool b_below = sb >= 0;
+        if (a_below && !b_below && orient2(a, b, q) > 0) ++winding;
+        if (!a_below && b_below && orient2(a, b, q) < 0) --winding;
+      }
     }
+    return winding != 0 ? Where::inside : Where::outside;
+  } else {
+    int winding = 0;
+    for (const auto& loop : loops) {
+      const std::size_t n = loop.size();
+      for (std::size_t i = 0; i < n; ++i) {
+        const P2<T>& a = loop[i];
+        const P2<T>& b = loop[(i + 1) % n];
+        if (on_closed_segment(a, b, q)) return Where::boundary;
+        const bool a_below = sign_of(T(q.v - q.w * a.v)) >= 0;  // a.v <= q.v
+        const bool b_below = sign_of(T(q.v - q.w * b.v)) >= 0;
+        if (a_below && !b_below && orient2(a, b, q) > 0) ++winding;
+        if (!a_below && b_below && orient2(a, b, q) < 0) --winding;
+      }
+    }
+    return winding != 0 ? Where::inside : Where::outside;
   }
-  return winding != 0 ? Where::inside : Where::outside;
 }
 template <class T>
 Where locate(const std::vector<std::vector<P2<T>>>& loops, const P2<T>& p) { return locate(loops, lift(p)); }
@@ -180,10 +216,22 @@ void boundary_hits(const std::vector<std::vector<P2<T>>>& loops, const P2<T>& p,
   auto add_point = [&](const P2<T>& c) { add_if_inside(T((c.u - p.u) * d.u + (c.v - p.v) * d.v), dd); };
   for (const auto& loop : loops) {
     const std::size_t n = loop.size();
+    if (n == 0) continue;
+    // Pointwise scalars: each vertex's side of the line p q is computed once.
+    const int first = pointwise_scalar_v<T> ? orient2(p, q, loop[0]) : 0;
+    int o_next = first;
     for (std::size_t i = 0; i < n; ++i) {
       const P2<T>& c = loop[i];
       const P2<T>& e = loop[(i + 1) % n];
-      const int o1 = orient2(p, q, c), o2 = orient2(p, q, e);
+      int o1, o2;
+      if constexpr (pointwise_scalar_v<T>) {
+        o1 = o_next;
+        o2 = i + 1 == n ? first : orient2(p, q, e);
+        o_next = o2;
+      } else {
+        o1 = orient2(p, q, c);
+        o2 = orient2(p, q, e);
+      }
       if (o1 == 0) add_point(c);
       if (o2 == 0) add_point(e);
       if (o1 * o2 < 0) {
