@@ -16,6 +16,7 @@
 #include <CGAL/Uncertain.h>
 
 #include <algorithm>
+#include <cstdint>
 #include <optional>
 #include <type_traits>
 #include <vector>
@@ -121,6 +122,56 @@ template <class T>
 int orient2(const P2<T>& a, const P2<T>& b, const P2<T>& c) {
   return sign_of(T((b.u - a.u) * (c.v - a.v) - (b.v - a.v) * (c.u - a.u)));
 }
+/// Checked 128-bit points whose six coordinates all lie strictly within ±2^62 (the usual
+/// case): every difference then has |d| <= 2^63 − 2 (fits 64 bits) and each product
+/// |d1 d2| < 2^126, so the determinant (|.| < 2^127) is computed exactly without overflow
+/// checks. Otherwise the checked generic code runs (it throws on overflow, then GMP decides).
+inline bool within_2_62(const Int128& x) {
+  constexpr int128_t bound = static_cast<int128_t>(1) << 62;
+  return x.v > -bound && x.v < bound;
+}
+inline int orient2(const P2<Int128>& a, const P2<Int128>& b, const P2<Int128>& c) {
+  if (within_2_62(a.u) && within_2_62(a.v) && within_2_62(b.u) && within_2_62(b.v) && within_2_62(c.u) &&
+      within_2_62(c.v)) {
+    const auto d = [](const Int128& x, const Int128& y) { return static_cast<std::int64_t>(x.v - y.v); };
+    const int128_t l = static_cast<int128_t>(d(b.u, a.u)) * d(c.v, a.v);
+    const int128_t r = static_cast<int128_t>(d(b.v, a.v)) * d(c.u, a.u);
+    return (l > r) - (l < r);
+  }
+  return orient2<Int128>(a, b, c);
+}
+/// orient2(p, q, c) for many c against one line p q (a loop's vertices).
+template <class T>
+struct Line_side {
+  const P2<T>& p;
+  const P2<T>& q;
+  Line_side(const P2<T>& p_, const P2<T>& q_) : p(p_), q(q_) {}
+  int operator()(const P2<T>& c) const { return orient2(p, q, c); }
+};
+/// Int128: p, q checked once to lie within ±2^62 (then d = q − p fits 64 bits); per c the
+/// same bound makes d × (c − p) exact without overflow checks, as in orient2 above.
+template <>
+struct Line_side<Int128> {
+  const P2<Int128>& p;
+  const P2<Int128>& q;
+  bool small;
+  std::int64_t du = 0, dv = 0;
+  Line_side(const P2<Int128>& p_, const P2<Int128>& q_)
+      : p(p_), q(q_), small(within_2_62(p_.u) && within_2_62(p_.v) && within_2_62(q_.u) && within_2_62(q_.v)) {
+    if (small) {
+      du = static_cast<std::int64_t>(q.u.v - p.u.v);
+      dv = static_cast<std::int64_t>(q.v.v - p.v.v);
+    }
+  }
+  int operator()(const P2<Int128>& c) const {
+    if (small && within_2_62(c.u) && within_2_62(c.v)) {
+      const int128_t l = static_cast<int128_t>(du) * static_cast<std::int64_t>(c.v.v - p.v.v);
+      const int128_t r = static_cast<int128_t>(dv) * static_cast<std::int64_t>(c.u.v - p.u.v);
+      return (l > r) - (l < r);
+    }
+    return orient2<Int128>(p, q, c);
+  }
+};
 /// Orientation of (a, b, q): sign of (b − a) × (q − a), computed as (b − a) × (Q − w a).
 template <class T>
 int orient2(const P2<T>& a, const P2<T>& b, const H2<T>& q) {
@@ -157,7 +208,7 @@ Where locate(const std::vector<std::vector<P2<T>>>& loops, const H2<T>& q) {
       int sa = s0;
       for (std::size_t i = 0; i < n; ++i) {
         const P2<T>& a = loop[i];
-        const P2<T>& b = loop[(i + 1) % n];
+        const P2<T>& b = loop[i + 1 == n ? 0 : i + 1];
         const int sb = i + 1 == n ? s0 : sign_of(T(q.v - q.w * b.v));
         const int s = sa;
         sa = sb;
@@ -176,7 +227,7 @@ Where locate(const std::vector<std::vector<P2<T>>>& loops, const H2<T>& q) {
       const std::size_t n = loop.size();
       for (std::size_t i = 0; i < n; ++i) {
         const P2<T>& a = loop[i];
-        const P2<T>& b = loop[(i + 1) % n];
+        const P2<T>& b = loop[i + 1 == n ? 0 : i + 1];
         if (on_closed_segment(a, b, q)) return Where::boundary;
         const bool a_below = sign_of(T(q.v - q.w * a.v)) >= 0;  // a.v <= q.v
         const bool b_below = sign_of(T(q.v - q.w * b.v)) >= 0;
@@ -218,15 +269,16 @@ void boundary_hits(const std::vector<std::vector<P2<T>>>& loops, const P2<T>& p,
     const std::size_t n = loop.size();
     if (n == 0) continue;
     // Pointwise scalars: each vertex's side of the line p q is computed once.
-    const int first = pointwise_scalar_v<T> ? orient2(p, q, loop[0]) : 0;
+    const Line_side<T> side(p, q);
+    const int first = pointwise_scalar_v<T> ? side(loop[0]) : 0;
     int o_next = first;
     for (std::size_t i = 0; i < n; ++i) {
       const P2<T>& c = loop[i];
-      const P2<T>& e = loop[(i + 1) % n];
+      const P2<T>& e = loop[i + 1 == n ? 0 : i + 1];
       int o1, o2;
       if constexpr (pointwise_scalar_v<T>) {
         o1 = o_next;
-        o2 = i + 1 == n ? first : orient2(p, q, e);
+        o2 = i + 1 == n ? first : side(e);
         o_next = o2;
       } else {
         o1 = orient2(p, q, c);
