@@ -200,16 +200,39 @@ Where locate(const std::vector<std::vector<P2<T>>>& loops, const H2<T>& q) {
     // An edge whose two ends lie strictly on one side of the line v = q.v neither holds q nor
     // crosses that line: it is skipped after one sign per vertex (each vertex's sign is
     // computed once and reused by the next edge). The other edges get the full tests.
+    //
+    // The sign of q.v − q.w · a.v for 128-bit integers (q.w > 0): with q.v = f q.w + r,
+    // 0 <= r < q.w (one floor division per call), q.v − q.w a.v = q.w (f − a.v) + r is
+    // >= r >= 0 when a.v <= f (0 iff a.v = f and r = 0) and <= r − q.w < 0 when a.v > f.
+    // Exact, and no product per vertex.
+    [[maybe_unused]] int128_t f = 0, r = 0;
+    [[maybe_unused]] bool by_division = false;
+    if constexpr (std::is_same_v<T, Int128>) {
+      if (q.w.v > 0) {
+        f = q.v.v / q.w.v;
+        r = q.v.v % q.w.v;
+        if (r < 0) {
+          f -= 1;
+          r += q.w.v;
+        }
+        by_division = true;
+      }
+    }
+    auto below = [&](const P2<T>& a) -> int {  // sign of q.v − q.w a.v: > 0 when a.v < q.v
+      if constexpr (std::is_same_v<T, Int128>)
+        if (by_division) return a.v.v < f ? 1 : a.v.v > f ? -1 : (r > 0 ? 1 : 0);
+      return sign_of(T(q.v - q.w * a.v));
+    };
     int winding = 0;
     for (const auto& loop : loops) {
       const std::size_t n = loop.size();
       if (n == 0) continue;
-      const int s0 = sign_of(T(q.v - q.w * loop[0].v));  // > 0: loop[0].v < q.v
+      const int s0 = below(loop[0]);
       int sa = s0;
       for (std::size_t i = 0; i < n; ++i) {
         const P2<T>& a = loop[i];
         const P2<T>& b = loop[i + 1 == n ? 0 : i + 1];
-        const int sb = i + 1 == n ? s0 : sign_of(T(q.v - q.w * b.v));
+        const int sb = i + 1 == n ? s0 : below(b);
         const int s = sa;
         sa = sb;
         if ((s > 0 && sb > 0) || (s < 0 && sb < 0)) continue;
