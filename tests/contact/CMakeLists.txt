@@ -12,3 +12,4 @@ cstate_add_test(test_contact_roadmap test_roadmap.cpp LIBS cstate::contact cstat
 cstate_add_test(test_contact_detect_adversarial test_detect_adversarial.cpp LIBS cstate::contact)
 cstate_add_test(test_contact_sigma_range test_sigma_range.cpp LIBS cstate::contact)
 cstate_add_test(test_contact_certify_small test_certify_small.cpp LIBS cstate::contact)
+cstate_add_test(test_contact_geometry_int128 test_geometry_int128.cpp LIBS cstate::contact)

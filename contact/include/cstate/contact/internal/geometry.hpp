@@ -199,7 +199,10 @@ Where locate(const std::vector<std::vector<P2<T>>>& loops, const H2<T>& q) {
   if constexpr (pointwise_scalar_v<T>) {
     // An edge whose two ends lie strictly on one side of the line v = q.v neither holds q nor
     // crosses that line: it is skipped after one sign per vertex (each vertex's sign is
-    // computed once and reused by the next edge). The other edges get the full tests.
+    // computed once and reused by the next edge). The other edges get the full tests. Needs
+    // consecutive loop vertices to be distinct points (true of every face of a Polyhedron:
+    // no two vertices at one point, and the projection is injective on the face plane); a
+    // zero-length edge, which the plain test calls boundary for every q, would be skipped.
     //
     // The sign of q.v − q.w · a.v for 128-bit integers (q.w > 0): with q.v = f q.w + r,
     // 0 <= r < q.w (one floor division per call), q.v − q.w a.v = q.w (f − a.v) + r is

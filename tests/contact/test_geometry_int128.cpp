@@ -1,0 +1,231 @@
+// The 128-bit fast paths of internal/geometry.hpp against the GMP evaluation and against a
+// reference copy of the plain per-edge algorithms (as they were before the fast paths):
+//  * orient2 / Line_side on Int128 without overflow checks when every coordinate lies within
+//    ±2^62: exactly collinear and off-by-one triples at and around that bound (expected signs
+//    from the construction: c = a + k (b − a) is on the line, c + (0, 1) is on the side of
+//    sign(b.u − a.u)), and random ones; beyond the bound the checked code must still answer or
+//    throw (then GMP decides), never answer wrongly;
+//  * locate: edges skipped when both ends lie strictly on one side of q, and the per-vertex
+//    side by one floor division of q.v by q.w (q homogeneous, q.w > 0): points on vertices, on
+//    edges, at v = a vertex's v exactly (remainder 0), one unit above and below (remainder
+//    ±1), negative coordinates (floor of negatives), against a square whose answers follow
+//    from the geometry and against random non-convex loops compared with the reference;
+//  * boundary_hits: each vertex's side computed once, compared with the reference.
+#include "cstate/contact/internal/geometry.hpp"
+
+#include <gtest/gtest.h>
+
+#include <random>
+#include <string>
+
+namespace cstate::test {
+namespace {
+
+using internal::H2;
+using internal::Int128;
+using internal::int128_t;
+using internal::P2;
+using internal::Param;
+using internal::Where;
+
+Integer to_z(int128_t x) {
+  const bool neg = x < 0;
+  internal::uint128_t u = neg ? -static_cast<internal::uint128_t>(x) : static_cast<internal::uint128_t>(x);
+  std::string s;
+  do {
+    s.insert(s.begin(), static_cast<char>('0' + static_cast<int>(u % 10)));
+    u /= 10;
+  } while (u != 0);
+  return Integer((neg ? "-" : "") + s);
+}
+P2<Integer> to_z(const P2<Int128>& p) { return {to_z(p.u.v), to_z(p.v.v)}; }
+H2<Integer> to_z(const H2<Int128>& p) { return {to_z(p.u.v), to_z(p.v.v), to_z(p.w.v)}; }
+std::vector<std::vector<P2<Integer>>> to_z(const std::vector<std::vector<P2<Int128>>>& l) {
+  std::vector<std::vector<P2<Integer>>> out;
+  for (const auto& loop : l) {
+    out.emplace_back();
+    for (const auto& p : loop) out.back().push_back(to_z(p));
+  }
+  return out;
+}
+P2<Int128> pt(int128_t u, int128_t v) { return {Int128::raw(u), Int128::raw(v)}; }
+
+// The reference: the plain per-edge ray-crossing test, every edge, every sign.
+template <class T>
+Where reference_locate(const std::vector<std::vector<P2<T>>>& loops, const H2<T>& q) {
+  int winding = 0;
+  for (const auto& loop : loops) {
+    const std::size_t n = loop.size();
+    for (std::size_t i = 0; i < n; ++i) {
+      const P2<T>& a = loop[i];
+      const P2<T>& b = loop[(i + 1) % n];
+      if (internal::on_closed_segment(a, b, q)) return Where::boundary;
+      const bool a_below = internal::sign_of(T(q.v - q.w * a.v)) >= 0;
+      const bool b_below = internal::sign_of(T(q.v - q.w * b.v)) >= 0;
+      if (a_below && !b_below && internal::orient2(a, b, q) > 0) ++winding;
+      if (!a_below && b_below && internal::orient2(a, b, q) < 0) --winding;
+    }
+  }
+  return winding != 0 ? Where::inside : Where::outside;
+}
+
+constexpr int128_t two62 = static_cast<int128_t>(1) << 62;
+
+TEST(GeometryInt128, Orient2AtTheFastPathBound) {
+  std::mt19937_64 g(6209);
+  const int128_t edge[] = {two62 - 1, two62 - 2, two62, two62 + 1, -(two62 - 1), -two62, -(two62 + 1), 0, 1, -1};
+  int fast = 0, checked = 0;
+  for (int it = 0; it < 20000; ++it) {
+    auto coord = [&]() -> int128_t {
+      switch (g() % 3) {
+        case 0: return edge[g() % 10];
+        case 1: return static_cast<int128_t>(static_cast<std::int64_t>(g() >> 2)) * ((g() & 1) ? 1 : -1);
+        default: return static_cast<int128_t>(g() % 2001) - 1000;
+      }
+    };
+    const P2<Int128> a = pt(coord(), coord()), b = pt(coord(), coord());
+    // c on the line a b (k = 0 or 1: a vertex), or c one unit above it.
+    const int k = static_cast<int>(g() % 2);
+    const int lift = static_cast<int>(g() % 3);  // 0: on the line, 1: c + (0, 1), 2: random c
+    P2<Int128> c = k == 0 ? a : b;
+    int expected = 0;
+    if (lift == 1) {
+      if (c.v.v == std::numeric_limits<int128_t>::max()) continue;
+      c.v.v += 1;
+      expected = (b.u.v > a.u.v) - (b.u.v < a.u.v);  // (b − a) × (0, 1) = b.u − a.u
+    } else if (lift == 2) {
+      c = pt(coord(), coord());
+      expected = internal::orient2(to_z(a), to_z(b), to_z(c));
+    }
+    const bool in_bound = internal::within_2_62(a.u) && internal::within_2_62(a.v) && internal::within_2_62(b.u) &&
+                          internal::within_2_62(b.v) && internal::within_2_62(c.u) && internal::within_2_62(c.v);
+    ASSERT_EQ(expected, internal::orient2(to_z(a), to_z(b), to_z(c)));  // the construction is right
+    try {
+      ASSERT_EQ(internal::orient2(a, b, c), expected);
+      ASSERT_EQ(internal::Line_side<Int128>(a, b)(c), expected);
+      ++(in_bound ? fast : checked);
+    } catch (const CGAL::Uncertain_conversion_exception&) {
+      ASSERT_FALSE(in_bound) << "the fast path cannot overflow";
+    }
+  }
+  EXPECT_GT(fast, 5000);
+  EXPECT_GT(checked, 100);
+}
+
+TEST(GeometryInt128, LocateOnASquareWithHomogeneousPoints) {
+  // Square [0, N]² (counter-clockwise); q = (u, v, w): inside iff 0 < u/w < N and
+  // 0 < v/w < N, boundary iff on the closed square's edges.
+  const int128_t N = 1000;
+  const std::vector<std::vector<P2<Int128>>> sq{{pt(0, 0), pt(N, 0), pt(N, N), pt(0, N)}};
+  const auto sqz = to_z(sq);
+  const int128_t ws[] = {1, 2, 3, 7, 1000003, static_cast<int128_t>(1) << 40, (static_cast<int128_t>(1) << 62) + 5};
+  const int128_t offs[] = {-1, 0, 1};
+  const int128_t marks[] = {-N, -1, 0, 1, N / 2, N - 1, N, N + 1, 2 * N};
+  int n = 0;
+  for (int128_t w : ws)
+    for (int128_t mu : marks)
+      for (int128_t mv : marks)
+        for (int128_t du : offs)
+          for (int128_t dv : offs) {
+            if (w == 1 && (du != 0 || dv != 0)) continue;
+            const H2<Int128> q{Int128::raw(mu * w + du), Int128::raw(mv * w + dv), Int128::raw(w)};
+            // u/w in (mu − 1, mu + 1): compare with 0 and N exactly via the integers.
+            auto cmp = [&](int128_t x, int128_t bound) {  // sign of x/w − bound
+              const int128_t d = x - bound * w;
+              return (d > 0) - (d < 0);
+            };
+            const int u0 = cmp(q.u.v, 0), uN = cmp(q.u.v, N), v0 = cmp(q.v.v, 0), vN = cmp(q.v.v, N);
+            Where expected;
+            if (u0 > 0 && uN < 0 && v0 > 0 && vN < 0) expected = Where::inside;
+            else if (u0 >= 0 && uN <= 0 && v0 >= 0 && vN <= 0) expected = Where::boundary;
+            else expected = Where::outside;
+            try {
+              ASSERT_EQ(internal::locate(sq, q), expected) << "w " << static_cast<long long>(w) << " u " << static_cast<long long>(mu)
+                                                         << "+" << static_cast<int>(du) << " v " << static_cast<long long>(mv) << "+"
+                                                         << static_cast<int>(dv);
+              ++n;
+            } catch (const CGAL::Uncertain_conversion_exception&) {  // 128-bit overflow: GMP's turn
+            }
+            ASSERT_EQ(internal::locate(sqz, to_z(q)), expected);
+            ASSERT_EQ(reference_locate(sqz, to_z(q)), expected);
+          }
+  EXPECT_GT(n, 3000);
+}
+
+// A random simple-ish loop (a star polygon around the origin with integer radii: possibly
+// non-convex) and points on its vertices, on its edges' midpoints, at vertex heights.
+TEST(GeometryInt128, LocateAndBoundaryHitsAgreeWithTheReference) {
+  std::mt19937_64 g(424242);
+  int inside = 0, boundary = 0, outside = 0, hits = 0, overflows = 0;
+  for (int it = 0; it < 300; ++it) {
+    const int n = 3 + static_cast<int>(g() % 12);
+    const int128_t scale = (g() % 2) ? 1 : (static_cast<int128_t>(1) << 20);
+    std::vector<P2<Int128>> loop;
+    const int dirs[8][2] = {{1, 0}, {1, 1}, {0, 1}, {-1, 1}, {-1, 0}, {-1, -1}, {0, -1}, {1, -1}};
+    for (int i = 0; i < n && i < 8; ++i) {
+      const int128_t r = 1 + static_cast<int128_t>(g() % 9);
+      const P2<Int128> c = pt(scale * r * dirs[i][0] - (g() % 3 == 0 ? 1 : 0), scale * r * dirs[i][1]);
+      // Consecutive vertices distinct, as in every face of a Polyhedron (no two vertices at
+      // one point; a projection along a nonzero normal component is injective on the plane).
+      auto same = [](const P2<Int128>& x, const P2<Int128>& y) { return x.u.v == y.u.v && x.v.v == y.v.v; };
+      if (!loop.empty() && (same(loop.back(), c) || same(loop.front(), c))) continue;
+      loop.push_back(c);
+    }
+    if (loop.size() < 3) continue;
+    const std::vector<std::vector<P2<Int128>>> loops{loop};
+    const auto lz = to_z(loops);
+    for (int k = 0; k < 60; ++k) {
+      H2<Int128> q;
+      const P2<Int128>& a = loop[g() % loop.size()];
+      const P2<Int128>& b = loop[g() % loop.size()];
+      const int128_t w = 1 + static_cast<int128_t>(g() % 4);
+      switch (g() % 4) {
+        case 0: q = {a.u, a.v, Int128(1)}; break;                                             // a vertex
+        case 1: q = {Int128::raw(a.u.v + b.u.v), Int128::raw(a.v.v + b.v.v), Int128(2)}; break;  // a midpoint
+        case 2: q = {Int128::raw(static_cast<int128_t>(g() % 41) - 20), Int128::raw(a.v.v * w), Int128::raw(w)}; break;
+        default:
+          q = {Int128::raw(static_cast<int128_t>(g() % 41) - 20), Int128::raw(a.v.v * w + ((g() & 1) ? 1 : -1)), Int128::raw(w)};
+      }
+      const Where ref = reference_locate(lz, to_z(q));
+      try {
+        ASSERT_EQ(internal::locate(loops, q), ref) << [&] {
+          std::string m = "q " + to_z(q.u.v).get_str() + " " + to_z(q.v.v).get_str() + " " + to_z(q.w.v).get_str() + " loop";
+          for (const auto& x : loop) m += " (" + to_z(x.u.v).get_str() + "," + to_z(x.v.v).get_str() + ")";
+          return m + " z " + std::to_string(static_cast<int>(internal::locate(lz, to_z(q))));
+        }();
+      } catch (const CGAL::Uncertain_conversion_exception&) {  // 128-bit overflow: GMP's turn
+        ++overflows;
+      }
+      ASSERT_EQ(internal::locate(lz, to_z(q)), ref);
+      (ref == Where::inside ? inside : ref == Where::boundary ? boundary : outside)++;
+    }
+    // boundary_hits of segments between vertices and random points: the same parameters.
+    for (int k = 0; k < 20; ++k) {
+      const P2<Int128> p = (g() % 2) ? loop[g() % loop.size()] : pt(static_cast<int128_t>(g() % 41) - 20, static_cast<int128_t>(g() % 41) - 20);
+      const P2<Int128> q = loop[g() % loop.size()];
+      if (p.u.v == q.u.v && p.v.v == q.v.v) continue;
+      std::vector<Param<Int128>> t128;
+      std::vector<Param<Integer>> tz;
+      internal::boundary_hits(lz, to_z(p), to_z(q), tz);
+      const bool meets = internal::open_segment_meets_open_region(lz, to_z(p), to_z(q));
+      try {
+        internal::boundary_hits(loops, p, q, t128);
+        ASSERT_EQ(t128.size(), tz.size());
+        for (std::size_t i = 0; i < tz.size(); ++i)
+          ASSERT_EQ(to_z(t128[i].num.v) * tz[i].den, tz[i].num * to_z(t128[i].den.v));
+        ASSERT_EQ(internal::open_segment_meets_open_region(loops, p, q), meets);
+        hits += static_cast<int>(tz.size());
+      } catch (const CGAL::Uncertain_conversion_exception&) {
+        ++overflows;
+      }
+    }
+  }
+  EXPECT_GT(inside, 100);
+  EXPECT_GT(boundary, 100);
+  EXPECT_GT(outside, 100);
+  EXPECT_GT(hits, 100);
+  EXPECT_LT(overflows, 2000);
+}
+
+}  // namespace
+}  // namespace cstate::test
