@@ -89,6 +89,14 @@ using internal::formation;
 
 std::size_t ix(int i) { return static_cast<std::size_t>(i); }
 
+// The bit length of |x| (0 for 0): |x| < 2^bit_length(x).
+int bit_length(const internal::Int128& x) {
+  const internal::uint128_t m = x.v < 0 ? -static_cast<internal::uint128_t>(x.v) : static_cast<internal::uint128_t>(x.v);
+  const auto hi = static_cast<std::uint64_t>(m >> 64), lo = static_cast<std::uint64_t>(m);
+  if (hi) return 128 - __builtin_clzll(hi);
+  return lo ? 64 - __builtin_clzll(lo) : 0;
+}
+
 using Box = internal::Box3;
 using internal::Box_tree;
 using internal::join;
@@ -130,6 +138,7 @@ struct Contact_body::Impl {
   internal::Body_coords<Interval> intervals;
   internal::Body_coords<double> doubles;
   std::optional<internal::Body_coords<internal::Int128>> small;  // when every integer has <= 62 bits
+  int small_bits = 0;  // the largest bit length of |x| over small's vertex and interior coordinates
   std::vector<Elem> elems;
   Box_tree tree;  // element boxes in the body frame
 
@@ -139,6 +148,9 @@ struct Contact_body::Impl {
     doubles = internal::convert<double>(integers);
     try {
       small = internal::convert<internal::Int128>(integers);
+      for (const auto* list : {&small->vertices, &small->interiors})
+        for (const auto& x : *list)
+          for (int k = 0; k < 3; ++k) small_bits = std::max(small_bits, bit_length(x[k]));
     } catch (const CGAL::Uncertain_conversion_exception&) {
       small.reset();  // too large for the 128-bit stage: GMP only
     }
@@ -191,16 +203,31 @@ struct Scratch {
 };
 
 using internal::Int128;
+using internal::int128_t;
 
 // A body's elements in the 128-bit frame of one query, placed on first use (a query reads
 // only the elements of its candidate pairs); storage and validity stamps are reused across
 // queries, so a query allocates nothing in steady state.
 class Lazy_world_128 {
  public:
-  void reset(const Polyhedron& p, const internal::Body_coords<Int128>& bi, const internal::Placement_t<Int128>& pl) {
+  // x_bits: the largest bit length of the body's coordinates (Impl::small_bits).
+  void reset(const Polyhedron& p, const internal::Body_coords<Int128>& bi, const internal::Placement_t<Int128>& pl,
+             int x_bits) {
     p_ = &p;
     bi_ = &bi;
     pl_ = pl;
+    // Unchecked placement when a bound proves that nothing overflows: with |Mi| < 2^bm,
+    // |x| < 2^bx, |Ti| < 2^bt, |s| < 2^bs and K = max(bm + bx, bt), every partial sum of a
+    // row Mi x + Ti has |.| < 3 · 2^K + 2^K = 2^(K+2), and the placed coordinate s (Mi x + Ti)
+    // |.| < 2^(K+2+bs); so K + 2 + bs <= 127 keeps every value inside int128 (and bm, bx <= 63
+    // make each Mi x product one 64 × 64 → 128-bit multiply).
+    int bm = 0, bt = 0;
+    for (std::size_t r = 0; r < 3; ++r) {
+      for (std::size_t c = 0; c < 3; ++c) bm = std::max(bm, bit_length(pl.Mi[r][c]));
+      bt = std::max(bt, bit_length(pl.Ti[r]));
+    }
+    const int K = std::max(bm + x_bits, bt);
+    fast_ = bm <= 63 && x_bits <= 63 && K + 2 + bit_length(pl.s) <= 127;
     if (v_.size() != bi.vertices.size() || f_.size() != bi.normals.size()) {
       v_.assign(bi.vertices.size(), {});
       vs_.assign(bi.vertices.size(), 0u);
@@ -218,7 +245,7 @@ class Lazy_world_128 {
   const P3<Int128>& vertex(int i) const {
     const std::size_t k = static_cast<std::size_t>(i);
     if (vs_[k] != gen_) {
-      v_[k] = internal::place_point<Int128>(pl_, bi_->vertices[k]);  // throws on overflow
+      v_[k] = place(bi_->vertices[k]);  // throws on overflow
       vs_[k] = gen_;
     }
     return v_[k];
@@ -227,16 +254,27 @@ class Lazy_world_128 {
     const std::size_t k = static_cast<std::size_t>(i);
     if (fs_[k] != gen_) {
       internal::fill_face_geom(f_[k], *p_, i, *this, internal::place_normal<Int128>(pl_, bi_->normals[k]),
-                               internal::place_point<Int128>(pl_, bi_->interiors[k]));
+                               place(bi_->interiors[k]));
       fs_[k] = gen_;
     }
     return f_[k];
   }
 
  private:
+  P3<Int128> place(const P3<Int128>& x) const {
+    if (!fast_) return internal::place_point<Int128>(pl_, x);
+    auto c = [&](std::size_t r) {
+      const auto m = [&](std::size_t k, const Int128& xk) {
+        return static_cast<int128_t>(static_cast<std::int64_t>(pl_.Mi[r][k].v)) * static_cast<std::int64_t>(xk.v);
+      };
+      return Int128::raw(pl_.s.v * (m(0, x.x) + m(1, x.y) + m(2, x.z) + pl_.Ti[r].v));
+    };
+    return {c(0), c(1), c(2)};
+  }
   const Polyhedron* p_ = nullptr;
   const internal::Body_coords<Int128>* bi_ = nullptr;
   internal::Placement_t<Int128> pl_;
+  bool fast_ = false;
   std::uint32_t gen_ = 0;
   mutable std::vector<P3<Int128>> v_;
   mutable std::vector<internal::Face_geom<Int128>> f_;
@@ -318,8 +356,8 @@ bool place_128(const Contact_body& A, const Contact_body& B, const Pose& pose, S
   try {
     const auto f = internal::query_frame_in<internal::Int128>(Access::integers(A), Access::integers(B), pose);
     Scratch128& z = scratch128();
-    z.a.reset(A.polyhedron(), *Access::impl(A).small, f.a);
-    z.b.reset(B.polyhedron(), *Access::impl(B).small, f.b);
+    z.a.reset(A.polyhedron(), *Access::impl(A).small, f.a, Access::impl(A).small_bits);
+    z.b.reset(B.polyhedron(), *Access::impl(B).small, f.b, Access::impl(B).small_bits);
     element_boxes_128(A.polyhedron(), z.a, f.D, sc.boxes);  // places every vertex of A
     return true;
   } catch (const CGAL::Uncertain_conversion_exception&) {  // a number too large
