@@ -122,3 +122,39 @@ TEST(DetectAdversarial, NumbersBeyondDoubleRangeAreDecidedExactly) {
     if (table.face(static_cast<int>(f)).normal == Vec3(0, 0, 1)) top = static_cast<int>(f);
   EXPECT_EQ(d.cf, Contact_formation({{Pc_type::e_f, edge, top}}));
 }
+
+// The bit bound of the unchecked 128-bit placement (detect.cpp, Lazy_world_128): exact
+// contact poses with translations offset by 2^-k for every k from 1 to 60 and rotations from
+// small to large quaternions, so the frame's integers grow one bit at a time across the
+// bound (unchecked placement below it, checked above, GMP after an overflow). The touching
+// pairs equal the GMP-only brute force at every pose.
+TEST(DetectAdversarial, PlacementBitBoundIsCrossedOneBitAtATime) {
+  const std::vector<Pair> pairs = {{"cube/box", T::box(0, 0, 0, 1, 1, 1), T::box(0, 0, 0, 2, 2, 1)},
+                                   {"diamond/groove", T::diamond_prism(0, 2), T::v_groove(1)}};
+  std::mt19937_64 g(777);
+  std::uint64_t checked = 0, by128 = 0, gmp = 0;
+  for (const auto& pr : pairs) {
+    Contact_body A(T::make(pr.a, "A")), B(T::make(pr.b, "B"));
+    const Polyhedron& pb = B.polyhedron();
+    for (int range : {1, 6, 100, 3000, 100000}) {
+      const Quaternion q = random_quaternion(g, range);
+      const Pose base = T::contact_pose_at(A.polyhedron(), pb, q, g);
+      const auto& f = pb.faces()[g() % pb.faces().size()];
+      for (int ex = 1; ex <= 60; ++ex)
+        for (int s : {-1, 1}) {
+          const Pose pose(q, base.translation() + (Rational(s) * pow2(ex)) * f.normal);
+          if (relation(A.body(), B.body(), pose) == Relation::penetrating) continue;
+          Detect_stats st;
+          const auto fast = internal::touching_pairs(A, B, pose, &st);
+          by128 += st.int128_tests;
+          gmp += st.gmp_tests;
+          ASSERT_EQ(Contact_formation(fast), Contact_formation(internal::touching_pairs_exhaustive(A, B, pose)))
+              << pr.name << " at " << to_string(pose);
+          ++checked;
+        }
+    }
+  }
+  EXPECT_GE(checked, 200u);
+  EXPECT_GT(by128, 0u);
+  EXPECT_GT(gmp, 0u);
+}
