@@ -16,7 +16,9 @@
 #include <CGAL/Uncertain.h>
 
 #include <algorithm>
+#include <cstdint>
 #include <optional>
+#include <type_traits>
 #include <vector>
 
 namespace cstate::internal {
@@ -48,6 +50,14 @@ inline std::optional<int> try_sign(const Interval& x) {
   if (x.inf() == 0 && x.sup() == 0) return 0;
   return std::nullopt;
 }
+/// The scalar types evaluated at one point (not the path certifier's polynomials in σ, whose
+/// asked signs are recorded): for these, locate and boundary_hits skip signs that cannot
+/// change their answer (the same answers; certify keeps asking exactly the signs it asked).
+template <class T>
+inline constexpr bool pointwise_scalar_v = std::is_same_v<T, double> || std::is_same_v<T, Int128> ||
+                                           std::is_same_v<T, Integer> || std::is_same_v<T, Interval> ||
+                                           std::is_same_v<T, Rational>;
+
 /// The filter's "cannot decide": the caller re-runs the whole test exactly.
 [[noreturn]] inline void uncertain() { throw CGAL::Uncertain_conversion_exception("uncertain sign"); }
 
@@ -112,6 +122,56 @@ template <class T>
 int orient2(const P2<T>& a, const P2<T>& b, const P2<T>& c) {
   return sign_of(T((b.u - a.u) * (c.v - a.v) - (b.v - a.v) * (c.u - a.u)));
 }
+/// Checked 128-bit points whose six coordinates all lie strictly within ±2^62 (the usual
+/// case): every difference then has |d| <= 2^63 − 2 (fits 64 bits) and each product
+/// |d1 d2| < 2^126, so the determinant (|.| < 2^127) is computed exactly without overflow
+/// checks. Otherwise the checked generic code runs (it throws on overflow, then GMP decides).
+inline bool within_2_62(const Int128& x) {
+  constexpr int128_t bound = static_cast<int128_t>(1) << 62;
+  return x.v > -bound && x.v < bound;
+}
+inline int orient2(const P2<Int128>& a, const P2<Int128>& b, const P2<Int128>& c) {
+  if (within_2_62(a.u) && within_2_62(a.v) && within_2_62(b.u) && within_2_62(b.v) && within_2_62(c.u) &&
+      within_2_62(c.v)) {
+    const auto d = [](const Int128& x, const Int128& y) { return static_cast<std::int64_t>(x.v - y.v); };
+    const int128_t l = static_cast<int128_t>(d(b.u, a.u)) * d(c.v, a.v);
+    const int128_t r = static_cast<int128_t>(d(b.v, a.v)) * d(c.u, a.u);
+    return (l > r) - (l < r);
+  }
+  return orient2<Int128>(a, b, c);
+}
+/// orient2(p, q, c) for many c against one line p q (a loop's vertices).
+template <class T>
+struct Line_side {
+  const P2<T>& p;
+  const P2<T>& q;
+  Line_side(const P2<T>& p_, const P2<T>& q_) : p(p_), q(q_) {}
+  int operator()(const P2<T>& c) const { return orient2(p, q, c); }
+};
+/// Int128: p, q checked once to lie within ±2^62 (then d = q − p fits 64 bits); per c the
+/// same bound makes d × (c − p) exact without overflow checks, as in orient2 above.
+template <>
+struct Line_side<Int128> {
+  const P2<Int128>& p;
+  const P2<Int128>& q;
+  bool small;
+  std::int64_t du = 0, dv = 0;
+  Line_side(const P2<Int128>& p_, const P2<Int128>& q_)
+      : p(p_), q(q_), small(within_2_62(p_.u) && within_2_62(p_.v) && within_2_62(q_.u) && within_2_62(q_.v)) {
+    if (small) {
+      du = static_cast<std::int64_t>(q.u.v - p.u.v);
+      dv = static_cast<std::int64_t>(q.v.v - p.v.v);
+    }
+  }
+  int operator()(const P2<Int128>& c) const {
+    if (small && within_2_62(c.u) && within_2_62(c.v)) {
+      const int128_t l = static_cast<int128_t>(du) * static_cast<std::int64_t>(c.v.v - p.v.v);
+      const int128_t r = static_cast<int128_t>(dv) * static_cast<std::int64_t>(c.u.v - p.u.v);
+      return (l > r) - (l < r);
+    }
+    return orient2<Int128>(p, q, c);
+  }
+};
 /// Orientation of (a, b, q): sign of (b − a) × (q − a), computed as (b − a) × (Q − w a).
 template <class T>
 int orient2(const P2<T>& a, const P2<T>& b, const H2<T>& q) {
@@ -136,20 +196,73 @@ enum class Where { outside, boundary, inside };
 /// the orientation of the loops does not matter).
 template <class T>
 Where locate(const std::vector<std::vector<P2<T>>>& loops, const H2<T>& q) {
-  int winding = 0;
-  for (const auto& loop : loops) {
-    const std::size_t n = loop.size();
-    for (std::size_t i = 0; i < n; ++i) {
-      const P2<T>& a = loop[i];
-      const P2<T>& b = loop[(i + 1) % n];
-      if (on_closed_segment(a, b, q)) return Where::boundary;
-      const bool a_below = sign_of(T(q.v - q.w * a.v)) >= 0;  // a.v <= q.v
-      const bool b_below = sign_of(T(q.v - q.w * b.v)) >= 0;
-      if (a_below && !b_below && orient2(a, b, q) > 0) ++winding;
-      if (!a_below && b_below && orient2(a, b, q) < 0) --winding;
+  if constexpr (pointwise_scalar_v<T>) {
+    // An edge whose two ends lie strictly on one side of the line v = q.v neither holds q nor
+    // crosses that line: it is skipped after one sign per vertex (each vertex's sign is
+    // computed once and reused by the next edge). The other edges get the full tests. Needs
+    // consecutive loop vertices to be distinct points (true of every face of a Polyhedron:
+    // no two vertices at one point, and the projection is injective on the face plane); a
+    // zero-length edge, which the plain test calls boundary for every q, would be skipped.
+    //
+    // The sign of q.v − q.w · a.v for 128-bit integers (q.w > 0): with q.v = f q.w + r,
+    // 0 <= r < q.w (one floor division per call), q.v − q.w a.v = q.w (f − a.v) + r is
+    // >= r >= 0 when a.v <= f (0 iff a.v = f and r = 0) and <= r − q.w < 0 when a.v > f.
+    // Exact, and no product per vertex.
+    [[maybe_unused]] int128_t f = 0, r = 0;
+    [[maybe_unused]] bool by_division = false;
+    if constexpr (std::is_same_v<T, Int128>) {
+      if (q.w.v > 0) {
+        f = q.v.v / q.w.v;
+        r = q.v.v % q.w.v;
+        if (r < 0) {
+          f -= 1;
+          r += q.w.v;
+        }
+        by_division = true;
+      }
     }
+    auto below = [&](const P2<T>& a) -> int {  // sign of q.v − q.w a.v: > 0 when a.v < q.v
+      if constexpr (std::is_same_v<T, Int128>)
+        if (by_division) return a.v.v < f ? 1 : a.v.v > f ? -1 : (r > 0 ? 1 : 0);
+      return sign_of(T(q.v - q.w * a.v));
+    };
+    int winding = 0;
+    for (const auto& loop : loops) {
+      const std::size_t n = loop.size();
+      if (n == 0) continue;
+      const int s0 = below(loop[0]);
+      int sa = s0;
+      for (std::size_t i = 0; i < n; ++i) {
+        const P2<T>& a = loop[i];
+        const P2<T>& b = loop[i + 1 == n ? 0 : i + 1];
+        const int sb = i + 1 == n ? s0 : below(b);
+        const int s = sa;
+        sa = sb;
+        if ((s > 0 && sb > 0) || (s < 0 && sb < 0)) continue;
+        if (on_closed_segment(a, b, q)) return Where::boundary;
+        const bool a_below = s >= 0;  // a.v <= q.v
+        const bool b_below = sb >= 0;
+        if (a_below && !b_below && orient2(a, b, q) > 0) ++winding;
+        if (!a_below && b_below && orient2(a, b, q) < 0) --winding;
+      }
+    }
+    return winding != 0 ? Where::inside : Where::outside;
+  } else {
+    int winding = 0;
+    for (const auto& loop : loops) {
+      const std::size_t n = loop.size();
+      for (std::size_t i = 0; i < n; ++i) {
+        const P2<T>& a = loop[i];
+        const P2<T>& b = loop[i + 1 == n ? 0 : i + 1];
+        if (on_closed_segment(a, b, q)) return Where::boundary;
+        const bool a_below = sign_of(T(q.v - q.w * a.v)) >= 0;  // a.v <= q.v
+        const bool b_below = sign_of(T(q.v - q.w * b.v)) >= 0;
+        if (a_below && !b_below && orient2(a, b, q) > 0) ++winding;
+        if (!a_below && b_below && orient2(a, b, q) < 0) --winding;
+      }
+    }
+    return winding != 0 ? Where::inside : Where::outside;
   }
-  return winding != 0 ? Where::inside : Where::outside;
 }
 template <class T>
 Where locate(const std::vector<std::vector<P2<T>>>& loops, const P2<T>& p) { return locate(loops, lift(p)); }
@@ -180,10 +293,23 @@ void boundary_hits(const std::vector<std::vector<P2<T>>>& loops, const P2<T>& p,
   auto add_point = [&](const P2<T>& c) { add_if_inside(T((c.u - p.u) * d.u + (c.v - p.v) * d.v), dd); };
   for (const auto& loop : loops) {
     const std::size_t n = loop.size();
+    if (n == 0) continue;
+    // Pointwise scalars: each vertex's side of the line p q is computed once.
+    const Line_side<T> side(p, q);
+    const int first = pointwise_scalar_v<T> ? side(loop[0]) : 0;
+    int o_next = first;
     for (std::size_t i = 0; i < n; ++i) {
       const P2<T>& c = loop[i];
-      const P2<T>& e = loop[(i + 1) % n];
-      const int o1 = orient2(p, q, c), o2 = orient2(p, q, e);
+      const P2<T>& e = loop[i + 1 == n ? 0 : i + 1];
+      int o1, o2;
+      if constexpr (pointwise_scalar_v<T>) {
+        o1 = o_next;
+        o2 = i + 1 == n ? first : side(e);
+        o_next = o2;
+      } else {
+        o1 = orient2(p, q, c);
+        o2 = orient2(p, q, e);
+      }
       if (o1 == 0) add_point(c);
       if (o2 == 0) add_point(e);
       if (o1 * o2 < 0) {
