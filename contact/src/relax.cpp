@@ -4,6 +4,7 @@
 
 #include "cstate/contact/constraints.hpp"
 #include "cstate/contact/internal/detect_internal.hpp"
+#include "cstate/contact/internal/linear.hpp"
 #include "cstate/contact/neighbours.hpp"
 #include "cstate/contact/sampling.hpp"
 #include "cstate/contact/validity.hpp"
@@ -328,35 +329,12 @@ Vec3 project(const Vec3& d, const std::vector<Vec3>& dirs) {
 }
 
 
-// Gauss–Jordan over Q on the rows of m, pivoting on the first `cols` columns (the rest ride
-// along): the reduced rows come first; returns the pivot column of each of them.
-template <std::size_t N>
-std::vector<int> reduce_rows(std::vector<std::array<Rational, N>>& m, int cols) {
-  std::vector<int> pivot_col;
-  std::size_t r = 0;
-  for (int c = 0; c < cols && r < m.size(); ++c) {
-    std::size_t p = r;
-    while (p < m.size() && sgn(m[p][static_cast<std::size_t>(c)]) == 0) ++p;
-    if (p == m.size()) continue;
-    std::swap(m[p], m[r]);
-    const Rational inv = 1 / m[r][static_cast<std::size_t>(c)];
-    for (auto& x : m[r]) x *= inv;
-    for (std::size_t i = 0; i < m.size(); ++i) {
-      if (i == r || sgn(m[i][static_cast<std::size_t>(c)]) == 0) continue;
-      const Rational f = m[i][static_cast<std::size_t>(c)];
-      for (std::size_t k = 0; k < N; ++k) m[i][k] -= f * m[r][k];
-    }
-    pivot_col.push_back(c);
-    ++r;
-  }
-  return pivot_col;
-}
 
 // Some x with a_i·x = b_i for all i (exact), or none when inconsistent.
 std::optional<Vec3> solve_any(const std::vector<std::pair<Vec3, Rational>>& eqs) {
   std::vector<std::array<Rational, 4>> m;
   for (const auto& [a, b] : eqs) m.push_back({a.x, a.y, a.z, b});
-  const std::vector<int> pivots = reduce_rows(m, 3);
+  const std::vector<int> pivots = internal::reduce_rows(m, 3);
   for (std::size_t i = pivots.size(); i < m.size(); ++i)
     if (sgn(m[i][3]) != 0) return std::nullopt;
   Vec3 x;  // the free coordinates 0
@@ -414,7 +392,7 @@ std::optional<Vec3> point_across(const Translation_set& set, const std::vector<V
     for (std::size_t j = 0; j < m; ++j) M[i][j] = dot(F0[i], set.directions[j]);
     M[i][3] = dot(F0[i], t0 - set.point);
   }
-  const std::vector<int> piv = reduce_rows(M, static_cast<int>(m));
+  const std::vector<int> piv = internal::reduce_rows(M, static_cast<int>(m));
   if (piv.size() != m) return std::nullopt;
   Vec3 x = set.point;
   for (std::size_t i = 0; i < m; ++i) x += M[i][3] * set.directions[static_cast<std::size_t>(piv[i])];
@@ -768,7 +746,7 @@ Vec3 representative(const Polyhedron& p, const std::vector<Vec3>& interiors, con
 
 // A basis of the null space of rows (6 columns), exact (Gauss–Jordan over Q).
 std::vector<std::array<Rational, 6>> null_space(std::vector<std::array<Rational, 6>> m) {
-  const std::vector<int> pivot_col = reduce_rows(m, 6);
+  const std::vector<int> pivot_col = internal::reduce_rows(m, 6);
   std::vector<std::array<Rational, 6>> basis;
   for (int free = 0; free < 6; ++free) {
     if (std::find(pivot_col.begin(), pivot_col.end(), free) != pivot_col.end()) continue;

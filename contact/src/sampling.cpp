@@ -23,6 +23,7 @@
 #include "cstate/contact/sampling.hpp"
 
 #include "cstate/contact/constraints.hpp"
+#include "cstate/contact/internal/linear.hpp"
 #include "cstate/contact/neighbours.hpp"
 #include "cstate/kernel/error.hpp"
 
@@ -92,23 +93,8 @@ std::optional<Translation_set> solve_affine(const std::vector<Row3>& rows) {
   std::vector<std::array<Rational, 4>> m;
   m.reserve(rows.size());
   for (const auto& row : rows) m.push_back({row.c.x, row.c.y, row.c.z, row.r});
-  std::vector<int> pivot_col;
-  std::size_t rank = 0;
-  for (int col = 0; col < 3 && rank < m.size(); ++col) {
-    std::size_t p = rank;
-    while (p < m.size() && sgn(m[p][static_cast<std::size_t>(col)]) == 0) ++p;
-    if (p == m.size()) continue;
-    std::swap(m[p], m[rank]);
-    const Rational inv = 1 / m[rank][static_cast<std::size_t>(col)];
-    for (auto& v : m[rank]) v *= inv;
-    for (std::size_t i = 0; i < m.size(); ++i) {
-      if (i == rank || sgn(m[i][static_cast<std::size_t>(col)]) == 0) continue;
-      const Rational f = m[i][static_cast<std::size_t>(col)];
-      for (std::size_t c = 0; c < 4; ++c) m[i][c] -= f * m[rank][c];
-    }
-    pivot_col.push_back(col);
-    ++rank;
-  }
+  const std::vector<int> pivot_col = internal::reduce_rows(m, 3);
+  const std::size_t rank = pivot_col.size();
   for (std::size_t i = rank; i < m.size(); ++i)
     if (sgn(m[i][3]) != 0) return std::nullopt;
   Translation_set s;
