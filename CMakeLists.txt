@@ -25,6 +25,24 @@ find_package(Boost 1.74 REQUIRED COMPONENTS graph)  # disjoint sets, matching, c
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 2.1 REQUIRED)
 
+# The allocator of cstate's programs (the cstate command, the tests, the benchmarks), never
+# of its libraries: a program that links the libraries keeps its own. Exact arithmetic
+# allocates constantly (every GMP number, every polynomial in σ of the path certifier), and
+# with glibc's malloc about 40 % of a GCR growth's instructions were malloc and free;
+# mimalloc (Debian libmimalloc-dev), which replaces malloc for the whole process, makes
+# growth about 20 % faster (README.md, Speed). CSTATE_MALLOC=system keeps glibc's.
+set(CSTATE_MALLOC "mimalloc" CACHE STRING "Allocator of cstate's programs: mimalloc or system")
+set_property(CACHE CSTATE_MALLOC PROPERTY STRINGS mimalloc system)
+add_library(cstate_allocator INTERFACE)
+if(CSTATE_MALLOC STREQUAL "mimalloc")
+  find_package(mimalloc 2.0 REQUIRED)
+  # Linked without --as-needed: the programs call no mimalloc function by name, and the
+  # library must stay in the list so that its malloc comes before glibc's.
+  target_link_libraries(cstate_allocator INTERFACE "-Wl,--push-state,--no-as-needed" mimalloc "-Wl,--pop-state")
+elseif(NOT CSTATE_MALLOC STREQUAL "system")
+  message(FATAL_ERROR "CSTATE_MALLOC must be mimalloc or system, not '${CSTATE_MALLOC}'")
+endif()
+
 # Warnings for our own code; never -ffast-math (exactness contract).
 add_library(cstate_warnings INTERFACE)
 target_compile_options(cstate_warnings INTERFACE -Wall -Wextra -Wpedantic -Wno-unused-parameter)

@@ -5,7 +5,7 @@ include(GoogleTest)
 function(cstate_add_test name)
   cmake_parse_arguments(T "" "" "LIBS" ${ARGN})
   add_executable(${name} ${T_UNPARSED_ARGUMENTS})
-  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main cstate_warnings)
+  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main cstate_allocator cstate_warnings)
   target_compile_definitions(${name} PRIVATE CSTATE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                              CSTATE_BINARY_DIR="${PROJECT_BINARY_DIR}")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 1200)

@@ -60,23 +60,45 @@ Rotation_matrix::Rotation_matrix(const Quaternion& q) {
   den = ww + xx + yy + zz;
 }
 
-Vec3 Rotation_matrix::apply(const Vec3& v) const {
+namespace {
+
+// M v / den (or Mᵀ v / den) over one common denominator: v = (X, Y, Z) / L with integers, so
+// each entry is an integer dot product over den · L, canonicalized once (one gcd per entry,
+// instead of one per rational product and sum).
+template <bool Transpose>
+Vec3 apply_matrix(const std::array<std::array<Integer, 3>, 3>& m, const Integer& den, const Vec3& v) {
+  Integer L = v.x.get_den();
+  if (v.y.get_den() != L || v.z.get_den() != L) {
+    L = 1;
+    internal::lcm_into(L, v);
+  }
+  Integer X[3];
+  const Rational* c[3] = {&v.x, &v.y, &v.z};
+  for (int j = 0; j < 3; ++j) {
+    if (c[j]->get_den() == L) X[j] = c[j]->get_num();
+    else X[j] = internal::scaled_to_integer(*c[j], L);
+  }
+  const Integer D = den * L;
   Vec3 r;
-  for (int i = 0; i < 3; ++i) {
-    Rational s = m[i][0] * v.x + m[i][1] * v.y + m[i][2] * v.z;
-    r[i] = s / den;
+  Integer s;
+  for (std::size_t i = 0; i < 3; ++i) {
+    const auto& e = [&](std::size_t j) -> const Integer& { return Transpose ? m[j][i] : m[i][j]; };
+    mpz_mul(s.get_mpz_t(), e(0).get_mpz_t(), X[0].get_mpz_t());
+    mpz_addmul(s.get_mpz_t(), e(1).get_mpz_t(), X[1].get_mpz_t());
+    mpz_addmul(s.get_mpz_t(), e(2).get_mpz_t(), X[2].get_mpz_t());
+    Rational& out = r[static_cast<int>(i)];
+    mpz_set(out.get_num_mpz_t(), s.get_mpz_t());
+    mpz_set(out.get_den_mpz_t(), D.get_mpz_t());
+    out.canonicalize();
   }
   return r;
 }
 
-Vec3 Rotation_matrix::apply_transpose(const Vec3& v) const {
-  Vec3 r;
-  for (int i = 0; i < 3; ++i) {
-    Rational s = m[0][i] * v.x + m[1][i] * v.y + m[2][i] * v.z;
-    r[i] = s / den;
-  }
-  return r;
-}
+}  // namespace
+
+Vec3 Rotation_matrix::apply(const Vec3& v) const { return apply_matrix<false>(m, den, v); }
+
+Vec3 Rotation_matrix::apply_transpose(const Vec3& v) const { return apply_matrix<true>(m, den, v); }
 
 Rational Rotation_matrix::entry(int i, int j) const {
   Rational r(m[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)], den);

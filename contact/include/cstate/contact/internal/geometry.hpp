@@ -61,6 +61,13 @@ inline constexpr bool pointwise_scalar_v = std::is_same_v<T, double> || std::is_
 /// The filter's "cannot decide": the caller re-runs the whole test exactly.
 [[noreturn]] inline void uncertain() { throw CGAL::Uncertain_conversion_exception("uncertain sign"); }
 
+/// Whether an uncertain answer about values of type T may be deferred instead of thrown
+/// (the path certifier's Sigma_range in deferred mode, sigma.hpp: the point is marked and the
+/// whole test's answer discarded). Found by argument-dependent lookup, so a later overload
+/// for a type of this namespace takes over.
+template <class T>
+bool defer_uncertain(const T&) { return false; }
+
 /// true iff every value is zero; false as soon as one is certainly nonzero.
 template <class T, class... U>
 bool all_zero(const T& first, const U&... rest) {
@@ -73,8 +80,8 @@ bool all_zero(const T& first, const U&... rest) {
   look(first);
   (look(rest), ...);
   if (nonzero) return false;
-  if (unknown) uncertain();
-  return true;
+  if (unknown && !defer_uncertain(first)) uncertain();
+  return true;  // (deferred: an answer that the caller discards)
 }
 
 template <class T>

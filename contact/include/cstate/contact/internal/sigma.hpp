@@ -413,9 +413,15 @@ inline std::optional<int> certain_sign(const Sigma_range& x, const Sigma_range_p
   if (r.sup() < 0) return -1;
   return std::nullopt;
 }
-// Three-valued in both modes (all_zero answers false from one certain nonzero part, and
-// calls internal::uncertain(), which throws, otherwise).
+// Three-valued in both modes (all_zero answers false from one certain nonzero part; when
+// the rest is uncertain it marks the point in deferred mode and throws otherwise).
 inline std::optional<int> try_sign(const Sigma_range& x) { return certain_sign(x, Sigma_range_point::get()); }
+inline bool defer_uncertain(const Sigma_range&) {
+  Sigma_range_point& at = Sigma_range_point::get();
+  if (!at.deferring()) return false;
+  at.mark_uncertain();
+  return true;
+}
 inline int sign_of(const Sigma_range& x) {
   Sigma_range_point& at = Sigma_range_point::get();
   if (auto s = certain_sign(x, at)) return *s;
