@@ -805,6 +805,42 @@ bool first_order_blocked(const Scene& s, const Pose& pose, const Contact_formati
   return true;
 }
 
+// A target whose orientation equalities fix the rotation (orientation_fixed: rank 3, so the
+// pose's R is an isolated solution of them), from a one-pose region: every motion within the
+// target from the pose keeps R, so it is a translation t(σ) → 0. At fixed R each exact breaking
+// witness's gap is linear in t (a vertex against an open face plane, two crossing open edges
+// along their common normal): g·t > 0 separates it, g·t = 0 keeps it touching (the target
+// does not keep it, so the pose is not in the target), g·t < 0 penetrates (see Witness). The
+// target's translational equalities at R are linear too: t ∈ K = {t : j_v·t = 0}. So the
+// target is next to the pose only if some t ∈ K has g_i·t > 0 for every witness, a strict
+// homogeneous system; true here when none exists (no witness: nothing is proved).
+bool translation_blocked(const Scene& s, const Pose& pose, const Contact_formation& target, Relax_stats& st) {
+  if (!orientation_fixed(s.pa, s.pb, target, pose)) return false;
+  const std::vector<Witness> ws = breaking_witnesses(s, pose, target, true);
+  if (ws.empty()) return false;
+  std::vector<std::array<Rational, 6>> J;
+  for (const auto& pc : target.pcs())
+    for (const auto& row : jacobian_rows(s.pa, s.pb, pc, pose)) J.push_back({row[1].x, row[1].y, row[1].z, 0, 0, 0});
+  // K's basis: the null space's vectors with a zero ω part (the last three coordinates
+  // are free and unconstrained here, so they come out as unit vectors of their own).
+  std::vector<Vec3> Z;
+  for (const auto& z : null_space(J))
+    if (sgn(z[3]) == 0 && sgn(z[4]) == 0 && sgn(z[5]) == 0) Z.push_back(Vec3(z[0], z[1], z[2]));
+  if (Z.empty()) return true;  // t = 0 only, where every witness still touches
+  // max δ s.t. g_i·(Σ x_j z_j) − δ ≥ 0, |x_j| ≤ 1, |δ| ≤ 1: strictly feasible iff δ* > 0.
+  std::vector<std::vector<Rational>> rows;
+  for (const auto& w : ws) {
+    std::vector<Rational> r;
+    for (const auto& z : Z) r.push_back(dot(w.normal, z));
+    r.push_back(Rational(-1));
+    rows.push_back(std::move(r));
+  }
+  std::vector<Rational> c(Z.size() + 1, Rational(0));
+  c.back() = 1;
+  ++st.lps;
+  return sgn(max_in_cone(rows, c)) <= 0;
+}
+
 }  // namespace
 
 const char* to_string(Relax_status s) {
@@ -922,6 +958,13 @@ Relax_result relax(const Relax_start& start, const Contact_formation& target, co
     out.status = Relax_status::proved_infeasible;
     out.reason = "'" + to_string(cf_i) + "' has DOF 0 (its region is this one pose) and every first-order motion "
                  "keeping the equalities of '" + to_string(target) + "' drives a breaking contact into penetration";
+    return out;
+  }
+  if (!target.empty() && dof_i == 0 && translation_blocked(s, pose, target, out.stats)) {
+    out.status = Relax_status::proved_infeasible;
+    out.reason = "'" + to_string(cf_i) + "' has DOF 0 (its region is this one pose) and the orientation equalities of '" +
+                 to_string(target) + "' fix the rotation, so a motion into it is a translation; no translation keeping "
+                 "its equalities moves every breaking contact apart (each would stay touching or penetrate)";
     return out;
   }
   Search search{s, options, out.stats};

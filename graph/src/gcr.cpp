@@ -300,6 +300,7 @@ State_id grow_gcr(const Contact_body& a, const Contact_body& b, const Pose& seed
     std::size_t joint_lps = 0;
     std::map<Principal_contact, Meet_range> range_alone;
     std::map<Principal_contact, bool> meets_alone;
+    std::map<Principal_contact, int> at_pose;  // DOF 0: 0 valid at the pose, 1 elements apart, 2 equalities fail
     auto reachable = [&](const Contact_formation& h) {
       std::vector<Principal_contact> added;
       for (const auto& pc : h.pcs())
@@ -360,11 +361,16 @@ State_id grow_gcr(const Contact_body& a, const Contact_body& b, const Pose& seed
         // its elements in contact here (closed condition), and h's equalities must leave
         // freedom (rank < 6).
         for (const auto& pc : h.pcs()) {
-          if (!is_valid(a, b, pc, pose)) {
+          // (The hypotheses share their PCs: each PC is tested once per state.)
+          auto it = at_pose.find(pc);
+          if (it == at_pose.end())
+            it = at_pose.emplace(pc, !is_valid(a, b, pc, pose) ? 1 : !start_equalities_hold(pa, pb, pc, pose, true) ? 2 : 0)
+                     .first;
+          if (it->second == 1) {
             pruned = "the state's region is one pose (DOF 0), where the elements of " + to_string(pc) + " do not meet";
             break;
           }
-          if (!start_equalities_hold(pa, pb, pc, pose, true)) {
+          if (it->second == 2) {
             pruned = "the state's region is one pose (DOF 0), where the equalities of " + to_string(pc) + " do not hold";
             break;
           }

@@ -142,6 +142,35 @@ TEST(Relax, EveryRelaxationOfABoxInACorner) {
     const auto r = relax(A, B, home, target);
     EXPECT_EQ(r.status, Relax_status::proved_infeasible) << to_string(target) << ": " << r.reason;
   }
+  // One f-f kept and a second face relaxed to the edge it shares with the first, against
+  // the second face's wall: e.g. the face x = 0 on the wall x = 0 and the vertical edge
+  // x = y = 0 on the wall y = 0. The kept f-f allows only turns about the wall's normal x,
+  // and every such turn tilts the vertical edge out of y = 0: the target's orientation
+  // equalities fix the rotation, so a motion into it is a translation t. The f-f keeps
+  // t_x = 0 and the edge t_y = 0, so t = (0, 0, s); the vertex (1, 0, 1) of the face y = 0
+  // lies in the open wall y = 0 and the target does not keep it, and its gap (0, 1, 0)·t = 0
+  // stays 0 for every such t: it would stay touching. (DOF 1 and the first-order cone
+  // {s ≥ 0} prove nothing here; the fixed rotation does.) 3 × 2 ordered pairs of faces.
+  int blocked = 0;
+  for (std::size_t i = 0; i < 3; ++i)
+    for (std::size_t j = 0; j < 3; ++j) {
+      if (i == j) continue;
+      const auto& ei = box1.face(pcs[i].a).edges;
+      const auto& ej = box1.face(pcs[j].a).edges;
+      int shared = -1;
+      for (int e : ei)
+        if (std::find(ej.begin(), ej.end(), e) != ej.end()) shared = e;
+      ASSERT_GE(shared, 0);
+      const Contact_formation target(std::vector<Principal_contact>{pcs[i], {Pc_type::e_f, shared, pcs[j].b}});
+      ASSERT_TRUE(is_lcn_cf(box1, corner, target, d.cf));
+      EXPECT_EQ(dof(box1, corner, target, home), 1) << to_string(target);
+      EXPECT_TRUE(orientation_fixed(box1, corner, target, home)) << to_string(target);
+      const auto r = relax(A, B, home, target);
+      EXPECT_EQ(r.status, Relax_status::proved_infeasible) << to_string(target) << ": " << r.reason;
+      EXPECT_NE(r.reason.find("fix the rotation"), std::string::npos) << r.reason;
+      ++blocked;
+    }
+  EXPECT_EQ(blocked, 6);
   // A deterministic sample of the corner's LCN CFs: every answer is consistent (found ⇒
   // certified and reached; proved_infeasible ⇒ DOF 0 of the target, a convexity conflict,
   // or the first-order argument: a box held in a 90° corner by its bottom face cannot turn
@@ -159,7 +188,10 @@ TEST(Relax, EveryRelaxationOfABoxInACorner) {
       bool conflict = false;
       for (const auto& pc : target.pcs()) conflict = conflict || !convexity_allows(box1, corner, pc);
       const bool first_order = r.reason.find("every first-order motion") != std::string::npos;
-      EXPECT_TRUE(conflict || first_order || dof(box1, corner, target, home) == 0) << to_string(target) << ": " << r.reason;
+      const bool translation = r.reason.find("fix the rotation") != std::string::npos &&
+                               orientation_fixed(box1, corner, target, home);
+      EXPECT_TRUE(conflict || first_order || translation || dof(box1, corner, target, home) == 0)
+          << to_string(target) << ": " << r.reason;
     }
   }
 }
