@@ -412,8 +412,14 @@ std::vector<Principal_contact> touching_filtered(const Contact_body& A, const Co
           decided = true;
         } else if (intervals_ok) {
           CGAL::Protect_FPU_rounding<true> guard;
-          t = touch<Interval>(pa, sc.wa, e, pb, sc.wb, f);
-          decided = true;
+          internal::Interval_deferral defer;  // an uncertain sign marks instead of throwing
+          try {
+            t = touch<Interval>(pa, sc.wa, e, pb, sc.wb, f);
+            decided = !defer.uncertain();
+          } catch (const Internal_error&) {
+            // A consequence of an uncertain sign answered 0: not an error of the query.
+            if (!defer.uncertain()) throw;
+          }
         }
       } catch (const CGAL::Uncertain_conversion_exception&) {  // 128-bit overflow or uncertain interval
       }

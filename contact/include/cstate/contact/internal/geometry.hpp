@@ -35,7 +35,41 @@ inline int sign_of(const Int128& x) { return (x.v > 0) - (x.v < 0); }
 inline int sign_of(const Rational& x) { return sgn(x); }
 inline int sign_of(const Integer& x) { return sgn(x); }
 inline int sign_of(double x) { return (x > 0) - (x < 0); }
-inline int sign_of(const Interval& x) { return static_cast<int>(CGAL::sign(x).make_certain()); }
+/// Deferred mode of the interval filter (as Sigma_range_point's, sigma.hpp): while an
+/// Interval_deferral lives on this thread, an uncertain sign_of answers 0 and marks the
+/// deferral instead of throwing, and the caller discards the whole test's answer when it is
+/// marked (the answer is kept only when every sign asked was certain: the same answer as in
+/// throwing mode). Detect's filter asks it for every touching pair, whose zero tests
+/// intervals never decide: an exception each was a tenth of a growth's time.
+class Interval_deferral {
+ public:
+  Interval_deferral() : prev_(current()) { current() = this; }
+  ~Interval_deferral() { current() = prev_; }
+  Interval_deferral(const Interval_deferral&) = delete;
+  Interval_deferral& operator=(const Interval_deferral&) = delete;
+  bool uncertain() const { return uncertain_; }
+  /// The innermost deferral of this thread, or null.
+  static Interval_deferral* active() { return current(); }
+  void mark() { uncertain_ = true; }
+
+ private:
+  static Interval_deferral*& current() {
+    static thread_local Interval_deferral* p = nullptr;
+    return p;
+  }
+  Interval_deferral* prev_;
+  bool uncertain_ = false;
+};
+
+inline int sign_of(const Interval& x) {
+  const CGAL::Uncertain<CGAL::Sign> s = CGAL::sign(x);
+  if (s.is_certain()) return static_cast<int>(s.make_certain());
+  if (Interval_deferral* d = Interval_deferral::active()) {
+    d->mark();
+    return 0;
+  }
+  throw CGAL::Uncertain_conversion_exception("uncertain sign");
+}
 
 /// The sign when it is certain; for an interval that straddles 0 (and is not [0,0]),
 /// nothing. Lets a conjunction answer "false" from one certain part while another part is
@@ -67,6 +101,12 @@ inline constexpr bool pointwise_scalar_v = std::is_same_v<T, double> || std::is_
 /// for a type of this namespace takes over.
 template <class T>
 bool defer_uncertain(const T&) { return false; }
+inline bool defer_uncertain(const Interval&) {
+  Interval_deferral* d = Interval_deferral::active();
+  if (!d) return false;
+  d->mark();
+  return true;
+}
 
 /// true iff every value is zero; false as soon as one is certainly nonzero.
 template <class T, class... U>
