@@ -228,4 +228,31 @@ TEST(GeometryInt128, LocateAndBoundaryHitsAgreeWithTheReference) {
 }
 
 }  // namespace
+// The interval filter's deferred mode (geometry.hpp, Interval_deferral): [-1, 1] has no
+// certain sign, [1, 2] is positive, [0, 0] is zero. Without a deferral an uncertain sign
+// throws; within one it answers 0 and marks the innermost deferral only; all_zero answers
+// false from a certainly nonzero part without asking the rest, and otherwise defers.
+TEST(IntervalDeferral, AnUncertainSignMarksInsteadOfThrowing) {
+  using internal::Interval;
+  const Interval straddle(-1, 1), pos(1, 2), zero(0);
+  EXPECT_THROW(internal::sign_of(straddle), CGAL::Uncertain_conversion_exception);
+  EXPECT_THROW(internal::all_zero(zero, straddle), CGAL::Uncertain_conversion_exception);
+  EXPECT_FALSE(internal::all_zero(pos, straddle));
+  {
+    internal::Interval_deferral outer;
+    EXPECT_EQ(internal::sign_of(pos), 1);
+    EXPECT_EQ(internal::sign_of(zero), 0);
+    EXPECT_FALSE(outer.uncertain());
+    {
+      internal::Interval_deferral inner;
+      EXPECT_EQ(internal::sign_of(straddle), 0);
+      EXPECT_TRUE(inner.uncertain());
+    }
+    EXPECT_FALSE(outer.uncertain());
+    EXPECT_TRUE(internal::all_zero(zero, straddle));
+    EXPECT_TRUE(outer.uncertain());
+  }
+  EXPECT_THROW(internal::sign_of(straddle), CGAL::Uncertain_conversion_exception);
+}
+
 }  // namespace cstate::test
