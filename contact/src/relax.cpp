@@ -691,6 +691,73 @@ struct Search {
     return std::nullopt;
   }
 
+  // Family C: the axis chosen by the LP. When no PC of the target has an orientation
+  // equality (every axis keeps them: vertices on faces, crossing edges, ...), a relaxation
+  // may need a turn about an axis that no element gives — a box in a corner lifting off
+  // each wall to one vertex turns about a diagonal. The LP picks the angular velocity too:
+  // ω = Σ a_j b_j over a covariant basis b of R³ (the first independent element vectors),
+  // the translation rate τ(ω) keeping the target's equalities (across the freedom, linear
+  // in ω) plus Σ μ_j f_j, maximizing the smallest separation rate. Its answer is a proposal
+  // (rounded rows, like family A's): the turn about k = ω/2 gets its exact family and is
+  // certified.
+  std::optional<Path_segment> family_c(const Pose& pose, const Contact_formation& cf_i, const Contact_formation& target,
+                                       const std::vector<Witness>& breaking) {
+    if (breaking.empty() || target.empty()) return std::nullopt;
+    if (!keeping_axes(s.pa, s.pb, target, pose).any) return std::nullopt;
+    const auto at_pose = translations_at(s, target, pose.rotation());
+    if (!at_pose) return std::nullopt;
+    const std::vector<Vec3> cands = basis_vectors(s, {&target, &cf_i});
+    const std::vector<Vec3> free = covariant_basis(at_pose->directions, cands);
+    std::vector<Vec3> all = cands;
+    for (const auto& pc : target.pcs())
+      for (int f : s.pa.incident_faces(pc.a_ref())) all.push_back(s.normal_a(f, pose));
+    std::vector<Vec3> b;  // the first three independent ones, near unit
+    for (const Vec3& c : all) {
+      if (b.size() == 3) break;
+      if (c.is_zero()) continue;
+      const bool independent = b.empty() || (b.size() == 1 ? !parallel(b[0], c) : sgn(dot(cross(b[0], b[1]), c)) != 0);
+      if (independent) b.push_back(near_unit(c));
+    }
+    if (b.size() != 3) return std::nullopt;  // the elements span less than R³
+    std::vector<std::array<Vec3, 2>> J;
+    for (const auto& pc : target.pcs())
+      for (const auto& row : jacobian_rows(s.pa, s.pb, pc, pose)) J.push_back(row);
+    std::array<Vec3, 3> tau;  // τ for ω = b_j: j_ω·ω + j_v·(τ − ω × t0) = 0, across the freedom
+    for (std::size_t j = 0; j < 3; ++j) {
+      std::vector<std::pair<Vec3, Rational>> eqs;
+      for (const auto& [jw, jv] : J) eqs.emplace_back(jv, -dot(jw, b[j]) + dot(jv, cross(b[j], pose.translation())));
+      for (const auto& fd : free) eqs.emplace_back(fd, Rational(0));
+      const auto t = solve_any(eqs);
+      if (!t) return std::nullopt;
+      tau[j] = *t;
+    }
+    const std::size_t n = 3 + free.size();
+    std::vector<std::vector<Rational>> rows;
+    for (const auto& wv : breaking) {
+      std::vector<Rational> r;
+      for (std::size_t j = 0; j < 3; ++j) r.push_back(dot(wv.normal, cross(b[j], wv.point - pose.translation()) + tau[j]));
+      for (const auto& fd : free) r.push_back(dot(wv.normal, fd));
+      rows.push_back(std::move(r));
+    }
+    ++st.lps;
+    const auto [x, delta] = max_min_rate(rows, n);
+    if (sgn(delta) <= 0) return std::nullopt;
+    Vec3 omega, rate;
+    for (std::size_t j = 0; j < 3; ++j) {
+      omega += x[j] * b[j];
+      rate += x[j] * tau[j];
+    }
+    for (std::size_t j = 0; j < free.size(); ++j) rate += x[3 + j] * free[j];
+    if (omega.is_zero()) return std::nullopt;  // a translation: family A's first candidate
+    const Vec3 k = omega / Rational(2);          // the turn (1, σk) has angular velocity 2k at σ = 0
+    const auto fam = solved_family(s, target, pose, k, cands, at_pose);
+    if (!fam) return std::nullopt;
+    const Vec3 tau_family(fam->Np[0].size() > 1 ? fam->Np[0][1] : 0, fam->Np[1].size() > 1 ? fam->Np[1][1] : 0,
+                          fam->Np[2].size() > 1 ? fam->Np[2][1] : 0);
+    ++st.candidates;
+    return shorten_until_certified(pose, cf_i, family_a_segment(pose, k, *fam, Rational(1), rate - tau_family, Rational(1), target));
+  }
+
   std::optional<Path_segment> transition(const Pose& pose, const Contact_formation& cf_i, const Contact_formation& target) {
     // A transition with CF_j on all of (0, S] needs CF_j's element pairs to meet (closed) at
     // its start, by continuity; when one does not, only reaching the boundary can work here.
@@ -701,6 +768,7 @@ struct Search {
       const std::vector<Vec3> axes = candidate_directions(pose, target);
       if (auto seg = family_a(pose, cf_i, target, breaking, axes)) return seg;
       if (auto seg = family_b(pose, cf_i, target, breaking, axes)) return seg;
+      if (auto seg = family_c(pose, cf_i, target, breaking)) return seg;
     }
     return reach(pose, cf_i, target);
   }

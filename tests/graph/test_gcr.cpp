@@ -217,6 +217,147 @@ TEST(Gcr, BoxInACornerSeedExpansion) {
   EXPECT_EQ(to_json(by_depth).dump(), to_json(graph).dump());
 }
 
+// The seed's LCN contact states, derived from the geometry. Near the seed pose A = [0,1]³ is
+// turned by R = R(q), q = (1, x, y, z) with x, y, z small, and translated so that it keeps
+// or leaves each wall (the walls are orthogonal: one translation component each, so each
+// wall's contact is kept or dropped on its own). Face F_a of A (a = x, y, z: the face in the
+// plane p_a = 0) touches wall a where the linear function (R p)_a = Σ_j r_aj p_j is smallest
+// over F_a, and on F_a it depends on the two entries r_aj (j ≠ a) only: both 0 — the face
+// (f-f); one 0 — the edge along it, at p_j = 0 or 1 by the other's sign (e-f); neither —
+// a vertex (v-f). With w = 1 the entries are, up to the factor 2/|q|², r_12 = xy − z,
+// r_21 = xy + z, r_13 = xz + y, r_31 = xz − y, r_23 = yz − x, r_32 = yz + x. Every sign
+// pattern of them near q = (1, 0, 0, 0) appears on the grid x, y, z ∈ {0, ±c ε^k}
+// (c ∈ {1/2, 1, 2}, k = 1, 2, 3, ε = 1/1000) together with the surfaces where one entry
+// vanishes (z = ±xy, y = ±xz, x = ±yz): 51 patterns — the identity; a turn about one axis
+// (6: a face flat, two edges); two or three nonzero components (20 patterns: three
+// vertices); three nonzero with one entry zero (24: an edge and two vertices). With each
+// wall kept or dropped, and the seed itself left out: 183 CFs (free space, 12 e-f, 6 e-f +
+// e-f, 6 e-f + e-f + f-f, 12 e-f + f-f, 48 e-f + v-f, 24 e-f + v-f + v-f, 3 f-f, 3 f-f + f-f,
+// 12 v-f, 36 v-f + v-f, 20 v-f + v-f + v-f).
+//
+// The growth must find every one of them that a single turn with every breaking contact
+// separating at first order reaches: all those with a flat face or an edge only (43), the
+// 12 single v-f, and the 8 three-vertex CFs of the turns about the diagonals (±1, ±1, ±1)
+// (family C of relax: the LP picks the axis); and nothing outside the 183. The others are
+// real contact states next to the seed that its search does not reach in one segment: an
+// edge kept flush while the rest tilts needs a turn about a moving axis (the rotations
+// with r_12 = 0 form a surface through the identity that holds no turn about a fixed axis),
+// and a turn about (1, 1, 0) separates one face's second vertex at second order only.
+// The PC of each face F_x, F_y, F_z of A with its wall at the turn q = (1, x, y, z).
+std::array<Principal_contact, 3> corner_face_pcs(const Polyhedron& box1, const Polyhedron& corner, const Rational& x,
+                                                 const Rational& y, const Rational& z) {
+  const int wall[3] = {face_with(corner, Vec3(1, 0, 0), 0), face_with(corner, Vec3(0, 1, 0), 0),
+                       face_with(corner, Vec3(0, 0, 1), 0)};
+  // The rows of M(q) (R = M / |q|², the positive factor dropped).
+  const Rational M[3][3] = {{1 + x * x - y * y - z * z, 2 * (x * y - z), 2 * (x * z + y)},
+                            {2 * (x * y + z), 1 - x * x + y * y - z * z, 2 * (y * z - x)},
+                            {2 * (x * z - y), 2 * (y * z + x), 1 - x * x - y * y + z * z}};
+  std::array<Principal_contact, 3> pc;
+  for (int a = 0; a < 3; ++a) {
+    std::vector<Vec3> lowest;  // the corners of F_a where (R p)_a is smallest
+    std::optional<Rational> m;
+    for (int i = 0; i < 8; ++i) {
+      const Vec3 p((i & 1) ? 1 : 0, (i & 2) ? 1 : 0, (i & 4) ? 1 : 0);
+      if (sgn(p[a]) != 0) continue;
+      const Rational v = M[a][0] * p.x + M[a][1] * p.y + M[a][2] * p.z;
+      if (!m || v < *m) {
+        m = v;
+        lowest.clear();
+      }
+      if (v == *m) lowest.push_back(p);
+    }
+    Vec3 n;
+    n[a] = -1;
+    if (lowest.size() == 4) pc[static_cast<std::size_t>(a)] = {Pc_type::f_f, face_with(box1, n, 0), wall[a]};
+    else if (lowest.size() == 2) pc[static_cast<std::size_t>(a)] = {Pc_type::e_f, ct::edge_between(box1, lowest[0], lowest[1]), wall[a]};
+    else pc[static_cast<std::size_t>(a)] = {Pc_type::v_f, ct::vertex_at(box1, lowest[0]), wall[a]};
+  }
+  return pc;
+}
+
+std::set<Contact_formation> corner_seed_lcn(const Polyhedron& box1, const Polyhedron& corner) {
+  const Rational eps(1, 1000);
+  std::vector<Rational> vals{Rational(0)};
+  for (int k = 1; k <= 3; ++k)
+    for (const Rational c : {Rational(1, 2), Rational(1), Rational(2)}) {
+      Rational e = c;
+      for (int i = 0; i < k; ++i) e *= eps;
+      vals.push_back(e);
+      vals.push_back(-e);
+    }
+  std::vector<std::array<Rational, 3>> qs;
+  for (const auto& u : vals)
+    for (const auto& v : vals) {
+      for (const auto& w : vals) qs.push_back({u, v, w});
+      qs.push_back({u, v, u * v});    // r_12 = 0
+      qs.push_back({u, v, -u * v});   // r_21 = 0
+      qs.push_back({u, u * v, v});    // r_31 = 0 (y = xz)
+      qs.push_back({u, -u * v, v});   // r_13 = 0
+      qs.push_back({u * v, u, v});    // r_23 = 0 (x = yz)
+      qs.push_back({-u * v, u, v});   // r_32 = 0
+    }
+  std::set<Contact_formation> out;
+  for (const auto& [x, y, z] : qs) {
+    const auto pc = corner_face_pcs(box1, corner, x, y, z);
+    for (unsigned keep = 0; keep < 8; ++keep) {
+      std::vector<Principal_contact> pcs;
+      for (std::size_t a = 0; a < 3; ++a)
+        if (keep & (1u << a)) pcs.push_back(pc[a]);
+      out.insert(Contact_formation(pcs));
+    }
+  }
+  return out;
+}
+
+TEST(Gcr, BoxInACornerSeedLcnStatesByHand) {
+  const Polyhedron box1 = make(box(0, 0, 0, 1, 1, 1), "box"), corner = make(ct::corner_block(), "corner");
+  const Contact_body A(box1), B(corner);
+  std::set<Contact_formation> derived = corner_seed_lcn(box1, corner);
+  Gcr_graph graph;
+  Gcr_options opt;
+  opt.max_expanded = 1;
+  grow_gcr(A, B, Pose(), graph, opt);
+  const auto& g = graph.g;
+  ASSERT_EQ(derived.erase(g[0].cf), 1u);  // the identity's pattern: the seed
+  ASSERT_EQ(derived.size(), 183u);
+  auto kinds = [](const Contact_formation& cf) {
+    std::multiset<Pc_type> k;
+    for (const auto& pc : cf.pcs()) k.insert(pc.type);
+    return k;
+  };
+  std::map<std::multiset<Pc_type>, int> by_kind;
+  for (const auto& cf : derived) ++by_kind[kinds(cf)];
+  using T = Pc_type;
+  const std::map<std::multiset<Pc_type>, int> expected{
+      {{}, 1}, {{T::e_f}, 12}, {{T::e_f, T::e_f}, 6}, {{T::e_f, T::e_f, T::f_f}, 6}, {{T::e_f, T::f_f}, 12},
+      {{T::e_f, T::v_f}, 48}, {{T::e_f, T::v_f, T::v_f}, 24}, {{T::f_f}, 3}, {{T::f_f, T::f_f}, 3},
+      {{T::v_f}, 12}, {{T::v_f, T::v_f}, 36}, {{T::v_f, T::v_f, T::v_f}, 20}};
+  EXPECT_EQ(by_kind, expected);
+  std::set<Contact_formation> found;
+  for (auto v : boost::make_iterator_range(boost::vertices(g)))
+    if (v != 0) found.insert(g[v].cf);
+  for (const auto& cf : found) EXPECT_TRUE(derived.count(cf)) << to_string(cf) << " is not next to the seed";
+  // Every CF with a flat face or edges only, and every single vertex.
+  for (const auto& cf : derived) {
+    const auto k = kinds(cf);
+    if (k.count(T::v_f) == 0 || k.size() == 1) EXPECT_TRUE(found.count(cf)) << to_string(cf);
+  }
+  // The turns about the eight diagonals, q = (1, ε s) with s ∈ {±1}³: all six entries are
+  // nonzero at first order (r_12 ≈ −2ε s_z, r_13 ≈ 2ε s_y, ...), each wall gets one vertex.
+  std::set<Contact_formation> diagonals;
+  for (int i = 0; i < 8; ++i) {
+    const Rational e(1, 1000);
+    const auto pc = corner_face_pcs(box1, corner, (i & 1) ? e : -e, (i & 2) ? e : -e, (i & 4) ? e : -e);
+    diagonals.insert(Contact_formation(std::vector<Principal_contact>(pc.begin(), pc.end())));
+  }
+  EXPECT_EQ(diagonals.size(), 8u);
+  for (const auto& cf : diagonals) {
+    EXPECT_EQ(kinds(cf), (std::multiset<Pc_type>{T::v_f, T::v_f, T::v_f})) << to_string(cf);
+    EXPECT_TRUE(found.count(cf)) << to_string(cf) << " (a turn about a diagonal)";
+  }
+  EXPECT_EQ(found.size(), boost::num_vertices(g) - 1);  // one state per CF
+}
+
 // The unreachable filter. The cube at t = (0, 1/2, 0) touches the corner's floor z = 0 and
 // wall x = 0 (f-f twice, DOF 1: it slides along y; the rotation is fixed, rank 3). Its
 // region keeps x ∈ [0, 1] for the cube, so the bottom face never reaches the floor's far
