@@ -1137,6 +1137,65 @@ Relation relation(const Body& a, const Body& b, const Pose& pose_of_a, Relation_
     return int_frame<Interval>(pose_of_a, ints(), int_interval);
   };
   bool interval_done = false;  // stage 1 ran in intervals on the integers (stage 3's arithmetic)
+  bool exact_counted = false;  // queries_with_exact already counts this query
+
+  // Stage 2 on one pair at once, when stage 1 leaves it open (the last pair of open1): a
+  // penetrating pair with an inconclusive axis (parallel edges give a zero cross product,
+  // which rounded doubles cannot prove zero) would otherwise not end the traversal, and
+  // stage 1 would visit every other pair first. Exact in doubles when the bit bound allows,
+  // else checked Int128 (an overflow leaves the pair open for the later stages). Only
+  // the order of the work changes: each pair's verdict is the one stage 2 gives it anyway.
+  enum class Eager : std::uint8_t { unset, none, d53, i128 };
+  Eager eager_mode = Eager::unset;
+  Int_frame<double> eager_fd;
+  Int_frame<Int128> eager_f128;
+  auto eager = [&]() -> Verdict {
+    if (eager_mode == Eager::unset) {
+      if (!small()) {
+        eager_mode = Eager::none;
+      } else if (pa.all_d53 && pb.all_d53 && exact_in_doubles(pa.bits, pb.bits, *small())) {
+        eager_mode = Eager::d53;
+        eager_fd = int_frame<double>(*small(), [](std::int64_t x) { return static_cast<double>(x); });
+        s.d53.reset(pa.pieces.size());
+      } else {
+        eager_mode = Eager::i128;
+        eager_f128 = int_frame<Int128>(*small(), [](std::int64_t x) { return Int128::raw(x); });
+        s.i128.reset(pa.pieces.size());
+      }
+    }
+    if (eager_mode == Eager::none) return Verdict::unknown;
+    const Pending_pair pp = s.open1.pairs.back();
+    Open& scratch = s.open2;
+    scratch.clear();
+    std::uint64_t count = 0;
+    Verdict v = Verdict::unknown;
+    if (eager_mode == Eager::d53) {
+      Exact<double> pd;
+      v = run_axes(pd, s.d53.get(pp.a, *pa.data[ix(pp.a)].d53, eager_fd), *pb.data[ix(pp.b)].d53, pp.a, pp.b, pp.weak,
+                   listed(s.open1, pp), scratch, count);
+    } else {
+      if (!pa.data[ix(pp.a)].i128 || !pb.data[ix(pp.b)].i128) return Verdict::unknown;
+      try {
+        Exact<Int128> p128;
+        v = run_axes(p128, s.i128.get(pp.a, *pa.data[ix(pp.a)].i128, eager_f128), *pb.data[ix(pp.b)].i128, pp.a, pp.b,
+                     pp.weak, listed(s.open1, pp), scratch, count);
+      } catch (const CGAL::Uncertain_conversion_exception&) {  // 128-bit overflow: the pair stays open
+        s.i128.ready[ix(pp.a)] = 0;
+        scratch.clear();
+        return Verdict::unknown;
+      }
+    }
+    if (v == Verdict::unknown || !scratch.pairs.empty()) throw Internal_error("relation(): the exact stage left an axis open");
+    stats.axis_tests += count;
+    stats.exact_axis_tests += count;
+    if (!exact_counted) {
+      ++stats.queries_with_exact;
+      exact_counted = true;
+    }
+    s.open1.axes.resize(pp.first);  // decided: off the open list
+    s.open1.pairs.pop_back();
+    return v;
+  };
 
   if (pa.double_safe && pb.double_safe && safe_for_doubles(pose_of_a)) {
     // Stage 1: certified doubles over the whole traversal.
@@ -1154,7 +1213,8 @@ Relation relation(const Body& a, const Body& b, const Pose& pose_of_a, Relation_
       p.gb = &pb.data[ix(ib)].mag;
       const Side<double>& A = s.real.get(ia, pa.data[ix(ia)].real, rf);
       const Side<double>& B = pb.data[ix(ib)].real;
-      const Verdict v = run_axes(p, A, B, ia, ib, false, all_axes(A, B), s.open1, stats.axis_tests);
+      Verdict v = run_axes(p, A, B, ia, ib, false, all_axes(A, B), s.open1, stats.axis_tests);
+      if (v == Verdict::unknown) v = eager();
       if (v == Verdict::touching) touching = true;
       return v == Verdict::penetrating;
     });
@@ -1225,7 +1285,6 @@ Relation relation(const Body& a, const Body& b, const Pose& pose_of_a, Relation_
   Open* in = &s.open1;
   Open* out = &s.open2;
   auto done = [&] { return in->pairs.empty(); };
-  bool exact_counted = false;  // queries_with_exact already counts this query
   if (small() && pa.all_d53 && pb.all_d53 && exact_in_doubles(pa.bits, pb.bits, *small())) {
     // Stage 2 in doubles: the same integers, every intermediate below 2^53, so exact.
     out->clear();
@@ -1233,25 +1292,25 @@ Relation relation(const Body& a, const Body& b, const Pose& pose_of_a, Relation_
     s.d53.reset(pa.pieces.size());
     Exact<double> pd;
     std::uint64_t count = 0;
+    bool v_pen = false;
     for (const Pending_pair& pp : in->pairs) {
       const Side<double>& A = s.d53.get(pp.a, *pa.data[ix(pp.a)].d53, fd);
       const Side<double>& B = *pb.data[ix(pp.b)].d53;
       const Verdict v = run_axes(pd, A, B, pp.a, pp.b, pp.weak, listed(*in, pp), *out, count);
       if (v == Verdict::penetrating) {
-        stats.axis_tests += count;
-        stats.exact_axis_tests += count;
-        ++stats.queries_with_exact;
-        return Relation::penetrating;
+        v_pen = true;
+        break;
       }
       if (v == Verdict::touching) touching = true;
     }
     stats.axis_tests += count;
     stats.exact_axis_tests += count;
-    ++stats.queries_with_exact;
+    if (!exact_counted) ++stats.queries_with_exact;
+    if (v_pen) return Relation::penetrating;
     if (!out->pairs.empty()) throw Internal_error("relation(): the exact stage left an axis open");
     return touching ? Relation::touching : Relation::separated;
   }
-  if (small()) {
+  if (small() && eager_mode != Eager::i128) {  // (eager already ran Int128 on every open pair)
     out->clear();
     const Int_frame<Int128> f128 = int_frame<Int128>(*small(), [](std::int64_t x) { return Int128::raw(x); });
     s.i128.reset(pa.pieces.size());
@@ -1269,7 +1328,7 @@ Relation relation(const Body& a, const Body& b, const Pose& pose_of_a, Relation_
           stats.axis_tests += count;
           stats.exact_axis_tests += count;
           if (v == Verdict::penetrating) {
-            ++stats.queries_with_exact;
+            if (!exact_counted) ++stats.queries_with_exact;
             return Relation::penetrating;
           }
           if (v == Verdict::touching) touching = true;
@@ -1282,7 +1341,7 @@ Relation relation(const Body& a, const Body& b, const Pose& pose_of_a, Relation_
       }
       move_pair(*in, pp, *out);
     }
-    if (ran) {
+    if (ran && !exact_counted) {
       ++stats.queries_with_exact;
       exact_counted = true;
     }

@@ -229,3 +229,57 @@ TEST(NonPenetrationAdversarial, RandomContactsOffsetByTinyAmounts) {
 }
 
 }  // namespace
+
+namespace {
+
+// A comb profile (a bar y in [0,1] with `teeth` teeth [2i, 2i+1] × [1,3]) extruded over z
+// in [0,1]: teeth + 1 convex pieces, all with edges along z.
+cstate::test::Mesh comb_prism(int teeth) {
+  std::vector<std::pair<Rational, Rational>> poly{{0, 0}, {2 * teeth - 1, 0}};
+  for (int i = teeth - 1; i >= 0; --i) {
+    poly.emplace_back(2 * i + 1, 1);
+    poly.emplace_back(2 * i + 1, 3);
+    poly.emplace_back(2 * i, 3);
+    if (i > 0) poly.emplace_back(2 * i, 1);
+  }
+  return cstate::test::extrude(poly, 0, 1);
+}
+
+}  // namespace
+
+// Rotations about z keep A's z-edges parallel to B's: their cross product is a zero axis,
+// which the certified double stage cannot prove zero, so every piece pair stays open there,
+// and relation() decides such a pair at once by the exact stage (in doubles or Int128) so
+// that a penetrating pair still ends the traversal; pairs too large for that (translation
+// denominators with more than 62 bits) stay open for the interval and GMP stages. Random
+// poses of three sizes of numbers, one for each of those paths (small denominators; odd
+// denominators near 2^26, beyond the bound of exact doubles; near 2^63, beyond Int128's
+// inputs), each compared with the exact stage alone and with the swapped query.
+TEST(NonPenetrationAdversarial, ParallelEdgesUnderRotationsAboutAnAxis) {
+  Scene s(polyhedron(comb_prism(4), Pose(), "a.off"), polyhedron(comb_prism(4), Pose(), "b.off"));
+  std::mt19937_64 rng(0x9a7a11e1u);
+  std::uniform_int_distribution<long> coef(-5, 5);
+  const long dens[3] = {8, (1L << 26) + 1, (1L << 62) + 1};
+  cstate::Relation_stats st;
+  int counts[3] = {0, 0, 0};
+  for (const long den : dens) {
+    for (int k = 0; k < 120; ++k) {
+      long w = coef(rng), z = coef(rng);
+      if (w == 0 && z == 0) w = 1;
+      // About z, or about x or y (the model's x- and y-edges are parallel then).
+      const int axis = k % 3;
+      const Quaternion q(w, axis == 1 ? z : 0, axis == 2 ? z : 0, axis == 0 ? z : 0);
+      auto coord = [&](long lo, long hi) -> Rational {
+        const long n = std::uniform_int_distribution<long>(0, 64)(rng);
+        return Rational(lo) + Rational(hi - lo) * Rational(n) / 64 +
+               Rational(std::uniform_int_distribution<long>(-3, 3)(rng)) / Rational(mpz_class(std::to_string(den)));
+      };
+      const Pose pose(q, Vec3(coord(-4, 8), coord(-3, 4), coord(-2, 2)));
+      ++counts[static_cast<int>(checked(s, pose, st))];
+    }
+  }
+  // Mostly penetrating (A's box overlaps B's), with some of each other answer.
+  EXPECT_GE(counts[static_cast<int>(Relation::penetrating)], 120);
+  EXPECT_GE(counts[static_cast<int>(Relation::separated)], 10);
+  EXPECT_GE(st.queries_with_exact, 60u);
+}
