@@ -912,6 +912,8 @@ struct Small_pose {
   std::array<std::array<std::int64_t, 3>, 3> m;
   std::int64_t den, dt;
   std::array<std::int64_t, 3> t;
+  std::array<std::int64_t, 3> t_num, t_den;  // t_c = t_num_c / t_den_c in lowest terms
+  bool t53 = false;                           // every t_num_c, t_den_c has |.| < 2^53
 };
 constexpr std::int64_t kSmall = std::int64_t(1) << 62;
 // z in (−2^62, 2^62), read from its one limb (GMP's public limb interface).
@@ -936,7 +938,8 @@ std::optional<Small_pose> small_pose(const Pose& pose) {
   for (std::size_t i = 0; i < 3; ++i)
     for (std::size_t j = 0; j < 3; ++j)
       if (!small64(R.m[i][j], sp.m[i][j])) return std::nullopt;
-  std::array<std::int64_t, 3> num{}, den{};
+  std::array<std::int64_t, 3>& num = sp.t_num;
+  std::array<std::int64_t, 3>& den = sp.t_den;
   sp.dt = 1;
   for (std::size_t i = 0; i < 3; ++i) {
     const Rational& c = pose.translation()[static_cast<int>(i)];
@@ -947,6 +950,9 @@ std::optional<Small_pose> small_pose(const Pose& pose) {
   for (std::size_t i = 0; i < 3; ++i)
     if (__builtin_mul_overflow(sp.dt / den[i], num[i], &sp.t[i]) || sp.t[i] >= kSmall || sp.t[i] <= -kSmall)
       return std::nullopt;
+  constexpr std::int64_t k53 = std::int64_t(1) << 53;
+  sp.t53 = true;
+  for (std::size_t i = 0; i < 3; ++i) sp.t53 = sp.t53 && num[i] < k53 && num[i] > -k53 && den[i] < k53;
   return sp;
 }
 template <class T, class F>
@@ -1039,6 +1045,23 @@ Real_frame real_frame(const Pose& pose) {
   for (std::size_t i = 0; i < 3; ++i) {
     for (std::size_t j = 0; j < 3; ++j) f.r[i][j] = m.m[i][j].get_d() / den;
     f.t[i] = pose.translation()[static_cast<int>(i)].get_d();
+  }
+  return f;
+}
+
+// The same from the pose's 64-bit form (when sp.t53), without GMP's rational-to-double
+// conversion: M_ij and den have |.| < 2^62 and convert with one rounding to nearest each
+// (none below 2^53), t_num_c and t_den_c below 2^53 exactly, and each quotient rounds once:
+// at most 3 roundings for R_ij and 1 for t_c, within the 5 and 2 of the error model
+// (proofs/relation-double-filter.md), so the certified stage's bound holds as it is (and
+// |t_c| <= |t̃_c| (1 + 2^-50) still). Such a pose is always in the certified range
+// (|q|² < 2^62 < 10^30; a nonzero |t_c| lies in (2^-53, 2^53)): safe_for_doubles holds.
+Real_frame real_frame(const Small_pose& sp) {
+  Real_frame f;
+  const double den = static_cast<double>(sp.den);
+  for (std::size_t i = 0; i < 3; ++i) {
+    for (std::size_t j = 0; j < 3; ++j) f.r[i][j] = static_cast<double>(sp.m[i][j]) / den;
+    f.t[i] = static_cast<double>(sp.t_num[i]) / static_cast<double>(sp.t_den[i]);
   }
   return f;
 }
@@ -1197,12 +1220,14 @@ Relation relation(const Body& a, const Body& b, const Pose& pose_of_a, Relation_
     return v;
   };
 
-  if (pa.double_safe && pb.double_safe && safe_for_doubles(pose_of_a)) {
+  const bool small53 = small() && small()->t53;
+  if (pa.double_safe && pb.double_safe && (small53 || safe_for_doubles(pose_of_a))) {
     // Stage 1: certified doubles over the whole traversal.
-    const Real_frame rf = real_frame(pose_of_a);
+    const Real_frame rf = small53 ? real_frame(*small()) : real_frame(pose_of_a);
     Box_mover<double> mover{rf.r, rf.t, 0, true};
     for (std::size_t i = 0; i < 3; ++i)
-      // get_d truncates (relative error < 2u), so |t_i| <= |t̃_i| (1 + 2u) <= this bound.
+      // get_d truncates (relative error < 2u), a quotient of exact doubles rounds to nearest
+      // (< u), so |t_i| <= |t̃_i| (1 + 2u) <= this bound.
       mover.t_mag = std::max(mover.t_mag, std::fabs(rf.t[i]) * (1 + 0x1p-50));
     s.real.reset(pa.pieces.size());
     Certified_double p;
