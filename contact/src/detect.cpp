@@ -234,11 +234,14 @@ class Lazy_world_128 {
       f_.clear();
       f_.resize(bi.normals.size());
       fs_.assign(bi.normals.size(), 0u);
+      pl_planes_.assign(bi.normals.size(), {});
+      ps_.assign(bi.normals.size(), 0u);
       gen_ = 0;
     }
     if (++gen_ == 0) {  // wrapped: clear every stamp
       std::fill(vs_.begin(), vs_.end(), 0u);
       std::fill(fs_.begin(), fs_.end(), 0u);
+      std::fill(ps_.begin(), ps_.end(), 0u);
       gen_ = 1;
     }
   }
@@ -249,6 +252,24 @@ class Lazy_world_128 {
       vs_[k] = gen_;
     }
     return v_[k];
+  }
+  // The plane n · x = d of face i alone (no projected loops; rules.hpp has_face_plane).
+  struct Plane {
+    P3<Int128> n;
+    Int128 d;
+  };
+  const Plane& face_plane(int i) const {
+    const std::size_t k = static_cast<std::size_t>(i);
+    if (ps_[k] != gen_) {
+      if (fs_[k] == gen_) {
+        pl_planes_[k] = {f_[k].n, f_[k].d};
+      } else {
+        const P3<Int128> n = internal::place_normal<Int128>(pl_, bi_->normals[k]);
+        pl_planes_[k] = {n, internal::dot(n, vertex(p_->faces()[k].loops[0][0]))};
+      }
+      ps_[k] = gen_;
+    }
+    return pl_planes_[k];
   }
   const internal::Face_geom<Int128>& face(int i) const {
     const std::size_t k = static_cast<std::size_t>(i);
@@ -278,7 +299,8 @@ class Lazy_world_128 {
   std::uint32_t gen_ = 0;
   mutable std::vector<P3<Int128>> v_;
   mutable std::vector<internal::Face_geom<Int128>> f_;
-  mutable std::vector<std::uint32_t> vs_, fs_;
+  mutable std::vector<Plane> pl_planes_;
+  mutable std::vector<std::uint32_t> vs_, fs_, ps_;
 };
 
 struct Scratch128 {
@@ -294,22 +316,31 @@ Scratch128& scratch128() {
 // no overflow or underflow at these magnitudes), so x lies within 3 · 2^-52 |x̃| of the
 // computed x̃; widening by 2^-48 |x̃| covers that and the rounding of the widening itself.
 // The boxes only filter candidate pairs, never decide a contact.
+// When v and D lie within ±2^63 (the usual case) they convert through int64 (one rounding
+// each, no 128-bit conversion call) and x̃ = ṽ · (1/D̃) rounds twice more: 4 roundings in
+// all, relative error < 4 · 2^-53 (1 + 2^-50) < 2^-50, which the widening by 2^-48 |x̃|
+// covers with its own rounding.
 template <class W>
 void element_boxes_128(const Polyhedron& p, const W& w, const internal::Int128& D,
                        std::vector<Box>& out) {
   const double d = static_cast<double>(D.v);
-  out.clear();
+  constexpr internal::int128_t lim = static_cast<internal::int128_t>(1) << 63;
+  const bool d64 = D.v < lim && D.v > -lim;
+  const double inv = d64 ? 1.0 / static_cast<double>(static_cast<std::int64_t>(D.v)) : 0.0;
+  out.resize(p.vertices().size() + p.edges().size() + p.faces().size());
   for (std::size_t v = 0; v < p.vertices().size(); ++v) {
-    Box b;
+    Box& b = out[v];
     const auto& q = w.vertex(static_cast<int>(v));
     for (int k = 0; k < 3; ++k) {
-      const double x = static_cast<double>(q[k].v) / d;
+      const internal::int128_t c = q[k].v;
+      const double x = d64 && c < lim && c > -lim ? static_cast<double>(static_cast<std::int64_t>(c)) * inv
+                                                  : static_cast<double>(c) / d;
       const double r = std::abs(x) * 0x1p-48;
-      b.lo[k] = x - r;
-      b.hi[k] = x + r;
+      b.lo[static_cast<std::size_t>(k)] = x - r;
+      b.hi[static_cast<std::size_t>(k)] = x + r;
     }
-    out.push_back(b);
   }
+  out.resize(p.vertices().size());
   for (const auto& e : p.edges()) out.push_back(join(out[ix(e.vertices[0])], out[ix(e.vertices[1])]));
   for (const auto& f : p.faces()) {
     Box b = out[ix(f.loops[0][0])];

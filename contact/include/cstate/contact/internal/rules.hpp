@@ -30,6 +30,25 @@ inline std::vector<Elem> element_list(const Polyhedron& p) {
   return out;
 }
 
+// A world that can give a face's plane alone (n, d), without its projected loops: then the
+// plane tests of a pair run first and the loops are built only for elements in the plane
+// (the same signs, asked in the same order; a pair off the plane never needs the loops).
+template <class W>
+concept has_face_plane = requires(const W& w) {
+  w.face_plane(0).n;
+  w.face_plane(0).d;
+};
+// false when the world has face planes and some point is certainly off face f's plane.
+template <class T, class W, class... P>
+bool may_lie_in_plane(const W& w, int f, const P&... p) {
+  if constexpr (has_face_plane<W>) {
+    const auto& g = w.face_plane(f);
+    return all_zero(T(dot(g.n, p) - g.d)...);
+  } else {
+    return true;
+  }
+}
+
 // The incidence test of one element pair, written once over T.
 template <class T, class WA, class WB>
 std::optional<Pc_type> touch(const Polyhedron& pa, const WA& wa, Elem ea, const Polyhedron& pb, const WB& wb, Elem eb) {
@@ -48,6 +67,7 @@ std::optional<Pc_type> touch(const Polyhedron& pa, const WA& wa, Elem ea, const 
           return std::nullopt;
         }
         case K::face:
+          if (!may_lie_in_plane<T>(wb, eb.index, wa.vertex(ea.index))) return std::nullopt;
           if (vertex_face(wa.vertex(ea.index), wb.face(eb.index))) return Pc_type::v_f;
           return std::nullopt;
       }
@@ -66,6 +86,7 @@ std::optional<Pc_type> touch(const Polyhedron& pa, const WA& wa, Elem ea, const 
           return std::nullopt;
         }
         case K::face:
+          if (!may_lie_in_plane<T>(wb, eb.index, a0, a1)) return std::nullopt;
           if (edge_face(a0, a1, wb.face(eb.index))) return Pc_type::e_f;
           return std::nullopt;
       }
@@ -74,14 +95,21 @@ std::optional<Pc_type> touch(const Polyhedron& pa, const WA& wa, Elem ea, const 
     case K::face:
       switch (eb.kind) {
         case K::vertex:
+          if (!may_lie_in_plane<T>(wa, ea.index, wb.vertex(eb.index))) return std::nullopt;
           if (vertex_face(wb.vertex(eb.index), wa.face(ea.index))) return Pc_type::f_v;
           return std::nullopt;
         case K::edge: {
           auto [b0, b1] = b_edge(eb.index);
+          if (!may_lie_in_plane<T>(wa, ea.index, b0, b1)) return std::nullopt;
           if (edge_face(b0, b1, wa.face(ea.index))) return Pc_type::f_e;
           return std::nullopt;
         }
         case K::face:
+          if constexpr (has_face_plane<WA> && has_face_plane<WB>) {  // the normals first
+            const auto& na = wa.face_plane(ea.index).n;
+            const auto& nb = wb.face_plane(eb.index).n;
+            if (!is_zero(cross(na, nb)) || sign_of(T(dot(na, nb))) >= 0) return std::nullopt;
+          }
           if (face_face<T>(pa, ea.index, wa, eb.index, wb)) return Pc_type::f_f;
           return std::nullopt;
       }
