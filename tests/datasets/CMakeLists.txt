@@ -2,7 +2,12 @@ cstate_add_test(test_datasets test_datasets.cpp LIBS cstate::contact nlohmann_js
 
 # The generator is deterministic: regenerating into the build tree reproduces the committed
 # models and manifest byte for byte (and writes nothing else).
-find_program(CSTATE_PYTHON3 python3)
+# Debian's interpreter first: python3-networkx is installed for it (./dev), and another
+# python3 may come first on PATH (pyenv) without it.
+find_program(CSTATE_PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(NOT CSTATE_PYTHON3)
+  find_program(CSTATE_PYTHON3 python3)
+endif()
 if(CSTATE_PYTHON3)
   set(out "${CMAKE_CURRENT_BINARY_DIR}/regenerated")
   add_test(NAME datasets_generator_is_deterministic

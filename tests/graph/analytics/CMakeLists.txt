@@ -1,6 +1,11 @@
 # graph/analytics/ (Python 3 + networkx): each script on two graphs that `cstate gcr` grows
 # here first (the fixture analytics_graphs) and on small graphs the driver writes itself.
-find_program(CSTATE_PYTHON3 python3)
+# Debian's interpreter first: python3-networkx is installed for it (./dev), and another
+# python3 may come first on PATH (pyenv) without it.
+find_program(CSTATE_PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(NOT CSTATE_PYTHON3)
+  find_program(CSTATE_PYTHON3 python3)
+endif()
 if(NOT CSTATE_PYTHON3)
   message(STATUS "python3 not found: the analytics tests are not added")
   return()
