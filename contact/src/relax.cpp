@@ -366,14 +366,17 @@ std::vector<Vec3> covariant_axes(const Scene& s, const Pose& pose, const Contact
 // in order, each kept when independent of those before, near-unit. (dirs itself, a basis
 // from Gauss–Jordan over the world's coordinates, depends on the frame.) When cands do not
 // span the space (not expected: basis_vectors do), dirs is returned as it is.
+// Whether p (nonzero) is independent of the vectors of `basis` (at most two, independent).
+bool extends(const std::vector<Vec3>& basis, const Vec3& p) {
+  return basis.empty() || (basis.size() == 1 ? !parallel(basis[0], p) : sgn(dot(cross(basis[0], basis[1]), p)) != 0);
+}
+
 std::vector<Vec3> covariant_basis(const std::vector<Vec3>& dirs, const std::vector<Vec3>& cands) {
   std::vector<Vec3> out;
   for (const Vec3& c : cands) {
     if (out.size() == dirs.size()) break;
     const Vec3 p = dirs.size() == 3 ? c : project(c, dirs);
-    if (p.is_zero()) continue;
-    const bool independent = out.empty() || (out.size() == 1 ? !parallel(out[0], p) : sgn(dot(cross(out[0], out[1]), p)) != 0);
-    if (independent) out.push_back(near_unit(p));
+    if (!p.is_zero() && extends(out, p)) out.push_back(near_unit(p));
   }
   return out.size() == dirs.size() ? out : dirs;
 }
@@ -410,7 +413,22 @@ std::optional<Vec3> point_across(const Translation_set& set, const std::vector<V
 struct Solved_family {
   std::array<Coeffs, 3> Np;     // quadratic coefficients per coordinate (axis k)
   std::vector<Vec3> free;       // covariant null-space basis of the equalities (at σ = 0)
+  // The translation's rate at σ = 0 (the σ coefficients of the numerators).
+  Vec3 rate() const {
+    return Vec3(Np[0].size() > 1 ? Np[0][1] : 0, Np[1].size() > 1 ? Np[1][1] : 0, Np[2].size() > 1 ? Np[2][1] : 0);
+  }
 };
+
+// The first-order translation rate τ that keeps the equalities of Jacobian J (rows (j_ω, j_v))
+// under the angular velocity ω about A's origin t0: j_ω·ω + j_v·(τ − ω × t0) = 0, taken
+// across the freedom (free·τ = 0: unique, covariant). None when no τ keeps them.
+std::optional<Vec3> keeping_rate(const std::vector<std::array<Vec3, 2>>& J, const Vec3& omega, const Vec3& t0,
+                                 const std::vector<Vec3>& free) {
+  std::vector<std::pair<Vec3, Rational>> eqs;
+  for (const auto& [jw, jv] : J) eqs.emplace_back(jv, -dot(jw, omega) + dot(jv, cross(omega, t0)));
+  for (const auto& fd : free) eqs.emplace_back(fd, Rational(0));
+  return solve_any(eqs);
+}
 
 std::optional<Translation_set> translations_at(const Scene& s, const Contact_formation& cf, const Quaternion& q) {
   if (cf.empty()) return Translation_set{Vec3(), {Vec3(1, 0, 0), Vec3(0, 1, 0), Vec3(0, 0, 1)}};
@@ -582,11 +600,7 @@ struct Search {
       const bool rot = !k.is_zero();
       Vec3 tau;
       if (rot) {
-        std::vector<std::pair<Vec3, Rational>> eqs;
-        const Vec3 w2 = Rational(2) * k;
-        for (const auto& [jw, jv] : J) eqs.emplace_back(jv, -dot(jw, w2) + dot(jv, cross(w2, pose.translation())));
-        for (const auto& fd : free) eqs.emplace_back(fd, Rational(0));  // τ across the freedom: unique, covariant
-        const auto t = solve_any(eqs);
+        const auto t = keeping_rate(J, Rational(2) * k, pose.translation(), free);
         if (!t) continue;  // no first-order translation keeps the equalities along this turn
         tau = *t;
       }
@@ -610,9 +624,7 @@ struct Search {
       Vec3 w;
       for (std::size_t j = 0; j < free.size(); ++j) w += x[(rot ? 1 : 0) + j] * free[j];
       if (rot) {
-        const Vec3 tau_family(fam->Np[0].size() > 1 ? fam->Np[0][1] : 0, fam->Np[1].size() > 1 ? fam->Np[1][1] : 0,
-                              fam->Np[2].size() > 1 ? fam->Np[2][1] : 0);
-        w += lambda * (tau - tau_family);
+        w += lambda * (tau - fam->rate());
       }
       ++st.candidates;
       if (auto seg = shorten_until_certified(pose, cf_i, family_a_segment(pose, k, *fam, lambda, w, Rational(1), target)))
@@ -712,22 +724,15 @@ struct Search {
     for (const auto& pc : target.pcs())
       for (int f : s.pa.incident_faces(pc.a_ref())) all.push_back(s.normal_a(f, pose));
     std::vector<Vec3> b;  // the first three independent ones, near unit
-    for (const Vec3& c : all) {
-      if (b.size() == 3) break;
-      if (c.is_zero()) continue;
-      const bool independent = b.empty() || (b.size() == 1 ? !parallel(b[0], c) : sgn(dot(cross(b[0], b[1]), c)) != 0);
-      if (independent) b.push_back(near_unit(c));
-    }
+    for (const Vec3& c : all)
+      if (b.size() < 3 && !c.is_zero() && extends(b, c)) b.push_back(near_unit(c));
     if (b.size() != 3) return std::nullopt;  // the elements span less than R³
     std::vector<std::array<Vec3, 2>> J;
     for (const auto& pc : target.pcs())
       for (const auto& row : jacobian_rows(s.pa, s.pb, pc, pose)) J.push_back(row);
-    std::array<Vec3, 3> tau;  // τ for ω = b_j: j_ω·ω + j_v·(τ − ω × t0) = 0, across the freedom
+    std::array<Vec3, 3> tau;  // τ(b_j); τ(ω) is linear in ω
     for (std::size_t j = 0; j < 3; ++j) {
-      std::vector<std::pair<Vec3, Rational>> eqs;
-      for (const auto& [jw, jv] : J) eqs.emplace_back(jv, -dot(jw, b[j]) + dot(jv, cross(b[j], pose.translation())));
-      for (const auto& fd : free) eqs.emplace_back(fd, Rational(0));
-      const auto t = solve_any(eqs);
+      const auto t = keeping_rate(J, b[j], pose.translation(), free);
       if (!t) return std::nullopt;
       tau[j] = *t;
     }
@@ -752,10 +757,8 @@ struct Search {
     const Vec3 k = omega / Rational(2);          // the turn (1, σk) has angular velocity 2k at σ = 0
     const auto fam = solved_family(s, target, pose, k, cands, at_pose);
     if (!fam) return std::nullopt;
-    const Vec3 tau_family(fam->Np[0].size() > 1 ? fam->Np[0][1] : 0, fam->Np[1].size() > 1 ? fam->Np[1][1] : 0,
-                          fam->Np[2].size() > 1 ? fam->Np[2][1] : 0);
     ++st.candidates;
-    return shorten_until_certified(pose, cf_i, family_a_segment(pose, k, *fam, Rational(1), rate - tau_family, Rational(1), target));
+    return shorten_until_certified(pose, cf_i, family_a_segment(pose, k, *fam, Rational(1), rate - fam->rate(), Rational(1), target));
   }
 
   std::optional<Path_segment> transition(const Pose& pose, const Contact_formation& cf_i, const Contact_formation& target) {
