@@ -10,11 +10,13 @@
 //    edges, at v = a vertex's v exactly (remainder 0), one unit above and below (remainder
 //    ±1), negative coordinates (floor of negatives), against a square whose answers follow
 //    from the geometry and against random non-convex loops compared with the reference;
-//  * boundary_hits: each vertex's side computed once, compared with the reference.
+//  * boundary_hits: each vertex's side computed once, edges beyond the segment's bounding box
+//    skipped, compared with the reference (every edge, every sign).
 #include "cstate/contact/internal/geometry.hpp"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 #include <string>
 
@@ -154,6 +156,78 @@ TEST(GeometryInt128, LocateOnASquareWithHomogeneousPoints) {
 
 // A random simple-ish loop (a star polygon around the origin with integer radii: possibly
 // non-convex) and points on its vertices, on its edges' midpoints, at vertex heights.
+// The reference of boundary_hits: every edge, every sign (no per-vertex reuse, no skipping
+// of edges beyond the segment's bounding box), over Integer: the parameters s in (0, 1) of
+// the segment's points on the boundary — the loop's vertices on the open segment and its
+// edges' proper crossings — sorted, each once.
+std::vector<Rational> reference_hits(const std::vector<std::vector<P2<Integer>>>& loops, const P2<Integer>& p,
+                                     const P2<Integer>& q) {
+  std::vector<Rational> out;
+  const Integer du = q.u - p.u, dv = q.v - p.v, dd = du * du + dv * dv;
+  auto add = [&](const Integer& num, const Integer& den) {
+    Rational s(num, den);
+    s.canonicalize();  // (den may be negative)
+    if (s > 0 && s < 1 && std::find(out.begin(), out.end(), s) == out.end()) out.push_back(s);
+  };
+  for (const auto& loop : loops)
+    for (std::size_t i = 0; i < loop.size(); ++i) {
+      const P2<Integer>& c = loop[i];
+      const P2<Integer>& e = loop[(i + 1) % loop.size()];
+      for (const P2<Integer>* x : {&c, &e})
+        if (internal::orient2(p, q, *x) == 0) add(Integer((x->u - p.u) * du + (x->v - p.v) * dv), dd);
+      if (internal::orient2(p, q, c) * internal::orient2(p, q, e) < 0 &&
+          internal::orient2(c, e, p) * internal::orient2(c, e, q) < 0) {
+        const Integer ex = e.u - c.u, ey = e.v - c.v;
+        add(Integer((c.u - p.u) * ey - (c.v - p.v) * ex), Integer(du * ey - dv * ex));
+      }
+    }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+std::vector<Rational> as_rationals(const std::vector<Param<Integer>>& ts) {
+  std::vector<Rational> out;
+  for (const auto& t : ts) {
+    out.push_back(Rational(t.num, t.den));
+    out.back().canonicalize();
+  }
+  return out;
+}
+
+// Edges beyond the segment's bounding box are skipped on comparisons alone: a comb-like
+// zig-zag of 200 teeth (x = 0..400, y alternating 0 and 10, closed along y = -5) against
+// short segments placed at every kind of spot — crossing one tooth, ending on a vertex,
+// lying along an edge, grazing a tip at y = 10, within one gap, and outside the box of the
+// whole loop — compared with the reference (every edge, every sign), in Int128 and Integer.
+TEST(GeometryInt128, BoundaryHitsSkipEdgesBeyondTheSegmentsBox) {
+  std::vector<P2<Int128>> loop;
+  for (int i = 0; i <= 200; ++i) loop.push_back(pt(2 * i, (i % 2) ? 10 : 0));
+  loop.push_back(pt(400, -5));
+  loop.push_back(pt(0, -5));
+  const std::vector<std::vector<P2<Int128>>> loops{loop};
+  const auto lz = to_z(loops);
+  std::mt19937_64 g(99);
+  int hits = 0, empty = 0;
+  for (int k = 0; k < 2000; ++k) {
+    const int128_t x0 = static_cast<int128_t>(g() % 420) - 10, y0 = static_cast<int128_t>(g() % 26) - 8;
+    const int128_t dx = static_cast<int128_t>(g() % 9) - 4, dy = static_cast<int128_t>(g() % 15) - 7;
+    if (dx == 0 && dy == 0) continue;
+    const P2<Int128> p = pt(x0, y0), q = pt(x0 + dx, y0 + dy);
+    const std::vector<Rational> ref = reference_hits(lz, to_z(p), to_z(q));
+    std::vector<Param<Integer>> tz;
+    internal::boundary_hits(lz, to_z(p), to_z(q), tz);
+    ASSERT_EQ(as_rationals(tz), ref) << "segment (" << static_cast<long>(x0) << "," << static_cast<long>(y0) << ") + ("
+                                     << static_cast<long>(dx) << "," << static_cast<long>(dy) << ")";
+    std::vector<Param<Int128>> t128;
+    internal::boundary_hits(loops, p, q, t128);
+    std::vector<Param<Integer>> t128z;
+    for (const auto& t : t128) t128z.push_back({to_z(t.num.v), to_z(t.den.v)});
+    ASSERT_EQ(as_rationals(t128z), ref);
+    (ref.empty() ? empty : hits) += 1;
+  }
+  EXPECT_GT(hits, 300);
+  EXPECT_GT(empty, 300);
+}
+
 TEST(GeometryInt128, LocateAndBoundaryHitsAgreeWithTheReference) {
   std::mt19937_64 g(424242);
   int inside = 0, boundary = 0, outside = 0, hits = 0, overflows = 0;
@@ -207,6 +281,7 @@ TEST(GeometryInt128, LocateAndBoundaryHitsAgreeWithTheReference) {
       std::vector<Param<Int128>> t128;
       std::vector<Param<Integer>> tz;
       internal::boundary_hits(lz, to_z(p), to_z(q), tz);
+      ASSERT_EQ(as_rationals(tz), reference_hits(lz, to_z(p), to_z(q)));
       const bool meets = internal::open_segment_meets_open_region(lz, to_z(p), to_z(q));
       try {
         internal::boundary_hits(loops, p, q, t128);

@@ -338,34 +338,74 @@ void boundary_hits(const std::vector<std::vector<P2<T>>>& loops, const P2<T>& p,
     if (sign_of(num) > 0 && less(num, den)) ts.push_back({std::move(num), std::move(den)});
   };
   auto add_point = [&](const P2<T>& c) { add_if_inside(T((c.u - p.u) * d.u + (c.v - p.v) * d.v), dd); };
-  for (const auto& loop : loops) {
-    const std::size_t n = loop.size();
-    if (n == 0) continue;
-    // Pointwise scalars: each vertex's side of the line p q is computed once.
-    const Line_side<T> side(p, q);
-    const int first = pointwise_scalar_v<T> ? side(loop[0]) : 0;
-    int o_next = first;
-    for (std::size_t i = 0; i < n; ++i) {
-      const P2<T>& c = loop[i];
-      const P2<T>& e = loop[i + 1 == n ? 0 : i + 1];
-      int o1, o2;
-      if constexpr (pointwise_scalar_v<T>) {
-        o1 = o_next;
-        o2 = i + 1 == n ? first : side(e);
-        o_next = o2;
-      } else {
-        o1 = orient2(p, q, c);
-        o2 = orient2(p, q, e);
+  // Edge c e with its ends' sides o1, o2 of the line p q: its ends on the segment, or its
+  // crossing point p + s d, s = ((c − p) × (e − c)) / (d × (e − c)).
+  auto edge = [&](const P2<T>& c, const P2<T>& e, int o1, int o2) {
+    if (o1 == 0) add_point(c);
+    if (o2 == 0) add_point(e);
+    if (o1 * o2 < 0) {
+      const int o3 = orient2(c, e, p), o4 = orient2(c, e, q);
+      if (o3 * o4 < 0) {
+        const T ex = e.u - c.u, ey = e.v - c.v;
+        add_if_inside(T((c.u - p.u) * ey - (c.v - p.v) * ex), T(d.u * ey - d.v * ex));
       }
-      if (o1 == 0) add_point(c);
-      if (o2 == 0) add_point(e);
-      if (o1 * o2 < 0) {
-        const int o3 = orient2(c, e, p), o4 = orient2(c, e, q);
-        if (o3 * o4 < 0) {
-          // p + s d on line c e: s = ((c − p) × (e − c)) / (d × (e − c)).
-          const T ex = e.u - c.u, ey = e.v - c.v;
-          add_if_inside(T((c.u - p.u) * ey - (c.v - p.v) * ex), T(d.u * ey - d.v * ex));
+    }
+  };
+  // Exact pointwise scalars (and plain doubles): an edge whose two ends lie strictly beyond
+  // the segment's bounding box on one side (one coordinate) can neither cross the segment
+  // nor end on it, and its ends are on it only if some edge not skipped has them: skip it on
+  // comparisons alone (a comb's outline of a thousand vertices against a short segment). Not
+  // for intervals, whose comparisons may be uncertain.
+  if constexpr (pointwise_scalar_v<T> && !std::is_same_v<T, Interval>) {
+    auto lt = [](const T& a, const T& b) {
+      if constexpr (std::is_same_v<T, Int128>) return a.v < b.v;
+      else return a < b;
+    };
+    const T& ulo = lt(q.u, p.u) ? q.u : p.u;
+    const T& uhi = lt(q.u, p.u) ? p.u : q.u;
+    const T& vlo = lt(q.v, p.v) ? q.v : p.v;
+    const T& vhi = lt(q.v, p.v) ? p.v : q.v;
+    const Line_side<T> side(p, q);
+    for (const auto& loop : loops) {
+      const std::size_t n = loop.size();
+      bool have = false;  // o_prev holds the side of loop[i] (the previous edge's end)
+      int o_prev = 0;
+      for (std::size_t i = 0; i < n; ++i) {
+        const P2<T>& c = loop[i];
+        const P2<T>& e = loop[i + 1 == n ? 0 : i + 1];
+        if ((lt(c.u, ulo) && lt(e.u, ulo)) || (lt(uhi, c.u) && lt(uhi, e.u)) || (lt(c.v, vlo) && lt(e.v, vlo)) ||
+            (lt(vhi, c.v) && lt(vhi, e.v))) {
+          have = false;
+          continue;
         }
+        const int o1 = have ? o_prev : side(c);
+        const int o2 = side(e);
+        o_prev = o2;
+        have = true;
+        edge(c, e, o1, o2);
+      }
+    }
+  } else {
+    for (const auto& loop : loops) {
+      const std::size_t n = loop.size();
+      if (n == 0) continue;
+      // Pointwise scalars: each vertex's side of the line p q is computed once.
+      const Line_side<T> side(p, q);
+      const int first = pointwise_scalar_v<T> ? side(loop[0]) : 0;
+      int o_next = first;
+      for (std::size_t i = 0; i < n; ++i) {
+        const P2<T>& c = loop[i];
+        const P2<T>& e = loop[i + 1 == n ? 0 : i + 1];
+        int o1, o2;
+        if constexpr (pointwise_scalar_v<T>) {
+          o1 = o_next;
+          o2 = i + 1 == n ? first : side(e);
+          o_next = o2;
+        } else {
+          o1 = orient2(p, q, c);
+          o2 = orient2(p, q, e);
+        }
+        edge(c, e, o1, o2);
       }
     }
   }
