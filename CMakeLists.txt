@@ -30,7 +30,7 @@ find_package(CLI11 2.1 REQUIRED)
 # allocates constantly (every GMP number, every polynomial in σ of the path certifier), and
 # with glibc's malloc about 40 % of a GCR growth's instructions were malloc and free;
 # mimalloc (Debian libmimalloc-dev), which replaces malloc for the whole process, makes
-# growth about 20 % faster (README.md, Speed). CSTATE_MALLOC=system keeps glibc's.
+# growth about 20 % faster (README.md, after the Quick start). CSTATE_MALLOC=system keeps glibc's.
 set(CSTATE_MALLOC "mimalloc" CACHE STRING "Allocator of cstate's programs: mimalloc or system")
 set_property(CACHE CSTATE_MALLOC PROPERTY STRINGS mimalloc system)
 add_library(cstate_allocator INTERFACE)

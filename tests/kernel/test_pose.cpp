@@ -70,6 +70,21 @@ TEST(Rotation, PythagoreanRotation) {
   EXPECT_EQ(R.apply(Vec3(5, 0, 0)), Vec3(3, 4, 0));
 }
 
+TEST(Rotation, RationalVectorsOverOneCommonDenominator) {
+  // q = (2, 1, 0, 0): |q|² = 5, M = [[5, 0, 0], [0, 3, −4], [0, 4, 3]] (a turn about x).
+  // v = (1/2, 1/3, 1/4), denominators all different (common denominator 12):
+  //   R v  = (1/2, (3·1/3 − 4·1/4)/5, (4·1/3 + 3·1/4)/5) = (1/2, 0, 5/12);
+  //   Rᵀ v = (1/2, (3·1/3 + 4·1/4)/5, (−4·1/3 + 3·1/4)/5) = (1/2, 2/5, −7/60).
+  // And one shared denominator: R (1/7, 2/7, 3/7) = (1/7, (6 − 12)/35, (8 + 9)/35).
+  Rotation_matrix R(Quaternion(2, 1, 0, 0));
+  const Vec3 v(Rational(1, 2), Rational(1, 3), Rational(1, 4));
+  EXPECT_EQ(R.apply(v), Vec3(Rational(1, 2), 0, Rational(5, 12)));
+  EXPECT_EQ(R.apply_transpose(v), Vec3(Rational(1, 2), Rational(2, 5), Rational(-7, 60)));
+  EXPECT_EQ(R.apply_transpose(R.apply(v)), v);
+  EXPECT_EQ(R.apply(Vec3(Rational(1, 7), Rational(2, 7), Rational(3, 7))),
+            Vec3(Rational(1, 7), Rational(-6, 35), Rational(17, 35)));
+}
+
 TEST(Rotation, ExactlyOrthogonalDetOne) {
   std::mt19937_64 rng(7);
   for (int k = 0; k < 200; ++k) {
