@@ -193,8 +193,28 @@ void bm_detect_double(benchmark::State& state) {
   state.SetLabel(label(i, "double (not exact)"));
 }
 
+// One iteration = one call on each of the scenario's 256 poses, in order (after one pass
+// that warms the bodies' lazily built data): every iteration does the same work, so
+// instruction counts (callgrind, --benchmark_min_time=0) and times compare between builds
+// exactly. items_per_second: calls per second over the pass.
+template <bool Exact>
+void bm_pass(benchmark::State& state) {
+  const int i = static_cast<int>(state.range(0));
+  const auto& a = body(scenarios[i].a);
+  const auto& b = body(scenarios[i].b);
+  const auto& ps = poses(i);
+  auto call = [&](const Pose& p) { return Exact ? detect(a, b, p) : internal::detect_double(a, b, p); };
+  for (const Pose& p : ps) benchmark::DoNotOptimize(call(p));
+  for (auto _ : state)
+    for (const Pose& p : ps) benchmark::DoNotOptimize(call(p));
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * ps.size()));
+  state.SetLabel(label(i, Exact ? "filtered-exact, pass" : "double (not exact), pass"));
+}
+
 }  // namespace
 
 BENCHMARK(bm_detect)->DenseRange(0, 8)->Unit(benchmark::kMicrosecond);
 BENCHMARK(bm_detect_double)->DenseRange(0, 8)->Unit(benchmark::kMicrosecond);
+BENCHMARK_TEMPLATE(bm_pass, true)->Name("bm_detect_pass")->DenseRange(0, 8)->Unit(benchmark::kMillisecond);
+BENCHMARK_TEMPLATE(bm_pass, false)->Name("bm_detect_double_pass")->DenseRange(0, 8)->Unit(benchmark::kMillisecond);
 BENCHMARK_MAIN();

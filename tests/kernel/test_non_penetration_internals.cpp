@@ -172,4 +172,22 @@ TEST(Int128, ConversionAndOverflow) {
   EXPECT_THROW((void)(-max - Int128(2)), CGAL::Uncertain_conversion_exception);
 }
 
+// The product's two paths: factors within 64 bits (one 64 × 64 → 128-bit multiply, which
+// cannot overflow: |a b| <= 2^126) and wider ones (checked). By hand, with i = int128:
+//   (2^63 − 1)(2^63 − 1) = 2^126 − 2^64 + 1;  (−2^63)(−2^63) = 2^126;  (−2^63)(2^63 − 1) = −2^126 + 2^63;
+//   2^63 is one bit past int64: 2^63 · 2^63 = 2^126 (checked path, fits); 2^63 · 2^64 = 2^127 overflows;
+//   (2^64 + 3)(−5) = −5·2^64 − 15 (one wide factor).
+TEST(Int128, ProductsOnBothSidesOfTheSixtyFourBitPath) {
+  using cstate::internal::int128_t;
+  const int128_t one = 1;
+  const Int128 m = Int128::raw((one << 63) - 1), lo = Int128::raw(-(one << 63)), w = Int128::raw(one << 63);
+  EXPECT_TRUE((m * m).v == (one << 126) - (one << 64) + 1);
+  EXPECT_TRUE((lo * lo).v == (one << 126));
+  EXPECT_TRUE((lo * m).v == -(one << 126) + (one << 63));
+  EXPECT_TRUE((w * w).v == (one << 126));
+  EXPECT_THROW((void)(w * Int128::raw(one << 64)), CGAL::Uncertain_conversion_exception);
+  EXPECT_TRUE((Int128::raw((one << 64) + 3) * Int128(-5)).v == -5 * (one << 64) - 15);
+  EXPECT_TRUE((Int128(-7) * Int128(6)).v == -42);
+}
+
 }  // namespace

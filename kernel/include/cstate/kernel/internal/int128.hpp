@@ -10,6 +10,7 @@
 
 #include <CGAL/Uncertain.h>
 
+#include <cstdint>
 #include <optional>
 
 namespace cstate::internal {
@@ -42,6 +43,10 @@ inline Int128 operator-(const Int128& a, const Int128& b) {
 }
 inline Int128 operator-(const Int128& a) { return Int128(0) - a; }
 inline Int128 operator*(const Int128& a, const Int128& b) {
+  // Factors within 64 bits (the usual case) make one 64 × 64 → 128-bit multiply, which
+  // cannot overflow; otherwise the checked 128-bit product.
+  const auto a64 = static_cast<std::int64_t>(a.v), b64 = static_cast<std::int64_t>(b.v);
+  if (a64 == a.v && b64 == b.v) return Int128::raw(static_cast<int128_t>(a64) * b64);
   int128_t r;
   if (__builtin_mul_overflow(a.v, b.v, &r)) int128_overflow();
   return Int128::raw(r);
