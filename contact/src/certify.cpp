@@ -332,6 +332,8 @@ class Segment_analysis {
     wb_.emplace(b.polyhedron(), Access::integers(b), frame_.b);
     ra_.emplace(a.polyhedron(), Access::integers(a), to_ranges(frame_.a));
     rb_.emplace(b.polyhedron(), Access::integers(b), to_ranges(frame_.b));
+    whole_ = enclosure(Real_root(Rational(0)), Real_root(c.length));
+    whole_mid_ = Rational(c.length / 2).get_d();
     const auto boxes = swept_boxes(a.polyhedron(), *ra_, *wa_, frame_.D, c.length);
     const auto ea = internal::element_list(a.polyhedron());
     const auto eb = internal::element_list(b.polyhedron());
@@ -461,6 +463,13 @@ class Segment_analysis {
   }
 
   Timeline timeline(std::size_t k) {
+    // Most pairs are decided by the filter on the whole segment at once (apart, or the same
+    // contact all along): tried first, before any rational or algebraic end is built.
+    if (auto t = filtered(k, whole_, whole_mid_)) {
+      Timeline out;
+      out.open.push_back(*t);
+      return out;
+    }
     struct Gap {
       Real_root lo, hi;
     };
@@ -471,14 +480,16 @@ class Segment_analysis {
     std::vector<Piece> pieces;
     std::vector<Real_root> points;
     std::vector<Gap> todo{{Real_root(Rational(0)), Real_root(curve_.length)}};
+    bool whole = true;  // the first gap is the whole segment, already filtered above
     while (!todo.empty()) {
       Gap g = std::move(todo.back());
       todo.pop_back();
       const Rational smp = rational_between(g.lo, g.hi);
-      if (auto t = filtered(k, enclosure(g.lo, g.hi), smp.get_d())) {
+      if (auto t = whole ? std::nullopt : filtered(k, enclosure(g.lo, g.hi), smp.get_d())) {
         pieces.push_back({g.lo, g.hi, *t});
         continue;
       }
+      whole = false;
       std::vector<Polynomial> asked;
       std::optional<Pc_type> t;
       {
@@ -721,6 +732,8 @@ class Segment_analysis {
   std::optional<Sigma_world> wa_, wb_;
   std::optional<Range_world> ra_, rb_;
   std::vector<std::pair<Elem, Elem>> pairs_;
+  Interval whole_;          // [0, S] in doubles
+  double whole_mid_ = 0.0;  // S / 2, rounded
 };
 
 Path_state claimed_state(const Contact_formation& cf) {
