@@ -65,6 +65,34 @@ std::optional<Contact_path> free_space_join(const Contact_body& a, const Contact
   return std::nullopt;
 }
 
+// A free pose moved on along d (the way the relaxation that reached it moved A) until a
+// plane normal to d separates A from B whatever A's rotation: with M = max over B of d·y and
+// ρ the largest L1 norm of A's vertices (ρ ≥ |x| ≥ |R x|), the end t' has d·t' = M +
+// ρ(|d|² + 1) + |d|² > M + ρ|d|, so d·(t' + R x) > M for every point x of A. The translation
+// is certified; none when d is zero, A is there already, or the certificate fails. Joins in
+// free space then happen between such far poses (connect() far from B, where swept boxes meet
+// nothing), not near B. Covariant: d, M, the lift and its end move with the scene.
+std::optional<Contact_path> lift_clear(const Contact_body& a, const Contact_body& b, const Pose& from, const Vec3& d,
+                                       Graph_stats& st) {
+  if (d.is_zero()) return std::nullopt;
+  const Polyhedron& pa = a.polyhedron();
+  const Polyhedron& pb = b.polyhedron();
+  Rational reach = 0;
+  for (const auto& v : pa.vertices()) reach = std::max<Rational>(reach, abs(v.point.x) + abs(v.point.y) + abs(v.point.z));
+  Rational M = dot(d, pb.vertex(0).point);
+  for (const auto& v : pb.vertices()) M = std::max(M, dot(d, v.point));
+  const Rational dd = dot(d, d);
+  const Rational lambda = (M + reach * (dd + 1) + dd - dot(d, from.translation())) / dd;
+  if (sgn(lambda) <= 0) return std::nullopt;
+  Contact_path p{from, Contact_formation(), {translation_segment(from, lambda * d, Rational(1), Contact_formation())}};
+  Certify_stats cs;
+  const bool ok = certify(a, b, p, &cs).certified;
+  st.certifications += cs.calls;
+  st.seconds_certifying += cs.seconds;
+  if (!ok) return std::nullopt;
+  return p;
+}
+
 // The identity decision: the state of `g` with this CF that a certified CF-compliant path
 // joins to `pose` (the path from pose to the state's pose), or none; marks the ones tried.
 struct Join {
@@ -222,7 +250,17 @@ State_id grow_gcr(const Contact_body& a, const Contact_body& b, const Pose& seed
   std::deque<State_id> queue;
 
   // A state for (cf, pose): an existing one joined by a certified path, or a new one.
-  auto state_for = [&](const Contact_formation& cf, const Pose& pose, int depth, Contact_path* incoming) -> State_id {
+  auto state_for = [&](const Contact_formation& cf, const Pose& reached, int depth, Contact_path* incoming) -> State_id {
+    Pose pose = reached;
+    if (cf.empty() && incoming) {
+      // Free space: first on, clear of B, the way the relaxation left (lift_clear).
+      const auto t0 = Clock::now();
+      if (auto lift = lift_clear(a, b, reached, reached.translation() - incoming->start.translation(), st)) {
+        pose = traversal_end(reached, lift->segments.front());
+        *incoming = concatenated(*incoming, *lift);
+      }
+      st.seconds_joining += since(t0);
+    }
     Join j = find_join(a, b, graph, cf, pose, st, options.join_roadmap_samples, options.join_roadmap_edges);
     if (j.state) {
       if (incoming) *incoming = concatenated(*incoming, j.path);

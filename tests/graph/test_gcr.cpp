@@ -96,6 +96,22 @@ TEST(Gcr, CubeOnATableFromItsFaceSeed) {
   }
   EXPECT_EQ(cfs.size(), 98u);
   EXPECT_EQ(free_states, 1u) << "free space is one state (joined through a far pose)";
+  // The free state lies clear of the table: the first relaxation to free space lifts the
+  // cube straight up off the top (test_relax.cpp, "flat cube -> none"), and the growth
+  // moves on along that direction d = +z until d·t' = M + ρ(|d|² + 1) + |d|² (gcr.cpp,
+  // lift_clear; M the table's highest z, ρ the cube's largest L1 vertex norm), so every
+  // vertex of the cube is above the table's highest vertex at any rotation: t'_z − ρ > M
+  // (|R x| <= |x| <= ρ). The relaxation's own end, just off the top, is not that high.
+  {
+    Rational top = s.table.vertex(0).point.z, reach = 0;
+    for (const auto& v : s.table.vertices()) top = std::max(top, v.point.z);
+    for (const auto& v : s.cube.vertices()) reach = std::max<Rational>(reach, abs(v.point.x) + abs(v.point.y) + abs(v.point.z));
+    for (auto v : boost::make_iterator_range(boost::vertices(g))) {
+      if (!g[v].cf.empty()) continue;
+      EXPECT_GT(g[v].pose.translation().z - reach, top) << "free state " << v << " at " << to_string(g[v].pose);
+      for (const auto& x : s.cube.vertices()) EXPECT_GT(g[v].pose.apply(x.point).z, top) << "free state " << v;
+    }
+  }
   auto must = lcn_cfs(s.cube, s.table, g[0].cf);
   must.push_back(Contact_formation());
   ASSERT_EQ(must.size(), 17u);
