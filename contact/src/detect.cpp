@@ -396,21 +396,24 @@ bool place_128(const Contact_body& A, const Contact_body& B, const Pose& pose, S
   }
 }
 
-// Touching pairs. When the query's integers fit, every candidate pair is decided exactly on
-// checked 128-bit integers (GMP on an overflow). Otherwise intervals filter first and the
-// pairs they leave open are decided on GMP integers.
+// Touching pairs. When the query's integers fit, candidate pairs are decided exactly on
+// checked 128-bit integers until one overflows; from then on, and when they do not fit,
+// intervals filter first and the pairs they leave open are decided on GMP integers.
 std::vector<Principal_contact> touching_filtered(const Contact_body& A, const Contact_body& B, const Pose& ex_pose,
                                                  const Exact_pair& ex, Detect_stats* st, bool* used128 = nullptr) {
   const Polyhedron& pa = A.polyhedron();
   const Polyhedron& pb = B.polyhedron();
   Scratch& sc = scratch();
-  const bool use128 = place_128(A, B, ex_pose, sc);
+  bool use128 = place_128(A, B, ex_pose, sc);
   if (used128) *used128 = use128;
   // Whether the interval world could be built: a face whose normal has no component
   // certainly nonzero in intervals (huge coordinates) has no projection axis there; then
   // every pair goes to the exact test (the boxes need only the vertices, placed first).
+  // Built up front without the 128-bit stage, or at the first 128-bit overflow: the pairs
+  // after it skip that stage (a query whose coordinates overflow one test usually
+  // overflows many, and each overflow is a thrown exception).
   bool intervals_ok = true;
-  if (!use128) {
+  auto place_intervals = [&](bool boxes) {
     CGAL::Protect_FPU_rounding<true> guard;
     const auto f = internal::query_frame_in<Interval>(Access::integers(A), Access::integers(B), ex_pose);
     try {
@@ -423,8 +426,9 @@ std::vector<Principal_contact> touching_filtered(const Contact_body& A, const Co
     } catch (const CGAL::Uncertain_conversion_exception&) {
       intervals_ok = false;
     }
-    element_boxes(pa, sc.wa, f.D, sc.boxes);
-  }
+    if (boxes) element_boxes(pa, sc.wa, f.D, sc.boxes);
+  };
+  if (!use128) place_intervals(true);
   std::vector<Principal_contact> out;
   std::uint64_t candidates = 0, open = 0, by128 = 0, gmp = 0;
   const auto& elems_a = Access::impl(A).elems;
@@ -438,10 +442,17 @@ std::vector<Principal_contact> touching_filtered(const Contact_body& A, const Co
       bool decided = false;
       try {
         if (use128) {
-          t = touch<internal::Int128>(pa, scratch128().a, e, pb, scratch128().b, f);
-          ++by128;
-          decided = true;
-        } else if (intervals_ok) {
+          try {
+            t = touch<internal::Int128>(pa, scratch128().a, e, pb, scratch128().b, f);
+            ++by128;
+            decided = true;
+          } catch (const CGAL::Uncertain_conversion_exception&) {  // 128-bit overflow
+            use128 = false;
+            if (used128) *used128 = false;
+            place_intervals(false);  // the boxes stay the 128-bit ones
+          }
+        }
+        if (!decided && !use128 && intervals_ok) {
           CGAL::Protect_FPU_rounding<true> guard;
           internal::Interval_deferral defer;  // an uncertain sign marks instead of throwing
           try {

@@ -132,7 +132,9 @@ TEST(DetectAdversarial, PlacementBitBoundIsCrossedOneBitAtATime) {
   const std::vector<Pair> pairs = {{"cube/box", T::box(0, 0, 0, 1, 1, 1), T::box(0, 0, 0, 2, 2, 1)},
                                    {"diamond/groove", T::diamond_prism(0, 2), T::v_groove(1)}};
   std::mt19937_64 g(777);
-  std::uint64_t checked = 0, by128 = 0, gmp = 0;
+  // mixed: queries where some pairs were decided on 128 bits and then one overflowed, after
+  // which the rest of the query skips that stage (intervals, then GMP; detect.cpp).
+  std::uint64_t checked = 0, by128 = 0, gmp = 0, mixed = 0;
   for (const auto& pr : pairs) {
     Contact_body A(T::make(pr.a, "A")), B(T::make(pr.b, "B"));
     const Polyhedron& pb = B.polyhedron();
@@ -148,6 +150,7 @@ TEST(DetectAdversarial, PlacementBitBoundIsCrossedOneBitAtATime) {
           const auto fast = internal::touching_pairs(A, B, pose, &st);
           by128 += st.int128_tests;
           gmp += st.gmp_tests;
+          if (st.int128_tests > 0 && st.int128_tests < st.candidate_pairs) ++mixed;
           ASSERT_EQ(Contact_formation(fast), Contact_formation(internal::touching_pairs_exhaustive(A, B, pose)))
               << pr.name << " at " << to_string(pose);
           ++checked;
@@ -157,4 +160,5 @@ TEST(DetectAdversarial, PlacementBitBoundIsCrossedOneBitAtATime) {
   EXPECT_GE(checked, 200u);
   EXPECT_GT(by128, 0u);
   EXPECT_GT(gmp, 0u);
+  EXPECT_GT(mixed, 0u);
 }
