@@ -34,17 +34,20 @@ int dof_of(const Polyhedron& a, const Polyhedron& b, const Contact_formation& cf
   return cf.empty() ? 6 : dof(a, b, cf, pose);
 }
 
+// The largest L1 norm of A's vertices: a bound on |R x| over A's points for every rotation R.
+Rational l1_reach(const Polyhedron& pa) {
+  Rational reach = 0;
+  for (const auto& v : pa.vertices()) reach = std::max<Rational>(reach, abs(v.point.x) + abs(v.point.y) + abs(v.point.z));
+  return reach;
+}
+
 // Free space: two separated poses joined through a far pose — lift A along an axis
 // direction until it is beyond B's bounding box, turn there (connect), and come back.
 std::optional<Contact_path> free_space_join(const Contact_body& a, const Contact_body& b, const Pose& from,
                                             const Pose& to) {
   const Polyhedron& pa = a.polyhedron();
   const Polyhedron& pb = b.polyhedron();
-  Rational reach = 0;  // a bound on |x| over A's points (L1 norm)
-  for (const auto& v : pa.vertices()) {
-    const Rational n = abs(v.point.x) + abs(v.point.y) + abs(v.point.z);
-    if (n > reach) reach = n;
-  }
+  const Rational reach = l1_reach(pa);
   for (int axis = 0; axis < 3; ++axis)
     for (int sense : {1, -1}) {
       Vec3 d;
@@ -77,8 +80,7 @@ std::optional<Contact_path> lift_clear(const Contact_body& a, const Contact_body
   if (d.is_zero()) return std::nullopt;
   const Polyhedron& pa = a.polyhedron();
   const Polyhedron& pb = b.polyhedron();
-  Rational reach = 0;
-  for (const auto& v : pa.vertices()) reach = std::max<Rational>(reach, abs(v.point.x) + abs(v.point.y) + abs(v.point.z));
+  const Rational reach = l1_reach(pa);
   Rational M = dot(d, pb.vertex(0).point);
   for (const auto& v : pb.vertices()) M = std::max(M, dot(d, v.point));
   const Rational dd = dot(d, d);
