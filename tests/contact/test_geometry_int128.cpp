@@ -11,7 +11,8 @@
 //    ±1), negative coordinates (floor of negatives), against a square whose answers follow
 //    from the geometry and against random non-convex loops compared with the reference;
 //  * boundary_hits: each vertex's side computed once, edges beyond the segment's bounding box
-//    skipped, compared with the reference (every edge, every sign).
+//    skipped, compared with the reference (every edge, every sign);
+//  * both walks on the loops' 64-bit copies (Compact_loops), at and beyond its ±2^62 bound.
 #include "cstate/contact/internal/geometry.hpp"
 
 #include <gtest/gtest.h>
@@ -300,6 +301,84 @@ TEST(GeometryInt128, LocateAndBoundaryHitsAgreeWithTheReference) {
   EXPECT_GT(outside, 100);
   EXPECT_GT(hits, 100);
   EXPECT_LT(overflows, 2000);
+}
+
+// The 64-bit copies (Compact_loops) that locate and boundary_hits walk: built only when the
+// loops have at least 32 corners in all and every coordinate lies within ±2^62 (2^62 − 1 is
+// in, 2^62 and −2^62 are out); with them, every answer equals the answer without them and
+// the reference. A zig-zag of 40 teeth, shifted by an offset o (0, or just inside the bound
+// so that q's floor row and the segment's box may leave ±2^62 and the walks must fall back).
+TEST(GeometryInt128, CompactLoopsGiveTheSameAnswers) {
+  auto zigzag = [](int128_t o, int teeth) {
+    std::vector<P2<Int128>> loop;
+    for (int i = 0; i <= teeth; ++i) loop.push_back(pt(o + 2 * i, o + ((i % 2) ? 10 : 0)));
+    loop.push_back(pt(o + 2 * teeth, o - 5));
+    loop.push_back(pt(o, o - 5));
+    return std::vector<std::vector<P2<Int128>>>{loop};
+  };
+  internal::Compact_loops c;
+  c.assign(zigzag(0, 10));  // 13 corners
+  EXPECT_FALSE(c.valid);
+  c.assign(zigzag(0, 40));  // 43 corners
+  EXPECT_TRUE(c.valid);
+  c.assign(zigzag(two62 - 1 - 80, 40));  // the largest coordinate 2^62 − 1
+  EXPECT_TRUE(c.valid);
+  c.assign(zigzag(two62 - 80, 40));  // 2^62
+  EXPECT_FALSE(c.valid);
+  c.assign(zigzag(-two62 + 5, 40));  // the smallest −2^62
+  EXPECT_FALSE(c.valid);
+
+  std::mt19937_64 g(77);
+  int compared = 0, fallback = 0;
+  for (const int128_t o : {static_cast<int128_t>(0), two62 - 1 - 80, -(two62 - 1 - 5)}) {
+    const auto loops = zigzag(o, 40);
+    internal::Compact_loops compact;
+    compact.assign(loops);
+    ASSERT_TRUE(compact.valid);
+    const auto lz = to_z(loops);
+    for (int k = 0; k < 1500; ++k) {
+      const int128_t x = o + static_cast<int128_t>(g() % 100) - 10, y = o + static_cast<int128_t>(g() % 26) - 8;
+      const int128_t w = 1 + static_cast<int128_t>(g() % 3);
+      // q = (x, y) exactly (w = 1), or x/w, y/w ± 1/w (remainders 0 and ±1); near the bound
+      // q.v/w may lie beyond ±2^62 (then the walk compares 128-bit rows).
+      H2<Int128> q{Int128::raw(x), Int128::raw(y), Int128(1)};
+      if (w > 1) {
+        const int128_t dv = static_cast<int128_t>(g() % 3) - 1;
+        try {
+          q = {Int128::raw(x) * Int128::raw(w), Int128::raw(y) * Int128::raw(w) + Int128::raw(dv), Int128::raw(w)};
+        } catch (const CGAL::Uncertain_conversion_exception&) {
+          continue;
+        }
+      }
+      const Where ref = reference_locate(lz, to_z(q));
+      try {
+        ASSERT_EQ(internal::locate(loops, q, &compact), ref);
+        ASSERT_EQ(internal::locate(loops, q), ref);
+        ++compared;
+      } catch (const CGAL::Uncertain_conversion_exception&) {
+        ++fallback;
+      }
+      // A short segment from (x, y): its parameters and open-region answer.
+      const P2<Int128> p = pt(x, y);
+      const P2<Int128> e = pt(x + static_cast<int128_t>(g() % 9) - 4, y + static_cast<int128_t>(g() % 15) - 7);
+      if (p.u.v == e.u.v && p.v.v == e.v.v) continue;
+      std::vector<Param<Int128>> with, without;
+      try {
+        internal::boundary_hits(loops, p, e, with, &compact);
+        internal::boundary_hits(loops, p, e, without);
+        std::vector<Param<Integer>> wz;
+        for (const auto& t : with) wz.push_back({to_z(t.num.v), to_z(t.den.v)});
+        ASSERT_EQ(as_rationals(wz), reference_hits(lz, to_z(p), to_z(e)));
+        ASSERT_EQ(with.size(), without.size());
+        const bool meets = internal::open_segment_meets_open_region(lz, to_z(p), to_z(e));
+        ASSERT_EQ(internal::open_segment_meets_open_region(loops, p, e, &compact), meets);
+        ++compared;
+      } catch (const CGAL::Uncertain_conversion_exception&) {
+        ++fallback;
+      }
+    }
+  }
+  EXPECT_GT(compared, 4000);
 }
 
 }  // namespace

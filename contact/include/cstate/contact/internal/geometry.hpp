@@ -16,6 +16,7 @@
 #include <CGAL/Uncertain.h>
 
 #include <algorithm>
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <type_traits>
@@ -219,6 +220,36 @@ struct Line_side<Int128> {
     return orient2<Int128>(p, q, c);
   }
 };
+/// A face's projected 128-bit loops copied as 64-bit integers, for the walks of locate and
+/// boundary_hits that only compare coordinates (the exact tests still read the Int128
+/// originals): half the memory per point and one-word comparisons. `valid` only when every
+/// coordinate lies within ±2^62 (then each copy is the same integer) and the loops have at
+/// least `min_vertices` corners in all (small faces gain nothing from a copy); else empty.
+struct Compact_loops {
+  static constexpr std::size_t min_vertices = 32;
+  std::vector<std::vector<std::array<std::int64_t, 2>>> pts;  // pts[k][i] = (u, v) of loops[k][i]
+  bool valid = false;
+  void assign(const std::vector<std::vector<P2<Int128>>>& loops) {
+    valid = false;
+    std::size_t n = 0;
+    for (const auto& l : loops) n += l.size();
+    if (n < min_vertices) return;
+    pts.resize(loops.size());
+    for (std::size_t k = 0; k < loops.size(); ++k) {
+      auto& out = pts[k];
+      out.clear();
+      for (const P2<Int128>& a : loops[k]) {
+        if (!within_2_62(a.u) || !within_2_62(a.v)) {
+          pts.clear();
+          return;
+        }
+        out.push_back({static_cast<std::int64_t>(a.u.v), static_cast<std::int64_t>(a.v.v)});
+      }
+    }
+    valid = true;
+  }
+};
+
 /// Orientation of (a, b, q): sign of (b − a) × (q − a), computed as (b − a) × (Q − w a).
 template <class T>
 int orient2(const P2<T>& a, const P2<T>& b, const H2<T>& q) {
@@ -227,6 +258,14 @@ int orient2(const P2<T>& a, const P2<T>& b, const H2<T>& q) {
 
 template <class T>
 bool less(const T& a, const T& b) { return sign_of(T(b - a)) > 0; }
+
+/// q, known to lie on the line through a and b, on the closed segment [a, b].
+template <class T>
+bool on_closed_segment_of_line(const P2<T>& a, const P2<T>& b, const H2<T>& q) {
+  const T du = b.u - a.u, dv = b.v - a.v;
+  const T s = (q.u - q.w * a.u) * du + (q.v - q.w * a.v) * dv;  // w · (q − a)·(b − a)
+  return sign_of(s) >= 0 && sign_of(T(q.w * (du * du + dv * dv) - s)) >= 0;
+}
 
 /// q on the closed segment [a, b].
 template <class T>
@@ -241,8 +280,11 @@ enum class Where { outside, boundary, inside };
 
 /// Location of q in the region bounded by closed loops (winding number ≠ 0 is inside;
 /// the orientation of the loops does not matter).
+///
+/// `compact` (Int128 only, optional): the loops' 64-bit copies; the walk then compares the
+/// copies (when q's floor row fits 64 bits as well), with the same answers.
 template <class T>
-Where locate(const std::vector<std::vector<P2<T>>>& loops, const H2<T>& q) {
+Where locate(const std::vector<std::vector<P2<T>>>& loops, const H2<T>& q, const Compact_loops* compact = nullptr) {
   if constexpr (pointwise_scalar_v<T>) {
     // An edge whose two ends lie strictly on one side of the line v = q.v neither holds q nor
     // crosses that line: it is skipped after one sign per vertex (each vertex's sign is
@@ -268,32 +310,61 @@ Where locate(const std::vector<std::vector<P2<T>>>& loops, const H2<T>& q) {
         by_division = true;
       }
     }
-    auto below = [&](const P2<T>& a) -> int {  // sign of q.v − q.w a.v: > 0 when a.v < q.v
-      if constexpr (std::is_same_v<T, Int128>)
-        if (by_division) return a.v.v < f ? 1 : a.v.v > f ? -1 : (r > 0 ? 1 : 0);
-      return sign_of(T(q.v - q.w * a.v));
+    // The walk over every loop, given below(loop, k, i) = the sign of q.v − q.w a.v for
+    // a = loop[i], loop = loops[k] (> 0 when a.v < q.v); instantiated once per way of computing it, so
+    // that the per-vertex loop holds no dispatch.
+    auto walk = [&](auto&& below) __attribute__((always_inline)) -> Where {
+      int winding = 0;
+      for (std::size_t k = 0; k < loops.size(); ++k) {
+        const auto& loop = loops[k];
+        const std::size_t n = loop.size();
+        if (n == 0) continue;
+        const int s0 = below(loop, k, 0);
+        int sa = s0;
+        for (std::size_t i = 0; i < n; ++i) {
+          const std::size_t j = i + 1 == n ? 0 : i + 1;
+          const int sb = j == 0 ? s0 : below(loop, k, j);
+          const int s = sa;
+          sa = sb;
+          if ((s > 0 && sb > 0) || (s < 0 && sb < 0)) continue;
+          const P2<T>& a = loop[i];
+          const P2<T>& b = loop[j];
+          // One orientation per edge left: zero is on the line through a b (then on the
+          // segment or not: beyond it the edge neither holds q nor crosses its ray),
+          // otherwise it decides the crossing.
+          const int o = orient2(a, b, q);
+          if (o == 0) {
+            if (on_closed_segment_of_line(a, b, q)) return Where::boundary;
+            continue;
+          }
+          const bool a_below = s >= 0;  // a.v <= q.v
+          const bool b_below = sb >= 0;
+          if (a_below && !b_below && o > 0) ++winding;
+          if (!a_below && b_below && o < 0) --winding;
+        }
+      }
+      return winding != 0 ? Where::inside : Where::outside;
     };
-    int winding = 0;
-    for (const auto& loop : loops) {
-      const std::size_t n = loop.size();
-      if (n == 0) continue;
-      const int s0 = below(loop[0]);
-      int sa = s0;
-      for (std::size_t i = 0; i < n; ++i) {
-        const P2<T>& a = loop[i];
-        const P2<T>& b = loop[i + 1 == n ? 0 : i + 1];
-        const int sb = i + 1 == n ? s0 : below(b);
-        const int s = sa;
-        sa = sb;
-        if ((s > 0 && sb > 0) || (s < 0 && sb < 0)) continue;
-        if (on_closed_segment(a, b, q)) return Where::boundary;
-        const bool a_below = s >= 0;  // a.v <= q.v
-        const bool b_below = sb >= 0;
-        if (a_below && !b_below && orient2(a, b, q) > 0) ++winding;
-        if (!a_below && b_below && orient2(a, b, q) < 0) --winding;
+    if constexpr (std::is_same_v<T, Int128>) {
+      if (by_division) {
+        // The 64-bit copies when q's floor row f lies within ±2^62 as well: one-word compares.
+        if (compact != nullptr && compact->valid && within_2_62(Int128::raw(f))) {
+          const std::int64_t f64 = static_cast<std::int64_t>(f);
+          const int at_f = r > 0 ? 1 : 0;
+          return walk([&](const std::vector<P2<T>>&, std::size_t k, std::size_t i) -> int {
+            const std::int64_t av = compact->pts[k][i][1];
+            return av < f64 ? 1 : av > f64 ? -1 : at_f;
+          });
+        }
+        return walk([&](const std::vector<P2<T>>& loop, std::size_t, std::size_t i) -> int {
+          const int128_t av = loop[i].v.v;
+          return av < f ? 1 : av > f ? -1 : (r > 0 ? 1 : 0);
+        });
       }
     }
-    return winding != 0 ? Where::inside : Where::outside;
+    return walk([&](const std::vector<P2<T>>& loop, std::size_t, std::size_t i) -> int {
+      return sign_of(T(q.v - q.w * loop[i].v));
+    });
   } else {
     int winding = 0;
     for (const auto& loop : loops) {
@@ -312,7 +383,9 @@ Where locate(const std::vector<std::vector<P2<T>>>& loops, const H2<T>& q) {
   }
 }
 template <class T>
-Where locate(const std::vector<std::vector<P2<T>>>& loops, const P2<T>& p) { return locate(loops, lift(p)); }
+Where locate(const std::vector<std::vector<P2<T>>>& loops, const P2<T>& p, const Compact_loops* compact = nullptr) {
+  return locate(loops, lift(p), compact);
+}
 
 /// A parameter num/den along a segment, den > 0.
 template <class T>
@@ -324,9 +397,10 @@ bool param_less(const Param<T>& a, const Param<T>& b) { return less(T(a.num * b.
 
 /// The parameters s in (0, 1) at which the segment p + s (q − p) meets the loops' edges
 /// (crossings, touching vertices, ends of collinear overlaps), sorted, duplicates removed.
+/// `compact` as for locate: the box skip compares the 64-bit copies.
 template <class T>
 void boundary_hits(const std::vector<std::vector<P2<T>>>& loops, const P2<T>& p, const P2<T>& q,
-                   std::vector<Param<T>>& ts) {
+                   std::vector<Param<T>>& ts, const Compact_loops* compact = nullptr) {
   ts.clear();
   const P2<T> d{q.u - p.u, q.v - p.v};
   const T dd = d.u * d.u + d.v * d.v;
@@ -366,25 +440,53 @@ void boundary_hits(const std::vector<std::vector<P2<T>>>& loops, const P2<T>& p,
     const T& vlo = lt(q.v, p.v) ? q.v : p.v;
     const T& vhi = lt(q.v, p.v) ? p.v : q.v;
     const Line_side<T> side(p, q);
-    for (const auto& loop : loops) {
-      const std::size_t n = loop.size();
-      bool have = false;  // o_prev holds the side of loop[i] (the previous edge's end)
-      int o_prev = 0;
-      for (std::size_t i = 0; i < n; ++i) {
-        const P2<T>& c = loop[i];
-        const P2<T>& e = loop[i + 1 == n ? 0 : i + 1];
-        if ((lt(c.u, ulo) && lt(e.u, ulo)) || (lt(uhi, c.u) && lt(uhi, e.u)) || (lt(c.v, vlo) && lt(e.v, vlo)) ||
-            (lt(vhi, c.v) && lt(vhi, e.v))) {
-          have = false;
-          continue;
+    // The walk over every loop, given skip(loop, k, i, j): the edge loop[i] loop[j] (of loops[k]) lies
+    // beyond the segment's box; instantiated once per way of comparing (no dispatch inside).
+    auto walk = [&](auto&& skip) __attribute__((always_inline)) {
+      for (std::size_t k = 0; k < loops.size(); ++k) {
+        const auto& loop = loops[k];
+        const std::size_t n = loop.size();
+        bool have = false;  // o_prev holds the side of loop[i] (the previous edge's end)
+        int o_prev = 0;
+        for (std::size_t i = 0; i < n; ++i) {
+          const std::size_t j = i + 1 == n ? 0 : i + 1;
+          if (skip(loop, k, i, j)) {
+            have = false;
+            continue;
+          }
+          const P2<T>& c = loop[i];
+          const P2<T>& e = loop[j];
+          const int o1 = have ? o_prev : side(c);
+          const int o2 = side(e);
+          o_prev = o2;
+          have = true;
+          edge(c, e, o1, o2);
         }
-        const int o1 = have ? o_prev : side(c);
-        const int o2 = side(e);
-        o_prev = o2;
-        have = true;
-        edge(c, e, o1, o2);
+      }
+    };
+    auto skip_exact = [&](const std::vector<P2<T>>& loop, std::size_t, std::size_t i, std::size_t j) {
+      const P2<T>& c = loop[i];
+      const P2<T>& e = loop[j];
+      return (lt(c.u, ulo) && lt(e.u, ulo)) || (lt(uhi, c.u) && lt(uhi, e.u)) || (lt(c.v, vlo) && lt(e.v, vlo)) ||
+             (lt(vhi, c.v) && lt(vhi, e.v));
+    };
+    bool walked = false;
+    if constexpr (std::is_same_v<T, Int128>) {
+      // 64-bit copies and p, q within ±2^62: the same skip on one-word compares.
+      if (compact != nullptr && compact->valid && within_2_62(ulo) && within_2_62(uhi) && within_2_62(vlo) &&
+          within_2_62(vhi)) {
+        walked = true;
+        const auto ulo64 = static_cast<std::int64_t>(ulo.v), uhi64 = static_cast<std::int64_t>(uhi.v);
+        const auto vlo64 = static_cast<std::int64_t>(vlo.v), vhi64 = static_cast<std::int64_t>(vhi.v);
+        walk([&](const std::vector<P2<T>>&, std::size_t k, std::size_t i, std::size_t j) {
+          const auto& c = compact->pts[k][i];
+          const auto& e = compact->pts[k][j];
+          return (c[0] < ulo64 && e[0] < ulo64) || (uhi64 < c[0] && uhi64 < e[0]) || (c[1] < vlo64 && e[1] < vlo64) ||
+                 (vhi64 < c[1] && vhi64 < e[1]);
+        });
       }
     }
+    if (!walked) walk(skip_exact);
   } else {
     for (const auto& loop : loops) {
       const std::size_t n = loop.size();
@@ -436,14 +538,15 @@ H2<T> midpoint(const P2<T>& p, const P2<T>& q, const Param<T>& a, const Param<T>
 
 /// true iff the open segment (p, q) meets the open region (some point strictly inside).
 template <class T>
-bool open_segment_meets_open_region(const std::vector<std::vector<P2<T>>>& loops, const P2<T>& p, const P2<T>& q) {
+bool open_segment_meets_open_region(const std::vector<std::vector<P2<T>>>& loops, const P2<T>& p, const P2<T>& q,
+                                    const Compact_loops* compact = nullptr) {
   std::vector<Param<T>>& ts = hits_buffer<T>();
-  boundary_hits(loops, p, q, ts);
+  boundary_hits(loops, p, q, ts, compact);
   const Param<T> zero{T(0), T(1)}, one{T(1), T(1)};
   for (std::size_t i = 0; i <= ts.size(); ++i) {
     const Param<T>& from = i == 0 ? zero : ts[i - 1];
     const Param<T>& to = i == ts.size() ? one : ts[i];
-    if (locate(loops, midpoint(p, q, from, to)) == Where::inside) return true;
+    if (locate(loops, midpoint(p, q, from, to), compact) == Where::inside) return true;
   }
   return false;
 }

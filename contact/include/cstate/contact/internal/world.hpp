@@ -23,6 +23,9 @@ struct Face_geom {
   int drop = 2; // projection axis, n[drop] != 0
   std::vector<std::vector<P2<T>>> loops;  // corner loops projected
   P3<T> interior;                         // a point strictly inside the face
+  Compact_loops compact;                  // Int128: loops' 64-bit copies (geometry.hpp); else empty
+  /// The copies for locate / boundary_hits, or null.
+  const Compact_loops* compact_loops() const { return compact.valid ? &compact : nullptr; }
 };
 
 /// An integer as T: exact for Integer, and for double and intervals when it has at most
@@ -175,6 +178,7 @@ void fill_face_geom(Face_geom<T>& g, const Polyhedron& p, int f, const W& w, con
     l.clear();
     for (int v : F.loops[k]) l.push_back(project(w.vertex(v), g.drop));
   }
+  if constexpr (std::is_same_v<T, Int128>) g.compact.assign(g.loops);
   g.interior = interior;
 }
 
@@ -265,14 +269,14 @@ bool vertex_edge(const P3<T>& p, const P3<T>& a, const P3<T>& b) {
 template <class T>
 bool vertex_face(const P3<T>& p, const Face_geom<T>& g) {
   if (sign_of(T(dot(g.n, p) - g.d)) != 0) return false;
-  return locate(g.loops, project(p, g.drop)) == Where::inside;
+  return locate(g.loops, project(p, g.drop), g.compact_loops()) == Where::inside;
 }
 
 /// Open edge (a, b) in the open face g: the edge lies in the plane and meets the open face.
 template <class T>
 bool edge_face(const P3<T>& a, const P3<T>& b, const Face_geom<T>& g) {
   if (!all_zero(T(dot(g.n, a) - g.d), T(dot(g.n, b) - g.d))) return false;
-  return open_segment_meets_open_region(g.loops, project(a, g.drop), project(b, g.drop));
+  return open_segment_meets_open_region(g.loops, project(a, g.drop), project(b, g.drop), g.compact_loops());
 }
 
 /// Face loops of a polyhedron face as projected world points (for a foreign projection).
@@ -297,16 +301,25 @@ bool face_face(const Polyhedron& pa, int fa, const WA& wa, int fb, const WB& wb)
   if (!is_zero(cross(A.n, B.n)) || sign_of(T(dot(A.n, B.n))) >= 0) return false;
   if (sign_of(T(dot(B.n, A.interior) - B.d)) != 0) return false;
   const int drop = B.drop;  // A.n ∥ B.n: the same axis projects both bijectively
-  const auto la = loops_projected<T>(pa, fa, wa, drop);
+  // A's loops as stored when A was projected along the same axis (parallel normals usually
+  // pick the same one), else projected again.
+  std::vector<std::vector<P2<T>>> reprojected;
+  if (A.drop != drop) reprojected = loops_projected<T>(pa, fa, wa, drop);
+  const auto& la = A.drop == drop ? A.loops : reprojected;
   const auto& lb = B.loops;
+  const Compact_loops* ca = A.drop == drop ? A.compact_loops() : nullptr;
+  const Compact_loops* cb = B.compact_loops();
+  // (2) first: two point locations, linear in the loops' sizes, decide most overlapping
+  // pairs before (1), which is a segment test per edge (quadratic when it finds nothing).
+  if (locate(lb, project(A.interior, drop), cb) == Where::inside) return true;
+  if (locate(la, project(B.interior, drop), ca) == Where::inside) return true;
   for (const auto& loop : la)
     for (std::size_t i = 0; i < loop.size(); ++i)
-      if (open_segment_meets_open_region(lb, loop[i], loop[(i + 1) % loop.size()])) return true;
+      if (open_segment_meets_open_region(lb, loop[i], loop[(i + 1) % loop.size()], cb)) return true;
   for (const auto& loop : lb)
     for (std::size_t i = 0; i < loop.size(); ++i)
-      if (open_segment_meets_open_region(la, loop[i], loop[(i + 1) % loop.size()])) return true;
-  if (locate(lb, project(A.interior, drop)) == Where::inside) return true;
-  return locate(la, project(B.interior, drop)) == Where::inside;
+      if (open_segment_meets_open_region(la, loop[i], loop[(i + 1) % loop.size()], ca)) return true;
+  return false;
 }
 
 }  // namespace cstate::internal
