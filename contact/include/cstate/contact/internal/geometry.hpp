@@ -311,8 +311,8 @@ Where locate(const std::vector<std::vector<P2<T>>>& loops, const H2<T>& q, const
       }
     }
     // The walk over every loop, given below(loop, k, i) = the sign of q.v − q.w a.v for
-    // a = loop[i], loop = loops[k] (> 0 when a.v < q.v); instantiated once per way of computing it, so
-    // that the per-vertex loop holds no dispatch.
+    // a = loop[i], loop = loops[k] (> 0 when a.v < q.v); instantiated once per way of
+    // computing that sign, so that the per-vertex loop holds no dispatch.
     auto walk = [&](auto&& below) __attribute__((always_inline)) -> Where {
       int winding = 0;
       for (std::size_t k = 0; k < loops.size(); ++k) {
@@ -440,8 +440,8 @@ void boundary_hits(const std::vector<std::vector<P2<T>>>& loops, const P2<T>& p,
     const T& vlo = lt(q.v, p.v) ? q.v : p.v;
     const T& vhi = lt(q.v, p.v) ? p.v : q.v;
     const Line_side<T> side(p, q);
-    // The walk over every loop, given skip(loop, k, i, j): the edge loop[i] loop[j] (of loops[k]) lies
-    // beyond the segment's box; instantiated once per way of comparing (no dispatch inside).
+    // The walk over every loop, given skip(loop, k, i, j): the edge loop[i] loop[j] (of
+    // loops[k]) lies beyond the segment's box; instantiated once per way of comparing.
     auto walk = [&](auto&& skip) __attribute__((always_inline)) {
       for (std::size_t k = 0; k < loops.size(); ++k) {
         const auto& loop = loops[k];

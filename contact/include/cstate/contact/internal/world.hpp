@@ -309,8 +309,9 @@ bool face_face(const Polyhedron& pa, int fa, const WA& wa, int fb, const WB& wb)
   const auto& lb = B.loops;
   const Compact_loops* ca = A.drop == drop ? A.compact_loops() : nullptr;
   const Compact_loops* cb = B.compact_loops();
-  // (2) first: two point locations, linear in the loops' sizes, decide most overlapping
-  // pairs before (1), which is a segment test per edge (quadratic when it finds nothing).
+  // (2) first: two point locations, linear in the loops' sizes, settle nested, identical and
+  // centrally overlapping faces before (1), a segment test per edge (quadratic when it finds
+  // nothing).
   if (locate(lb, project(A.interior, drop), cb) == Where::inside) return true;
   if (locate(la, project(B.interior, drop), ca) == Where::inside) return true;
   for (const auto& loop : la)
