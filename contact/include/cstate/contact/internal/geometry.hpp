@@ -270,10 +270,7 @@ bool on_closed_segment_of_line(const P2<T>& a, const P2<T>& b, const H2<T>& q) {
 /// q on the closed segment [a, b].
 template <class T>
 bool on_closed_segment(const P2<T>& a, const P2<T>& b, const H2<T>& q) {
-  if (orient2(a, b, q) != 0) return false;
-  const T du = b.u - a.u, dv = b.v - a.v;
-  const T s = (q.u - q.w * a.u) * du + (q.v - q.w * a.v) * dv;  // w · (q − a)·(b − a)
-  return sign_of(s) >= 0 && sign_of(T(q.w * (du * du + dv * dv) - s)) >= 0;
+  return orient2(a, b, q) == 0 && on_closed_segment_of_line(a, b, q);
 }
 
 enum class Where { outside, boundary, inside };
