@@ -232,51 +232,65 @@ Interval range(const Polynomial& p, const Interval& s) {
 
 using Box = internal::Box3;
 
-// Boxes of A's elements (vertices, edges, faces, the order of element_list) enclosing every
-// position over σ in [0, S].
+// The vertex boxes come from the interval placement (Range_world: interval coefficients
+// enclosing the exact ones, so Horner over a σ-interval encloses every position on it); the
+// exact polynomials of a vertex are built only when a pair needs them (its exact test). A
+// vertex whose interval polynomials cannot be formed (degree above Sigma_range's capacity)
+// uses its exact polynomials.
 Interval range(const internal::Sigma_range& p, const Interval& s) {
   Interval v(0);
   for (int i = p.size() - 1; i >= 0; --i) v = v * s + p[i];
   return v;
 }
 
-// The vertex boxes come from the interval placement (Range_world: interval coefficients
-// enclosing the exact ones, so Horner over [0, S] encloses every position); the exact
-// polynomials of a vertex are built only when a pair needs them (its exact test). A vertex
-// whose interval polynomials cannot be formed (degree above Sigma_range's capacity) uses
-// its exact polynomials.
-std::vector<Box> swept_boxes(const Polyhedron& pa, const Range_world& ra, const Sigma_world& wa, const Sigma& D,
-                             const Rational& S) {
+// The σ-pieces of [0, S] over which A's elements are boxed: Horner over a long interval
+// overestimates a turning body's positions (numerator and denominator are bounded apart),
+// and an overestimated box meets elements of B that the motion never comes near, each of
+// which then costs an exact timeline. Boxes per piece are tight; a pair is a candidate when
+// its boxes meet on some piece (the pieces cover [0, S], so a pair left out never meets).
+constexpr int kSweptPieces = 8;
+
+// Boxes of A's elements (vertices, edges, faces, the order of element_list) enclosing every
+// position over σ in piece m of [0, S]: out[m][element].
+std::vector<std::vector<Box>> swept_boxes(const Polyhedron& pa, const Range_world& ra, const Sigma_world& wa,
+                                          const Sigma& D, const Rational& S) {
   CGAL::Protect_FPU_rounding<true> guard;
-  const Interval s(0, CGAL::to_interval(S).second);
-  const Interval d = range(D.polynomial(), s);
-  if (!(d.inf() > 0)) throw Internal_error("certify: the segment's denominator is not positive on [0, S]");
-  std::vector<Box> out;
-  out.reserve(pa.vertices().size() + pa.edges().size() + pa.faces().size());
-  for (std::size_t v = 0; v < pa.vertices().size(); ++v) {
-    Box b;
-    std::array<Interval, 3> x;
-    try {
-      const auto& q = ra.vertex(static_cast<int>(v));
-      for (int k = 0; k < 3; ++k) x[ix(k)] = range(q[k], s);
-    } catch (const CGAL::Uncertain_conversion_exception&) {
-      const auto& q = wa.vertex(static_cast<int>(v));
-      for (int k = 0; k < 3; ++k) x[ix(k)] = range(q[k].polynomial(), s);
+  const double Sup = CGAL::to_interval(S).second;
+  std::vector<std::vector<Box>> all(kSweptPieces);
+  for (int m = 0; m < kSweptPieces; ++m) {
+    // [Sup·m/K, Sup·(m+1)/K] rounded outwards (the pieces overlap at most by rounding).
+    const Interval lo = Interval(Sup) * Interval(m) / Interval(kSweptPieces);
+    const Interval hi = Interval(Sup) * Interval(m + 1) / Interval(kSweptPieces);
+    const Interval s(m == 0 ? 0.0 : lo.inf(), hi.sup());
+    const Interval d = range(D.polynomial(), s);
+    if (!(d.inf() > 0)) throw Internal_error("certify: the segment's denominator is not positive on [0, S]");
+    std::vector<Box>& out = all[static_cast<std::size_t>(m)];
+    out.reserve(pa.vertices().size() + pa.edges().size() + pa.faces().size());
+    for (std::size_t v = 0; v < pa.vertices().size(); ++v) {
+      Box b;
+      std::array<Interval, 3> x;
+      try {
+        const auto& q = ra.vertex(static_cast<int>(v));
+        for (int k = 0; k < 3; ++k) x[ix(k)] = range(q[k], s);
+      } catch (const CGAL::Uncertain_conversion_exception&) {
+        const auto& q = wa.vertex(static_cast<int>(v));
+        for (int k = 0; k < 3; ++k) x[ix(k)] = range(q[k].polynomial(), s);
+      }
+      for (int k = 0; k < 3; ++k) {
+        const Interval y = x[ix(k)] / d;
+        b.lo[ix(k)] = y.inf();
+        b.hi[ix(k)] = y.sup();
+      }
+      out.push_back(b);
     }
-    for (int k = 0; k < 3; ++k) {
-      const Interval y = x[ix(k)] / d;
-      b.lo[ix(k)] = y.inf();
-      b.hi[ix(k)] = y.sup();
+    for (const auto& e : pa.edges()) out.push_back(internal::join(out[ix(e.vertices[0])], out[ix(e.vertices[1])]));
+    for (const auto& f : pa.faces()) {
+      Box b = out[ix(f.loops[0][0])];
+      for (int v : f.loops[0]) b = internal::join(b, out[ix(v)]);
+      out.push_back(b);
     }
-    out.push_back(b);
   }
-  for (const auto& e : pa.edges()) out.push_back(internal::join(out[ix(e.vertices[0])], out[ix(e.vertices[1])]));
-  for (const auto& f : pa.faces()) {
-    Box b = out[ix(f.loops[0][0])];
-    for (int v : f.loops[0]) b = internal::join(b, out[ix(v)]);
-    out.push_back(b);
-  }
-  return out;
+  return all;
 }
 
 // ---- polynomials and their roots ----------------------------------------------------------
@@ -334,12 +348,27 @@ class Segment_analysis {
     rb_.emplace(b.polyhedron(), Access::integers(b), to_ranges(frame_.b));
     whole_ = enclosure(Real_root(Rational(0)), Real_root(c.length));
     whole_mid_ = Rational(c.length / 2).get_d();
+    {
+      CGAL::Protect_FPU_rounding<true> guard;
+      const double Sup = CGAL::to_interval(c.length).second;
+      for (int m = 0; m < kSweptPieces; ++m) {
+        const Interval lo = Interval(Sup) * Interval(m) / Interval(kSweptPieces);
+        const Interval hi = Interval(Sup) * Interval(m + 1) / Interval(kSweptPieces);
+        pieces_.emplace_back(Interval(m == 0 ? 0.0 : lo.inf(), hi.sup()), Sup * (m + 0.5) / kSweptPieces);
+      }
+    }
     const auto boxes = swept_boxes(a.polyhedron(), *ra_, *wa_, frame_.D, c.length);
     const auto ea = internal::element_list(a.polyhedron());
     const auto eb = internal::element_list(b.polyhedron());
     const auto& tree = Access::element_tree(b);
-    for (std::size_t i = 0; i < ea.size(); ++i)
-      tree.query(boxes[i], [&](int j) { pairs_.emplace_back(ea[i], eb[ix(j)]); });
+    std::vector<int> met;
+    for (std::size_t i = 0; i < ea.size(); ++i) {
+      met.clear();
+      for (const auto& piece : boxes) tree.query(piece[i], [&](int j) { met.push_back(j); });
+      std::sort(met.begin(), met.end());
+      met.erase(std::unique(met.begin(), met.end()), met.end());
+      for (int j : met) pairs_.emplace_back(ea[i], eb[ix(j)]);
+    }
     st_.candidate_pairs += pairs_.size();
   }
 
@@ -469,6 +498,26 @@ class Segment_analysis {
       Timeline out;
       out.open.push_back(*t);
       return out;
+    }
+    // Horner over the whole segment overestimates; the pieces of [0, S] (swept_boxes) each
+    // decided by the filter with one status decide the pair on [0, S] (they cover it). A
+    // piece the filter cannot decide (an exact zero, a change of status) ends the attempt.
+    {
+      std::optional<std::optional<Pc_type>> all;
+      bool decided = true;
+      for (const auto& [piece, mid] : pieces_) {
+        auto t = filtered(k, piece, mid);
+        if (!t || (all && *all != *t)) {
+          decided = false;
+          break;
+        }
+        all = t;
+      }
+      if (decided && all) {
+        Timeline out;
+        out.open.push_back(*all);
+        return out;
+      }
     }
     struct Gap {
       Real_root lo, hi;
@@ -734,6 +783,7 @@ class Segment_analysis {
   std::vector<std::pair<Elem, Elem>> pairs_;
   Interval whole_;          // [0, S] in doubles
   double whole_mid_ = 0.0;  // S / 2, rounded
+  std::vector<std::pair<Interval, double>> pieces_;  // the pieces of swept_boxes, with midpoints
 };
 
 Path_state claimed_state(const Contact_formation& cf) {

@@ -292,6 +292,30 @@ TEST(Certify, ReversedRelaxationIsAMakingContactMotion) {
   EXPECT_TRUE(run(s.cube, s.table, again).certified);
 }
 
+TEST(Certify, ASwingWellClearOfTheTableHasNoCandidatePairs) {
+  // The cube at t = (−1/2, −1/2, 1/2) (bottom face at z = 1/2, centred on the z axis) swung
+  // about the line through p = (0, 0, 9/2) along y, tan(θ/2) = σ for σ ∈ [0, S]. Its points
+  // farthest from that line are the bottom corners, at distance √(1/4 + 16) = √65/2 < 4.032,
+  // so no point of A comes below z = 9/2 − √65/2 > 0.468 at any angle: A stays clear of
+  // the table (top z = 0), and boxes that enclose the motion within 0.468 meet nothing of
+  // B. Over the whole of [0, S] at once, Horner's enclosure of numerator over denominator
+  // is loose enough to reach the table (S = 1: the quarter turn); per piece of [0, S] the
+  // boxes are tight, so no element pair is a candidate and the segment is separated
+  // without any pair test.
+  const Table_scene s;
+  const Contact_body A(s.cube), B(s.table);
+  for (const Rational S : {Rational(1, 4), Rational(1)}) {
+    Contact_path p;
+    p.start = Pose(Quaternion(), Vec3(Rational(-1, 2), Rational(-1, 2), Rational(1, 2)));
+    p.start_cf = Contact_formation();
+    p.segments.push_back(rotation_segment(p.start, Vec3(0, 0, Rational(9, 2)), Vec3(0, 1, 0), S, Contact_formation()));
+    Certify_stats st;
+    EXPECT_TRUE(certify(A, B, p, &st).certified) << "S = " << to_string(S);
+    EXPECT_EQ(st.candidate_pairs, 0u) << "S = " << to_string(S);
+    EXPECT_EQ(st.exact_pair_tests, 0u) << "S = " << to_string(S);
+  }
+}
+
 TEST(Certify, ScenesUnderRandomRigidMotionsGiveTheSameAnswers) {
   // Moving the whole scene by a rational rigid motion g (B's points by g, every pose p by
   // g ∘ p) changes no incidence: the verdict, the violation kind and σ are the same.
