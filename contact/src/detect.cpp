@@ -18,12 +18,13 @@
 #include <CGAL/gmpxx.h>
 
 #include <algorithm>
-#include <cstdint>
 #include <array>
+#include <cstdint>
 #include <limits>
 #include <numeric>
 #include <optional>
 #include <type_traits>
+#include <unordered_map>
 #include <utility>
 
 namespace cstate {
@@ -494,7 +495,84 @@ std::optional<Detect_result> without_contact(Relation r) {
 
 }  // namespace
 
+// ---- Detect_memo ------------------------------------------------------------------------
+
+namespace {
+
+// A hash of an exact pose: its quaternion's integers and its translation's numerators and
+// denominators, limb by limb (equal poses have equal canonical integers, so equal hashes).
+void mix_mpz(std::size_t& h, const mpz_t z) {
+  auto mix = [&](std::size_t v) { h ^= v + 0x9e3779b97f4a7c15ull + (h << 6) + (h >> 2); };
+  const int n = z->_mp_size;
+  mix(static_cast<std::size_t>(n));
+  const std::size_t len = static_cast<std::size_t>(n < 0 ? -n : n);
+  for (std::size_t i = 0; i < len; ++i) mix(static_cast<std::size_t>(z->_mp_d[i]));
+}
+struct Pose_hash {
+  std::size_t operator()(const Pose& p) const {
+    std::size_t h = 0;
+    for (int i = 0; i < 4; ++i) mix_mpz(h, p.rotation()[i].get_mpz_t());
+    for (int i = 0; i < 3; ++i) {
+      mix_mpz(h, p.translation()[i].get_num_mpz_t());
+      mix_mpz(h, p.translation()[i].get_den_mpz_t());
+    }
+    return h;
+  }
+};
+
+Detect_memo::Impl*& current_memo() {
+  static thread_local Detect_memo::Impl* m = nullptr;
+  return m;
+}
+
+Detect_result detect_now(const Contact_body& a, const Contact_body& b, const Pose& pose_of_a, Detect_stats* stats);
+
+}  // namespace
+
+struct Pose_pc_hash {
+  std::size_t operator()(const std::pair<Pose, Principal_contact>& k) const {
+    std::size_t h = Pose_hash()(k.first);
+    for (int v : {static_cast<int>(k.second.type), k.second.a, k.second.b})
+      h ^= static_cast<std::size_t>(v) + 0x9e3779b97f4a7c15ull + (h << 6) + (h >> 2);
+    return h;
+  }
+};
+
+struct Detect_memo::Impl {
+  const Contact_body* a;
+  const Contact_body* b;
+  std::size_t capacity;
+  Impl* prev;
+  std::unordered_map<Pose, Detect_result, Pose_hash> known;
+  std::unordered_map<std::pair<Pose, Principal_contact>, bool, Pose_pc_hash> valid;  // is_valid()
+  std::uint64_t hits = 0, misses = 0;
+};
+
+Detect_memo::Detect_memo(const Contact_body& a, const Contact_body& b, std::size_t capacity)
+    : impl_(std::make_unique<Impl>(Impl{&a, &b, std::max<std::size_t>(capacity, 1), current_memo(), {}, {}, 0, 0})) {
+  current_memo() = impl_.get();
+}
+Detect_memo::~Detect_memo() { current_memo() = impl_->prev; }
+std::uint64_t Detect_memo::hits() const { return impl_->hits; }
+std::uint64_t Detect_memo::misses() const { return impl_->misses; }
+
 Detect_result detect(const Contact_body& a, const Contact_body& b, const Pose& pose_of_a, Detect_stats* stats) {
+  Detect_memo::Impl* m = current_memo();
+  if (stats || !m || m->a != &a || m->b != &b) return detect_now(a, b, pose_of_a, stats);
+  if (auto it = m->known.find(pose_of_a); it != m->known.end()) {
+    ++m->hits;
+    return it->second;
+  }
+  ++m->misses;
+  Detect_result r = detect_now(a, b, pose_of_a, nullptr);
+  if (m->known.size() >= m->capacity) m->known.clear();
+  m->known.emplace(pose_of_a, r);
+  return r;
+}
+
+namespace {
+
+Detect_result detect_now(const Contact_body& a, const Contact_body& b, const Pose& pose_of_a, Detect_stats* stats) {
   if (stats) ++stats->calls;
   if (auto r = without_contact(relation(a.body(), b.body(), pose_of_a))) return *r;
   const Exact_pair ex(a, b, pose_of_a);
@@ -513,7 +591,21 @@ Detect_result detect(const Contact_body& a, const Contact_body& b, const Pose& p
       [&]() -> const internal::Exact_world& { return ex.b(); }, pairs, pose_of_a);
 }
 
+}  // namespace
+
 namespace internal {
+
+bool memoized_valid(const Contact_body& a, const Contact_body& b, const Principal_contact& pc, const Pose& pose_of_a,
+                    bool (*compute)(const Contact_body&, const Contact_body&, const Principal_contact&, const Pose&)) {
+  Detect_memo::Impl* m = current_memo();
+  if (!m || m->a != &a || m->b != &b) return compute(a, b, pc, pose_of_a);
+  std::pair<Pose, Principal_contact> key(pose_of_a, pc);
+  if (auto it = m->valid.find(key); it != m->valid.end()) return it->second;
+  const bool v = compute(a, b, pc, pose_of_a);
+  if (m->valid.size() >= m->capacity) m->valid.clear();
+  m->valid.emplace(std::move(key), v);
+  return v;
+}
 
 std::vector<Principal_contact> touching_pairs(const Contact_body& a, const Contact_body& b, const Pose& pose_of_a,
                                               Detect_stats* stats) {

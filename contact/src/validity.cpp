@@ -80,17 +80,22 @@ bool closed_incidence(const Polyhedron& pa, const WA& wa, const Polyhedron& pb, 
   return false;
 }
 
-}  // namespace
 
-bool is_valid(const Contact_body& a, const Contact_body& b, const Principal_contact& pc, const Pose& pose_of_a) {
-  a.polyhedron().check(pc.a_ref());
-  b.polyhedron().check(pc.b_ref());
+bool valid_now(const Contact_body& a, const Contact_body& b, const Principal_contact& pc, const Pose& pose_of_a) {
   const auto& ia = internal::Contact_body_access::integers(a);
   const auto& ib = internal::Contact_body_access::integers(b);
   const internal::Query_frame frame = internal::query_frame(ia, ib, pose_of_a);
   internal::Exact_world wa(a.polyhedron(), ia, frame.a);
   internal::Exact_world wb(b.polyhedron(), ib, frame.b);
   return closed_incidence(a.polyhedron(), wa, b.polyhedron(), wb, pc);
+}
+
+}  // namespace
+
+bool is_valid(const Contact_body& a, const Contact_body& b, const Principal_contact& pc, const Pose& pose_of_a) {
+  a.polyhedron().check(pc.a_ref());
+  b.polyhedron().check(pc.b_ref());
+  return internal::memoized_valid(a, b, pc, pose_of_a, valid_now);
 }
 
 bool satisfies(const Contact_body& a, const Contact_body& b, const Contact_formation& cf, const Pose& pose_of_a) {

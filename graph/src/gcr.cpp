@@ -243,6 +243,9 @@ State_id grow_gcr(const Contact_body& a, const Contact_body& b, const Pose& seed
   } else if (graph.hash_a != model_hash(pa) || graph.hash_b != model_hash(pb)) {
     throw Input_error("the graph belongs to other models ('" + graph.model_a + "', '" + graph.model_b + "')");
   }
+  // Every detect() of the growth (certify, the motion search, connect) goes through one
+  // memo: most of its poses are asked more than once (detect.hpp).
+  const Detect_memo memo(a, b);
   const Detect_result d = detect(a, b, seed);
   if (d.status != Detect_status::contact)
     throw Input_error("the seed pose '" + to_string(seed) + "' is not a contact state (A is " +
@@ -495,6 +498,7 @@ std::vector<State_id> merge_graphs(const Contact_body& a, const Contact_body& b,
   Graph_stats local;
   Graph_stats& st = stats ? *stats : local;
   const auto t0 = Clock::now();
+  const Detect_memo memo(a, b);
   std::vector<State_id> map(boost::num_vertices(g2.g));
   std::vector<Contact_path> join(boost::num_vertices(g2.g));  // g2 state's pose → mapped state's pose
   const std::size_t n1 = boost::num_vertices(g1.g);

@@ -6,7 +6,8 @@
 //    the states it discovers, expanded up to a budget of 40 states;
 //  * bm_gcr_3pc: cube.off in the corner of corner.off (3 f-f), the seed's expansion.
 // Counters: ms_per_node (total CPU per state of the graph), nodes, hypotheses,
-// motion_searches, certifications, and the shares of pruning, motion search, joining and
+// motion_searches (and their answers: found, proved_infeasible, not_found), joins (identity
+// checks tried), certifications, and the shares of pruning, motion search, joining and
 // (inside the last two) certification.
 //
 // Run: build/tests/bench/cstate_bench_gcr --benchmark_min_time=1
@@ -44,6 +45,10 @@ void run(benchmark::State& state, const char* b_name, const Pose& seed, std::siz
     total.certifications += g.stats.certifications;
     total.hypotheses += g.stats.hypotheses;
     total.motion_searches += g.stats.motion_searches;
+    total.found += g.stats.found;
+    total.proved_infeasible += g.stats.proved_infeasible;
+    total.not_found += g.stats.not_found;
+    total.joins_tried += g.stats.joins_tried;
   }
   state.counters["nodes"] = static_cast<double>(nodes) / static_cast<double>(runs);
   state.counters["ms_per_node"] = 1000.0 * total.seconds / static_cast<double>(nodes);
@@ -55,6 +60,11 @@ void run(benchmark::State& state, const char* b_name, const Pose& seed, std::siz
   // Of motion search and joining, the time inside certify().
   state.counters["share_certify"] = total.seconds_certifying / total.seconds;
   state.counters["certifications"] = static_cast<double>(total.certifications) / static_cast<double>(runs);
+  // The motion searches by answer, and the identity checks (connect between same-CF poses).
+  state.counters["found"] = static_cast<double>(total.found) / static_cast<double>(runs);
+  state.counters["proved_infeasible"] = static_cast<double>(total.proved_infeasible) / static_cast<double>(runs);
+  state.counters["not_found"] = static_cast<double>(total.not_found) / static_cast<double>(runs);
+  state.counters["joins"] = static_cast<double>(total.joins_tried) / static_cast<double>(runs);
 }
 
 void bm_gcr_1pc(benchmark::State& s) { run(s, "table", Pose(), 1000000); }

@@ -273,6 +273,47 @@ TEST(Detect, StatsCountTheStages) {
   for (int k = 0; k < 9; ++k) EXPECT_EQ(st2.exact_by_kinds[k], k == vertex_face ? 1u : 0u) << k;
 }
 
+TEST(Detect, MemoAnswersRepeatedPosesAndNothingElse) {
+  // The unit cube over the table (top face z = 0): at the identity its bottom face z = 0 lies
+  // on the top face (f-f); lifted by 1 it is separated; sunk by 1/2 it penetrates. With a
+  // memo for (A, B), each pose is decided once: the second call is a hit with the same
+  // answer. A call with stats, or with other bodies, is decided as without a memo.
+  Contact_body A(T::make(unit)), B(T::make(table)), B2(T::make(table));
+  const std::vector<Pose> poses{Pose(), Pose(Quaternion(), Vec3(0, 0, 1)), Pose(Quaternion(), Vec3(0, 0, frac(-1, 2)))};
+  std::vector<std::string> plain;
+  for (const auto& p : poses) plain.push_back(describe(detect(A, B, p)));
+  EXPECT_EQ(plain[0].substr(0, 3), "f-f");
+  EXPECT_EQ(plain[1], "separated");
+  EXPECT_EQ(plain[2], "penetrating");
+  {
+    const Detect_memo memo(A, B);
+    for (int round = 0; round < 2; ++round)
+      for (std::size_t i = 0; i < poses.size(); ++i) EXPECT_EQ(describe(detect(A, B, poses[i])), plain[i]);
+    EXPECT_EQ(memo.misses(), 3u);
+    EXPECT_EQ(memo.hits(), 3u);
+    // The same pose built another way (equal exact numbers) is the same key.
+    EXPECT_EQ(describe(detect(A, B, Pose(Quaternion(2, 0, 0, 0), Vec3(0, 0, frac(2, 2))))), plain[1]);
+    EXPECT_EQ(memo.hits(), 4u);
+    Detect_stats st;
+    EXPECT_EQ(describe(detect(A, B, poses[0], &st)), plain[0]);
+    EXPECT_EQ(st.calls, 1u);
+    EXPECT_EQ(describe(detect(A, B2, poses[0])), plain[0]);
+    EXPECT_EQ(memo.hits() + memo.misses(), 7u);  // neither went through the memo
+    {
+      // Nested: the inner memo is the one used; its capacity 2 makes it start over at the
+      // third pose, so the first pose is a miss again.
+      const Detect_memo inner(A, B, 2);
+      for (const auto& p : poses) detect(A, B, p);
+      detect(A, B, poses[0]);
+      EXPECT_EQ(inner.misses(), 4u);
+      EXPECT_EQ(inner.hits(), 0u);
+      EXPECT_EQ(memo.hits() + memo.misses(), 7u);
+    }
+    detect(A, B, poses[2]);
+    EXPECT_EQ(memo.hits(), 5u);
+  }
+}
+
 TEST(Validity, SatisfiesAndIsValid) {
   Contact_body A(T::make(unit, "A")), B(T::make(table, "B"));
   const Pose on_edge = rot(2, 1, 0, 0);

@@ -66,5 +66,30 @@ struct Detect_stats {
 Detect_result detect(const Contact_body& a, const Contact_body& b, const Pose& pose_of_a,
                      Detect_stats* stats = nullptr);
 
+/// Memoized detection for a batch of queries on one pair of bodies. A GCR growth asks the
+/// same poses many times (each segment's start is the previous segment's end, certify() and
+/// the motion search both look at a candidate's ends, the reconfiguration targets of a state
+/// recur across its hypotheses): 50–80 % of its detect() calls repeat a pose. While a
+/// Detect_memo for (a, b) is alive on this thread (they nest: the innermost one is used),
+/// detect(a, b, pose) without stats answers a pose it has decided before from memory. The
+/// answer is the same — detection is a function of the two bodies and the exact pose, which
+/// is the key (compared exactly, hashed on its integers). Calls with other bodies (by
+/// address) or with stats are not affected. At most `capacity` poses are kept; past that the
+/// memory starts over.
+class Detect_memo {
+ public:
+  Detect_memo(const Contact_body& a, const Contact_body& b, std::size_t capacity = std::size_t(1) << 16);
+  ~Detect_memo();
+  Detect_memo(const Detect_memo&) = delete;
+  Detect_memo& operator=(const Detect_memo&) = delete;
+  std::uint64_t hits() const;    ///< calls answered from memory
+  std::uint64_t misses() const;  ///< calls decided (and remembered)
+
+  struct Impl;  ///< opaque (detect.cpp)
+
+ private:
+  std::unique_ptr<Impl> impl_;
+};
+
 
 }  // namespace cstate

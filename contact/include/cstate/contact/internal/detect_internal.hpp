@@ -30,6 +30,10 @@ std::vector<Principal_contact> touching_pairs(const Contact_body& a, const Conta
 /// incidence predicates, so it is no independent check of them).
 std::vector<Principal_contact> touching_pairs_exhaustive(const Contact_body& a, const Contact_body& b,
                                                          const Pose& pose_of_a);
+/// is_valid() through the current Detect_memo for (a, b) when there is one (the same memory
+/// scope as detect's: a pose and a PC decided before are answered from it), else `compute`.
+bool memoized_valid(const Contact_body& a, const Contact_body& b, const Principal_contact& pc, const Pose& pose_of_a,
+                    bool (*compute)(const Contact_body&, const Contact_body&, const Principal_contact&, const Pose&));
 /// The same algorithm with double arithmetic and no exact fallback (benchmarks only; NOT exact).
 Detect_result detect_double(const Contact_body& a, const Contact_body& b, const Pose& pose_of_a);
 
