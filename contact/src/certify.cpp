@@ -243,55 +243,116 @@ Interval range(const internal::Sigma_range& p, const Interval& s) {
   return v;
 }
 
-// The σ-pieces of [0, S] over which A's elements are boxed: Horner over a long interval
-// overestimates a turning body's positions (numerator and denominator are bounded apart),
-// and an overestimated box meets elements of B that the motion never comes near, each of
-// which then costs an exact timeline. Boxes per piece are tight; a pair is a candidate when
-// its boxes meet on some piece (the pieces cover [0, S], so a pair left out never meets).
+// The σ-pieces of [0, S] over which A's elements are boxed when their box over all of
+// [0, S] meets something: Horner over a long interval overestimates a turning body's
+// positions (numerator and denominator are bounded apart), and an overestimated box meets
+// elements of B that the motion never comes near, each of which then costs an exact
+// timeline. A pair is a candidate when its boxes meet on some piece (the pieces' intervals,
+// rounded outwards, cover [0, S], so a pair left out never meets).
 constexpr int kSweptPieces = 8;
 
-// Boxes of A's elements (vertices, edges, faces, the order of element_list) enclosing every
-// position over σ in piece m of [0, S]: out[m][element].
-std::vector<std::vector<Box>> swept_boxes(const Polyhedron& pa, const Range_world& ra, const Sigma_world& wa,
-                                          const Sigma& D, const Rational& S) {
+// The pieces' σ-intervals: [Sup·m/K, Sup·(m+1)/K] rounded outwards (Sup ≥ S, the upper end of
+// S's double enclosure; the first starts at 0), with their midpoints.
+std::vector<std::pair<Interval, double>> sigma_pieces(const Rational& S) {
   CGAL::Protect_FPU_rounding<true> guard;
   const double Sup = CGAL::to_interval(S).second;
-  std::vector<std::vector<Box>> all(kSweptPieces);
+  std::vector<std::pair<Interval, double>> out;
   for (int m = 0; m < kSweptPieces; ++m) {
-    // [Sup·m/K, Sup·(m+1)/K] rounded outwards (the pieces overlap at most by rounding).
     const Interval lo = Interval(Sup) * Interval(m) / Interval(kSweptPieces);
     const Interval hi = Interval(Sup) * Interval(m + 1) / Interval(kSweptPieces);
-    const Interval s(m == 0 ? 0.0 : lo.inf(), hi.sup());
-    const Interval d = range(D.polynomial(), s);
-    if (!(d.inf() > 0)) throw Internal_error("certify: the segment's denominator is not positive on [0, S]");
-    std::vector<Box>& out = all[static_cast<std::size_t>(m)];
-    out.reserve(pa.vertices().size() + pa.edges().size() + pa.faces().size());
-    for (std::size_t v = 0; v < pa.vertices().size(); ++v) {
-      Box b;
-      std::array<Interval, 3> x;
-      try {
-        const auto& q = ra.vertex(static_cast<int>(v));
-        for (int k = 0; k < 3; ++k) x[ix(k)] = range(q[k], s);
-      } catch (const CGAL::Uncertain_conversion_exception&) {
-        const auto& q = wa.vertex(static_cast<int>(v));
-        for (int k = 0; k < 3; ++k) x[ix(k)] = range(q[k].polynomial(), s);
-      }
-      for (int k = 0; k < 3; ++k) {
-        const Interval y = x[ix(k)] / d;
-        b.lo[ix(k)] = y.inf();
-        b.hi[ix(k)] = y.sup();
-      }
-      out.push_back(b);
+    out.emplace_back(Interval(m == 0 ? 0.0 : lo.inf(), hi.sup()), Sup * (m + 0.5) / kSweptPieces);
+  }
+  return out;
+}
+
+// Boxes of A's elements (vertices, edges, faces, the order of element_list) enclosing every
+// position over σ in [0, S] (`whole`), and per piece of [0, S] on demand (`on_pieces`).
+class Swept_boxes {
+ public:
+  Swept_boxes(const Polyhedron& pa, const Range_world& ra, const Sigma_world& wa, const Sigma& D, const Rational& S,
+              const std::vector<std::pair<Interval, double>>& pieces)
+      : pa_(pa), ra_(ra), wa_(wa), D_(D.polynomial()), vertex_pieces_(pa.vertices().size()) {
+    CGAL::Protect_FPU_rounding<true> guard;
+    whole_s_ = Interval(0, CGAL::to_interval(S).second);
+    whole_d_ = positive_range(whole_s_);
+    for (const auto& [s, mid] : pieces) {
+      piece_s_.push_back(s);
+      piece_d_.push_back(positive_range(s));
     }
-    for (const auto& e : pa.edges()) out.push_back(internal::join(out[ix(e.vertices[0])], out[ix(e.vertices[1])]));
+    whole_.reserve(pa.vertices().size() + pa.edges().size() + pa.faces().size());
+    for (std::size_t v = 0; v < pa.vertices().size(); ++v) whole_.push_back(vertex_box(static_cast<int>(v), whole_s_, whole_d_));
+    for (const auto& e : pa.edges()) whole_.push_back(internal::join(whole_[ix(e.vertices[0])], whole_[ix(e.vertices[1])]));
     for (const auto& f : pa.faces()) {
-      Box b = out[ix(f.loops[0][0])];
-      for (int v : f.loops[0]) b = internal::join(b, out[ix(v)]);
-      out.push_back(b);
+      Box b = whole_[ix(f.loops[0][0])];
+      for (int v : f.loops[0]) b = internal::join(b, whole_[ix(v)]);
+      whole_.push_back(b);
     }
   }
-  return all;
-}
+  const Box& whole(std::size_t element) const { return whole_[element]; }
+  /// The element's box on each piece.
+  std::vector<Box> on_pieces(std::size_t element) {
+    const std::size_t nv = pa_.vertices().size(), ne = pa_.edges().size();
+    if (element < nv) return vertex(static_cast<int>(element));
+    if (element < nv + ne) {
+      const auto& e = pa_.edges()[element - nv];
+      std::vector<Box> out = vertex(e.vertices[0]);
+      const std::vector<Box>& o = vertex(e.vertices[1]);
+      for (std::size_t m = 0; m < out.size(); ++m) out[m] = internal::join(out[m], o[m]);
+      return out;
+    }
+    const auto& f = pa_.faces()[element - nv - ne];
+    std::vector<Box> out = vertex(f.loops[0][0]);
+    for (int v : f.loops[0]) {
+      const std::vector<Box>& o = vertex(v);
+      for (std::size_t m = 0; m < out.size(); ++m) out[m] = internal::join(out[m], o[m]);
+    }
+    return out;
+  }
+
+ private:
+  Interval positive_range(const Interval& s) const {
+    const Interval d = range(D_, s);
+    if (!(d.inf() > 0)) throw Internal_error("certify: the segment's denominator is not positive on [0, S]");
+    return d;
+  }
+  // The vertex's box over σ ∈ s (d: the denominator's range there). The interval placement
+  // (Range_world) encloses the exact coefficients, so Horner over s encloses every position;
+  // a vertex whose interval polynomials cannot be formed (degree above Sigma_range's
+  // capacity) uses its exact polynomials.
+  Box vertex_box(int v, const Interval& s, const Interval& d) const {
+    CGAL::Protect_FPU_rounding<true> guard;
+    std::array<Interval, 3> x;
+    try {
+      const auto& q = ra_.vertex(v);
+      for (int k = 0; k < 3; ++k) x[ix(k)] = range(q[k], s);
+    } catch (const CGAL::Uncertain_conversion_exception&) {
+      const auto& q = wa_.vertex(v);
+      for (int k = 0; k < 3; ++k) x[ix(k)] = range(q[k].polynomial(), s);
+    }
+    Box b;
+    for (int k = 0; k < 3; ++k) {
+      const Interval y = x[ix(k)] / d;
+      b.lo[ix(k)] = y.inf();
+      b.hi[ix(k)] = y.sup();
+    }
+    return b;
+  }
+  const std::vector<Box>& vertex(int v) {
+    auto& slot = vertex_pieces_[ix(v)];
+    if (slot.empty())
+      for (std::size_t m = 0; m < piece_s_.size(); ++m) slot.push_back(vertex_box(v, piece_s_[m], piece_d_[m]));
+    return slot;
+  }
+
+  const Polyhedron& pa_;
+  const Range_world& ra_;
+  const Sigma_world& wa_;
+  const Polynomial& D_;
+  Interval whole_s_, whole_d_;
+  std::vector<Interval> piece_s_, piece_d_;
+  std::vector<Box> whole_;
+  std::vector<std::vector<Box>> vertex_pieces_;  // per vertex, its box per piece (when asked)
+};
 
 // ---- polynomials and their roots ----------------------------------------------------------
 
@@ -348,26 +409,21 @@ class Segment_analysis {
     rb_.emplace(b.polyhedron(), Access::integers(b), to_ranges(frame_.b));
     whole_ = enclosure(Real_root(Rational(0)), Real_root(c.length));
     whole_mid_ = Rational(c.length / 2).get_d();
-    {
-      CGAL::Protect_FPU_rounding<true> guard;
-      const double Sup = CGAL::to_interval(c.length).second;
-      for (int m = 0; m < kSweptPieces; ++m) {
-        const Interval lo = Interval(Sup) * Interval(m) / Interval(kSweptPieces);
-        const Interval hi = Interval(Sup) * Interval(m + 1) / Interval(kSweptPieces);
-        pieces_.emplace_back(Interval(m == 0 ? 0.0 : lo.inf(), hi.sup()), Sup * (m + 0.5) / kSweptPieces);
-      }
-    }
-    const auto boxes = swept_boxes(a.polyhedron(), *ra_, *wa_, frame_.D, c.length);
+    pieces_ = sigma_pieces(c.length);
+    Swept_boxes boxes(a.polyhedron(), *ra_, *wa_, frame_.D, c.length, pieces_);
     const auto ea = internal::element_list(a.polyhedron());
     const auto eb = internal::element_list(b.polyhedron());
     const auto& tree = Access::element_tree(b);
     std::vector<int> met;
     for (std::size_t i = 0; i < ea.size(); ++i) {
       met.clear();
-      for (const auto& piece : boxes) tree.query(piece[i], [&](int j) { met.push_back(j); });
-      std::sort(met.begin(), met.end());
-      met.erase(std::unique(met.begin(), met.end()), met.end());
-      for (int j : met) pairs_.emplace_back(ea[i], eb[ix(j)]);
+      tree.query(boxes.whole(i), [&](int j) { met.push_back(j); });
+      if (met.empty()) continue;
+      // Kept when the element's box meets the other's on some piece.
+      const std::vector<Box> on = boxes.on_pieces(i);
+      for (int j : met)
+        if (std::any_of(on.begin(), on.end(), [&](const Box& x) { return internal::overlap(x, tree.box(j)); }))
+          pairs_.emplace_back(ea[i], eb[ix(j)]);
     }
     st_.candidate_pairs += pairs_.size();
   }
@@ -505,7 +561,11 @@ class Segment_analysis {
     {
       std::optional<std::optional<Pc_type>> all;
       bool decided = true;
-      for (const auto& [piece, mid] : pieces_) {
+      // The end pieces first: a pair touching at an end (a contact the motion makes or
+      // breaks there) fails on that end's piece, and is given up after one or two tries.
+      const std::size_t K = pieces_.size();
+      for (std::size_t i = 0; i < K; ++i) {
+        const auto& [piece, mid] = pieces_[i == 0 ? 0 : i == 1 ? K - 1 : i - 1];
         auto t = filtered(k, piece, mid);
         if (!t || (all && *all != *t)) {
           decided = false;
