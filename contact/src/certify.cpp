@@ -27,6 +27,7 @@
 #include <iterator>
 #include <map>
 #include <memory>
+#include <numeric>
 #include <sstream>
 
 namespace cstate {
@@ -433,14 +434,46 @@ class Segment_analysis {
     // polynomials its test asks, and the instants where it changes; plus the roots of its
     // primary incidence (vertex on face plane, edges coplanar) at which the closed elements
     // meet (where the relation may change, proofs/path-certification.md).
+    // Pairs in decreasing total dimension of their elements: a pair that touches all along
+    // (0, S) with one status — a PC the motion keeps — comes before every pair of the same or
+    // bounding elements it dominates. Those are skipped (no timeline: taken as not touching,
+    // no incidence roots): on all of (0, S) the principal rule drops them whatever their
+    // status, so the CF is the same without them, and their incidence polynomials vanish
+    // identically (each lies in the kept PC's plane or line), so they hold no root where the
+    // relation could change (proofs/path-certification.md, §3).
     std::vector<Real_root> breaks;
-    timelines_.clear();
-    for (std::size_t k = 0; k < pairs_.size(); ++k) {
-      timelines_.push_back(timeline(k));
-      const Timeline& t = timelines_.back();
+    timelines_.assign(pairs_.size(), Timeline{});
+    std::vector<std::size_t> order(pairs_.size());
+    std::iota(order.begin(), order.end(), std::size_t(0));
+    auto dim = [](const Elem& e) { return static_cast<int>(e.kind); };
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) {
+      return dim(pairs_[x].first) + dim(pairs_[x].second) > dim(pairs_[y].first) + dim(pairs_[y].second);
+    });
+    using Key = std::pair<Element_ref, Element_ref>;
+    std::vector<Key> kept;  // pairs touching on all of (0, S), sorted
+    const Polyhedron& pa = A_.polyhedron();
+    const Polyhedron& pb = B_.polyhedron();
+    auto ref = [](const Elem& e) { return Element_ref{e.kind, e.index}; };
+    for (const std::size_t k : order) {
+      const Element_ref ra = ref(pairs_[k].first), rb = ref(pairs_[k].second);
+      if (!kept.empty()) {
+        const bool dominated = internal::any_self_or_coface(pa, ra, [&](const Element_ref& x) {
+          return internal::any_self_or_coface(pb, rb, [&](const Element_ref& y) {
+            return !(x == ra && y == rb) && std::binary_search(kept.begin(), kept.end(), Key(x, y));
+          });
+        });
+        if (dominated) {
+          timelines_[k].open.push_back(std::nullopt);
+          ++st_.dominated_pairs;
+          continue;
+        }
+      }
+      timelines_[k] = timeline(k);
+      const Timeline& t = timelines_[k];
       for (std::size_t i = 0; i < t.points.size(); ++i)
         if (t.open[i] != t.at[i] || t.at[i] != t.open[i + 1]) insert_sorted(breaks, t.points[i]);
       incidence_roots(k, breaks);
+      if (t.points.empty() && t.open.front()) kept.insert(std::upper_bound(kept.begin(), kept.end(), Key(ra, rb)), Key(ra, rb));
     }
     // 2. The cells between consecutive breakpoints: the state at a rational sample (detect),
     // cross-checked against the pairs' statuses; the concave rule's polynomials (a face plane

@@ -304,7 +304,7 @@ TEST(Certify, ASwingWellClearOfTheTableHasNoCandidatePairs) {
   // without any pair test.
   const Table_scene s;
   const Contact_body A(s.cube), B(s.table);
-  for (const Rational S : {Rational(1, 4), Rational(1)}) {
+  for (const Rational& S : {Rational(1, 4), Rational(1)}) {
     Contact_path p;
     p.start = Pose(Quaternion(), Vec3(Rational(-1, 2), Rational(-1, 2), Rational(1, 2)));
     p.start_cf = Contact_formation();
@@ -314,6 +314,30 @@ TEST(Certify, ASwingWellClearOfTheTableHasNoCandidatePairs) {
     EXPECT_EQ(st.candidate_pairs, 0u) << "S = " << to_string(S);
     EXPECT_EQ(st.exact_pair_tests, 0u) << "S = " << to_string(S);
   }
+}
+
+TEST(Certify, PairsDominatedByAKeptFaceContactAreSkipped) {
+  // The flat cube slid by (1/4, 0, 0) on the table: f-f(bottom, top) all along. The swept
+  // boxes of A that reach the table's plane z = 0 are those of the bottom face, its 4 edges
+  // and 4 vertices, the 4 side faces and the 4 vertical edges; of B's elements only the top
+  // face is near (its edges and sides are at |x|, |y| = 5): 17 candidate pairs. The f-f pair
+  // is decided touching on all of [0, S]; the 8 pairs of the bottom face's edges and
+  // vertices with the top face are dominated by it (principal rule) and skipped; the side
+  // faces and vertical edges are decided (not touching) as before.
+  const Table_scene s;
+  const Contact_body A(s.cube), B(s.table);
+  Contact_path p{Pose(), s.flat(), {}};
+  p.segments.push_back(translation_segment(p.start, Vec3(Rational(1, 4), 0, 0), Rational(1), s.flat()));
+  Certify_stats st;
+  EXPECT_TRUE(certify(A, B, p, &st).certified);
+  EXPECT_EQ(st.candidate_pairs, 17u);
+  EXPECT_EQ(st.dominated_pairs, 8u);
+  // Tilted up on its edge x = 1 instead, no contact is kept on (0, S) by a face: the f-f pair
+  // breaks at σ = 0, so nothing it dominates is skipped — but the kept e-f(edge x = 1, top)
+  // dominates the pairs of that edge's two vertices with the top face.
+  Certify_stats st2;
+  EXPECT_TRUE(certify(A, B, tilt(s, Rational(1, 2), s.on_edge()), &st2).certified);
+  EXPECT_EQ(st2.dominated_pairs, 2u);
 }
 
 TEST(Certify, ScenesUnderRandomRigidMotionsGiveTheSameAnswers) {

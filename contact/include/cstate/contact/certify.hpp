@@ -69,6 +69,9 @@ struct Certify_stats {
   std::uint64_t segments = 0;
   std::uint64_t cells = 0;               ///< open cells and instants decided
   std::uint64_t candidate_pairs = 0;     ///< element pairs kept by the swept boxes
+  /// Of those, pairs skipped as dominated by a pair touching all along the segment (a PC the
+  /// motion keeps, of the same or bounding elements): the CF does not depend on them.
+  std::uint64_t dominated_pairs = 0;
   std::uint64_t polynomials = 0;         ///< distinct non-constant polynomials of the tests
   std::uint64_t polynomials_with_roots = 0;  ///< of those, with a root in the segment
   std::uint64_t roots = 0;               ///< distinct breakpoints
@@ -86,6 +89,7 @@ struct Certify_stats {
     segments += o.segments;
     cells += o.cells;
     candidate_pairs += o.candidate_pairs;
+    dominated_pairs += o.dominated_pairs;
     polynomials += o.polynomials;
     polynomials_with_roots += o.polynomials_with_roots;
     roots += o.roots;
