@@ -422,9 +422,12 @@ class Segment_analysis {
       if (met.empty()) continue;
       // Kept when the element's box meets the other's on some piece.
       const std::vector<Box> on = boxes.on_pieces(i);
-      for (int j : met)
+      for (int j : met) {
         if (std::any_of(on.begin(), on.end(), [&](const Box& x) { return internal::overlap(x, tree.box(j)); }))
           pairs_.emplace_back(ea[i], eb[ix(j)]);
+        else
+          pieces_help_ = true;
+      }
     }
     st_.candidate_pairs += pairs_.size();
   }
@@ -588,10 +591,12 @@ class Segment_analysis {
       out.open.push_back(*t);
       return out;
     }
+    // (Only when the pieces' boxes dropped some pair: otherwise the whole segment's
+    // enclosures were tight enough, and the pieces would not decide more.)
     // Horner over the whole segment overestimates; the pieces of [0, S] (swept_boxes) each
     // decided by the filter with one status decide the pair on [0, S] (they cover it). A
     // piece the filter cannot decide (an exact zero, a change of status) ends the attempt.
-    {
+    if (pieces_help_) {
       std::optional<std::optional<Pc_type>> all;
       bool decided = true;
       // The end pieces first: a pair touching at an end (a contact the motion makes or
@@ -877,6 +882,7 @@ class Segment_analysis {
   Interval whole_;          // [0, S] in doubles
   double whole_mid_ = 0.0;  // S / 2, rounded
   std::vector<std::pair<Interval, double>> pieces_;  // the pieces of swept_boxes, with midpoints
+  bool pieces_help_ = false;  // the pieces' boxes dropped a pair the whole segment's kept
 };
 
 Path_state claimed_state(const Contact_formation& cf) {
