@@ -290,6 +290,22 @@ class Swept_boxes {
     }
   }
   const Box& whole(std::size_t element) const { return whole_[element]; }
+  /// The element's box over σ ∈ s (s within [0, S]).
+  Box over(std::size_t element, const Interval& s) const {
+    const Interval d = positive_range(s);
+    const std::size_t nv = pa_.vertices().size(), ne = pa_.edges().size();
+    auto join_vertices = [&](const std::vector<int>& vs) {
+      Box b = vertex_box(vs.front(), s, d);
+      for (std::size_t i = 1; i < vs.size(); ++i) b = internal::join(b, vertex_box(vs[i], s, d));
+      return b;
+    };
+    if (element < nv) return vertex_box(static_cast<int>(element), s, d);
+    if (element < nv + ne) {
+      const auto& e = pa_.edges()[element - nv];
+      return join_vertices({e.vertices[0], e.vertices[1]});
+    }
+    return join_vertices(pa_.faces()[element - nv - ne].loops[0]);
+  }
   /// The element's box on each piece.
   std::vector<Box> on_pieces(std::size_t element) {
     const std::size_t nv = pa_.vertices().size(), ne = pa_.edges().size();
@@ -411,7 +427,8 @@ class Segment_analysis {
     whole_ = enclosure(Real_root(Rational(0)), Real_root(c.length));
     whole_mid_ = Rational(c.length / 2).get_d();
     pieces_ = sigma_pieces(c.length);
-    Swept_boxes boxes(a.polyhedron(), *ra_, *wa_, frame_.D, c.length, pieces_);
+    boxes_.emplace(a.polyhedron(), *ra_, *wa_, frame_.D, c.length, pieces_);
+    Swept_boxes& boxes = *boxes_;
     const auto ea = internal::element_list(a.polyhedron());
     const auto eb = internal::element_list(b.polyhedron());
     const auto& tree = Access::element_tree(b);
@@ -424,8 +441,10 @@ class Segment_analysis {
       const std::vector<Box> on = boxes.on_pieces(i);
       for (int j : met) {
         if (std::any_of(on.begin(), on.end(), [&](const Box& x) { return internal::overlap(x, tree.box(j)); }))
+        {
           pairs_.emplace_back(ea[i], eb[ix(j)]);
-        else
+          pair_boxes_.emplace_back(i, j);
+        } else
           pieces_help_ = true;
       }
     }
@@ -573,7 +592,19 @@ class Segment_analysis {
     wb_->next_epoch();
     return internal::touch<Sigma>(A_.polyhedron(), *wa_, e, B_.polyhedron(), *wb_, f);
   }
+  // Whether pair k's elements are certainly apart over σ ∈ s: A's element's box there misses
+  // B's element's box. Then the pair does not touch anywhere on s (touching needs a common
+  // point), whatever its signs — the cheap answer at the roots of an incidence whose elements
+  // are far from each other there (two edges' lines coplanar far from both edges).
+  bool apart(std::size_t k, const Interval& s) {
+    CGAL::Protect_FPU_rounding<true> guard;
+    const auto [i, j] = pair_boxes_[k];
+    if (internal::overlap(boxes_->over(i, s), Access::element_tree(B_).box(j))) return false;
+    ++st_.filtered_pair_tests;
+    return true;
+  }
   std::optional<Pc_type> status_at_point(std::size_t k, Real_root& r) {
+    if (apart(k, enclosure(r, r))) return std::nullopt;
     if (auto t = filtered(k, enclosure(r, r), r.to_double())) return *t;
     if (r.is_rational()) {
       Sigma_point at(r.rational(), nullptr);
@@ -632,6 +663,10 @@ class Segment_analysis {
       Gap g = std::move(todo.back());
       todo.pop_back();
       const Rational smp = rational_between(g.lo, g.hi);
+      if (!whole && apart(k, enclosure(g.lo, g.hi))) {
+        pieces.push_back({g.lo, g.hi, std::nullopt});
+        continue;
+      }
       if (auto t = whole ? std::nullopt : filtered(k, enclosure(g.lo, g.hi), smp.get_d())) {
         pieces.push_back({g.lo, g.hi, *t});
         continue;
@@ -878,6 +913,8 @@ class Segment_analysis {
   Sigma_frame frame_;
   std::optional<Sigma_world> wa_, wb_;
   std::optional<Range_world> ra_, rb_;
+  std::optional<Swept_boxes> boxes_;
+  std::vector<std::pair<std::size_t, int>> pair_boxes_;  // per pair: A's element (element_list order), B's tree item
   std::vector<std::pair<Elem, Elem>> pairs_;
   Interval whole_;          // [0, S] in doubles
   double whole_mid_ = 0.0;  // S / 2, rounded
