@@ -294,17 +294,15 @@ class Swept_boxes {
   Box over(std::size_t element, const Interval& s) const {
     const Interval d = positive_range(s);
     const std::size_t nv = pa_.vertices().size(), ne = pa_.edges().size();
-    auto join_vertices = [&](const std::vector<int>& vs) {
-      Box b = vertex_box(vs.front(), s, d);
-      for (std::size_t i = 1; i < vs.size(); ++i) b = internal::join(b, vertex_box(vs[i], s, d));
-      return b;
-    };
     if (element < nv) return vertex_box(static_cast<int>(element), s, d);
     if (element < nv + ne) {
       const auto& e = pa_.edges()[element - nv];
-      return join_vertices({e.vertices[0], e.vertices[1]});
+      return internal::join(vertex_box(e.vertices[0], s, d), vertex_box(e.vertices[1], s, d));
     }
-    return join_vertices(pa_.faces()[element - nv - ne].loops[0]);
+    const auto& loop = pa_.faces()[element - nv - ne].loops[0];
+    Box b = vertex_box(loop.front(), s, d);
+    for (std::size_t i = 1; i < loop.size(); ++i) b = internal::join(b, vertex_box(loop[i], s, d));
+    return b;
   }
   /// The element's box on each piece.
   std::vector<Box> on_pieces(std::size_t element) {
@@ -440,12 +438,12 @@ class Segment_analysis {
       // Kept when the element's box meets the other's on some piece.
       const std::vector<Box> on = boxes.on_pieces(i);
       for (int j : met) {
-        if (std::any_of(on.begin(), on.end(), [&](const Box& x) { return internal::overlap(x, tree.box(j)); }))
-        {
+        if (std::any_of(on.begin(), on.end(), [&](const Box& x) { return internal::overlap(x, tree.box(j)); })) {
           pairs_.emplace_back(ea[i], eb[ix(j)]);
           pair_boxes_.emplace_back(i, j);
-        } else
+        } else {
           pieces_help_ = true;
+        }
       }
     }
     st_.candidate_pairs += pairs_.size();
@@ -622,11 +620,11 @@ class Segment_analysis {
       out.open.push_back(*t);
       return out;
     }
-    // (Only when the pieces' boxes dropped some pair: otherwise the whole segment's
-    // enclosures were tight enough, and the pieces would not decide more.)
-    // Horner over the whole segment overestimates; the pieces of [0, S] (swept_boxes) each
+    // Horner over the whole segment overestimates; the pieces of [0, S] (Swept_boxes) each
     // decided by the filter with one status decide the pair on [0, S] (they cover it). A
     // piece the filter cannot decide (an exact zero, a change of status) ends the attempt.
+    // Tried only when the pieces' boxes dropped some pair: otherwise the whole segment's
+    // enclosures were tight enough, and the pieces would not decide more.
     if (pieces_help_) {
       std::optional<std::optional<Pc_type>> all;
       bool decided = true;
@@ -918,7 +916,7 @@ class Segment_analysis {
   std::vector<std::pair<Elem, Elem>> pairs_;
   Interval whole_;          // [0, S] in doubles
   double whole_mid_ = 0.0;  // S / 2, rounded
-  std::vector<std::pair<Interval, double>> pieces_;  // the pieces of swept_boxes, with midpoints
+  std::vector<std::pair<Interval, double>> pieces_;  // the pieces of Swept_boxes, with midpoints
   bool pieces_help_ = false;  // the pieces' boxes dropped a pair the whole segment's kept
 };
 

@@ -501,12 +501,12 @@ namespace {
 
 // A hash of an exact pose: its quaternion's integers and its translation's numerators and
 // denominators, limb by limb (equal poses have equal canonical integers, so equal hashes).
+void mix(std::size_t& h, std::size_t v) { h ^= v + 0x9e3779b97f4a7c15ull + (h << 6) + (h >> 2); }
 void mix_mpz(std::size_t& h, const mpz_t z) {
-  auto mix = [&](std::size_t v) { h ^= v + 0x9e3779b97f4a7c15ull + (h << 6) + (h >> 2); };
   const int n = z->_mp_size;
-  mix(static_cast<std::size_t>(n));
+  mix(h, static_cast<std::size_t>(n));
   const std::size_t len = static_cast<std::size_t>(n < 0 ? -n : n);
-  for (std::size_t i = 0; i < len; ++i) mix(static_cast<std::size_t>(z->_mp_d[i]));
+  for (std::size_t i = 0; i < len; ++i) mix(h, static_cast<std::size_t>(z->_mp_d[i]));
 }
 struct Pose_hash {
   std::size_t operator()(const Pose& p) const {
@@ -520,6 +520,14 @@ struct Pose_hash {
   }
 };
 
+struct Pose_pc_hash {
+  std::size_t operator()(const std::pair<Pose, Principal_contact>& k) const {
+    std::size_t h = Pose_hash()(k.first);
+    for (int v : {static_cast<int>(k.second.type), k.second.a, k.second.b}) mix(h, static_cast<std::size_t>(v));
+    return h;
+  }
+};
+
 Detect_memo::Impl*& current_memo() {
   static thread_local Detect_memo::Impl* m = nullptr;
   return m;
@@ -528,15 +536,6 @@ Detect_memo::Impl*& current_memo() {
 Detect_result detect_now(const Contact_body& a, const Contact_body& b, const Pose& pose_of_a, Detect_stats* stats);
 
 }  // namespace
-
-struct Pose_pc_hash {
-  std::size_t operator()(const std::pair<Pose, Principal_contact>& k) const {
-    std::size_t h = Pose_hash()(k.first);
-    for (int v : {static_cast<int>(k.second.type), k.second.a, k.second.b})
-      h ^= static_cast<std::size_t>(v) + 0x9e3779b97f4a7c15ull + (h << 6) + (h >> 2);
-    return h;
-  }
-};
 
 struct Detect_memo::Impl {
   const Contact_body* a;
