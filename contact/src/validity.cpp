@@ -80,7 +80,6 @@ bool closed_incidence(const Polyhedron& pa, const WA& wa, const Polyhedron& pb, 
   return false;
 }
 
-
 bool valid_now(const Contact_body& a, const Contact_body& b, const Principal_contact& pc, const Pose& pose_of_a) {
   const auto& ia = internal::Contact_body_access::integers(a);
   const auto& ib = internal::Contact_body_access::integers(b);
