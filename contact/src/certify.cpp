@@ -180,6 +180,11 @@ class Poly_world {
   }
   /// A new evaluation point: face geometry is rebuilt on next use.
   void next_epoch() { ++epoch_; }
+  /// The placed interior point of face i (strictly inside it).
+  const P3<T>& interior(int i) const {
+    normal(i);
+    return *interior_[ix(i)];
+  }
   /// The placed normal of face i (independent of σ's value).
   const P3<T>& normal(int i) const {
     if (!normal_[ix(i)]) {
@@ -463,6 +468,7 @@ class Segment_analysis {
     // relation could change (proofs/path-certification.md, §3).
     std::vector<Real_root> breaks;
     timelines_.assign(pairs_.size(), Timeline{});
+    never_meet_.assign(pairs_.size(), 0);
     std::vector<std::size_t> order(pairs_.size());
     std::iota(order.begin(), order.end(), std::size_t(0));
     auto dim = [](const Elem& e) { return static_cast<int>(e.kind); };
@@ -556,6 +562,7 @@ class Segment_analysis {
     std::vector<std::optional<Pc_type>> at;    // points.size()
   };
   std::vector<Timeline> timelines_;
+  std::vector<char> never_meet_;  // per pair: separated() on all of [0, S]
 
   // The status of pair k on the whole interval `range` when the filter decides it.
   std::optional<std::optional<Pc_type>> filtered(std::size_t k, const Interval& range, double approx_at) {
@@ -601,9 +608,121 @@ class Segment_analysis {
     ++st_.filtered_pair_tests;
     return true;
   }
+  // Whether pair k's closed elements certainly do not meet for any σ in s: their boxes miss
+  // each other there (apart), or some plane certainly separates them on all of s:
+  //  * a face's plane, the other element's corners strictly on one side of it;
+  //  * for a convex face, the plane through one of its edges perpendicular to the face,
+  //    the other element's corners strictly outside (the face lies on the inner side);
+  //  * for two edges whose lines are certainly not parallel: where the lines meet (when
+  //    they are coplanar) is at the parameters t = ((w × db) · n) / |n|² on A's edge and
+  //    u = ((w × da) · n) / |n|² on B's (n = da × db, w = b0 − a0); one of them certainly
+  //    outside [0, 1] means the closed edges never meet.
+  // Interval arithmetic over s (placed points are world points times the segment's
+  // positive denominator, normals positive multiples of world normals, so every sign below
+  // is the sign of the world expression): an answer holds on all of s; false proves
+  // nothing. Unlike the pair's test, it does not ask whether the elements are in contact —
+  // only whether they can meet — so it also decides pairs whose incidence (a vertex on the
+  // face's plane, coplanar edge lines) changes sign far from the elements.
+  bool separated(std::size_t k, const Interval& s, double mid) {
+    if (apart(k, s)) return true;
+    const auto& [e, f] = pairs_[k];
+    using K = Element_kind;
+    if (e.kind == K::vertex && f.kind != K::face) return false;
+    if (f.kind == K::vertex && e.kind != K::face) return false;
+    CGAL::Protect_FPU_rounding<true> guard;
+    internal::Sigma_range_point rp(s, mid, true);
+    using R = internal::Sigma_range;
+    auto neg = [](const R& x) {
+      const auto t = internal::try_sign(x);
+      return t && *t < 0;
+    };
+    auto pos = [](const R& x) {
+      const auto t = internal::try_sign(x);
+      return t && *t > 0;
+    };
+    const Polyhedron& pa = A_.polyhedron();
+    const Polyhedron& pb = B_.polyhedron();
+    bool out = false;
+    try {
+      if (e.kind == K::edge && f.kind == K::edge) {
+        const auto& a0 = ra_->vertex(pa.edge(e.index).vertices[0]);
+        const auto& a1 = ra_->vertex(pa.edge(e.index).vertices[1]);
+        const auto& b0 = rb_->vertex(pb.edge(f.index).vertices[0]);
+        const auto& b1 = rb_->vertex(pb.edge(f.index).vertices[1]);
+        const P3<R> da = a1 - a0, db = b1 - b0, w = b0 - a0;
+        const P3<R> n = internal::cross(da, db);
+        const R nn = internal::dot(n, n);
+        if (!pos(nn)) return false;
+        const R t = internal::dot(internal::cross(w, db), n), u = internal::dot(internal::cross(w, da), n);
+        out = neg(t) || pos(R(t - nn)) || neg(u) || pos(R(u - nn));
+      } else {
+        // The corners of an element (a face: its outer loop, whose hull holds the face).
+        auto corners = [](const Polyhedron& p, const Range_world& w, const Elem& x, std::vector<const P3<R>*>& c) {
+          c.clear();
+          if (x.kind == K::vertex) {
+            c.push_back(&w.vertex(x.index));
+          } else if (x.kind == K::edge) {
+            c.push_back(&w.vertex(p.edge(x.index).vertices[0]));
+            c.push_back(&w.vertex(p.edge(x.index).vertices[1]));
+          } else {
+            for (int v : p.face(x.index).loops[0]) c.push_back(&w.vertex(v));
+          }
+        };
+        // Face `face` of a body (polyhedron p, world w, convexity flags) against corners q.
+        auto face_separates = [&](const Polyhedron& p, const Range_world& w, const std::vector<char>& convex, int face,
+                                  const std::vector<const P3<R>*>& q) {
+          const auto& loop = p.face(face).loops[0];
+          const P3<R>& n = w.normal(face);
+          const P3<R>& c = w.vertex(loop[0]);
+          bool below = true, above = true;
+          for (const auto* x : q) {
+            const R h = internal::dot(n, *x - c);
+            below = below && neg(h);
+            above = above && pos(h);
+            if (!below && !above) break;
+          }
+          if (below || above) return true;
+          if (!convex[ix(face)]) return false;
+          for (std::size_t i = 0; i < loop.size(); ++i) {
+            const P3<R>& u = w.vertex(loop[i]);
+            const P3<R>& v = w.vertex(loop[(i + 1) % loop.size()]);
+            const P3<R> m = internal::cross(n, v - u);  // towards the face's inner side
+            bool outside = true;
+            for (const auto* x : q)
+              if (!neg(internal::dot(m, *x - u))) {
+                outside = false;
+                break;
+              }
+            if (outside) return true;
+          }
+          return false;
+        };
+        std::vector<const P3<R>*> qa, qb;
+        if (f.kind == K::face) {
+          corners(pa, *ra_, e, qa);
+          out = face_separates(pb, *rb_, Access::convex_faces(B_), f.index, qa);
+        }
+        if (!out && e.kind == K::face) {
+          corners(pb, *rb_, f, qb);
+          out = face_separates(pa, *ra_, Access::convex_faces(A_), e.index, qb);
+        }
+      }
+    } catch (const CGAL::Uncertain_conversion_exception&) {
+      return false;  // a degree above Sigma_range's capacity: not proved
+    }
+    if (out) ++st_.filtered_pair_tests;
+    return out;
+  }
   std::optional<Pc_type> status_at_point(std::size_t k, Real_root& r) {
-    if (apart(k, enclosure(r, r))) return std::nullopt;
+    if (separated(k, enclosure(r, r), r.to_double())) return std::nullopt;
     if (auto t = filtered(k, enclosure(r, r), r.to_double())) return *t;
+    if (!r.is_rational()) {
+      // An isolating interval is as wide as the roots' separation asks (often S / 64): the
+      // filters are tried again on a narrow one before the exact test at the algebraic point.
+      r.refine_until_width_below(curve_.length / (1 << 20));
+      if (separated(k, enclosure(r, r), r.to_double())) return std::nullopt;
+      if (auto t = filtered(k, enclosure(r, r), r.to_double())) return *t;
+    }
     if (r.is_rational()) {
       Sigma_point at(r.rational(), nullptr);
       return exact(k);
@@ -618,6 +737,40 @@ class Segment_analysis {
     if (auto t = filtered(k, whole_, whole_mid_)) {
       Timeline out;
       out.open.push_back(*t);
+      return out;
+    }
+    if (separated(k, whole_, whole_mid_)) {
+      never_meet_[k] = 1;
+      Timeline out;
+      out.open.push_back(std::nullopt);
+      return out;
+    }
+    if (auto p = touch_polynomial(k)) {
+      // The pair touches only where p vanishes: at most at its roots in (0, S).
+      Timeline out;
+      if (p->degree() > 0)
+        for (const Real_root& r0 : cache_.roots(*p, st_)) {
+          Real_root r = r0;
+          if (compare(r, Rational(0)) <= 0 || compare(r, curve_.length) >= 0) continue;
+          if (auto t = status_at_point(k, r)) {
+            out.points.push_back(std::move(r));
+            out.at.push_back(t);
+          }
+        }
+      out.open.assign(out.points.size() + 1, std::nullopt);
+      return out;
+    }
+    // The elements stay incident: a PC kept all along, or elements in one plane that stay
+    // apart — both proved piece by piece when the intervals can.
+    if (auto t = kept(k)) {
+      Timeline out;
+      out.open.push_back(*t);
+      return out;
+    }
+    if (std::all_of(pieces_.begin(), pieces_.end(), [&](const auto& pc) { return separated(k, pc.first, pc.second); })) {
+      never_meet_[k] = 1;
+      Timeline out;
+      out.open.push_back(std::nullopt);
       return out;
     }
     // Horner over the whole segment overestimates; the pieces of [0, S] (Swept_boxes) each
@@ -661,7 +814,7 @@ class Segment_analysis {
       Gap g = std::move(todo.back());
       todo.pop_back();
       const Rational smp = rational_between(g.lo, g.hi);
-      if (!whole && apart(k, enclosure(g.lo, g.hi))) {
+      if (!whole && separated(k, enclosure(g.lo, g.hi), smp.get_d())) {
         pieces.push_back({g.lo, g.hi, std::nullopt});
         continue;
       }
@@ -716,9 +869,195 @@ class Segment_analysis {
     return t.open[lo];
   }
 
+  // A polynomial that vanishes wherever pair k touches and is not identically zero (then the
+  // pair touches at most at its roots), or none when every such candidate is identically
+  // zero (the elements stay incident: the pair's full timeline decides). Touching needs:
+  // v-f, f-v, e-f, f-e, f-f — a corner of the lower-dimensional element (or A's face) in
+  // the face's plane (vertex_face, edge_face, face_face); e-e — coplanar lines (edge_edge);
+  // v-e, e-v — the vertex on the edge's line (a component of w × d); v-v — equal points.
+  std::optional<Polynomial> touch_polynomial(std::size_t k) {
+    const auto& [e, f] = pairs_[k];
+    using K = Element_kind;
+    const Polyhedron& pa = A_.polyhedron();
+    const Polyhedron& pb = B_.polyhedron();
+    auto nonzero = [](Polynomial p) -> std::optional<Polynomial> {
+      if (p.degree() < 0) return std::nullopt;
+      return p;
+    };
+    auto in_plane = [&](const Polyhedron& pf, const Sigma_world& wf, int face, const Polyhedron& po,
+                        const Sigma_world& wo, const Elem& x) -> std::optional<Polynomial> {
+      std::vector<int> corners;
+      if (x.kind == K::vertex) corners = {x.index};
+      else if (x.kind == K::edge) corners = {po.edge(x.index).vertices[0], po.edge(x.index).vertices[1]};
+      else corners = {po.face(x.index).loops[0][0]};
+      for (int v : corners)
+        if (auto p = nonzero(plane_value(pf, wf, face, wo.vertex(v)))) return p;
+      return std::nullopt;
+    };
+    auto components = [&](const P3<Sigma>& d) -> std::optional<Polynomial> {
+      for (int i = 0; i < 3; ++i)
+        if (auto p = nonzero(d[i].polynomial())) return p;
+      return std::nullopt;
+    };
+    if (f.kind == K::face) return in_plane(pb, *wb_, f.index, pa, *wa_, e);
+    if (e.kind == K::face) return in_plane(pa, *wa_, e.index, pb, *wb_, f);
+    if (e.kind == K::edge && f.kind == K::edge) {
+      const auto& a0 = wa_->vertex(pa.edge(e.index).vertices[0]);
+      const auto& a1 = wa_->vertex(pa.edge(e.index).vertices[1]);
+      const auto& b0 = wb_->vertex(pb.edge(f.index).vertices[0]);
+      const auto& b1 = wb_->vertex(pb.edge(f.index).vertices[1]);
+      const P3<Sigma> n = internal::cross(a1 - a0, b1 - b0);
+      if (auto p = nonzero(internal::dot(n, b0 - a0).polynomial())) return p;
+      // Coplanar lines: parallel all along (n ≡ 0) meet only where collinear.
+      if (n.x.degree() < 0 && n.y.degree() < 0 && n.z.degree() < 0) return components(internal::cross(b0 - a0, a1 - a0));
+      return std::nullopt;
+    }
+    if (e.kind == K::vertex && f.kind == K::vertex) return components(wa_->vertex(e.index) - wb_->vertex(f.index));
+    if (e.kind == K::vertex) {  // v-e
+      const auto& p = wa_->vertex(e.index);
+      const auto& b0 = wb_->vertex(pb.edge(f.index).vertices[0]);
+      const auto& b1 = wb_->vertex(pb.edge(f.index).vertices[1]);
+      return components(internal::cross(p - b0, b1 - b0));
+    }
+    const auto& p = wb_->vertex(f.index);  // e-v
+    const auto& a0 = wa_->vertex(pa.edge(e.index).vertices[0]);
+    const auto& a1 = wa_->vertex(pa.edge(e.index).vertices[1]);
+    return components(internal::cross(p - a0, a1 - a0));
+  }
+
+  // Pair k, whose elements stay incident (touch_polynomial found no candidate that is not
+  // identically zero), touching with one type on all of [0, S], when intervals prove the
+  // strict inequalities of its test on every piece of [0, S] (the pieces cover it):
+  //  * a vertex, an edge or a face in a convex face's plane (exactly, for all σ): some
+  //    witness point of it — the vertex; a point of the open edge at a fixed parameter; A's
+  //    face's interior point — strictly inside every edge of the convex face (then the open
+  //    element meets the open face); for f-f, every corner of A's outer loop in B's plane
+  //    exactly and the normals opposite (or B's interior point inside A's convex face);
+  //  * two edges on coplanar lines that are not parallel: both meeting parameters strictly
+  //    inside (0, 1) (an e-e-cross);
+  //  * a vertex on an edge's line: strictly between the ends (v-e, e-v); two equal points.
+  // Otherwise none (the full timeline decides).
+  std::optional<Pc_type> kept(std::size_t k) {
+    const auto& [e, f] = pairs_[k];
+    using K = Element_kind;
+    using R = internal::Sigma_range;
+    const Polyhedron& pa = A_.polyhedron();
+    const Polyhedron& pb = B_.polyhedron();
+    if (e.kind == K::vertex && f.kind == K::vertex) return Pc_type::v_v;  // equal points for all σ
+    auto pos = [](const R& x) {
+      const auto t = internal::try_sign(x);
+      return t && *t > 0;
+    };
+    // x (times a positive integer m, with the face's placed points) strictly inside convex face.
+    auto inside = [&](const Polyhedron& p, const Range_world& w, int face, const P3<R>& x, const R& m) {
+      const auto& loop = p.face(face).loops[0];
+      const P3<R>& n = w.normal(face);
+      for (std::size_t i = 0; i < loop.size(); ++i) {
+        const P3<R>& u = w.vertex(loop[i]);
+        const P3<R>& v = w.vertex(loop[(i + 1) % loop.size()]);
+        if (!pos(internal::dot(internal::cross(n, v - u), x - internal::scale(m, u)))) return false;
+      }
+      return true;
+    };
+    // A point of edge (p0, p1) at parameter j/4: (4 − j) p0 + j p1 = 4 x.
+    auto on_edge = [](const P3<R>& p0, const P3<R>& p1, int j) {
+      return internal::scale(R(4 - j), p0) + internal::scale(R(j), p1);
+    };
+    auto edge_in_face = [&](const Polyhedron& pf, const Range_world& wf, int face, const P3<R>& p0,
+                            const P3<R>& p1) {
+      for (int j : {2, 1, 3})
+        if (inside(pf, wf, face, on_edge(p0, p1, j), R(4))) return true;
+      // Proposed by doubles (then proved by the intervals like the others): the point of
+      // the edge nearest to the face's interior point, at a parameter j / 1024 in (0, 1).
+      const P3<R>& c = wf.interior(face);
+      double t = 0, dd = 0;
+      for (int i = 0; i < 3; ++i) {
+        const double d = internal::approx(p1[i]) - internal::approx(p0[i]);
+        t += d * (internal::approx(c[i]) - internal::approx(p0[i]));
+        dd += d * d;
+      }
+      if (!(dd > 0)) return false;
+      const int j = std::clamp(static_cast<int>(std::lround(1024 * t / dd)), 1, 1023);
+      const P3<R> x = internal::scale(R(1024 - j), p0) + internal::scale(R(j), p1);
+      return inside(pf, wf, face, x, R(1024));
+    };
+    std::optional<Pc_type> type;
+    // The piece-independent exact parts.
+    if (e.kind == K::face || f.kind == K::face) {
+      const bool a_face = f.kind != K::face;  // the face is A's (f-v, f-e)
+      const int face = a_face ? e.index : f.index;
+      if (!Access::convex_faces(a_face ? A_ : B_)[ix(face)] && !(e.kind == K::face && f.kind == K::face)) return std::nullopt;
+      if (e.kind == K::face && f.kind == K::face) {
+        for (int v : pa.face(e.index).loops[0])
+          if (internal::dot(wb_->normal(f.index), wa_->vertex(v) - wb_->vertex(pb.face(f.index).loops[0][0])).degree() >= 0)
+            return std::nullopt;
+        if (!Access::convex_faces(B_)[ix(f.index)] && !Access::convex_faces(A_)[ix(e.index)]) return std::nullopt;
+        type = Pc_type::f_f;
+      } else {
+        const Elem& x = a_face ? f : e;
+        type = x.kind == K::vertex ? (a_face ? Pc_type::f_v : Pc_type::v_f) : (a_face ? Pc_type::f_e : Pc_type::e_f);
+      }
+    } else if (e.kind == K::edge && f.kind == K::edge) {
+      type = Pc_type::e_e_cross;
+    } else {
+      type = e.kind == K::vertex ? Pc_type::v_e : Pc_type::e_v;
+    }
+    CGAL::Protect_FPU_rounding<true> guard;
+    try {
+      for (const auto& [piece, mid] : pieces_) {
+        internal::Sigma_range_point rp(piece, mid, true);
+        bool ok = false;
+        if (e.kind == K::face && f.kind == K::face) {
+          ok = pos(R(-internal::dot(ra_->normal(e.index), rb_->normal(f.index))));
+          if (ok) {
+            ok = (Access::convex_faces(B_)[ix(f.index)] && inside(pb, *rb_, f.index, ra_->interior(e.index), R(1))) ||
+                 (Access::convex_faces(A_)[ix(e.index)] && inside(pa, *ra_, e.index, rb_->interior(f.index), R(1)));
+          }
+        } else if (f.kind == K::face || e.kind == K::face) {
+          const bool a_face = f.kind != K::face;
+          const Polyhedron& pf = a_face ? pa : pb;
+          const Range_world& wf = a_face ? *ra_ : *rb_;
+          const Polyhedron& po = a_face ? pb : pa;
+          const Range_world& wo = a_face ? *rb_ : *ra_;
+          const Elem& x = a_face ? f : e;
+          const int face = a_face ? e.index : f.index;
+          if (x.kind == K::vertex) ok = inside(pf, wf, face, wo.vertex(x.index), R(1));
+          else ok = edge_in_face(pf, wf, face, wo.vertex(po.edge(x.index).vertices[0]), wo.vertex(po.edge(x.index).vertices[1]));
+        } else if (e.kind == K::edge && f.kind == K::edge) {
+          const auto& a0 = ra_->vertex(pa.edge(e.index).vertices[0]);
+          const auto& a1 = ra_->vertex(pa.edge(e.index).vertices[1]);
+          const auto& b0 = rb_->vertex(pb.edge(f.index).vertices[0]);
+          const auto& b1 = rb_->vertex(pb.edge(f.index).vertices[1]);
+          const P3<R> da = a1 - a0, db = b1 - b0, w = b0 - a0;
+          const P3<R> n = internal::cross(da, db);
+          const R nn = internal::dot(n, n);
+          const R t = internal::dot(internal::cross(w, db), n), u = internal::dot(internal::cross(w, da), n);
+          ok = pos(nn) && pos(t) && pos(R(nn - t)) && pos(u) && pos(R(nn - u));
+        } else {
+          const bool a_vertex = e.kind == K::vertex;
+          const P3<R>& p = a_vertex ? ra_->vertex(e.index) : rb_->vertex(f.index);
+          const Polyhedron& pe = a_vertex ? pb : pa;
+          const Range_world& we = a_vertex ? *rb_ : *ra_;
+          const int edge = a_vertex ? f.index : e.index;
+          const P3<R>& q0 = we.vertex(pe.edge(edge).vertices[0]);
+          const P3<R>& q1 = we.vertex(pe.edge(edge).vertices[1]);
+          const P3<R> d = q1 - q0;
+          const R t = internal::dot(p - q0, d);
+          ok = pos(t) && pos(R(internal::dot(d, d) - t));
+        }
+        if (!ok || rp.uncertain()) return std::nullopt;
+      }
+    } catch (const CGAL::Uncertain_conversion_exception&) {
+      return std::nullopt;
+    }
+    ++st_.filtered_pair_tests;
+    return type;
+  }
+
   // Roots of pair k's primary incidence polynomial (a vertex on a face plane, two edges
   // coplanar) in (0, S) at which the closed elements meet.
   void incidence_roots(std::size_t k, std::vector<Real_root>& breaks) {
+    if (never_meet_[k]) return;  // separated on all of [0, S]: the closed elements never meet
     const auto& [e, f] = pairs_[k];
     using K = Element_kind;
     const Polyhedron& pa = A_.polyhedron();
@@ -746,6 +1085,7 @@ class Segment_analysis {
     for (const Real_root& r0 : cache_.roots(p, st_)) {
       Real_root r = r0;
       bool meet = false;
+      if (separated(k, enclosure(r, r), r.to_double())) continue;
       if (r.is_rational()) {
         Sigma_point at(r.rational(), nullptr);
         meet = closed_meet(k);

@@ -142,6 +142,7 @@ struct Contact_body::Impl {
   int small_bits = 0;  // the largest bit length of |x| over small's vertex and interior coordinates
   std::vector<Elem> elems;
   Box_tree tree;  // element boxes in the body frame
+  std::vector<char> convex_faces;  // per face: one loop, no turn against the outward normal
 
   explicit Impl(const Polyhedron& p) : body(p) {
     const Polyhedron& q = body.polyhedron();
@@ -156,6 +157,24 @@ struct Contact_body::Impl {
       small.reset();  // too large for the 128-bit stage: GMP only
     }
     elems = element_list(q);
+    // A face is convex when it has no hole and its outer loop (counter-clockwise about the
+    // outward normal) never turns clockwise: (b − a) × (c − b) · n ≥ 0 at every corner b.
+    convex_faces.assign(q.faces().size(), 1);
+    for (std::size_t f = 0; f < q.faces().size(); ++f) {
+      const auto& loops = q.faces()[f].loops;
+      if (loops.size() != 1) {
+        convex_faces[f] = 0;
+        continue;
+      }
+      const auto& L = loops[0];
+      const auto& n = integers.normals[f];
+      for (std::size_t i = 0; i < L.size() && convex_faces[f]; ++i) {
+        const auto& a = integers.vertices[static_cast<std::size_t>(L[(i + L.size() - 1) % L.size()])];
+        const auto& b = integers.vertices[static_cast<std::size_t>(L[i])];
+        const auto& c = integers.vertices[static_cast<std::size_t>(L[(i + 1) % L.size()])];
+        if (sgn(internal::dot(internal::cross(b - a, c - b), n)) < 0) convex_faces[f] = 0;
+      }
+    }
     internal::Placement identity;
     for (std::size_t r = 0; r < 3; ++r) {
       for (std::size_t c = 0; c < 3; ++c) identity.Mi[r][c] = identity.Mn[r][c] = Integer(r == c ? 1 : 0);
@@ -183,6 +202,7 @@ const Body& Contact_body::body() const { return impl_->body; }
 namespace internal {
 const Body_integers& Contact_body_access::integers(const Contact_body& b) { return b.impl_->integers; }
 const Box_tree& Contact_body_access::element_tree(const Contact_body& b) { return b.impl_->tree; }
+const std::vector<char>& Contact_body_access::convex_faces(const Contact_body& b) { return b.impl_->convex_faces; }
 }  // namespace internal
 
 const char* to_string(Detect_status s) {

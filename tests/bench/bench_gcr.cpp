@@ -11,12 +11,15 @@
 // (inside the last two) certification.
 //
 // Run: build/tests/bench/cstate_bench_gcr --benchmark_min_time=1
+#include "cstate/contact/certify.hpp"
 #include "cstate/graph/gcr.hpp"
 #include "cstate/kernel/read_polyhedron.hpp"
 
 #include <benchmark/benchmark.h>
 
+#include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace {
 
@@ -68,6 +71,40 @@ void run(benchmark::State& state, const char* b_name, const Pose& seed, std::siz
 }
 
 void bm_gcr_1pc(benchmark::State& s) { run(s, "table", Pose(), 1000000); }
+
+// The certification workload of a growth on its own: every segment of every edge of the
+// cube/table graph (transitions and the joins appended to them), each certified as a path of
+// one segment from where it starts. Arg 0: all segments; 1: translations only; 2: rotations
+// (the segment's axis nonzero) only. Counters: segments, us_per_segment, exact_pair_tests
+// and candidate_pairs per segment.
+void bm_certify_graph_segments(benchmark::State& state) {
+  const Contact_body A = model("cube"), B = model("table");
+  Gcr_graph g;
+  grow_gcr(A, B, Pose(), g, Gcr_options{});
+  std::vector<Contact_path> one;
+  for (auto e : boost::make_iterator_range(boost::edges(g.g))) {
+    const Contact_path& p = g.g[e].path;
+    const std::vector<Pose> starts = segment_start_poses(p);
+    for (std::size_t k = 0; k < p.segments.size(); ++k) {
+      const bool rotation = !p.segments[k].axis.is_zero();
+      if ((state.range(0) == 1 && rotation) || (state.range(0) == 2 && !rotation)) continue;
+      const Contact_formation& cf = k == 0 ? p.start_cf : p.segments[k - 1].final_cf();
+      one.push_back(Contact_path{starts[k], cf, {p.segments[k]}});
+    }
+  }
+  Certify_stats st;
+  for (auto _ : state)
+    for (const auto& p : one)
+      if (!certify(A, B, p, &st).certified) throw std::logic_error("a segment of the graph does not certify");
+  const double n = static_cast<double>(one.size()), runs = static_cast<double>(state.iterations());
+  state.counters["segments"] = n;
+  state.counters["us_per_segment"] = 1e6 * st.seconds / (n * runs);
+  state.counters["exact_pair_tests"] = static_cast<double>(st.exact_pair_tests) / (n * runs);
+  state.counters["candidate_pairs"] = static_cast<double>(st.candidate_pairs) / (n * runs);
+  state.counters["polynomials"] = static_cast<double>(st.polynomials) / (n * runs);
+  state.counters["with_roots"] = static_cast<double>(st.polynomials_with_roots) / (n * runs);
+  state.counters["filtered_pair_tests"] = static_cast<double>(st.filtered_pair_tests) / (n * runs);
+}
 // The cube at y ∈ [1/2, 3/2] touches corner.off's floor z = 0 and wall x = 0 only.
 void bm_gcr_2pc(benchmark::State& s) { run(s, "corner", Pose(Quaternion(), Vec3(0, Rational(1, 2), 0)), 40); }
 void bm_gcr_3pc(benchmark::State& s) { run(s, "corner", Pose(), 1); }
@@ -75,6 +112,7 @@ void bm_gcr_3pc(benchmark::State& s) { run(s, "corner", Pose(), 1); }
 BENCHMARK(bm_gcr_1pc)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(bm_gcr_2pc)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(bm_gcr_3pc)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(bm_certify_graph_segments)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

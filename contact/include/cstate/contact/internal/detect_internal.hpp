@@ -19,6 +19,9 @@ struct Contact_body_access {
   /// The box tree over the body's elements in its own frame (items in element_list order:
   /// vertices, edges, faces).
   static const Box_tree& element_tree(const Contact_body& b);
+  /// Per face, whether it is convex (one loop, never turning clockwise about its outward
+  /// normal; exact).
+  static const std::vector<char>& convex_faces(const Contact_body& b);
 };
 
 /// Every touching element pair (before the principal and concave rules), for tests and
