@@ -748,8 +748,16 @@ class Segment_analysis {
     if (auto p = touch_polynomial(k)) {
       // The pair touches only where p vanishes: at most at its roots in (0, S).
       Timeline out;
-      if (p->degree() > 0)
-        for (const Real_root& r0 : cache_.roots(*p, st_)) {
+      bool none_inside = p->degree() <= 0;
+      if (!none_inside) {
+        // Most of these polynomials vanish at σ = 0 (a contact the segment breaks there):
+        // without that root, an enclosure over [0, S] often shows no other.
+        CGAL::Protect_FPU_rounding<true> guard;
+        const Interval v = p->range_off_zero(whole_);
+        none_inside = v.inf() > 0 || v.sup() < 0;
+      }
+      if (!none_inside)
+        for (const Real_root& r0 : cache_.roots(p->polynomial(), st_)) {
           Real_root r = r0;
           if (compare(r, Rational(0)) <= 0 || compare(r, curve_.length) >= 0) continue;
           if (auto t = status_at_point(k, r)) {
@@ -872,42 +880,42 @@ class Segment_analysis {
   // A polynomial that vanishes wherever pair k touches and is not identically zero (then the
   // pair touches at most at its roots), or none when every such candidate is identically
   // zero (the elements stay incident: the pair's full timeline decides). Touching needs:
-  // v-f, f-v, e-f, f-e, f-f — a corner of the lower-dimensional element (or A's face) in
-  // the face's plane (vertex_face, edge_face, face_face); e-e — coplanar lines (edge_edge);
+  // v-f, f-v, e-f, f-e, f-f — every corner of the lower-dimensional element (of A's face's
+  // outer loop, for f-f) in the face's plane (vertex_face, edge_face, face_face); e-e — coplanar lines (edge_edge);
   // v-e, e-v — the vertex on the edge's line (a component of w × d); v-v — equal points.
-  std::optional<Polynomial> touch_polynomial(std::size_t k) {
+  std::optional<Sigma> touch_polynomial(std::size_t k) {
     const auto& [e, f] = pairs_[k];
     using K = Element_kind;
     const Polyhedron& pa = A_.polyhedron();
     const Polyhedron& pb = B_.polyhedron();
-    auto nonzero = [](Polynomial p) -> std::optional<Polynomial> {
+    auto nonzero = [](Sigma p) -> std::optional<Sigma> {
       if (p.degree() < 0) return std::nullopt;
       return p;
     };
     auto in_plane = [&](const Polyhedron& pf, const Sigma_world& wf, int face, const Polyhedron& po,
-                        const Sigma_world& wo, const Elem& x) -> std::optional<Polynomial> {
+                        const Sigma_world& wo, const Elem& x) -> std::optional<Sigma> {
       std::vector<int> corners;
       if (x.kind == K::vertex) corners = {x.index};
       else if (x.kind == K::edge) corners = {po.edge(x.index).vertices[0], po.edge(x.index).vertices[1]};
-      else corners = {po.face(x.index).loops[0][0]};
+      else corners = po.face(x.index).loops[0];
       for (int v : corners)
-        if (auto p = nonzero(plane_value(pf, wf, face, wo.vertex(v)))) return p;
+        if (auto p = nonzero(plane_sigma(pf, wf, face, wo.vertex(v)))) return p;
       return std::nullopt;
     };
-    auto components = [&](const P3<Sigma>& d) -> std::optional<Polynomial> {
+    auto components = [&](const P3<Sigma>& d) -> std::optional<Sigma> {
       for (int i = 0; i < 3; ++i)
-        if (auto p = nonzero(d[i].polynomial())) return p;
+        if (auto p = nonzero(d[i])) return p;
       return std::nullopt;
     };
     if (f.kind == K::face) return in_plane(pb, *wb_, f.index, pa, *wa_, e);
-    if (e.kind == K::face) return in_plane(pa, *wa_, e.index, pb, *wb_, f);
+    if (e.kind == K::face) return in_plane(pa, *wa_, e.index, pb, *wb_, f);  // f-v, f-e
     if (e.kind == K::edge && f.kind == K::edge) {
       const auto& a0 = wa_->vertex(pa.edge(e.index).vertices[0]);
       const auto& a1 = wa_->vertex(pa.edge(e.index).vertices[1]);
       const auto& b0 = wb_->vertex(pb.edge(f.index).vertices[0]);
       const auto& b1 = wb_->vertex(pb.edge(f.index).vertices[1]);
       const P3<Sigma> n = internal::cross(a1 - a0, b1 - b0);
-      if (auto p = nonzero(internal::dot(n, b0 - a0).polynomial())) return p;
+      if (auto p = nonzero(internal::dot(n, b0 - a0))) return p;
       // Coplanar lines: parallel all along (n ≡ 0) meet only where collinear.
       if (n.x.degree() < 0 && n.y.degree() < 0 && n.z.degree() < 0) return components(internal::cross(b0 - a0, a1 - a0));
       return std::nullopt;
@@ -1097,9 +1105,12 @@ class Segment_analysis {
     }
   }
   // n · (x − corner) with n the face's placed normal: the side of x, as a polynomial.
-  static Polynomial plane_value(const Polyhedron& p, const Sigma_world& w, int face, const P3<Sigma>& x) {
+  static Sigma plane_sigma(const Polyhedron& p, const Sigma_world& w, int face, const P3<Sigma>& x) {
     const P3<Sigma>& c = w.vertex(p.face(face).loops[0][0]);
-    return internal::dot(w.normal(face), x - c).polynomial();
+    return internal::dot(w.normal(face), x - c);
+  }
+  static Polynomial plane_value(const Polyhedron& p, const Sigma_world& w, int face, const P3<Sigma>& x) {
+    return plane_sigma(p, w, face, x).polynomial();
   }
   // Whether the closed elements of pair k meet at the current Sigma_point (exact).
   bool closed_meet(std::size_t k) {

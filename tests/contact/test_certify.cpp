@@ -340,6 +340,32 @@ TEST(Certify, PairsDominatedByAKeptFaceContactAreSkipped) {
   EXPECT_EQ(st2.dominated_pairs, 2u);
 }
 
+TEST(Certify, KeptContactsAndLiftingElementsNeedNoExactPairTest) {
+  // The flat slide of the test above: of its 17 candidate pairs, 8 are dominated; f-f(bottom,
+  // top) keeps every corner of the bottom face in z = 0 exactly (its plane values are the
+  // zero polynomial) and its interior point, in [0, 5/4] x [0, 1], strictly inside the convex
+  // top face [-5, 5]^2 on every piece — touching all along, proved by intervals; the side
+  // faces (normals perpendicular to the top's) and the vertical edges (upper ends at z = 1)
+  // are decided by the filter. No pair needs the exact polynomial test. (A translation by
+  // small integers and quarters gives exact interval coefficients, so the pair filter alone
+  // could decide the f-f pair here; the tilt below is the case that needs the proofs.)
+  const Table_scene s;
+  const Contact_body A(s.cube), B(s.table);
+  Contact_path p{Pose(), s.flat(), {}};
+  p.segments.push_back(translation_segment(p.start, Vec3(Rational(1, 4), 0, 0), Rational(1), s.flat()));
+  Certify_stats st;
+  EXPECT_TRUE(certify(A, B, p, &st).certified);
+  EXPECT_EQ(st.exact_pair_tests, 0u);
+  // Tilted up on its edge x = 1: e-f(that edge, top) is kept (both ends in z = 0 exactly, its
+  // midpoint strictly inside the top face); every other pair of the bottom face's elements
+  // with the top has a corner that lifts — a plane value σ·q(σ) with q nonzero on [0, S] —
+  // so it touches nowhere in (0, S), without an exact test either (the full timelines of
+  // before asked 6).
+  Certify_stats st2;
+  EXPECT_TRUE(certify(A, B, tilt(s, Rational(1, 2), s.on_edge()), &st2).certified);
+  EXPECT_EQ(st2.exact_pair_tests, 0u);
+}
+
 TEST(Certify, ScenesUnderRandomRigidMotionsGiveTheSameAnswers) {
   // Moving the whole scene by a rational rigid motion g (B's points by g, every pose p by
   // g ∘ p) changes no incidence: the verdict, the violation kind and σ are the same.

@@ -138,6 +138,29 @@ class Sigma {
     return v;
   }
 
+  /// An enclosure of p(σ) / σ^k over σ ∈ s, with σ^k the highest power of σ dividing p
+  /// (p ≠ 0): where it excludes 0, p has no root in s ∖ {0}. The caller holds
+  /// CGAL::Protect_FPU_rounding<true>.
+  CGAL::Interval_nt<false> range_off_zero(const CGAL::Interval_nt<false>& s) const {
+    using I = CGAL::Interval_nt<false>;
+    I v(0);
+    if (small_) {
+      int low = 0;
+      while (low < n_ && c_[low] == 0) ++low;
+      for (int i = n_ - 1; i >= low; --i) {
+        const i128 c = c_[i];
+        const bool exact = c < (static_cast<i128>(1) << 53) && c > -(static_cast<i128>(1) << 53);
+        v = v * s + (exact ? I(static_cast<double>(c)) : I(CGAL::to_interval(to_integer(c))));
+      }
+      return v;
+    }
+    const auto& c = p_.coefficients();
+    std::size_t low = 0;
+    while (low < c.size() && sgn(c[low]) == 0) ++low;
+    for (std::size_t i = c.size(); i-- > low;) v = v * s + I(CGAL::to_interval(c[i]));
+    return v;
+  }
+
   Sigma& operator+=(const Sigma& o) { return add(o, false); }
   Sigma& operator-=(const Sigma& o) { return add(o, true); }
   friend Sigma operator+(Sigma a, const Sigma& b) { return a += b; }
