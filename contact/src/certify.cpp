@@ -716,13 +716,6 @@ class Segment_analysis {
   std::optional<Pc_type> status_at_point(std::size_t k, Real_root& r) {
     if (separated(k, enclosure(r, r), r.to_double())) return std::nullopt;
     if (auto t = filtered(k, enclosure(r, r), r.to_double())) return *t;
-    if (!r.is_rational()) {
-      // An isolating interval is as wide as the roots' separation asks (often S / 64): the
-      // filters are tried again on a narrow one before the exact test at the algebraic point.
-      r.refine_until_width_below(curve_.length / (1 << 20));
-      if (separated(k, enclosure(r, r), r.to_double())) return std::nullopt;
-      if (auto t = filtered(k, enclosure(r, r), r.to_double())) return *t;
-    }
     if (r.is_rational()) {
       Sigma_point at(r.rational(), nullptr);
       return exact(k);
