@@ -713,8 +713,44 @@ class Segment_analysis {
     if (out) ++st_.filtered_pair_tests;
     return out;
   }
+  // Whether pair k certainly does not touch anywhere on s because an element that must lie
+  // in a face's plane to touch (v-f, e-f, f-f and the mirrored kinds: every corner of the
+  // vertex, of the edge, of A's face's outer loop) has a corner certainly off that plane.
+  bool off_plane(std::size_t k, const Interval& s, double mid) {
+    const auto& [e, f] = pairs_[k];
+    using K = Element_kind;
+    if (e.kind != K::face && f.kind != K::face) return false;
+    const bool b_face = f.kind == K::face;  // the plane is B's face's (f-f too)
+    const Polyhedron& pf = b_face ? B_.polyhedron() : A_.polyhedron();
+    const Range_world& wf = b_face ? *rb_ : *ra_;
+    const Polyhedron& po = b_face ? A_.polyhedron() : B_.polyhedron();
+    const Range_world& wo = b_face ? *ra_ : *rb_;
+    const Elem& x = b_face ? e : f;
+    const int face = b_face ? f.index : e.index;
+    CGAL::Protect_FPU_rounding<true> guard;
+    internal::Sigma_range_point rp(s, mid, true);
+    try {
+      const P3<internal::Sigma_range>& n = wf.normal(face);
+      const P3<internal::Sigma_range>& c = wf.vertex(pf.face(face).loops[0][0]);
+      auto off = [&](int v) {
+        const auto t = internal::try_sign(internal::Sigma_range(internal::dot(n, wo.vertex(v) - c)));
+        return t && *t != 0;
+      };
+      bool out = false;
+      if (x.kind == K::vertex) out = off(x.index);
+      else if (x.kind == K::edge) out = off(po.edge(x.index).vertices[0]) || off(po.edge(x.index).vertices[1]);
+      else
+        for (int v : po.face(x.index).loops[0])
+          if ((out = off(v))) break;
+      if (out) ++st_.filtered_pair_tests;
+      return out;
+    } catch (const CGAL::Uncertain_conversion_exception&) {
+      return false;
+    }
+  }
   std::optional<Pc_type> status_at_point(std::size_t k, Real_root& r) {
     if (separated(k, enclosure(r, r), r.to_double())) return std::nullopt;
+    if (off_plane(k, enclosure(r, r), r.to_double())) return std::nullopt;
     if (auto t = filtered(k, enclosure(r, r), r.to_double())) return *t;
     if (r.is_rational()) {
       Sigma_point at(r.rational(), nullptr);
