@@ -682,7 +682,9 @@ class Segment_analysis {
             if (!below && !above) break;
           }
           if (below || above) return true;
-          if (!convex[ix(face)]) return false;
+          // Edge planes: a convex face, and at most 64 corner tests (a many-sided face against
+          // a many-cornered element costs more than the timeline it would save).
+          if (!convex[ix(face)] || loop.size() * q.size() > 64) return false;
           for (std::size_t i = 0; i < loop.size(); ++i) {
             const P3<R>& u = w.vertex(loop[i]);
             const P3<R>& v = w.vertex(loop[(i + 1) % loop.size()]);
