@@ -608,6 +608,24 @@ class Segment_analysis {
     ++st_.filtered_pair_tests;
     return true;
   }
+  // For A's edge a0a1 and B's edge b0b1 (interval placement): |n|² with n = da × db, and
+  // the numerators t = (w × db) · n, u = (w × da) · n (w = b0 − a0) of the parameters
+  // t/|n|², u/|n|² where the lines meet when they are coplanar (edge_edge's).
+  struct Edge_lines {
+    internal::Sigma_range nn, t, u;
+  };
+  Edge_lines edge_lines(int ea, int eb) const {
+    const Polyhedron& pa = A_.polyhedron();
+    const Polyhedron& pb = B_.polyhedron();
+    const auto& a0 = ra_->vertex(pa.edge(ea).vertices[0]);
+    const auto& a1 = ra_->vertex(pa.edge(ea).vertices[1]);
+    const auto& b0 = rb_->vertex(pb.edge(eb).vertices[0]);
+    const auto& b1 = rb_->vertex(pb.edge(eb).vertices[1]);
+    using R = internal::Sigma_range;
+    const P3<R> da = a1 - a0, db = b1 - b0, w = b0 - a0;
+    const P3<R> n = internal::cross(da, db);
+    return {internal::dot(n, n), internal::dot(internal::cross(w, db), n), internal::dot(internal::cross(w, da), n)};
+  }
   // Whether pair k's closed elements certainly do not meet for any σ in s: their boxes miss
   // each other there (apart), or some plane certainly separates them on all of s:
   //  * a face's plane, the other element's corners strictly on one side of it;
@@ -645,15 +663,8 @@ class Segment_analysis {
     bool out = false;
     try {
       if (e.kind == K::edge && f.kind == K::edge) {
-        const auto& a0 = ra_->vertex(pa.edge(e.index).vertices[0]);
-        const auto& a1 = ra_->vertex(pa.edge(e.index).vertices[1]);
-        const auto& b0 = rb_->vertex(pb.edge(f.index).vertices[0]);
-        const auto& b1 = rb_->vertex(pb.edge(f.index).vertices[1]);
-        const P3<R> da = a1 - a0, db = b1 - b0, w = b0 - a0;
-        const P3<R> n = internal::cross(da, db);
-        const R nn = internal::dot(n, n);
+        const auto [nn, t, u] = edge_lines(e.index, f.index);
         if (!pos(nn)) return false;
-        const R t = internal::dot(internal::cross(w, db), n), u = internal::dot(internal::cross(w, da), n);
         out = neg(t) || pos(R(t - nn)) || neg(u) || pos(R(u - nn));
       } else {
         // The corners of an element (a face: its outer loop, whose hull holds the face).
@@ -970,8 +981,9 @@ class Segment_analysis {
   //  * a vertex, an edge or a face in a convex face's plane (exactly, for all σ): some
   //    witness point of it — the vertex; a point of the open edge at a fixed parameter; A's
   //    face's interior point — strictly inside every edge of the convex face (then the open
-  //    element meets the open face); for f-f, every corner of A's outer loop in B's plane
-  //    exactly and the normals opposite (or B's interior point inside A's convex face);
+  //    element meets the open face); for f-f, A's face in B's plane (every corner of its
+  //    outer loop, exactly) and the normals opposite (or B's interior point inside A's
+  //    convex face);
   //  * two edges on coplanar lines that are not parallel: both meeting parameters strictly
   //    inside (0, 1) (an e-e-cross);
   //  * a vertex on an edge's line: strictly between the ends (v-e, e-v); two equal points.
@@ -1027,9 +1039,6 @@ class Segment_analysis {
       const int face = a_face ? e.index : f.index;
       if (!Access::convex_faces(a_face ? A_ : B_)[ix(face)] && !(e.kind == K::face && f.kind == K::face)) return std::nullopt;
       if (e.kind == K::face && f.kind == K::face) {
-        for (int v : pa.face(e.index).loops[0])
-          if (internal::dot(wb_->normal(f.index), wa_->vertex(v) - wb_->vertex(pb.face(f.index).loops[0][0])).degree() >= 0)
-            return std::nullopt;
         if (!Access::convex_faces(B_)[ix(f.index)] && !Access::convex_faces(A_)[ix(e.index)]) return std::nullopt;
         type = Pc_type::f_f;
       } else {
@@ -1063,14 +1072,7 @@ class Segment_analysis {
           if (x.kind == K::vertex) ok = inside(pf, wf, face, wo.vertex(x.index), R(1));
           else ok = edge_in_face(pf, wf, face, wo.vertex(po.edge(x.index).vertices[0]), wo.vertex(po.edge(x.index).vertices[1]));
         } else if (e.kind == K::edge && f.kind == K::edge) {
-          const auto& a0 = ra_->vertex(pa.edge(e.index).vertices[0]);
-          const auto& a1 = ra_->vertex(pa.edge(e.index).vertices[1]);
-          const auto& b0 = rb_->vertex(pb.edge(f.index).vertices[0]);
-          const auto& b1 = rb_->vertex(pb.edge(f.index).vertices[1]);
-          const P3<R> da = a1 - a0, db = b1 - b0, w = b0 - a0;
-          const P3<R> n = internal::cross(da, db);
-          const R nn = internal::dot(n, n);
-          const R t = internal::dot(internal::cross(w, db), n), u = internal::dot(internal::cross(w, da), n);
+          const auto [nn, t, u] = edge_lines(e.index, f.index);
           ok = pos(nn) && pos(t) && pos(R(nn - t)) && pos(u) && pos(R(nn - u));
         } else {
           const bool a_vertex = e.kind == K::vertex;
