@@ -316,14 +316,21 @@ TEST(Certify, ASwingWellClearOfTheTableHasNoCandidatePairs) {
   }
 }
 
-TEST(Certify, PairsDominatedByAKeptFaceContactAreSkipped) {
+TEST(Certify, PairsDominatedByAKeptContactAreSkippedAndKeptContactsNeedNoExactTest) {
   // The flat cube slid by (1/4, 0, 0) on the table: f-f(bottom, top) all along. The swept
   // boxes of A that reach the table's plane z = 0 are those of the bottom face, its 4 edges
   // and 4 vertices, the 4 side faces and the 4 vertical edges; of B's elements only the top
   // face is near (its edges and sides are at |x|, |y| = 5): 17 candidate pairs. The f-f pair
   // is decided touching on all of [0, S]; the 8 pairs of the bottom face's edges and
   // vertices with the top face are dominated by it (principal rule) and skipped; the side
-  // faces and vertical edges are decided (not touching) as before.
+  // faces and vertical edges are decided (not touching) as before. The f-f pair keeps every
+  // corner of the bottom face in z = 0 exactly (its plane values are the zero polynomial) and
+  // its interior point, in [0, 5/4] x [0, 1], strictly inside the convex top face [-5, 5]^2
+  // on every piece: touching all along, proved by intervals; the side faces (normals
+  // perpendicular to the top's) and the vertical edges (upper ends at z = 1) are decided by
+  // the filter — no pair needs the exact polynomial test. (A translation by small integers
+  // and quarters gives exact interval coefficients, so the pair filter alone could decide
+  // the f-f pair here; the tilt below is the case that needs the proofs.)
   const Table_scene s;
   const Contact_body A(s.cube), B(s.table);
   Contact_path p{Pose(), s.flat(), {}};
@@ -332,37 +339,17 @@ TEST(Certify, PairsDominatedByAKeptFaceContactAreSkipped) {
   EXPECT_TRUE(certify(A, B, p, &st).certified);
   EXPECT_EQ(st.candidate_pairs, 17u);
   EXPECT_EQ(st.dominated_pairs, 8u);
+  EXPECT_EQ(st.exact_pair_tests, 0u);
   // Tilted up on its edge x = 1 instead, no contact is kept on (0, S) by a face: the f-f pair
   // breaks at σ = 0, so nothing it dominates is skipped — but the kept e-f(edge x = 1, top)
-  // dominates the pairs of that edge's two vertices with the top face.
+  // dominates the pairs of that edge's two vertices with the top face. That e-f is proved
+  // kept (both ends in z = 0 exactly, its midpoint strictly inside the top face); every other
+  // pair of the bottom face's elements with the top has a corner that lifts — a plane value
+  // σ·q(σ) with q nonzero on [0, S] — so it touches nowhere in (0, S), without an exact test
+  // either (the full timelines of 7428bed asked 6).
   Certify_stats st2;
   EXPECT_TRUE(certify(A, B, tilt(s, Rational(1, 2), s.on_edge()), &st2).certified);
   EXPECT_EQ(st2.dominated_pairs, 2u);
-}
-
-TEST(Certify, KeptContactsAndLiftingElementsNeedNoExactPairTest) {
-  // The flat slide of the test above: of its 17 candidate pairs, 8 are dominated; f-f(bottom,
-  // top) keeps every corner of the bottom face in z = 0 exactly (its plane values are the
-  // zero polynomial) and its interior point, in [0, 5/4] x [0, 1], strictly inside the convex
-  // top face [-5, 5]^2 on every piece — touching all along, proved by intervals; the side
-  // faces (normals perpendicular to the top's) and the vertical edges (upper ends at z = 1)
-  // are decided by the filter. No pair needs the exact polynomial test. (A translation by
-  // small integers and quarters gives exact interval coefficients, so the pair filter alone
-  // could decide the f-f pair here; the tilt below is the case that needs the proofs.)
-  const Table_scene s;
-  const Contact_body A(s.cube), B(s.table);
-  Contact_path p{Pose(), s.flat(), {}};
-  p.segments.push_back(translation_segment(p.start, Vec3(Rational(1, 4), 0, 0), Rational(1), s.flat()));
-  Certify_stats st;
-  EXPECT_TRUE(certify(A, B, p, &st).certified);
-  EXPECT_EQ(st.exact_pair_tests, 0u);
-  // Tilted up on its edge x = 1: e-f(that edge, top) is kept (both ends in z = 0 exactly, its
-  // midpoint strictly inside the top face); every other pair of the bottom face's elements
-  // with the top has a corner that lifts — a plane value σ·q(σ) with q nonzero on [0, S] —
-  // so it touches nowhere in (0, S), without an exact test either (the full timelines of
-  // before asked 6).
-  Certify_stats st2;
-  EXPECT_TRUE(certify(A, B, tilt(s, Rational(1, 2), s.on_edge()), &st2).certified);
   EXPECT_EQ(st2.exact_pair_tests, 0u);
 }
 
