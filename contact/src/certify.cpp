@@ -23,6 +23,7 @@
 #include <CGAL/Interval_nt.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <iterator>
 #include <map>
@@ -563,6 +564,7 @@ class Segment_analysis {
   };
   std::vector<Timeline> timelines_;
   std::vector<char> never_meet_;  // per pair: separated() on all of [0, S]
+  std::vector<const P3<internal::Sigma_range>*> corner_scratch_;  // separated()'s corners, reused
 
   // The status of pair k on the whole interval `range` when the filter decides it.
   std::optional<std::optional<Pc_type>> filtered(std::size_t k, const Interval& range, double approx_at) {
@@ -710,14 +712,14 @@ class Segment_analysis {
           }
           return false;
         };
-        std::vector<const P3<R>*> qa, qb;
+        std::vector<const P3<R>*>& q = corner_scratch_;
         if (f.kind == K::face) {
-          corners(pa, *ra_, e, qa);
-          out = face_separates(pb, *rb_, Access::convex_faces(B_), f.index, qa);
+          corners(pa, *ra_, e, q);
+          out = face_separates(pb, *rb_, Access::convex_faces(B_), f.index, q);
         }
         if (!out && e.kind == K::face) {
-          corners(pb, *rb_, f, qb);
-          out = face_separates(pa, *ra_, Access::convex_faces(A_), e.index, qb);
+          corners(pb, *rb_, f, q);
+          out = face_separates(pa, *ra_, Access::convex_faces(A_), e.index, q);
         }
       }
     } catch (const CGAL::Uncertain_conversion_exception&) {
@@ -773,19 +775,19 @@ class Segment_analysis {
     return exact(k);
   }
 
+  // One status on all of (0, S), no point.
+  static Timeline constant(std::optional<Pc_type> status) {
+    Timeline out;
+    out.open.push_back(status);
+    return out;
+  }
   Timeline timeline(std::size_t k) {
     // Most pairs are decided by the filter on the whole segment at once (apart, or the same
     // contact all along): tried first, before any rational or algebraic end is built.
-    if (auto t = filtered(k, whole_, whole_mid_)) {
-      Timeline out;
-      out.open.push_back(*t);
-      return out;
-    }
+    if (auto t = filtered(k, whole_, whole_mid_)) return constant(*t);
     if (separated(k, whole_, whole_mid_)) {
       never_meet_[k] = 1;
-      Timeline out;
-      out.open.push_back(std::nullopt);
-      return out;
+      return constant(std::nullopt);
     }
     if (auto p = touch_polynomial(k)) {
       // The pair touches only where p vanishes: at most at its roots in (0, S).
@@ -812,16 +814,10 @@ class Segment_analysis {
     }
     // The elements stay incident: a PC kept all along, or elements in one plane that stay
     // apart — both proved piece by piece when the intervals can.
-    if (auto t = kept(k)) {
-      Timeline out;
-      out.open.push_back(*t);
-      return out;
-    }
+    if (auto t = kept(k)) return constant(*t);
     if (std::all_of(pieces_.begin(), pieces_.end(), [&](const auto& pc) { return separated(k, pc.first, pc.second); })) {
       never_meet_[k] = 1;
-      Timeline out;
-      out.open.push_back(std::nullopt);
-      return out;
+      return constant(std::nullopt);
     }
     // Horner over the whole segment overestimates; the pieces of [0, S] (Swept_boxes) each
     // decided by the filter with one status decide the pair on [0, S] (they cover it). A
@@ -843,11 +839,7 @@ class Segment_analysis {
         }
         all = t;
       }
-      if (decided && all) {
-        Timeline out;
-        out.open.push_back(*all);
-        return out;
-      }
+      if (decided && all) return constant(*all);
     }
     struct Gap {
       Real_root lo, hi;
@@ -936,13 +928,14 @@ class Segment_analysis {
     };
     auto in_plane = [&](const Polyhedron& pf, const Sigma_world& wf, int face, const Polyhedron& po,
                         const Sigma_world& wo, const Elem& x) -> std::optional<Sigma> {
-      std::vector<int> corners;
-      if (x.kind == K::vertex) corners = {x.index};
-      else if (x.kind == K::edge) corners = {po.edge(x.index).vertices[0], po.edge(x.index).vertices[1]};
-      else corners = po.face(x.index).loops[0];
-      for (int v : corners)
-        if (auto p = nonzero(plane_sigma(pf, wf, face, wo.vertex(v)))) return p;
-      return std::nullopt;
+      auto first_nonzero = [&](const auto& corners) -> std::optional<Sigma> {
+        for (int v : corners)
+          if (auto p = nonzero(plane_sigma(pf, wf, face, wo.vertex(v)))) return p;
+        return std::nullopt;
+      };
+      if (x.kind == K::vertex) return first_nonzero(std::array<int, 1>{x.index});
+      if (x.kind == K::edge) return first_nonzero(po.edge(x.index).vertices);
+      return first_nonzero(po.face(x.index).loops[0]);
     };
     auto components = [&](const P3<Sigma>& d) -> std::optional<Sigma> {
       for (int i = 0; i < 3; ++i)
