@@ -917,6 +917,13 @@ class Segment_analysis {
   // v-f, f-v, e-f, f-e, f-f — every corner of the lower-dimensional element (of A's face's
   // outer loop, for f-f) in the face's plane (vertex_face, edge_face, face_face); e-e — coplanar lines (edge_edge);
   // v-e, e-v — the vertex on the edge's line (a component of w × d); v-v — equal points.
+  // When those vanish identically, the elements can still be kept from touching by where
+  // they stay incident (proofs/path-certification.md, §2): a vertex that stays at a corner of
+  // the face or at an end of the edge, or on the line of an edge of a convex face, is never
+  // in the open face or edge (the constant 1: never touching); two edges on coplanar lines,
+  // not parallel all along, with an end of one on the other's line all along, meet only at
+  // that end — outside the open edge — wherever they are not parallel, so touching needs
+  // the cross product of their directions to vanish (its first nonzero component).
   std::optional<Sigma> touch_polynomial(std::size_t k) {
     const auto& [e, f] = pairs_[k];
     using K = Element_kind;
@@ -926,14 +933,28 @@ class Segment_analysis {
       if (p.degree() < 0) return std::nullopt;
       return p;
     };
-    auto in_plane = [&](const Polyhedron& pf, const Sigma_world& wf, int face, const Polyhedron& po,
-                        const Sigma_world& wo, const Elem& x) -> std::optional<Sigma> {
+    auto zero = [](const P3<Sigma>& d) { return d.x.degree() < 0 && d.y.degree() < 0 && d.z.degree() < 0; };
+    auto in_plane = [&](const Polyhedron& pf, const Sigma_world& wf, int face, const std::vector<char>& convex,
+                        const Polyhedron& po, const Sigma_world& wo, const Elem& x) -> std::optional<Sigma> {
       auto first_nonzero = [&](const auto& corners) -> std::optional<Sigma> {
         for (int v : corners)
           if (auto p = nonzero(plane_sigma(pf, wf, face, wo.vertex(v)))) return p;
         return std::nullopt;
       };
-      if (x.kind == K::vertex) return first_nonzero(std::array<int, 1>{x.index});
+      if (x.kind == K::vertex) {
+        if (auto p = first_nonzero(std::array<int, 1>{x.index})) return p;
+        // In the face's plane all along: never inside the open face when it stays at one of
+        // its corners, or on the line of one of its edges when the face is convex.
+        const P3<Sigma>& v = wo.vertex(x.index);
+        for (const auto& loop : pf.face(face).loops)
+          for (std::size_t i = 0; i < loop.size(); ++i) {
+            const P3<Sigma>& u = wf.vertex(loop[i]);
+            const P3<Sigma> d = v - u;
+            if (zero(d)) return Sigma(1);
+            if (convex[ix(face)] && zero(internal::cross(d, wf.vertex(loop[(i + 1) % loop.size()]) - u))) return Sigma(1);
+          }
+        return std::nullopt;
+      }
       if (x.kind == K::edge) return first_nonzero(po.edge(x.index).vertices);
       return first_nonzero(po.face(x.index).loops[0]);
     };
@@ -942,30 +963,37 @@ class Segment_analysis {
         if (auto p = nonzero(d[i])) return p;
       return std::nullopt;
     };
-    if (f.kind == K::face) return in_plane(pb, *wb_, f.index, pa, *wa_, e);
-    if (e.kind == K::face) return in_plane(pa, *wa_, e.index, pb, *wb_, f);  // f-v, f-e
+    // A vertex on an edge's line all along: never inside the open edge when it stays at an end.
+    auto on_edge_line = [&](const P3<Sigma>& p, const P3<Sigma>& q0, const P3<Sigma>& q1) -> std::optional<Sigma> {
+      if (auto c = components(internal::cross(p - q0, q1 - q0))) return c;
+      if (zero(p - q0) || zero(p - q1)) return Sigma(1);
+      return std::nullopt;
+    };
+    if (f.kind == K::face) return in_plane(pb, *wb_, f.index, Access::convex_faces(B_), pa, *wa_, e);
+    if (e.kind == K::face) return in_plane(pa, *wa_, e.index, Access::convex_faces(A_), pb, *wb_, f);  // f-v, f-e
     if (e.kind == K::edge && f.kind == K::edge) {
       const auto& a0 = wa_->vertex(pa.edge(e.index).vertices[0]);
       const auto& a1 = wa_->vertex(pa.edge(e.index).vertices[1]);
       const auto& b0 = wb_->vertex(pb.edge(f.index).vertices[0]);
       const auto& b1 = wb_->vertex(pb.edge(f.index).vertices[1]);
-      const P3<Sigma> n = internal::cross(a1 - a0, b1 - b0);
+      const P3<Sigma> da = a1 - a0, db = b1 - b0;
+      const P3<Sigma> n = internal::cross(da, db);
       if (auto p = nonzero(internal::dot(n, b0 - a0))) return p;
       // Coplanar lines: parallel all along (n ≡ 0) meet only where collinear.
-      if (n.x.degree() < 0 && n.y.degree() < 0 && n.z.degree() < 0) return components(internal::cross(b0 - a0, a1 - a0));
+      if (zero(n)) return components(internal::cross(b0 - a0, da));
+      // Not parallel all along: where n ≠ 0 they meet in one point, an end of one edge when
+      // that end stays on the other's line.
+      if (zero(internal::cross(a0 - b0, db)) || zero(internal::cross(a1 - b0, db)) ||
+          zero(internal::cross(b0 - a0, da)) || zero(internal::cross(b1 - a0, da)))
+        return components(n);
       return std::nullopt;
     }
     if (e.kind == K::vertex && f.kind == K::vertex) return components(wa_->vertex(e.index) - wb_->vertex(f.index));
-    if (e.kind == K::vertex) {  // v-e
-      const auto& p = wa_->vertex(e.index);
-      const auto& b0 = wb_->vertex(pb.edge(f.index).vertices[0]);
-      const auto& b1 = wb_->vertex(pb.edge(f.index).vertices[1]);
-      return components(internal::cross(p - b0, b1 - b0));
-    }
-    const auto& p = wb_->vertex(f.index);  // e-v
-    const auto& a0 = wa_->vertex(pa.edge(e.index).vertices[0]);
-    const auto& a1 = wa_->vertex(pa.edge(e.index).vertices[1]);
-    return components(internal::cross(p - a0, a1 - a0));
+    if (e.kind == K::vertex)  // v-e
+      return on_edge_line(wa_->vertex(e.index), wb_->vertex(pb.edge(f.index).vertices[0]),
+                          wb_->vertex(pb.edge(f.index).vertices[1]));
+    return on_edge_line(wb_->vertex(f.index), wa_->vertex(pa.edge(e.index).vertices[0]),  // e-v
+                        wa_->vertex(pa.edge(e.index).vertices[1]));
   }
 
   // Pair k, whose elements stay incident (touch_polynomial found no candidate that is not

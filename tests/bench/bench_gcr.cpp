@@ -75,7 +75,8 @@ void bm_gcr_1pc(benchmark::State& s) { run(s, "table", Pose(), 1000000); }
 // The certification workload of a growth on its own: every segment of every edge of the
 // cube/table graph (transitions and the joins appended to them), each certified as a path of
 // one segment from where it starts. Arg 0: all segments; 1: translations only; 2: rotations
-// (the segment's axis nonzero) only. Counters: segments, us_per_segment, exact_pair_tests
+// (the segment's axis nonzero) only; 3: the rotations that stay in one one-PC CF (the turns of
+// the identity checks). Counters: segments, us_per_segment, exact_pair_tests
 // and candidate_pairs per segment.
 void bm_certify_graph_segments(benchmark::State& state) {
   const Contact_body A = model("cube"), B = model("table");
@@ -87,8 +88,10 @@ void bm_certify_graph_segments(benchmark::State& state) {
     const std::vector<Pose> starts = segment_start_poses(p);
     for (std::size_t k = 0; k < p.segments.size(); ++k) {
       const bool rotation = !p.segments[k].axis.is_zero();
-      if ((state.range(0) == 1 && rotation) || (state.range(0) == 2 && !rotation)) continue;
+      if ((state.range(0) == 1 && rotation) || (state.range(0) >= 2 && !rotation)) continue;
       const Contact_formation& cf = k == 0 ? p.start_cf : p.segments[k - 1].final_cf();
+      // Arg 3: the turns within a one-PC CF (the identity checks' anchored turns).
+      if (state.range(0) == 3 && (cf.size() != 1 || p.segments[k].cf != cf || p.segments[k].final_cf() != cf)) continue;
       one.push_back(Contact_path{starts[k], cf, {p.segments[k]}});
     }
   }
@@ -112,7 +115,7 @@ void bm_gcr_3pc(benchmark::State& s) { run(s, "corner", Pose(), 1); }
 BENCHMARK(bm_gcr_1pc)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(bm_gcr_2pc)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(bm_gcr_3pc)->Unit(benchmark::kMillisecond)->Iterations(1);
-BENCHMARK(bm_certify_graph_segments)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
+BENCHMARK(bm_certify_graph_segments)->Arg(0)->Arg(1)->Arg(2)->Arg(3)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
