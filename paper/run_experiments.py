@@ -46,8 +46,8 @@ DEFAULT_FIGURE4 = "cube_in_corner:0,1"
 CSV_COLUMNS = [
     "pair", "a", "b", "a_faces", "b_faces", "faces", "seed", "seed_cf", "pcs", "dof",
     "status", "states", "cfs", "edges", "expanded", "partial", "not_joined", "max_depth_reached",
-    "hypotheses", "pruned", "pruned_convexity", "pruned_isolated", "pruned_unreachable", "element_lps",
-    "motion_searches", "found", "proved_infeasible", "not_found", "budget_stops",
+    "hypotheses", "pruned", "pruned_convexity", "pruned_isolated", "pruned_unreachable", "pruned_orientation",
+    "element_lps", "motion_searches", "found", "proved_infeasible", "not_found", "budget_stops",
     "joins_tried", "joins_proved", "certifications",
     "time_s", "ms_per_state", "time_pruning_s", "time_motion_s", "time_joining_s", "time_certifying_s",
     "wall_s", "cpu_s", "max_depth", "max_states", "max_motion_searches", "cpu_limit_s", "message",
@@ -261,11 +261,12 @@ def row_of(pair, k, seed, res, manifest, args):
     row["partial"] = row["expanded"] < row["states"]
     row["not_joined"] = sum(1 for n in nodes if n.get("not_joined"))
     row["max_depth_reached"] = max((n.get("depth", 0) for n in nodes), default=0)
-    for key in ["hypotheses", "pruned_convexity", "pruned_isolated", "pruned_unreachable", "element_lps",
+    for key in ["hypotheses", "pruned_convexity", "pruned_isolated", "pruned_unreachable", "pruned_orientation", "element_lps",
                 "motion_searches", "found", "proved_infeasible", "not_found", "budget_stops", "joins_tried",
                 "joins_proved", "certifications"]:
         row[key] = st.get(key, "")
-    row["pruned"] = st["pruned_convexity"] + st["pruned_isolated"] + st["pruned_unreachable"]
+    row["pruned"] = (st["pruned_convexity"] + st["pruned_isolated"] + st["pruned_unreachable"] +
+                     st.get("pruned_orientation", 0))
     times = parse_times(res["stdout"])
     if times is None:
         row["status"] = "error"
@@ -355,7 +356,7 @@ def write_tables(rows, env, out):
 
 
 def md_table(rows):
-    head = ("| pair | faces A+B | seed CF | #PC | DOF | states | CFs | edges | expanded | hyp. | pruned conv/iso/unr "
+    head = ("| pair | faces A+B | seed CF | #PC | DOF | states | CFs | edges | expanded | hyp. | pruned conv/iso/unr/ori "
             "| searches found/infeas/not | joins tried/proved | time s | ms/state |\n")
     head += "|" + "---|" * 15 + "\n"
     lines = []
@@ -369,7 +370,7 @@ def md_table(rows):
         lines.append(
             f"| {r['pair']} | {r['a_faces']}+{r['b_faces']} | `{cf}` | {r['pcs']} | {r['dof']} | {r['states']} | "
             f"{r['cfs']} | {r['edges']} | {exp} | {r['hypotheses']} | {r['pruned_convexity']}/{r['pruned_isolated']}/"
-            f"{r['pruned_unreachable']} | {r['found']}/{r['proved_infeasible']}/{r['not_found']} | "
+            f"{r['pruned_unreachable']}/{r['pruned_orientation']} | {r['found']}/{r['proved_infeasible']}/{r['not_found']} | "
             f"{r['joins_tried']}/{r['joins_proved']} | {r['time_s']:.2f} | {r['ms_per_state']:.1f} |")
     return head + "\n".join(lines) + "\n"
 

@@ -39,6 +39,7 @@
 #include "cstate/kernel/error.hpp"
 
 #include <algorithm>
+#include <optional>
 #include <string>
 #include <utility>
 
@@ -347,6 +348,108 @@ Keeping_axes keeping_axes(const Polyhedron& a, const Polyhedron& b, const Contac
   std::sort(common.begin(), common.end());
   out.directions = std::move(common);
   return out;
+}
+
+std::optional<std::string> orientation_conflict(const Polyhedron& a, const Polyhedron& b, const Contact_formation& h,
+                                                const Quaternion& rotation, bool region_rotation_fixed) {
+  const Rotation_matrix R(rotation);
+  const Pose at(rotation, Vec3());
+  // f-f PCs of h whose orientation equalities hold at `rotation`: R n_A = −λ n_B, λ > 0.
+  std::vector<const Principal_contact*> ff;
+  for (const auto& pc : h.pcs()) {
+    if (pc.type != Pc_type::f_f) continue;
+    const Vec3 u = R.apply(a.face(pc.a).normal);
+    const Vec3& n = b.face(pc.b).normal;
+    if (cross(u, n).is_zero() && sgn(dot(u, n)) < 0) ff.push_back(&pc);
+  }
+  bool point = false;
+  std::string why_point;
+  for (std::size_t i = 0; i < ff.size() && !point; ++i)
+    for (std::size_t j = i + 1; j < ff.size() && !point; ++j)
+      if (!cross(b.face(ff[i]->b).normal, b.face(ff[j]->b).normal).is_zero()) {
+        point = true;
+        why_point = "the orientation equalities of " + to_string(*ff[i]) + " and " + to_string(*ff[j]) +
+                    " fix the rotation";
+      }
+  if (!point && region_rotation_fixed) {
+    std::vector<std::array<Vec3, 2>> rows;
+    bool hold = true;
+    for (const auto& pc : h.pcs())
+      for (const auto& e : equalities(a, b, pc, at).orientation) {
+        const Vec3 u = R.apply(e.a_vector);
+        if (sgn(dot(u, e.b_vector)) != 0) hold = false;
+        rows.push_back({cross(u, e.b_vector), Vec3()});
+      }
+    if (hold && exact_rank(rows) == 3) {
+      point = true;
+      why_point = "the region's rotation is fixed and the orientation equalities of '" + to_string(h) +
+                  "' have rank 3 there (an isolated solution)";
+    }
+  }
+  // The sets F to test: the point, else each f-f's circle (about its B normal n).
+  struct Set {
+    bool point;
+    Vec3 n;
+    std::string why;
+  };
+  std::vector<Set> sets;
+  if (point) sets.push_back({true, Vec3(), why_point});
+  else
+    for (const auto* pc : ff)
+      sets.push_back({false, b.face(pc->b).normal,
+                      "the orientation equalities of " + to_string(*pc) + " keep every rotation on one circle (turns about " +
+                          to_string(Element_ref{Element_kind::face, pc->b}) + "'s normal)"});
+  // World vector x (R applied to A's vectors) stays perpendicular to m on F; u stays
+  // antiparallel to m (u = R n_A, m = n_B).
+  auto stays_perpendicular = [](const Set& F, const Vec3& x, const Vec3& m) {
+    if (sgn(dot(x, m)) != 0) return false;
+    if (F.point) return true;
+    // R_θ x = (x·n̂)n̂ + cos θ (x − (x·n̂)n̂) + sin θ (n̂ × x): its dot with m vanishes for all
+    // θ iff (x·n)(n·m) = 0, x·m = (x·n)(n·m)/|n|² and (n × x)·m = 0.
+    return sgn(dot(x, F.n) * dot(F.n, m)) == 0 && sgn(dot(cross(F.n, x), m)) == 0;
+  };
+  auto stays_opposite = [](const Set& F, const Vec3& u, const Vec3& m) {
+    if (!cross(u, m).is_zero() || sgn(dot(u, m)) >= 0) return false;
+    return F.point || cross(u, F.n).is_zero();  // on the circle, u is fixed iff it lies along the axis
+  };
+  auto name = [](Element_kind k, int i) { return to_string(Element_ref{k, i}); };
+  for (const Set& F : sets)
+    for (const auto& pc : h.pcs()) {
+      std::string larger;
+      switch (pc.type) {
+        case Pc_type::v_f:
+          for (int e : a.vertex(pc.a).edges)
+            if (larger.empty() && stays_perpendicular(F, R.apply(a.edge_direction(e)), b.face(pc.b).normal))
+              larger = "the edge " + name(Element_kind::edge, e) + " at " + name(Element_kind::vertex, pc.a) +
+                       " stays parallel to " + name(Element_kind::face, pc.b) + "'s plane, so with the vertex inside the face " +
+                       "the edge touches it too (e-f)";
+          break;
+        case Pc_type::f_v:
+          for (int e : b.vertex(pc.b).edges)
+            if (larger.empty() && stays_perpendicular(F, R.apply(a.face(pc.a).normal), b.edge_direction(e)))
+              larger = "the edge " + name(Element_kind::edge, e) + " at " + name(Element_kind::vertex, pc.b) +
+                       " stays parallel to " + name(Element_kind::face, pc.a) + "'s plane, so with the vertex inside the face " +
+                       "the edge touches it too (f-e)";
+          break;
+        case Pc_type::e_f:
+          for (int f : a.incident_faces(Element_ref{Element_kind::edge, pc.a}))
+            if (larger.empty() && stays_opposite(F, R.apply(a.face(f).normal), b.face(pc.b).normal))
+              larger = "the face " + name(Element_kind::face, f) + " at " + name(Element_kind::edge, pc.a) +
+                       " stays parallel to " + name(Element_kind::face, pc.b) + ", so with the edge inside the face " +
+                       "the two faces touch (f-f)";
+          break;
+        case Pc_type::f_e:
+          for (int f : b.incident_faces(Element_ref{Element_kind::edge, pc.b}))
+            if (larger.empty() && stays_opposite(F, R.apply(a.face(pc.a).normal), b.face(f).normal))
+              larger = "the face " + name(Element_kind::face, f) + " at " + name(Element_kind::edge, pc.b) +
+                       " stays parallel to " + name(Element_kind::face, pc.a) + ", so with the edge inside the face " +
+                       "the two faces touch (f-f)";
+          break;
+        default: break;
+      }
+      if (!larger.empty()) return to_string(pc) + " cannot be principal: " + F.why + ", along which " + larger;
+    }
+  return std::nullopt;
 }
 
 }  // namespace cstate

@@ -206,6 +206,7 @@ const char* to_string(Rejection r) {
     case Rejection::pruned_convexity: return "pruned_convexity";
     case Rejection::pruned_isolated: return "pruned_isolated";
     case Rejection::pruned_unreachable: return "pruned_unreachable";
+    case Rejection::pruned_orientation: return "pruned_orientation";
     case Rejection::proved_infeasible: return "proved_infeasible";
     case Rejection::not_found: return "not_found";
     case Rejection::budget: return "budget";
@@ -449,6 +450,15 @@ State_id grow_gcr(const Contact_body& a, const Contact_body& b, const Pose& seed
                "translation makes the elements of every PC of the state and of the hypothesis meet");
         continue;
       }
+      // Orientation compatibility: along the rotations h allows next to the region, a PC of h
+      // keeps a larger contact with it (contact/README.md, "Orientation filter").
+      if (!h.empty())
+        if (auto why = orientation_conflict(pa, pb, h, pose.rotation(), dof_s == 0 || fixed_rotation)) {
+          st.seconds_pruning += since(t0);
+          ++st.pruned_orientation;
+          reject(h, Rejection::pruned_orientation, *why);
+          continue;
+        }
       st.seconds_pruning += since(t0);
       if (st.motion_searches >= options.max_motion_searches || boost::num_vertices(g) >= options.max_states) {
         ++st.budget_stops;
@@ -622,9 +632,11 @@ std::string summary(const Gcr_graph& graph) {
   for (const auto& [d, k] : by_dof) o << "  " << d << ": " << k;
   o << "\n  states by PC count:";
   for (const auto& [p, k] : by_pcs) o << "  " << p << ": " << k;
-  o << "\n  hypotheses " << s.hypotheses << ": pruned " << (s.pruned_convexity + s.pruned_isolated + s.pruned_unreachable)
-    << " (convexity " << s.pruned_convexity << ", isolated region " << s.pruned_isolated << ", unreachable "
-    << s.pruned_unreachable << " by " << s.element_lps << " exact LPs), motion searches " << s.motion_searches
+  o << "\n  hypotheses " << s.hypotheses << ": pruned "
+    << (s.pruned_convexity + s.pruned_isolated + s.pruned_unreachable + s.pruned_orientation) << " (convexity "
+    << s.pruned_convexity << ", isolated region " << s.pruned_isolated << ", unreachable " << s.pruned_unreachable
+    << " by " << s.element_lps << " exact LPs, orientation " << s.pruned_orientation << "), motion searches "
+    << s.motion_searches
     << " (found " << s.found << ", proved infeasible " << s.proved_infeasible << ", not found " << s.not_found
     << "), not tried (budget) " << s.budget_stops << "\n";
   o << "  identity checks " << s.joins_tried << " (joined " << s.joins_proved << "), proved distinct without a check "

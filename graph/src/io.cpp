@@ -84,6 +84,7 @@ nlohmann::json to_json(const Gcr_graph& graph) {
                 {"pruned_convexity", s.pruned_convexity},
                 {"pruned_isolated", s.pruned_isolated},
                 {"pruned_unreachable", s.pruned_unreachable},
+                {"pruned_orientation", s.pruned_orientation},
                 {"element_lps", s.element_lps},
                 {"certifications", s.certifications},
                 {"motion_searches", s.motion_searches},
@@ -170,7 +171,8 @@ Gcr_graph gcr_graph_from_json(const nlohmann::json& j, std::string_view where, c
       r.cf = contact_formation_from_json(member(x, "cf", wr), wr + ".cf", a, b);
       const std::string reason = text(member(x, "reason", wr), wr + ".reason");
       bool known = false;
-      for (Rejection k : {Rejection::pruned_convexity, Rejection::pruned_isolated, Rejection::pruned_unreachable, Rejection::proved_infeasible,
+      for (Rejection k : {Rejection::pruned_convexity, Rejection::pruned_isolated, Rejection::pruned_unreachable,
+                          Rejection::pruned_orientation, Rejection::proved_infeasible,
                           Rejection::not_found, Rejection::budget})
         if (reason == to_string(k)) {
           r.reason = k;
@@ -189,6 +191,7 @@ Gcr_graph gcr_graph_from_json(const nlohmann::json& j, std::string_view where, c
     t.pruned_convexity = u64("pruned_convexity");
     t.pruned_isolated = u64("pruned_isolated");
     t.pruned_unreachable = u64("pruned_unreachable");
+    t.pruned_orientation = u64("pruned_orientation");
     t.element_lps = u64("element_lps");
     t.certifications = u64("certifications");
     t.motion_searches = u64("motion_searches");

@@ -460,6 +460,73 @@ TEST(Constraints, Errors) {
   EXPECT_THROW(keeping_axes(s.a, s.b, Contact_formation({{Pc_type::f_f, 0, 99}}), s.pose), Input_error);
 }
 
+// Orientation compatibility (orientation_conflict). A = the unit box [0,1]³ at the identity
+// in corner_block (its inner faces: the wall x = 0, outward +x; the wall y = 0, +y; the floor
+// z = 0, +z), so every box face named below lies on its wall; box faces: x0 (normal −x),
+// y0 (−y), z0 (−z).
+//  1. f-f(x0, wall x) + v-f((0,0,1), wall y): f-f keeps every rotation on the circle of turns
+//     about +x; the box edge (0,0,1)–(1,0,1) along +x stays along +x, parallel to the wall
+//     y = 0, so the vertex inside that wall brings the edge into it (e-f): a conflict, with
+//     or without a fixed region rotation.
+//  2. f-f(z0, floor) + e-f(edge (0,0,0)–(0,0,1), wall x): turns about +z keep the vertical
+//     edge vertical but turn both of its faces (normals −x, −y) off the axis: no conflict (the
+//     box turns about that edge off the wall).
+//  3. f-f(z0, floor) + e-f(edge (0,0,1)–(0,1,1), wall x): that edge's face x0 stays
+//     opposite the wall only if the rotation stays the identity — true when the region's
+//     rotation is fixed (the state floor + wall x slides along y) and the hypothesis's
+//     orientation equalities have rank 3 there (f-f's 2 and e-f's (R y)·x = 0: rank 3): a
+//     conflict (f-f(x0, wall x)); with a free region rotation, only the floor's circle
+//     (about +z), which turns x0: none.
+//  4. f-f(z0, floor) + f-f(x0, wall x) + v-f((1,0,1), wall y): two f-f with independent
+//     normals fix the rotation globally; the vertex's edges along +x and +z stay parallel to
+//     the wall y = 0 (e-f): a conflict even without a fixed region rotation.
+//  5. f-f(z0, floor) + f-v(x0, corner vertex (0,2,0)): turns about +z keep x0 vertical, and
+//     B's vertical edge (0,2,0)–(0,2,2) at that vertex stays parallel to x0's plane
+//     (R(−x)·z = 0 for every turn about z): a conflict (f-e).
+// Each answer is the same after a random rational rigid motion of the whole scene.
+TEST(Constraints, OrientationConflict) {
+  const test::Mesh ma = box(0, 0, 0, 1, 1, 1), mb = test::ct::corner_block();
+  const Polyhedron a = make(ma, "box"), b = make(mb, "corner");
+  const int x0 = face_with(a, Vec3(-1, 0, 0), 0), z0 = face_with(a, Vec3(0, 0, -1), 0);
+  const int wall_x = face_with(b, Vec3(1, 0, 0), 0), wall_y = face_with(b, Vec3(0, 1, 0), 0),
+            floor = face_with(b, Vec3(0, 0, 1), 0);
+  using T = Pc_type;
+  const Principal_contact ff_x{T::f_f, x0, wall_x}, ff_z{T::f_f, z0, floor};
+  const int up_edge = edge_between(a, Vec3(0, 0, 0), Vec3(0, 0, 1));
+  const int x_edge = edge_between(a, Vec3(0, 0, 1), Vec3(1, 0, 1));
+  const int y_edge = edge_between(a, Vec3(0, 0, 1), Vec3(0, 1, 1));
+  const int b_up = edge_between(b, Vec3(0, 2, 0), Vec3(0, 2, 2));
+  struct Case {
+    Contact_formation h;
+    bool fixed;
+    bool conflict;
+    std::string names;  // the element the reason must name
+  };
+  const std::vector<Case> cases = {
+      {Contact_formation({ff_x, {T::v_f, vertex_at(a, Vec3(0, 0, 1)), wall_y}}), false, true, to_string(Element_ref{Element_kind::edge, x_edge})},
+      {Contact_formation({ff_x, {T::v_f, vertex_at(a, Vec3(0, 0, 1)), wall_y}}), true, true, to_string(Element_ref{Element_kind::edge, x_edge})},
+      {Contact_formation({ff_z, {T::e_f, up_edge, wall_x}}), false, false, ""},
+      {Contact_formation({ff_z, {T::e_f, up_edge, wall_x}}), true, false, ""},
+      {Contact_formation({ff_z, {T::e_f, y_edge, wall_x}}), true, true, to_string(Element_ref{Element_kind::face, x0})},
+      {Contact_formation({ff_z, {T::e_f, y_edge, wall_x}}), false, false, ""},
+      {Contact_formation({ff_z, ff_x, {T::v_f, vertex_at(a, Vec3(1, 0, 1)), wall_y}}), false, true, "fix the rotation"},
+      {Contact_formation({ff_z, {T::f_v, x0, vertex_at(b, Vec3(0, 2, 0))}}), false, true, to_string(Element_ref{Element_kind::edge, b_up})},
+  };
+  for (const auto& c : cases) {
+    const auto why = orientation_conflict(a, b, c.h, Quaternion(), c.fixed);
+    ASSERT_EQ(why.has_value(), c.conflict) << to_string(c.h) << " fixed " << c.fixed << ": " << why.value_or("");
+    if (why) EXPECT_NE(why->find(c.names), std::string::npos) << *why;
+  }
+  std::mt19937 rng(20261217);
+  for (int i = 0; i < 20; ++i) {
+    const Pose g = test::ct::random_motion(rng);
+    const Polyhedron bm = make(test::ct::moved(mb, g), "B moved");
+    for (const auto& c : cases)
+      ASSERT_EQ(orientation_conflict(a, bm, c.h, g.rotation(), c.fixed).has_value(), c.conflict)
+          << to_string(c.h) << " g=" << to_string(g);
+  }
+}
+
 // The same scene moved as a whole by a random rational rigid motion g (B's mesh points mapped
 // by g and the polyhedron rebuilt — element ids depend only on the input order and stay the
 // same; A's pose becomes g∘pose) has the same DOF, its equalities still hold, and still fail

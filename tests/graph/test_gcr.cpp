@@ -128,7 +128,7 @@ TEST(Gcr, CubeOnATableFromItsFaceSeed) {
     EXPECT_EQ(by_type[t], 16u) << to_string(t);
   // Every hypothesis is accounted for: an edge or a rejection.
   const Graph_stats& st = graph.stats;
-  EXPECT_EQ(st.hypotheses, st.pruned_convexity + st.pruned_isolated + st.pruned_unreachable + st.found +
+  EXPECT_EQ(st.hypotheses, st.pruned_convexity + st.pruned_isolated + st.pruned_unreachable + st.pruned_orientation + st.found +
                                st.proved_infeasible + st.not_found + st.budget_stops);
   EXPECT_GE(st.found, boost::num_edges(g)) << "every edge is a found relaxation (two may give one edge)";
   // Identity: the cube and the table are convex, so every CF of one PC here is one region,
@@ -224,6 +224,23 @@ TEST(Gcr, BoxInACornerSeedExpansion) {
   }
   const Graph_stats& st = graph.stats;
   EXPECT_EQ(st.hypotheses, 5830u + 1u);  // the topological LCN CFs and free space
+  // Orientation compatibility: keeping the wall x = 0 (f-f: turns about +x only) with the
+  // box's vertex (0,0,1) on the wall y = 0 — that vertex's edge along +x stays parallel to
+  // the wall y = 0, so the vertex inside it brings the edge in (e-f): pruned before any
+  // motion search (constraints.hpp, orientation_conflict; derived in test_constraints.cpp).
+  {
+    const int x0 = ct::face_with(box1, Vec3(-1, 0, 0), 0);
+    const Contact_formation h({{Pc_type::f_f, x0, ct::face_with(corner, Vec3(1, 0, 0), 0)},
+                               {Pc_type::v_f, ct::vertex_at(box1, Vec3(0, 0, 1)), ct::face_with(corner, Vec3(0, 1, 0), 0)}});
+    bool seen = false;
+    for (const auto& r : graph.rejected)
+      if (r.cf == h) {
+        seen = true;
+        EXPECT_EQ(r.reason, Rejection::pruned_orientation) << r.why;
+      }
+    EXPECT_TRUE(seen) << to_string(h);
+    EXPECT_GT(st.pruned_orientation, 0u);
+  }
   EXPECT_GT(st.pruned_convexity + st.pruned_isolated, 0u);
   // max_depth 1 expands the seed only: the same graph, byte for byte.
   Gcr_graph by_depth;

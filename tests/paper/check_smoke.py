@@ -34,6 +34,7 @@ want = {"pair": "cube_on_table", "a": "cube.off", "b": "table.off", "a_faces": 6
         "seed": "flat", "seed_cf": "f-f(f4,f5)", "pcs": 1, "dof": 3, "status": "ok", "states": 18, "cfs": 18,
         "edges": 17, "expanded": 1, "partial": True, "not_joined": 0, "max_depth_reached": 1, "hypotheses": 17,
         "pruned": 0, "pruned_convexity": 0, "pruned_isolated": 0, "pruned_unreachable": 0,
+        "pruned_orientation": 0,
         "motion_searches": 17, "found": 17, "proved_infeasible": 0, "not_found": 0, "budget_stops": 0,
         "joins_tried": 0, "joins_proved": 0, "max_depth": 1}
 if rows and doc["rows"]:

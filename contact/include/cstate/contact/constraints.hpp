@@ -10,6 +10,8 @@
 #include "cstate/kernel/pose.hpp"
 
 #include <array>
+#include <optional>
+#include <string>
 #include <vector>
 
 namespace cstate {
@@ -64,5 +66,22 @@ struct Keeping_axes {
   std::vector<Vec3> directions;  ///< otherwise the admissible directions (may be empty)
 };
 Keeping_axes keeping_axes(const Polyhedron& a, const Polyhedron& b, const Contact_formation& cf, const Pose& pose);
+
+/// Orientation compatibility, an exact necessary condition for a CF h to hold next to a
+/// region at `rotation` (contact/README.md, "Orientation filter"): why some PC of h can
+/// never be principal there, or nothing. The rotations h allows lie in a set F through
+/// `rotation`: the one rotation, when `region_rotation_fixed` (every pose of the region and
+/// of its closure has this rotation) and h's orientation equalities have rank 3 there (an
+/// isolated solution: h's poses next to the region keep it), or when two f-f of h with
+/// independent normals hold there (then globally); otherwise the circle of turns about B's
+/// normal of an f-f of h that holds at `rotation`. When along all of F
+///   v-f(v, g): an edge of A at v stays parallel to g's plane — v inside g brings the edge
+///             into g (e-f), which dominates;
+///   f-v(f, w): an edge of B at w stays parallel to f's plane (f-e);
+///   e-f(e, g): a face of A at e stays parallel to g, normals opposite (f-f);
+///   f-e(f, b): a face of B at b stays parallel to f, normals opposite (f-f);
+/// h is not realizable there. Nothing when F cannot be formed (no such f-f and no rank 3).
+std::optional<std::string> orientation_conflict(const Polyhedron& a, const Polyhedron& b, const Contact_formation& h,
+                                                const Quaternion& rotation, bool region_rotation_fixed);
 
 }  // namespace cstate

@@ -54,6 +54,7 @@ enum class Rejection {
   pruned_convexity,       ///< a PC cannot hold without penetration (neighbours.hpp)
   pruned_isolated,        ///< the state's region is one pose and the hypothesis is not next to it
   pruned_unreachable,     ///< the state's rotation is fixed and no translation makes all the elements meet
+  pruned_orientation,     ///< the rotations the hypothesis allows keep a larger contact with one of its PCs
   proved_infeasible,      ///< relax() proved it
   not_found,              ///< relax() found nothing within its budget
   budget,                 ///< not tried: the growth budget ran out
@@ -73,6 +74,7 @@ struct Graph_stats {
   std::uint64_t pruned_convexity = 0;
   std::uint64_t pruned_isolated = 0;
   std::uint64_t pruned_unreachable = 0;
+  std::uint64_t pruned_orientation = 0;  ///< orientation compatibility (constraints.hpp, orientation_conflict)
   std::uint64_t element_lps = 0;         ///< exact LPs of the unreachable filter
   std::uint64_t motion_searches = 0;     ///< relax() calls
   std::uint64_t found = 0;
@@ -93,6 +95,7 @@ struct Graph_stats {
     pruned_convexity += o.pruned_convexity;
     pruned_isolated += o.pruned_isolated;
     pruned_unreachable += o.pruned_unreachable;
+    pruned_orientation += o.pruned_orientation;
     element_lps += o.element_lps;
     certifications += o.certifications;
     seconds_certifying += o.seconds_certifying;
