@@ -928,11 +928,13 @@ struct Relax_start::Impl {
   Pose pose;
   Detect_result d;
   int dof_i = 0;
+  bool rotation_fixed = false;  // CF_i's region has one rotation (DOF 0, or orientation rank 3)
   Impl(const Contact_body& a, const Contact_body& b, const Pose& p) : s(a, b), pose(p), d(detect(a, b, p)) {
     if (d.status != Detect_status::contact)
       throw Input_error("relax: A is " + std::string(to_string(d.status)) + " at pose '" + to_string(pose) +
                         "' (it must be in contact: the start of a relaxation is a contact state)");
     dof_i = cstate::dof(s.pa, s.pb, d.cf, pose);
+    rotation_fixed = dof_i == 0 || orientation_fixed(s.pa, s.pb, d.cf, pose);
     s.cached_touching = internal::touching_pairs(a, b, pose);
     s.cached_pose = pose;
   }
@@ -1006,6 +1008,14 @@ Relax_result relax(const Relax_start& start, const Contact_formation& target, co
     if (auto why = convexity_conflict(s.pa, s.pb, pc)) {
       out.status = Relax_status::proved_infeasible;
       out.reason = "the PC " + to_string(pc) + " cannot hold without penetration: " + *why;
+      return out;
+    }
+  // Orientation compatibility (constraints.hpp): a PC of CF_j that the rotations CF_j allows
+  // next to CF_i's region keep dominated.
+  if (!target.empty())
+    if (auto why = orientation_conflict(s.pa, s.pb, target, pose.rotation(), start.impl().rotation_fixed)) {
+      out.status = Relax_status::proved_infeasible;
+      out.reason = *why;
       return out;
     }
   // An isolated start region next to an isolated target: when CF_i's equalities leave no

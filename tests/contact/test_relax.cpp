@@ -150,7 +150,10 @@ TEST(Relax, EveryRelaxationOfABoxInACorner) {
   // t_x = 0 and the edge t_y = 0, so t = (0, 0, s); the vertex (1, 0, 1) of the face y = 0
   // lies in the open wall y = 0 and the target does not keep it, and its gap (0, 1, 0)·t = 0
   // stays 0 for every such t: it would stay touching. (DOF 1 and the first-order cone
-  // {s ≥ 0} prove nothing here; the fixed rotation does.) 3 × 2 ordered pairs of faces.
+  // {s ≥ 0} prove nothing here; the fixed rotation does.) The orientation filter says it
+  // first and shorter: at that one rotation the edge's other face (y = 0 for the vertical
+  // edge) is parallel to the wall y = 0 with opposite normals, so the edge inside the wall
+  // brings that face onto it (f-f). 3 × 2 ordered pairs of faces.
   int blocked = 0;
   for (std::size_t i = 0; i < 3; ++i)
     for (std::size_t j = 0; j < 3; ++j) {
@@ -167,7 +170,9 @@ TEST(Relax, EveryRelaxationOfABoxInACorner) {
       EXPECT_TRUE(orientation_fixed(box1, corner, target, home)) << to_string(target);
       const auto r = relax(A, B, home, target);
       EXPECT_EQ(r.status, Relax_status::proved_infeasible) << to_string(target) << ": " << r.reason;
-      EXPECT_NE(r.reason.find("fix the rotation"), std::string::npos) << r.reason;
+      EXPECT_TRUE(r.reason.find("fix the rotation") != std::string::npos ||
+                  r.reason.find("have rank 3 there") != std::string::npos)
+          << r.reason;
       ++blocked;
     }
   EXPECT_EQ(blocked, 6);
@@ -175,7 +180,7 @@ TEST(Relax, EveryRelaxationOfABoxInACorner) {
   // certified and reached; proved_infeasible ⇒ DOF 0 of the target, a convexity conflict,
   // or the first-order argument: a box held in a 90° corner by its bottom face cannot turn
   // about the floor's normal while touching both walls — one wall's contacts would go into
-  // the wall at first order, whichever the sense).
+  // the wall at first order, whichever the sense — or the orientation filter).
   const auto all = lcn_cfs(box1, corner, d.cf);
   ASSERT_EQ(all.size(), 5830u);
   std::mt19937 rng(3);
@@ -190,7 +195,8 @@ TEST(Relax, EveryRelaxationOfABoxInACorner) {
       const bool first_order = r.reason.find("every first-order motion") != std::string::npos;
       const bool translation = r.reason.find("fix the rotation") != std::string::npos &&
                                orientation_fixed(box1, corner, target, home);
-      EXPECT_TRUE(conflict || first_order || translation || dof(box1, corner, target, home) == 0)
+      const bool orientation = orientation_conflict(box1, corner, target, home.rotation(), true).has_value();
+      EXPECT_TRUE(conflict || first_order || translation || orientation || dof(box1, corner, target, home) == 0)
           << to_string(target) << ": " << r.reason;
     }
   }

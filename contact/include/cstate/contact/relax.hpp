@@ -8,8 +8,10 @@
 //   found             — the certified path and the pose reached;
 //   proved_infeasible — an exact argument that no pose of CF_j exists next to CF_i's
 //                       region (the reason names it: the convexity of the elements forbids a
-//                       PC of CF_j — contact/README.md, "Convexity filter" — or CF_j's
-//                       equalities cannot hold together with no PC of CF_i beyond them);
+//                       PC of CF_j — contact/README.md, "Convexity filter" — or the
+//                       rotations CF_j allows keep a larger contact with one of its PCs —
+//                       "The orientation filter" — or CF_j's equalities cannot hold together
+//                       with no PC of CF_i beyond them);
 //   not_found         — nothing certified within the budget (proves nothing).
 //
 // Method (contact/README.md, "Relaxation"): the transition is sought among motions that keep
