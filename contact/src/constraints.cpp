@@ -408,6 +408,9 @@ std::optional<std::string> orientation_conflict(const Polyhedron& a, const Polyh
     // θ iff (x·n)(n·m) = 0, x·m = (x·n)(n·m)/|n|² and (n × x)·m = 0.
     return sgn(dot(x, F.n) * dot(F.n, m)) == 0 && sgn(dot(cross(F.n, x), m)) == 0;
   };
+  auto stays_parallel = [](const Set& F, const Vec3& x, const Vec3& d) {
+    return cross(x, d).is_zero() && (F.point || cross(x, F.n).is_zero());
+  };
   auto stays_opposite = [](const Set& F, const Vec3& u, const Vec3& m) {
     if (!cross(u, m).is_zero() || sgn(dot(u, m)) >= 0) return false;
     return F.point || cross(u, F.n).is_zero();  // on the circle, u is fixed iff it lies along the axis
@@ -444,6 +447,32 @@ std::optional<std::string> orientation_conflict(const Polyhedron& a, const Polyh
               larger = "the face " + name(Element_kind::face, f) + " at " + name(Element_kind::edge, pc.b) +
                        " stays parallel to " + name(Element_kind::face, pc.a) + ", so with the edge inside the face " +
                        "the two faces touch (f-f)";
+          break;
+        case Pc_type::e_v:
+          for (int e : b.vertex(pc.b).edges)
+            if (larger.empty() && stays_parallel(F, R.apply(a.edge_direction(pc.a)), b.edge_direction(e)))
+              larger = "the edge " + name(Element_kind::edge, e) + " at " + name(Element_kind::vertex, pc.b) +
+                       " stays parallel to " + name(Element_kind::edge, pc.a) + ", so with the vertex inside that edge " +
+                       "the two edges overlap (e-e-touch)";
+          break;
+        case Pc_type::v_e:
+          for (int e : a.vertex(pc.a).edges)
+            if (larger.empty() && stays_parallel(F, R.apply(a.edge_direction(e)), b.edge_direction(pc.b)))
+              larger = "the edge " + name(Element_kind::edge, e) + " at " + name(Element_kind::vertex, pc.a) +
+                       " stays parallel to " + name(Element_kind::edge, pc.b) + ", so with the vertex inside that edge " +
+                       "the two edges overlap (e-e-touch)";
+          break;
+        case Pc_type::e_e_cross:
+          for (int f : a.incident_faces(Element_ref{Element_kind::edge, pc.a}))
+            if (larger.empty() && stays_perpendicular(F, R.apply(a.face(f).normal), b.edge_direction(pc.b)))
+              larger = "the edge " + name(Element_kind::edge, pc.b) + " stays parallel to the plane of " +
+                       name(Element_kind::face, f) + " at " + name(Element_kind::edge, pc.a) +
+                       ", so crossing that edge it enters the face (f-e)";
+          for (int f : b.incident_faces(Element_ref{Element_kind::edge, pc.b}))
+            if (larger.empty() && stays_perpendicular(F, R.apply(a.edge_direction(pc.a)), b.face(f).normal))
+              larger = "the edge " + name(Element_kind::edge, pc.a) + " stays parallel to the plane of " +
+                       name(Element_kind::face, f) + " at " + name(Element_kind::edge, pc.b) +
+                       ", so crossing that edge it enters the face (e-f)";
           break;
         default: break;
       }

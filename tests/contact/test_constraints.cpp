@@ -483,6 +483,14 @@ TEST(Constraints, Errors) {
 //  5. f-f(z0, floor) + f-v(x0, corner vertex (0,2,0)): turns about +z keep x0 vertical, and
 //     B's vertical edge (0,2,0)–(0,2,2) at that vertex stays parallel to x0's plane
 //     (R(−x)·z = 0 for every turn about z): a conflict (f-e).
+//  6. f-f(z0, floor) + e-v(edge (0,0,0)–(0,0,1), vertex (0,2,0)): the box edge stays vertical,
+//     along B's edge (0,2,0)–(0,2,2) at that vertex: the vertex inside the box edge makes the
+//     two overlap (e-e-touch).
+//  7. f-f(z0, floor) + v-e((1,1,0), edge (0,2,0)–(0,2,2)): the box edge (1,1,0)–(1,1,1) at the
+//     vertex stays vertical, along B's edge (e-e-touch).
+//  8. f-f(z0, floor) + e-e-cross(edge (1,0,0)–(1,1,0), edge (2,0,0)–(2,2,0)): the box's bottom
+//     face at its edge stays in the floor's plane, which holds B's edge: crossing the box edge,
+//     B's edge enters the bottom face (f-e).
 // Each answer is the same after a random rational rigid motion of the whole scene.
 TEST(Constraints, OrientationConflict) {
   const test::Mesh ma = box(0, 0, 0, 1, 1, 1), mb = test::ct::corner_block();
@@ -511,6 +519,11 @@ TEST(Constraints, OrientationConflict) {
       {Contact_formation({ff_z, {T::e_f, y_edge, wall_x}}), false, false, ""},
       {Contact_formation({ff_z, ff_x, {T::v_f, vertex_at(a, Vec3(1, 0, 1)), wall_y}}), false, true, "fix the rotation"},
       {Contact_formation({ff_z, {T::f_v, x0, vertex_at(b, Vec3(0, 2, 0))}}), false, true, to_string(Element_ref{Element_kind::edge, b_up})},
+      {Contact_formation({ff_z, {T::e_v, up_edge, vertex_at(b, Vec3(0, 2, 0))}}), false, true, to_string(Element_ref{Element_kind::edge, b_up})},
+      {Contact_formation({ff_z, {T::v_e, vertex_at(a, Vec3(1, 1, 0)), b_up}}), false, true,
+       to_string(Element_ref{Element_kind::edge, edge_between(a, Vec3(1, 1, 0), Vec3(1, 1, 1))})},
+      {Contact_formation({ff_z, {T::e_e_cross, edge_between(a, Vec3(1, 0, 0), Vec3(1, 1, 0)), edge_between(b, Vec3(2, 0, 0), Vec3(2, 2, 0))}}),
+       false, true, "(f-e)"},
   };
   for (const auto& c : cases) {
     const auto why = orientation_conflict(a, b, c.h, Quaternion(), c.fixed);

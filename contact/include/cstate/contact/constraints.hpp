@@ -80,6 +80,8 @@ Keeping_axes keeping_axes(const Polyhedron& a, const Polyhedron& b, const Contac
 ///   f-v(f, w): an edge of B at w stays parallel to f's plane (f-e);
 ///   e-f(e, g): a face of A at e stays parallel to g, normals opposite (f-f);
 ///   f-e(f, b): a face of B at b stays parallel to f, normals opposite (f-f);
+///   e-v(e, w), v-e(v, b): an edge at the vertex stays along the other edge (e-e-touch);
+///   e-e-cross(e, b): one edge stays parallel to the plane of a face at the other (f-e, e-f);
 /// h is not realizable there. Nothing when F cannot be formed (no such f-f and no rank 3).
 std::optional<std::string> orientation_conflict(const Polyhedron& a, const Polyhedron& b, const Contact_formation& h,
                                                 const Quaternion& rotation, bool region_rotation_fixed);
