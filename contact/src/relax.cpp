@@ -235,10 +235,15 @@ Rational to_rational(const CGAL::Quotient<CGAL::Gmpzf>& q) { return to_rational(
 
 // max δ s.t. r_i·x ≥ δ, |x_j| ≤ 1, δ ≤ 1, for the rows r_i rounded at one common scale:
 // every entry to the nearest multiple of 2^-e, e chosen from the largest |entry| so that it
-// becomes about 2^24. Returns (x, δ) at an optimum of that LP (exact). A proposal only (the
-// motion it picks is certified afterwards): the exact rows have long numerators and
-// denominators (near-unit vectors), on which CGAL's exact solver is slow, and rounding them
-// is a function of their exact values alone, so the proposal stays covariant.
+// becomes about 2^24. Returns (x, δ) at an optimum of that LP (exact) when its optimum is
+// positive; otherwise a δ ≤ 0 (then x is not an optimum: the callers drop the candidate). A
+// proposal only (the motion it picks is certified afterwards): the exact rows have long
+// numerators and denominators (near-unit vectors), on which CGAL's exact solver is slow, and
+// rounding them is a function of their exact values alone, so the proposal stays covariant.
+// Most of these LPs have optimum ≤ 0, and nearly all of those show it in two rows, decided
+// before any solver runs: a rounded row that is zero (r·x = 0 ≥ δ for every x), or two rows
+// r_i = −λ r_k with λ > 0 (δ ≤ min(r_k·x, −λ r_k·x) ≤ 0) — found by sorting the rows'
+// primitive parts (the integer row divided by the gcd of its entries).
 std::pair<std::vector<Rational>, Rational> max_min_rate(const std::vector<std::vector<Rational>>& rows, std::size_t n) {
   // Variables x_0..x_{n-1}, δ = x_n. Constraint i: round(2^e r_i)·x − 2^e δ ≥ 0.
   Program lp(CGAL::LARGER, true, -1, true, 1);
@@ -262,9 +267,29 @@ std::pair<std::vector<Rational>, Rational> max_min_rate(const std::vector<std::v
     mpz_fdiv_q(z.get_mpz_t(), y.get_num_mpz_t(), y.get_den_mpz_t());
     return z;
   };
+  std::vector<std::vector<Integer>> R(rows.size());
+  for (std::size_t i = 0; i < rows.size(); ++i)
+    for (std::size_t j = 0; j < n; ++j) R[i].push_back(scaled(rows[i][j]));
+  {
+    std::vector<std::vector<Integer>> prim;
+    for (const auto& r : R) {
+      Integer g = 0;
+      for (const auto& v : r) mpz_gcd(g.get_mpz_t(), g.get_mpz_t(), v.get_mpz_t());
+      if (sgn(g) == 0) return {std::vector<Rational>(n), Rational(0)};  // a zero row
+      std::vector<Integer> p;
+      for (const auto& v : r) p.push_back(v / g);
+      prim.push_back(std::move(p));
+    }
+    std::sort(prim.begin(), prim.end());
+    for (const auto& p : prim) {
+      std::vector<Integer> m;
+      for (const auto& v : p) m.push_back(-v);
+      if (std::binary_search(prim.begin(), prim.end(), m)) return {std::vector<Rational>(n), Rational(0)};
+    }
+  }
   const Integer unit = scaled(Rational(1));
   for (std::size_t i = 0; i < rows.size(); ++i) {
-    for (std::size_t j = 0; j < n; ++j) lp.set_a(static_cast<int>(j), static_cast<int>(i), gz(scaled(rows[i][j])));
+    for (std::size_t j = 0; j < n; ++j) lp.set_a(static_cast<int>(j), static_cast<int>(i), gz(R[i][j]));
     lp.set_a(d, static_cast<int>(i), gz(Integer(-unit)));
     lp.set_b(static_cast<int>(i), CGAL::Gmpz(0));
   }
