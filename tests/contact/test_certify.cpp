@@ -353,6 +353,43 @@ TEST(Certify, PairsDominatedByAKeptContactAreSkippedAndKeptContactsNeedNoExactTe
   EXPECT_EQ(st2.exact_pair_tests, 0u);
 }
 
+TEST(Certify, PairsThroughAKeptPointContactAreDecidedByTheirIdentities) {
+  // The cube stands on its vertex v0 = (0,0,0), placed at c = (1/3, 1/3, 0), on the corner c
+  // of the table [-5,1/3]² × [-1,0] (a corner whose coordinates no double holds, so the
+  // interval filter cannot see the contact point exactly): rotated by q = (3,1,−1,1) (|q|² = 12), R e_x = (2,1,2)/3,
+  // R e_y = (−2,2,1)/3, R e_z = (−1,−2,2)/3, so z' = (2x + y + 2z)/3 > 0 for every other
+  // cube point and only v-v(v0, corner) touches. It turns about the vertical line through the
+  // contact, tan(θ/2) = σ, σ ∈ [0, 1/4] (θ up to 28.07°): v0 stays at the corner and every
+  // point keeps its height, so the CF is v-v all along. The pairs through the contact point
+  // stay incident: v0 with the corner's faces and edges, the corner with the faces and edges
+  // at v0 (a vertex at a corner of the face, at an end of the edge: never in the open
+  // element); the cube's edges at v0 with the table's edges at the corner (lines through the
+  // shared point: touching needs them parallel, never on this turn — the cube edges rise
+  // 2/3, 1/3, 2/3 per unit length, the table's edges are horizontal or point down). None of
+  // them needs an exact test (on turns about the generic axes the identity checks build, the
+  // same pairs needed full timelines before the touch polynomials of incident points; this
+  // scene's coefficients are simple enough for the interval filter as well, so it checks
+  // the answer and the count, not the speed-up). What is left are two instants: the
+  // edge along R e_z, whose horizontal part turns from 243.4° past 270° at θ = 26.57°, then
+  // lies in the plane x = 1/3 of the table's side (its one end at the side's corner, the rest
+  // above it), and at the same instant the cube's face z = 0 (outward normal −R e_z, its
+  // horizontal part past 90°) holds the table's edge along −x in its plane: one exact test
+  // each, both "not touching".
+  const Rational third(1, 3);
+  const Polyhedron cube = make(box(0, 0, 0, 1, 1, 1), "cube"), table = make(box(-5, -5, -1, third, third, 0), "table");
+  const Contact_body A(cube), B(table);
+  const Vec3 c(third, third, 0);
+  const Pose stand(Quaternion(3, 1, -1, 1), c);
+  const Contact_formation vv({{Pc_type::v_v, vertex_at(cube, Vec3(0, 0, 0)), vertex_at(table, c)}});
+  ASSERT_EQ(detect(A, B, stand).cf, vv);
+  Contact_path p{stand, vv, {}};
+  p.segments.push_back(rotation_segment(stand, c, Vec3(0, 0, 1), Rational(1, 4), vv, vv));
+  Certify_stats st;
+  const Certify_result r = certify(A, B, p, &st);
+  EXPECT_TRUE(r.certified) << (r.violation ? r.violation->message : "");
+  EXPECT_EQ(st.exact_pair_tests, 2u);
+}
+
 TEST(Certify, ScenesUnderRandomRigidMotionsGiveTheSameAnswers) {
   // Moving the whole scene by a rational rigid motion g (B's points by g, every pose p by
   // g ∘ p) changes no incidence: the verdict, the violation kind and σ are the same.
