@@ -528,7 +528,9 @@ TEST(Constraints, OrientationConflict) {
   for (const auto& c : cases) {
     const auto why = orientation_conflict(a, b, c.h, Quaternion(), c.fixed);
     ASSERT_EQ(why.has_value(), c.conflict) << to_string(c.h) << " fixed " << c.fixed << ": " << why.value_or("");
-    if (why) EXPECT_NE(why->find(c.names), std::string::npos) << *why;
+    if (why) {
+      EXPECT_NE(why->find(c.names), std::string::npos) << *why;
+    }
   }
   std::mt19937 rng(20261217);
   for (int i = 0; i < 20; ++i) {

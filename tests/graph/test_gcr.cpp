@@ -312,7 +312,7 @@ std::set<Contact_formation> corner_seed_lcn(const Polyhedron& box1, const Polyhe
   const Rational eps(1, 1000);
   std::vector<Rational> vals{Rational(0)};
   for (int k = 1; k <= 3; ++k)
-    for (const Rational c : {Rational(1, 2), Rational(1), Rational(2)}) {
+    for (const Rational& c : {Rational(1, 2), Rational(1), Rational(2)}) {
       Rational e = c;
       for (int i = 0; i < k; ++i) e *= eps;
       vals.push_back(e);
@@ -373,7 +373,9 @@ TEST(Gcr, BoxInACornerSeedLcnStatesByHand) {
   // Every CF with a flat face or edges only, and every single vertex.
   for (const auto& cf : derived) {
     const auto k = kinds(cf);
-    if (k.count(T::v_f) == 0 || k.size() == 1) EXPECT_TRUE(found.count(cf)) << to_string(cf);
+    if (k.count(T::v_f) == 0 || k.size() == 1) {
+      EXPECT_TRUE(found.count(cf)) << to_string(cf);
+    }
   }
   // The turns about the eight diagonals, q = (1, ε s) with s ∈ {±1}³: all six entries are
   // nonzero at first order (r_12 ≈ −2ε s_z, r_13 ≈ 2ε s_y, ...), each wall gets one vertex.
@@ -419,7 +421,9 @@ TEST(Gcr, FixedRotationStatesPruneUnreachableElements) {
     }
     bool near_only = r.cf.contains(near_edge);  // the near edge with the seed's PCs at most
     for (const auto& pc : r.cf.pcs()) near_only = near_only && (pc == near_edge || graph.g[0].cf.contains(pc));
-    if (near_only) EXPECT_NE(r.reason, Rejection::pruned_unreachable) << to_string(r.cf);
+    if (near_only) {
+      EXPECT_NE(r.reason, Rejection::pruned_unreachable) << to_string(r.cf);
+    }
   }
   EXPECT_GE(far, 2u);  // f-e alone and with the wall's f-f
   bool reached_near = false;  // slid to the floor's near end and tipped over its edge

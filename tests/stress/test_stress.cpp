@@ -346,8 +346,9 @@ TEST_P(Relax, EveryAnswerCertifiesAndAgreesUnderARigidMotion) {
     EXPECT_EQ(std::string(to_string(r.status)), std::string(to_string(answers[i].status)))
         << "moved: " << r.reason << " / original: " << answers[i].reason;
     if (r.status == Relax_status::found) expect_certified_relaxation(A.body, Bg.body, pg, targets[i], r);
-    if (answers[i].status == Relax_status::found && r.status == Relax_status::found)
+    if (answers[i].status == Relax_status::found && r.status == Relax_status::found) {
       EXPECT_EQ(to_json(r.path).dump(), to_json(moved(answers[i].path, g)).dump()) << "the path is not the original moved by g";
+    }
   }
 }
 
