@@ -415,64 +415,58 @@ std::optional<std::string> orientation_conflict(const Polyhedron& a, const Polyh
     if (!cross(u, m).is_zero() || sgn(dot(u, m)) >= 0) return false;
     return F.point || cross(u, F.n).is_zero();  // on the circle, u is fixed iff it lies along the axis
   };
-  auto name = [](Element_kind k, int i) { return to_string(Element_ref{k, i}); };
+  using K = Element_kind;
+  auto name = [](K k, int i) { return to_string(Element_ref{k, i}); };
+  // The first element i of `ids` that stays so (`holds`), said as "the <kind> i at <at> <how>".
+  auto first = [&](const std::vector<int>& ids, K kind, const std::string& at, auto holds, const std::string& how) {
+    for (int i : ids)
+      if (holds(i)) return "the " + std::string(kind == K::edge ? "edge " : "face ") + name(kind, i) + " at " + at + " " + how;
+    return std::string();
+  };
   for (const Set& F : sets)
     for (const auto& pc : h.pcs()) {
+      const Element_ref ra = pc.a_ref(), rb = pc.b_ref();
+      const std::string sa = to_string(ra), sb = to_string(rb);
       std::string larger;
       switch (pc.type) {
         case Pc_type::v_f:
-          for (int e : a.vertex(pc.a).edges)
-            if (larger.empty() && stays_perpendicular(F, R.apply(a.edge_direction(e)), b.face(pc.b).normal))
-              larger = "the edge " + name(Element_kind::edge, e) + " at " + name(Element_kind::vertex, pc.a) +
-                       " stays parallel to " + name(Element_kind::face, pc.b) + "'s plane, so with the vertex inside the face " +
-                       "the edge touches it too (e-f)";
+          larger = first(a.vertex(pc.a).edges, K::edge, sa,
+                         [&](int e) { return stays_perpendicular(F, R.apply(a.edge_direction(e)), b.face(pc.b).normal); },
+                         "stays parallel to " + sb + "'s plane, so with the vertex inside the face the edge touches it too (e-f)");
           break;
         case Pc_type::f_v:
-          for (int e : b.vertex(pc.b).edges)
-            if (larger.empty() && stays_perpendicular(F, R.apply(a.face(pc.a).normal), b.edge_direction(e)))
-              larger = "the edge " + name(Element_kind::edge, e) + " at " + name(Element_kind::vertex, pc.b) +
-                       " stays parallel to " + name(Element_kind::face, pc.a) + "'s plane, so with the vertex inside the face " +
-                       "the edge touches it too (f-e)";
+          larger = first(b.vertex(pc.b).edges, K::edge, sb,
+                         [&](int e) { return stays_perpendicular(F, R.apply(a.face(pc.a).normal), b.edge_direction(e)); },
+                         "stays parallel to " + sa + "'s plane, so with the vertex inside the face the edge touches it too (f-e)");
           break;
         case Pc_type::e_f:
-          for (int f : a.incident_faces(Element_ref{Element_kind::edge, pc.a}))
-            if (larger.empty() && stays_opposite(F, R.apply(a.face(f).normal), b.face(pc.b).normal))
-              larger = "the face " + name(Element_kind::face, f) + " at " + name(Element_kind::edge, pc.a) +
-                       " stays parallel to " + name(Element_kind::face, pc.b) + ", so with the edge inside the face " +
-                       "the two faces touch (f-f)";
+          larger = first(a.incident_faces(ra), K::face, sa,
+                         [&](int f) { return stays_opposite(F, R.apply(a.face(f).normal), b.face(pc.b).normal); },
+                         "stays parallel to " + sb + ", so with the edge inside the face the two faces touch (f-f)");
           break;
         case Pc_type::f_e:
-          for (int f : b.incident_faces(Element_ref{Element_kind::edge, pc.b}))
-            if (larger.empty() && stays_opposite(F, R.apply(a.face(pc.a).normal), b.face(f).normal))
-              larger = "the face " + name(Element_kind::face, f) + " at " + name(Element_kind::edge, pc.b) +
-                       " stays parallel to " + name(Element_kind::face, pc.a) + ", so with the edge inside the face " +
-                       "the two faces touch (f-f)";
+          larger = first(b.incident_faces(rb), K::face, sb,
+                         [&](int f) { return stays_opposite(F, R.apply(a.face(pc.a).normal), b.face(f).normal); },
+                         "stays parallel to " + sa + ", so with the edge inside the face the two faces touch (f-f)");
           break;
         case Pc_type::e_v:
-          for (int e : b.vertex(pc.b).edges)
-            if (larger.empty() && stays_parallel(F, R.apply(a.edge_direction(pc.a)), b.edge_direction(e)))
-              larger = "the edge " + name(Element_kind::edge, e) + " at " + name(Element_kind::vertex, pc.b) +
-                       " stays parallel to " + name(Element_kind::edge, pc.a) + ", so with the vertex inside that edge " +
-                       "the two edges overlap (e-e-touch)";
+          larger = first(b.vertex(pc.b).edges, K::edge, sb,
+                         [&](int e) { return stays_parallel(F, R.apply(a.edge_direction(pc.a)), b.edge_direction(e)); },
+                         "stays parallel to " + sa + ", so with the vertex inside that edge the two edges overlap (e-e-touch)");
           break;
         case Pc_type::v_e:
-          for (int e : a.vertex(pc.a).edges)
-            if (larger.empty() && stays_parallel(F, R.apply(a.edge_direction(e)), b.edge_direction(pc.b)))
-              larger = "the edge " + name(Element_kind::edge, e) + " at " + name(Element_kind::vertex, pc.a) +
-                       " stays parallel to " + name(Element_kind::edge, pc.b) + ", so with the vertex inside that edge " +
-                       "the two edges overlap (e-e-touch)";
+          larger = first(a.vertex(pc.a).edges, K::edge, sa,
+                         [&](int e) { return stays_parallel(F, R.apply(a.edge_direction(e)), b.edge_direction(pc.b)); },
+                         "stays parallel to " + sb + ", so with the vertex inside that edge the two edges overlap (e-e-touch)");
           break;
         case Pc_type::e_e_cross:
-          for (int f : a.incident_faces(Element_ref{Element_kind::edge, pc.a}))
-            if (larger.empty() && stays_perpendicular(F, R.apply(a.face(f).normal), b.edge_direction(pc.b)))
-              larger = "the edge " + name(Element_kind::edge, pc.b) + " stays parallel to the plane of " +
-                       name(Element_kind::face, f) + " at " + name(Element_kind::edge, pc.a) +
-                       ", so crossing that edge it enters the face (f-e)";
-          for (int f : b.incident_faces(Element_ref{Element_kind::edge, pc.b}))
-            if (larger.empty() && stays_perpendicular(F, R.apply(a.edge_direction(pc.a)), b.face(f).normal))
-              larger = "the edge " + name(Element_kind::edge, pc.a) + " stays parallel to the plane of " +
-                       name(Element_kind::face, f) + " at " + name(Element_kind::edge, pc.b) +
-                       ", so crossing that edge it enters the face (e-f)";
+          larger = first(a.incident_faces(ra), K::face, sa,
+                         [&](int f) { return stays_perpendicular(F, R.apply(a.face(f).normal), b.edge_direction(pc.b)); },
+                         "keeps " + sb + " parallel to its plane, so crossing " + sa + " the edge enters the face (f-e)");
+          if (larger.empty())
+            larger = first(b.incident_faces(rb), K::face, sb,
+                           [&](int f) { return stays_perpendicular(F, R.apply(a.edge_direction(pc.a)), b.face(f).normal); },
+                           "keeps " + sa + " parallel to its plane, so crossing " + sb + " the edge enters the face (e-f)");
           break;
         default: break;
       }
