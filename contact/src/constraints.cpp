@@ -374,12 +374,16 @@ std::optional<std::string> orientation_conflict(const Polyhedron& a, const Polyh
   if (!point && region_rotation_fixed) {
     std::vector<std::array<Vec3, 2>> rows;
     bool hold = true;
-    for (const auto& pc : h.pcs())
+    for (const auto& pc : h.pcs()) {
+      // e-e-cross has no orientation equality (and its translational one needs the edges
+      // not parallel at `rotation`, which a hypothesis need not meet).
+      if (pc.type == Pc_type::e_e_cross) continue;
       for (const auto& e : equalities(a, b, pc, at).orientation) {
         const Vec3 u = R.apply(e.a_vector);
         if (sgn(dot(u, e.b_vector)) != 0) hold = false;
         rows.push_back({cross(u, e.b_vector), Vec3()});
       }
+    }
     if (hold && exact_rank(rows) == 3) {
       point = true;
       why_point = "the region's rotation is fixed and the orientation equalities of '" + to_string(h) +

@@ -491,6 +491,11 @@ TEST(Constraints, Errors) {
 //  8. f-f(z0, floor) + e-e-cross(edge (1,0,0)–(1,1,0), edge (2,0,0)–(2,2,0)): the box's bottom
 //     face at its edge stays in the floor's plane, which holds B's edge: crossing the box edge,
 //     B's edge enters the bottom face (f-e).
+//  9. f-f(x0, wall x) + e-e-cross(edge (0,0,0)–(1,0,0), B's edge (0,0,0)–(2,0,0)), asked with a
+//     fixed region rotation: the two edges are parallel at the identity (an e-e-cross has no
+//     orientation equality, and its translational one is not defined there — not asked);
+//     turns about +x keep the plane of the box face y0 (normal −y) at that edge parallel to
+//     B's edge: a conflict (f-e).
 // Each answer is the same after a random rational rigid motion of the whole scene.
 TEST(Constraints, OrientationConflict) {
   const test::Mesh ma = box(0, 0, 0, 1, 1, 1), mb = test::ct::corner_block();
@@ -524,6 +529,8 @@ TEST(Constraints, OrientationConflict) {
        to_string(Element_ref{Element_kind::edge, edge_between(a, Vec3(1, 1, 0), Vec3(1, 1, 1))})},
       {Contact_formation({ff_z, {T::e_e_cross, edge_between(a, Vec3(1, 0, 0), Vec3(1, 1, 0)), edge_between(b, Vec3(2, 0, 0), Vec3(2, 2, 0))}}),
        false, true, "(f-e)"},
+      {Contact_formation({ff_x, {T::e_e_cross, edge_between(a, Vec3(0, 0, 0), Vec3(1, 0, 0)), edge_between(b, Vec3(0, 0, 0), Vec3(2, 0, 0))}}),
+       true, true, "(f-e)"},
   };
   for (const auto& c : cases) {
     const auto why = orientation_conflict(a, b, c.h, Quaternion(), c.fixed);
