@@ -564,11 +564,12 @@ struct Detect_memo::Impl {
   Impl* prev;
   std::unordered_map<Pose, Detect_result, Pose_hash> known;
   std::unordered_map<std::pair<Pose, Principal_contact>, bool, Pose_pc_hash> valid;  // is_valid()
+  std::unordered_map<Pose, std::vector<Principal_contact>, Pose_hash> touching;       // touching_pairs()
   std::uint64_t hits = 0, misses = 0;
 };
 
 Detect_memo::Detect_memo(const Contact_body& a, const Contact_body& b, std::size_t capacity)
-    : impl_(std::make_unique<Impl>(Impl{&a, &b, std::max<std::size_t>(capacity, 1), current_memo(), {}, {}, 0, 0})) {
+    : impl_(std::make_unique<Impl>(Impl{&a, &b, std::max<std::size_t>(capacity, 1), current_memo(), {}, {}, {}, 0, 0})) {
   current_memo() = impl_.get();
 }
 Detect_memo::~Detect_memo() { current_memo() = impl_->prev; }
@@ -628,8 +629,17 @@ bool memoized_valid(const Contact_body& a, const Contact_body& b, const Principa
 
 std::vector<Principal_contact> touching_pairs(const Contact_body& a, const Contact_body& b, const Pose& pose_of_a,
                                               Detect_stats* stats) {
+  Detect_memo::Impl* m = current_memo();
+  if (stats || !m || m->a != &a || m->b != &b) {
+    const Exact_pair ex(a, b, pose_of_a);
+    return touching_filtered(a, b, pose_of_a, ex, stats);
+  }
+  if (auto it = m->touching.find(pose_of_a); it != m->touching.end()) return it->second;
   const Exact_pair ex(a, b, pose_of_a);
-  return touching_filtered(a, b, pose_of_a, ex, stats);
+  std::vector<Principal_contact> out = touching_filtered(a, b, pose_of_a, ex, nullptr);
+  if (m->touching.size() >= m->capacity) m->touching.clear();
+  m->touching.emplace(pose_of_a, out);
+  return out;
 }
 
 std::vector<Principal_contact> touching_pairs_exhaustive(const Contact_body& a, const Contact_body& b,
