@@ -146,6 +146,10 @@ struct Scene {
   using Translation_key = std::pair<Contact_formation, std::array<Integer, 4>>;
   mutable std::mutex translations_mutex;
   mutable std::map<Translation_key, std::optional<Translation_set>> translations;
+  // Their PCs' rows (pc_translation_rows), kept too: the hypotheses of one start are made of
+  // few PCs, asked at the same few rotations (the pose's and its reconfiguration turns').
+  using Rows_key = std::pair<Principal_contact, std::array<Integer, 4>>;
+  mutable std::map<Rows_key, Pc_translation_rows> pc_rows;
   // The touching pairs at one pose (the start of the relaxations), computed once.
   std::optional<Pose> cached_pose;
   std::vector<Principal_contact> cached_touching;
@@ -462,7 +466,18 @@ std::optional<Translation_set> translations_at(const Scene& s, const Contact_for
     const std::lock_guard<std::mutex> lock(s.translations_mutex);
     if (const auto it = s.translations.find(key); it != s.translations.end()) return it->second;
   }
-  const Cf_translations t = cf_translations(s.pa, s.pb, cf, q);
+  std::vector<const Pc_translation_rows*> rows;
+  {
+    const std::lock_guard<std::mutex> lock(s.translations_mutex);
+    for (const auto& pc : cf.pcs()) {
+      Scene::Rows_key k{pc, key.second};
+      auto it = s.pc_rows.find(k);
+      if (it == s.pc_rows.end()) it = s.pc_rows.emplace(std::move(k), pc_translation_rows(s.pa, s.pb, pc, q)).first;
+      rows.push_back(&it->second);  // std::map: stable while the Scene lives
+      if (it->second.status != Translations_status::ok) break;
+    }
+  }
+  const Cf_translations t = solve_translations(cf, rows);
   std::optional<Translation_set> out;
   if (t.status == Translations_status::ok) out = t.set;
   const std::lock_guard<std::mutex> lock(s.translations_mutex);

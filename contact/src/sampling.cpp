@@ -542,34 +542,38 @@ class Pose_set {
 
 // --- public: translations ---------------------------------------------------------------
 
-Cf_translations cf_translations(const Polyhedron& a, const Polyhedron& b, const Contact_formation& cf,
-                                const Quaternion& q) {
-  Cf_translations out;
+Pc_translation_rows pc_translation_rows(const Polyhedron& a, const Polyhedron& b, const Principal_contact& pc,
+                                        const Quaternion& q) {
+  a.check(pc.a_ref());
+  b.check(pc.b_ref());
+  Pc_translation_rows out;
   const Pose at(q, Vec3());
+  auto fails = [&](const char* what) {
+    out.status = Translations_status::orientation_fails;
+    out.reason = to_string(pc) + what;
+    return out;
+  };
+  if (pc.type == Pc_type::e_e_cross && parallel(at.apply_to_vector(a.edge_direction(pc.a)), b.edge_direction(pc.b)))
+    return fails(": the edges are parallel at this rotation");
+  if (pc.type == Pc_type::f_f && sgn(dot(at.apply_to_vector(a.face(pc.a).normal), b.face(pc.b).normal)) >= 0)
+    return fails(": the face normals are not opposite at this rotation");
+  Pc_equalities eq = equalities(a, b, pc, at);
+  for (const auto& o : eq.orientation)
+    if (sgn(dot(at.apply_to_vector(o.a_vector), o.b_vector)) != 0) return fails(": an orientation equality fails at this rotation");
+  out.rows = std::move(eq.translational);
+  return out;
+}
+
+Cf_translations solve_translations(const Contact_formation& cf, const std::vector<const Pc_translation_rows*>& per_pc) {
+  Cf_translations out;
   std::vector<Row3> rows;
-  for (const auto& pc : cf.pcs()) {
-    a.check(pc.a_ref());
-    b.check(pc.b_ref());
-    if (pc.type == Pc_type::e_e_cross &&
-        parallel(at.apply_to_vector(a.edge_direction(pc.a)), b.edge_direction(pc.b))) {
-      out.status = Translations_status::orientation_fails;
-      out.reason = to_string(pc) + ": the edges are parallel at this rotation";
+  for (const Pc_translation_rows* r : per_pc) {
+    if (r->status != Translations_status::ok) {
+      out.status = r->status;
+      out.reason = r->reason;
       return out;
     }
-    if (pc.type == Pc_type::f_f &&
-        sgn(dot(at.apply_to_vector(a.face(pc.a).normal), b.face(pc.b).normal)) >= 0) {
-      out.status = Translations_status::orientation_fails;
-      out.reason = to_string(pc) + ": the face normals are not opposite at this rotation";
-      return out;
-    }
-    const Pc_equalities eq = equalities(a, b, pc, at);
-    for (const auto& o : eq.orientation)
-      if (sgn(dot(at.apply_to_vector(o.a_vector), o.b_vector)) != 0) {
-        out.status = Translations_status::orientation_fails;
-        out.reason = to_string(pc) + ": an orientation equality fails at this rotation";
-        return out;
-      }
-    for (const auto& t : eq.translational) rows.push_back({t.coefficient, t.rhs});
+    for (const auto& t : r->rows) rows.push_back({t.coefficient, t.rhs});
   }
   auto s = solve_affine(rows);
   if (!s) {
@@ -579,6 +583,19 @@ Cf_translations cf_translations(const Polyhedron& a, const Polyhedron& b, const 
   }
   out.set = std::move(*s);
   return out;
+}
+
+Cf_translations cf_translations(const Polyhedron& a, const Polyhedron& b, const Contact_formation& cf,
+                                const Quaternion& q) {
+  std::vector<Pc_translation_rows> per_pc;
+  per_pc.reserve(cf.pcs().size());
+  for (const auto& pc : cf.pcs()) {
+    per_pc.push_back(pc_translation_rows(a, b, pc, q));
+    if (per_pc.back().status != Translations_status::ok) break;  // the first PC that fails says why
+  }
+  std::vector<const Pc_translation_rows*> ptrs;
+  for (const auto& r : per_pc) ptrs.push_back(&r);
+  return solve_translations(cf, ptrs);
 }
 
 // --- public: orientation families -------------------------------------------------------

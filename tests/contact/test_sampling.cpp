@@ -148,6 +148,46 @@ TEST(CfTranslations, MultiPcDimensionsAndInconsistency) {
   EXPECT_EQ(ti.status, Translations_status::inconsistent) << ti.reason;
 }
 
+// The PC-by-PC pieces (pc_translation_rows, solve_translations) give cf_translations' sets,
+// also when one PC's rows are shared by several CFs (as relax keeps them per start). The
+// floor-and-wall pair above: the floor's f-f row is y = 0 (one row per point of A's face, all
+// the same plane), the wall's x = 0; stacked, the line (0, 0, s). The wall's rows alone: the
+// plane x = 0. At Q_X (a turn about x with cos = 3/5, sin = 4/5) the floor's face normal
+// R(0,−1,0) = (0,−3/5,−4/5) is no longer parallel to (0,1,0): that f-f's orientation equality
+// fails first, and the stacked answer says so with that PC's reason, as cf_translations does.
+TEST(CfTranslations, PcByPcRowsStackToTheSameSets) {
+  const Polyhedron a = make(unit_cube(), "cube");
+  const Polyhedron wall = make(test::ct::l_prism(), "L");
+  const Principal_contact floor{Pc_type::f_f, face_with(a, Vec3(0, -1, 0), 0), face_with(wall, Vec3(0, 1, 0), 0)};
+  const Principal_contact side{Pc_type::f_f, face_with(a, Vec3(-1, 0, 0), 0), face_with(wall, Vec3(1, 0, 0), 0)};
+  const Pc_translation_rows rf = pc_translation_rows(a, wall, floor, Quaternion());
+  const Pc_translation_rows rs = pc_translation_rows(a, wall, side, Quaternion());
+  ASSERT_EQ(rf.status, Translations_status::ok);
+  ASSERT_EQ(rs.status, Translations_status::ok);
+  for (const auto& r : rf.rows) EXPECT_TRUE(parallel(r.coefficient, Vec3(0, 1, 0)));
+  const Contact_formation both({floor, side}), alone({side});
+  for (const auto& cf : {both, alone}) {
+    std::vector<const Pc_translation_rows*> rows;
+    for (const auto& pc : cf.pcs()) rows.push_back(pc == floor ? &rf : &rs);
+    const Cf_translations x = solve_translations(cf, rows), y = cf_translations(a, wall, cf, Quaternion());
+    ASSERT_EQ(x.status, Translations_status::ok);
+    ASSERT_EQ(y.status, Translations_status::ok);
+    EXPECT_EQ(x.set.point, y.set.point);
+    EXPECT_EQ(x.set.directions, y.set.directions);
+  }
+  EXPECT_EQ(solve_translations(alone, {&rs}).set.dimension(), 2);
+  EXPECT_EQ(solve_translations(both, {&rf, &rs}).set.dimension(), 1);
+
+  const Quaternion qx(2, 1, 0, 0);
+  const Pc_translation_rows bad = pc_translation_rows(a, wall, floor, qx);
+  EXPECT_EQ(bad.status, Translations_status::orientation_fails);
+  EXPECT_NE(bad.reason.find("an orientation equality fails"), std::string::npos) << bad.reason;
+  const Cf_translations y = cf_translations(a, wall, both, qx);
+  const Cf_translations x = solve_translations(both, {&bad});
+  EXPECT_EQ(x.status, Translations_status::orientation_fails);
+  EXPECT_EQ(x.reason, y.reason);
+}
+
 // --- orientation families -----------------------------------------------------------------
 
 /// Checks that R(q) meets the orientation equalities of pc (exactly).

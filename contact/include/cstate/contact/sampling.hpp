@@ -17,6 +17,7 @@
 // Conventions as in constraints.hpp: a pose (q, t) maps A's point x to R x + t; B is fixed.
 #pragma once
 
+#include "cstate/contact/constraints.hpp"
 #include "cstate/contact/detect.hpp"
 #include "cstate/contact/principal_contact.hpp"
 #include "cstate/kernel/pose.hpp"
@@ -60,6 +61,21 @@ struct Cf_translations {
 /// equalities and a 3-column elimination. Throws Input_error for unknown elements.
 Cf_translations cf_translations(const Polyhedron& a, const Polyhedron& b, const Contact_formation& cf,
                                 const Quaternion& q);
+
+/// One PC's share of cf_translations: its translational equalities at R(q), or why it has
+/// none (status orientation_fails, with the reason). cf_translations is these, PC by PC
+/// (stopping at the first that fails), stacked and solved by solve_translations; a caller
+/// asking for many CFs made of the same PCs at one rotation (the hypotheses of one state)
+/// keeps them.
+struct Pc_translation_rows {
+  Translations_status status = Translations_status::ok;
+  std::string reason;
+  std::vector<Translational_equality> rows;
+};
+Pc_translation_rows pc_translation_rows(const Polyhedron& a, const Polyhedron& b, const Principal_contact& pc,
+                                        const Quaternion& q);
+/// cf_translations from its PCs' rows, in cf's order (`rows[i]` for cf.pcs()[i]).
+Cf_translations solve_translations(const Contact_formation& cf, const std::vector<const Pc_translation_rows*>& rows);
 
 // --- rotations meeting one PC's orientation equalities ---------------------------------
 
