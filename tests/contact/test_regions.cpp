@@ -50,7 +50,9 @@ TEST(Regions, CrossingSensesSplitAnEdgeEdgeCf) {
     EXPECT_TRUE(proved_different_regions(cube, table, cf, plus[i], minus[i]).has_value());
     EXPECT_FALSE(connect(A, B, plus[i], minus[i]).found) << "a path between opposite senses";
   }
-  if (plus.size() > 1) EXPECT_FALSE(proved_different_regions(cube, table, cf, plus[0], plus[1]).has_value());
+  if (plus.size() > 1) {
+    EXPECT_FALSE(proved_different_regions(cube, table, cf, plus[0], plus[1]).has_value());
+  }
   // Other PC types carry no sense.
   EXPECT_EQ(crossing_sense(cube, table, {Pc_type::f_f, face_with(cube, Vec3(0, 0, -1), 0), face_with(table, Vec3(0, 0, 1), 0)},
                            Pose()),
