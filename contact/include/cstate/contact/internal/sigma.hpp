@@ -333,6 +333,14 @@ class Sigma_range {
   static constexpr int capacity = 24;
   Sigma_range() = default;
   Sigma_range(int c) : n_(c == 0 ? 0 : 1) { c_[0] = I(c); }  // NOLINT: literals in the tests
+  // Copies move the n_ coefficients in use only (the rest of c_ is never read): the filter's
+  // temporaries are small polynomials in a 24-slot array.
+  Sigma_range(const Sigma_range& o) : n_(o.n_) { std::copy_n(o.c_.begin(), n_, c_.begin()); }
+  Sigma_range& operator=(const Sigma_range& o) {
+    n_ = o.n_;
+    std::copy_n(o.c_.begin(), n_, c_.begin());
+    return *this;
+  }
   explicit Sigma_range(const Polynomial& p) : n_(p.degree() + 1) {
     if (n_ > capacity) throw CGAL::Uncertain_conversion_exception("Sigma_range: degree too high");
     for (int i = 0; i < n_; ++i) c_[static_cast<std::size_t>(i)] = I(CGAL::to_interval(p.coefficients()[static_cast<std::size_t>(i)]));
@@ -361,14 +369,14 @@ class Sigma_range {
     if (a.n_ == 0 || b.n_ == 0) return r;
     r.n_ = a.n_ + b.n_ - 1;
     if (r.n_ > capacity) throw CGAL::Uncertain_conversion_exception("Sigma_range: degree too high");
-    for (int i = 0; i < r.n_; ++i) r.c_[static_cast<std::size_t>(i)] = I(0);
+    std::fill_n(r.c_.begin(), r.n_, I(0));
     for (int i = 0; i < a.n_; ++i)
       for (int j = 0; j < b.n_; ++j) r.c_[static_cast<std::size_t>(i + j)] += a[i] * b[j];
     return r;
   }
 
  private:
-  std::array<I, capacity> c_{};
+  std::array<I, capacity> c_;  // c_[0..n_) in use; the rest uninitialized, never read
   int n_ = 0;
 };
 
