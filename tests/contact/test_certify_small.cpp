@@ -109,6 +109,40 @@ TEST(CertifySmall, FastAndGmpScalarsGiveTheSameCellsOnRandomSegments) {
 // frame) and in the world by d. With q0 = (2, 1, 0, 0) (a turn of 2·atan(1/2) about x), the
 // step axis a = (0, 1/3, 0) and X1 = X0 + R0ᵀ w: at every σ, R(σ)(X0 + σ R0ᵀ w) + t(σ) is
 // c + σ d, where R(σ) = R(1, σa) R0 (the defining identity, checked exactly at σ = 0, 1/2, 1).
+// Sums and differences across the two representations, updated in place: a small value
+// (coefficients within 2^125) plus or minus a large one (a coefficient 2^130 + 7), the large
+// one minus a small one, and a value minus itself (the same object on both sides), each the
+// integer polynomial that Polynomial's own arithmetic gives.
+TEST(CertifySmall, SumsAcrossTheRepresentationsAreTheIntegerPolynomials) {
+  Integer big_c;
+  mpz_ui_pow_ui(big_c.get_mpz_t(), 2, 130);
+  big_c += 7;
+  const Polynomial ps({Integer(3), Integer(-5), Integer(2)});  // 2σ² − 5σ + 3
+  const Polynomial pb({Integer(1), big_c});                     // (2^130 + 7)σ + 1
+  const internal::Sigma s(ps), b(pb);
+  ASSERT_TRUE(s.is_small());
+  ASSERT_FALSE(b.is_small());
+  Polynomial want = ps;
+  want += pb;
+  EXPECT_EQ((s + b).polynomial(), want);
+  want = ps;
+  want -= pb;
+  EXPECT_EQ((s - b).polynomial(), want);
+  want = pb;
+  want -= ps;
+  EXPECT_EQ((b - s).polynomial(), want);
+  internal::Sigma x = b;
+  x -= x;
+  EXPECT_EQ(x.polynomial(), Polynomial());
+  x = b;
+  x += x;
+  want = pb;
+  want += pb;
+  EXPECT_EQ(x.polynomial(), want);
+  EXPECT_EQ(b.polynomial(), pb);  // the operands are unchanged
+  EXPECT_EQ(s.polynomial(), ps);
+}
+
 TEST(Path, AnchoredSegmentKeepsTheMovingAnchorOnItsLine) {
   const Pose from(Quaternion(2, 1, 0, 0), Vec3(1, Rational(-2, 3), 5));
   const Vec3 X0(Rational(1, 2), 0, Rational(1, 4)), w(Rational(1, 5), -1, 0), d(3, 0, Rational(-1, 7)), a(0, Rational(1, 3), 0);

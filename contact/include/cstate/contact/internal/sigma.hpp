@@ -238,10 +238,20 @@ class Sigma {
         return *this;
       }
     }
-    Polynomial q = polynomial();
-    if (subtract) q -= o.polynomial();
-    else q += o.polynomial();
-    *this = big(std::move(q));
+    if (&o == this) {  // x ± x: on a copy (the in-place update below reads o while writing)
+      const Sigma copy(o);
+      return add(copy, subtract);
+    }
+    // In place on the GMP polynomial (a small value gets its polynomial built first): no copy
+    // of this value's coefficients.
+    if (small_) {
+      polynomial();
+      small_ = false;
+      n_ = 0;
+    }
+    cached_ = false;
+    if (subtract) p_ -= o.polynomial();
+    else p_ += o.polynomial();
     return *this;
   }
   static Integer to_integer(i128 v) {
