@@ -25,6 +25,8 @@
 #include <algorithm>
 #include <array>
 #include <chrono>
+#include <climits>
+#include <cmath>
 #include <iterator>
 #include <map>
 #include <memory>
@@ -211,6 +213,58 @@ class Poly_world {
   mutable std::vector<char> f_built_;  // f_[i] holds n, d, interior and loops for some axis
   unsigned epoch_ = 1;
 };
+// Narrows the isolating interval of an algebraic r to about 2^-40 (relative) around a double
+// estimate, so that the interval filters at r see r rather than its first isolating interval
+// (often all of (0, 1)). Doubles only propose the two cut points: bisection of r's polynomial
+// in double precision (coefficients scaled by their largest power of two). compare() then
+// decides each cut exactly, with one sign of the polynomial, and keeps r the same number;
+// a bad estimate only narrows less.
+void narrow(Real_root& r) {
+  if (r.is_rational()) return;
+  const auto& c = r.polynomial().coefficients();
+  long top = LONG_MIN;
+  std::vector<std::pair<double, long>> parts;
+  parts.reserve(c.size());
+  for (const auto& x : c) {
+    long e = 0;
+    const double m = mpz_get_d_2exp(&e, x.get_mpz_t());
+    parts.emplace_back(m, e);
+    if (m != 0) top = std::max(top, e);
+  }
+  if (top == LONG_MIN) return;
+  std::vector<double> d;
+  d.reserve(parts.size());
+  for (const auto& [m, e] : parts) d.push_back(m == 0 ? 0.0 : std::ldexp(m, static_cast<int>(std::max(e - top, -1100L))));
+  auto f = [&](double x) {
+    double v = 0;
+    for (std::size_t i = d.size(); i-- > 0;) v = v * x + d[i];
+    return v;
+  };
+  double lo = r.lo().get_d(), hi = r.hi().get_d();
+  double flo = f(lo);
+  for (int i = 0; i < 80 && lo < hi; ++i) {
+    const double m = 0.5 * (lo + hi);
+    if (m <= lo || m >= hi) break;
+    const double fm = f(m);
+    if (fm == 0) {
+      lo = hi = m;
+      break;
+    }
+    if ((fm > 0) == (flo > 0)) {
+      lo = m;
+      flo = fm;
+    } else {
+      hi = m;
+    }
+  }
+  const double x = 0.5 * (lo + hi);
+  const double w = std::ldexp(std::max(1.0, std::fabs(x)), -40);
+  if (!std::isfinite(x) || !std::isfinite(w)) return;
+  const Rational a(x - w), b(x + w);
+  if (a > r.lo() && a < r.hi()) compare(r, a);
+  if (!r.is_rational() && b > r.lo() && b < r.hi()) compare(r, b);
+}
+
 using Sigma_world = Poly_world<Sigma>;
 using Range_world = Poly_world<internal::Sigma_range>;
 
@@ -764,6 +818,7 @@ class Segment_analysis {
     }
   }
   std::optional<Pc_type> status_at_point(std::size_t k, Real_root& r) {
+    narrow(r);
     if (separated(k, enclosure(r, r), r.to_double())) return std::nullopt;
     if (off_plane(k, enclosure(r, r), r.to_double())) return std::nullopt;
     if (auto t = filtered(k, enclosure(r, r), r.to_double())) return *t;
