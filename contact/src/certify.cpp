@@ -246,7 +246,7 @@ void narrow(Real_root& r) {
     const double m = 0.5 * (lo + hi);
     if (m <= lo || m >= hi) break;
     const double fm = f(m);
-    if (fm == 0) {
+    if (fm == 0) {  // a proposal only: the cuts below are placed exactly by compare()
       lo = hi = m;
       break;
     }
