@@ -524,6 +524,7 @@ class Segment_analysis {
     std::vector<Real_root> breaks;
     timelines_.assign(pairs_.size(), Timeline{});
     never_meet_.assign(pairs_.size(), 0);
+    edge_params_.assign(pairs_.size(), std::nullopt);
     std::vector<std::size_t> order(pairs_.size());
     std::iota(order.begin(), order.end(), std::size_t(0));
     auto dim = [](const Elem& e) { return static_cast<int>(e.kind); };
@@ -618,6 +619,9 @@ class Segment_analysis {
   };
   std::vector<Timeline> timelines_;
   std::vector<char> never_meet_;  // per pair: separated() on all of [0, S]
+  std::map<std::array<long, 4>, Polynomial> edge_plane_polys_;  // edge_plane_poly()'s
+  std::vector<std::optional<std::array<Polynomial, 5>>> edge_params_;  // per pair: edge_param_polys()
+  std::vector<int> corner_ids_;  // apart_at()'s, reused
   std::vector<const P3<internal::Sigma_range>*> corner_scratch_;  // separated()'s corners, reused
 
   // The status of pair k on the whole interval `range` when the filter decides it.
@@ -817,10 +821,168 @@ class Segment_analysis {
       return false;
     }
   }
+  // Whether pair k does not touch at the point r (rational or algebraic) because its open
+  // elements are apart there, proved from a few signs at r: each sign by the filter over r's
+  // narrowed interval, and only when that cannot tell, exactly (sign_at) on the quantity's
+  // polynomial, built once per segment. For the instants where the elements come together
+  // with a corner exactly on a separating plane — the turns about a point of a face's
+  // boundary that a kept vertex contact makes, where the corner at that point stays on the
+  // face's edge line, or two edges that keep a common end: the filter never certifies a sign
+  // that is exactly zero, and the full exact test at r costs tens of such signs.
+  //  * A convex face of one body and the other element (a vertex, an edge, a face's outer
+  //    loop): some edge of the face whose plane perpendicular to the face has every corner of
+  //    the element outside or on it (m · (x − u) <= 0, m = n × (v − u) towards the face's
+  //    inner side): the element lies in the closed outer half-space, the open face in the
+  //    open inner one.
+  //  * Two edges, not parallel at r (|n|² > 0, n = da × db): where their lines would meet
+  //    lies outside or at an end of one of them (t <= 0, t >= |n|², or the same for u; see
+  //    separated()): their open segments do not meet.
+  // Like separated(), a statement about the world (placed points are world points times a
+  // positive denominator); unlike it, not a proof that the closed elements stay apart.
+  bool apart_at(std::size_t k, Real_root& r) {
+    const auto& [e, f] = pairs_[k];
+    using K = Element_kind;
+    using R = internal::Sigma_range;
+    const Interval s = enclosure(r, r);
+    const double mid = r.to_double();
+    bool signed_exactly = false;  // some sign below was taken exactly
+    auto exact_sign = [&](const Polynomial& p) {
+      signed_exactly = true;
+      return r.is_rational() ? p.sign_at(r.rational()) : sign_at(p, r);
+    };
+    auto count = [&]() {
+      ++(signed_exactly ? st_.separating_sign_tests : st_.filtered_pair_tests);
+      return true;
+    };
+    if (e.kind == K::edge && f.kind == K::edge) {
+      // The filter's signs of |n|², t, |n|² − t, u, |n|² − u over r's interval (nothing when
+      // uncertain), then exact signs where needed.
+      std::array<std::optional<int>, 5> sg;
+      {
+        CGAL::Protect_FPU_rounding<true> guard;
+        internal::Sigma_range_point rp(s, mid, true);
+        try {
+          const auto [nn, t, u] = edge_lines(e.index, f.index);
+          sg = {internal::try_sign(nn), internal::try_sign(t), internal::try_sign(R(nn - t)), internal::try_sign(u),
+                internal::try_sign(R(nn - u))};
+        } catch (const CGAL::Uncertain_conversion_exception&) {
+          return false;
+        }
+      }
+      // Some parameter certainly beyond (0, 1) by the filter and the lines not parallel: done.
+      const bool beyond = std::any_of(sg.begin() + 1, sg.end(), [](const auto& x) { return x && *x <= 0; });
+      if (!beyond && std::none_of(sg.begin() + 1, sg.end(), [](const auto& x) { return !x; })) return false;
+      const std::array<Polynomial, 5>* ex = nullptr;
+      auto exact_polys = [&]() -> const std::array<Polynomial, 5>& {
+        if (!ex) ex = &edge_param_polys(k);
+        return *ex;
+      };
+      if (!sg[0]) {
+        if (exact_sign(exact_polys()[0]) <= 0) return false;
+      } else if (*sg[0] <= 0) {
+        return false;
+      }
+      if (beyond) return count();
+      for (std::size_t i = 1; i < 5; ++i)
+        if (!sg[i] && exact_sign(exact_polys()[i]) <= 0) return count();
+      return false;
+    }
+    if (e.kind != K::face && f.kind != K::face) return false;
+    // face `face` of body `a_face ? A : B` against the corners of the other element.
+    auto face_apart = [&](bool a_face, int face, const Elem& x) {
+      const Contact_body& body = a_face ? A_ : B_;
+      if (!Access::convex_faces(body)[ix(face)]) return false;
+      const Polyhedron& pf = a_face ? A_.polyhedron() : B_.polyhedron();
+      const Polyhedron& po = a_face ? B_.polyhedron() : A_.polyhedron();
+      const Range_world& wf = a_face ? *ra_ : *rb_;
+      const Range_world& wo = a_face ? *rb_ : *ra_;
+      std::vector<int>& corners = corner_ids_;
+      corners.clear();
+      if (x.kind == K::vertex) corners.push_back(x.index);
+      else if (x.kind == K::edge) corners.assign(po.edge(x.index).vertices.begin(), po.edge(x.index).vertices.end());
+      else corners = po.face(x.index).loops[0];
+      const auto& loop = pf.face(face).loops[0];
+      if (loop.size() * corners.size() > 64) return false;
+      // Per edge of the face: the corners whose side the filter cannot tell (none certainly
+      // inside, or the edge is no candidate).
+      std::vector<std::pair<std::size_t, std::vector<int>>> candidates;
+      {
+        CGAL::Protect_FPU_rounding<true> guard;
+        internal::Sigma_range_point rp(s, mid, true);
+        try {
+          const P3<R>& n = wf.normal(face);
+          for (std::size_t i = 0; i < loop.size(); ++i) {
+            const P3<R>& u = wf.vertex(loop[i]);
+            const P3<R>& v = wf.vertex(loop[(i + 1) % loop.size()]);
+            const P3<R> m = internal::cross(n, v - u);
+            std::vector<int> unsure;
+            bool inside = false;
+            for (int c : corners) {
+              const auto t = internal::try_sign(R(internal::dot(m, wo.vertex(c) - u)));
+              if (!t) unsure.push_back(c);
+              else if (*t > 0) {
+                inside = true;
+                break;
+              }
+            }
+            if (inside) continue;
+            if (unsure.empty()) return true;
+            candidates.emplace_back(i, std::move(unsure));
+          }
+        } catch (const CGAL::Uncertain_conversion_exception&) {
+          return false;
+        }
+      }
+      for (const auto& [i, unsure] : candidates)
+        if (std::all_of(unsure.begin(), unsure.end(),
+                        [&](int c) { return exact_sign(edge_plane_poly(a_face, face, i, c)) <= 0; }))
+          return true;
+      return false;
+    };
+    if (f.kind == K::face && face_apart(false, f.index, e)) return count();
+    if (e.kind == K::face && face_apart(true, e.index, f)) return count();
+    return false;
+  }
+  // m · (x − u) for corner c of the other body against edge i of face `face` (of A when
+  // a_face), m = n × (v − u) towards the face's inner side, as an exact polynomial in σ:
+  // built once per segment.
+  const Polynomial& edge_plane_poly(bool a_face, int face, std::size_t i, int c) {
+    const std::array<long, 4> key{a_face ? 1L : 0L, face, static_cast<long>(i), c};
+    const auto it = edge_plane_polys_.find(key);
+    if (it != edge_plane_polys_.end()) return it->second;
+    const Polyhedron& pf = a_face ? A_.polyhedron() : B_.polyhedron();
+    const Sigma_world& wf = a_face ? *wa_ : *wb_;
+    const Sigma_world& wo = a_face ? *wb_ : *wa_;
+    const auto& loop = pf.face(face).loops[0];
+    const P3<Sigma>& u = wf.vertex(loop[i]);
+    const P3<Sigma>& v = wf.vertex(loop[(i + 1) % loop.size()]);
+    const Sigma h = internal::dot(internal::cross(wf.normal(face), v - u), wo.vertex(c) - u);
+    return edge_plane_polys_.emplace(key, h.polynomial()).first->second;
+  }
+  // For edge pair k: |n|², t, |n|² − t, u, |n|² − u (edge_lines) as exact polynomials.
+  const std::array<Polynomial, 5>& edge_param_polys(std::size_t k) {
+    auto& slot = edge_params_[k];
+    if (slot) return *slot;
+    const Polyhedron& pa = A_.polyhedron();
+    const Polyhedron& pb = B_.polyhedron();
+    const auto& [e, f] = pairs_[k];
+    const auto& a0 = wa_->vertex(pa.edge(e.index).vertices[0]);
+    const auto& a1 = wa_->vertex(pa.edge(e.index).vertices[1]);
+    const auto& b0 = wb_->vertex(pb.edge(f.index).vertices[0]);
+    const auto& b1 = wb_->vertex(pb.edge(f.index).vertices[1]);
+    const P3<Sigma> da = a1 - a0, db = b1 - b0, w = b0 - a0;
+    const P3<Sigma> n = internal::cross(da, db);
+    const Sigma nn = internal::dot(n, n), t = internal::dot(internal::cross(w, db), n),
+                u = internal::dot(internal::cross(w, da), n);
+    slot = std::array<Polynomial, 5>{nn.polynomial(), t.polynomial(), Sigma(nn - t).polynomial(), u.polynomial(),
+                                     Sigma(nn - u).polynomial()};
+    return *slot;
+  }
   std::optional<Pc_type> status_at_point(std::size_t k, Real_root& r) {
     narrow(r);
     if (separated(k, enclosure(r, r), r.to_double())) return std::nullopt;
     if (off_plane(k, enclosure(r, r), r.to_double())) return std::nullopt;
+    if (apart_at(k, r)) return std::nullopt;
     if (auto t = filtered(k, enclosure(r, r), r.to_double())) return *t;
     if (r.is_rational()) {
       Sigma_point at(r.rational(), nullptr);

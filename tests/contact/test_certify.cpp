@@ -355,8 +355,8 @@ TEST(Certify, PairsDominatedByAKeptContactAreSkippedAndKeptContactsNeedNoExactTe
 
 TEST(Certify, PairsThroughAKeptPointContactAreDecidedByTheirIdentities) {
   // The cube stands on its vertex v0 = (0,0,0), placed at c = (1/3, 1/3, 0), on the corner c
-  // of the table [-5,1/3]² × [-1,0] (a corner whose coordinates no double holds, so the
-  // interval filter cannot see the contact point exactly): rotated by q = (3,1,−1,1) (|q|² = 12), R e_x = (2,1,2)/3,
+  // of the table [-5,1/3]² × [-1,0] (a corner whose coordinates no double holds; the
+  // certifier's integer frame does): rotated by q = (3,1,−1,1) (|q|² = 12), R e_x = (2,1,2)/3,
   // R e_y = (−2,2,1)/3, R e_z = (−1,−2,2)/3, so z' = (2x + y + 2z)/3 > 0 for every other
   // cube point and only v-v(v0, corner) touches. It turns about the vertical line through the
   // contact, tan(θ/2) = σ, σ ∈ [0, 1/4] (θ up to 28.07°): v0 stays at the corner and every
@@ -373,8 +373,18 @@ TEST(Certify, PairsThroughAKeptPointContactAreDecidedByTheirIdentities) {
   // edge along R e_z, whose horizontal part turns from 243.4° past 270° at θ = 26.57°, then
   // lies in the plane x = 1/3 of the table's side (its one end at the side's corner, the rest
   // above it), and at the same instant the cube's face z = 0 (outward normal −R e_z, its
-  // horizontal part past 90°) holds the table's edge along −x in its plane: one exact test
-  // each, both "not touching".
+  // horizontal part past 90°) holds the table's edge along −x in its plane: both "not
+  // touching", each proved by one edge plane of a face, without the full exact test. At that
+  // instant (R e_z)_x = (2 sin θ − cos θ)/3 = 0, tan θ = 1/2:
+  //  * R e_z = (0, −√5/3, 2/3): the cube's edge runs from c in the side's plane up and
+  //    along −y; the side (z <= 0) has its top edge on z = 0, and the plane through that
+  //    edge perpendicular to the side (z = 0) has the edge's far end (z = 2/3) outside and
+  //    its near end, c, exactly on it;
+  //  * R e_x = (1/√5, 4/(3√5), 2/3), R e_y = (−2/√5, 2/(3√5), 1/3), and −x = α R e_x + β R e_y
+  //    with α = −1/√5 < 0, β = 2/√5: the table's edge leaves c behind the cube face's edge
+  //    along R e_y (whose inner side is +R e_x), the far end outside that edge's plane, c on it.
+  // Each end at c is exactly on the plane. Here the scene's integers are small, so the
+  // filter computes that sign as an exact zero and decides both instants: no exact pair test.
   const Rational third(1, 3);
   const Polyhedron cube = make(box(0, 0, 0, 1, 1, 1), "cube"), table = make(box(-5, -5, -1, third, third, 0), "table");
   const Contact_body A(cube), B(table);
@@ -387,7 +397,17 @@ TEST(Certify, PairsThroughAKeptPointContactAreDecidedByTheirIdentities) {
   Certify_stats st;
   const Certify_result r = certify(A, B, p, &st);
   EXPECT_TRUE(r.certified) << (r.violation ? r.violation->message : "");
-  EXPECT_EQ(st.exact_pair_tests, 2u);
+  EXPECT_EQ(st.exact_pair_tests, 0u);
+  // Moved by a rigid motion of 30-bit quaternion components and large denominators, the
+  // polynomials' coefficients exceed what a double holds: the filter no longer sees the zero
+  // at c, and the two instants take one exact sign each.
+  const Pose g(Quaternion(982451653, 32452843, -15485863, 7), Vec3(Rational(1, 1000003), Rational(-7, 999983), third));
+  const Contact_body Bg(make(ct::moved(box(-5, -5, -1, third, third, 0), g), "table"));
+  Certify_stats sg;
+  const Certify_result rg = certify(A, Bg, moved(p, g), &sg);
+  EXPECT_TRUE(rg.certified) << (rg.violation ? rg.violation->message : "");
+  EXPECT_EQ(sg.exact_pair_tests, 0u);
+  EXPECT_EQ(sg.separating_sign_tests, 2u);
 }
 
 TEST(Certify, ScenesUnderRandomRigidMotionsGiveTheSameAnswers) {

@@ -80,6 +80,10 @@ struct Certify_stats {
   /// on the whole cell), and those that needed the exact polynomial test.
   std::uint64_t filtered_pair_tests = 0;
   std::uint64_t exact_pair_tests = 0;
+  /// Pair tests at instants decided without the full exact test by a few exact signs of
+  /// quantities that separate the open elements (a corner on a face's edge plane, where two
+  /// edges' lines meet), where the filter could not tell.
+  std::uint64_t separating_sign_tests = 0;
   std::uint64_t calls = 0;               ///< certify() calls
   double seconds = 0;                    ///< wall time in certify() (not in the JSON: not deterministic)
 
@@ -96,6 +100,7 @@ struct Certify_stats {
     algebraic_instants += o.algebraic_instants;
     filtered_pair_tests += o.filtered_pair_tests;
     exact_pair_tests += o.exact_pair_tests;
+    separating_sign_tests += o.separating_sign_tests;
     return *this;
   }
 };
