@@ -1123,9 +1123,71 @@ void check_interval(const char* who, const Polynomial& p, const Rational& lo, co
                              excerpt(to_string(hi)) + ")");
 }
 
+// The roots in (lo, hi) of p of degree 1 or 2, in closed form (at most `limit` from the
+// left, limit <= 0: all). Degree 1: the rational −c0/c1. Degree 2, p = a x² + b x + c, with
+// Δ = b² − 4ac: no real root when Δ < 0; rational roots (−b ± √Δ) / 2a when Δ is a perfect
+// square (Δ = 0: the double root −b / 2a); otherwise p is irreducible over Q (square-free),
+// its roots r1 < r2 are irrational and the vertex m = −b / 2a lies strictly between them, so
+// (lo, min(hi, m)) isolates r1 and (max(lo, m), hi) isolates r2 whenever that root lies in
+// (lo, hi): p is nonzero at both ends (rational ends, irrational roots) and each interval
+// holds one root. Whether r1 > lo: lo < m and p(lo) has a's sign (lo left of both roots);
+// r1 < hi: hi > m, or p(hi) has the sign opposite to a's (hi between the roots); mirrored
+// for r2. No bisection: a few products and at most two signs.
+std::vector<Real_root> roots_of_low_degree(const Polynomial& p, const Rational& lo, const Rational& hi, int limit) {
+  const auto& c = p.coefficients();
+  std::vector<Real_root> out;
+  auto add = [&](Rational r) {
+    r.canonicalize();
+    if (lo < r && r < hi && (limit <= 0 || static_cast<int>(out.size()) < limit)) out.emplace_back(std::move(r));
+  };
+  if (p.degree() == 1) {
+    add(Rational(-c[0], c[1]));
+    return out;
+  }
+  const Integer &a = c[2], &b = c[1], &c0 = c[0];
+  const Integer disc = b * b - 4 * a * c0;
+  const int sd = sgn(disc);
+  if (sd < 0) return out;
+  Rational m(-b, 2 * a);
+  m.canonicalize();
+  if (sd == 0) {
+    add(m);
+    return out;
+  }
+  if (mpz_perfect_square_p(disc.get_mpz_t())) {
+    Integer root;
+    mpz_sqrt(root.get_mpz_t(), disc.get_mpz_t());
+    Rational x1(-b - root, 2 * a), x2(-b + root, 2 * a);
+    x1.canonicalize();
+    x2.canonicalize();
+    if (x2 < x1) std::swap(x1, x2);
+    add(x1);
+    add(x2);
+    return out;
+  }
+  const int sa = sgn(a);
+  auto shared = std::make_shared<const Polynomial>(p.primitive_part());
+  const int sp = sgn(shared->coefficients()[2]);  // the stored polynomial's leading sign
+  const int s_lo = p.sign_at(lo), s_hi = p.sign_at(hi);
+  const bool r1_in = lo < m && s_lo == sa && (hi > m || s_hi == -sa);
+  const bool r2_in = hi > m && s_hi == sa && (lo < m || s_lo == -sa);
+  if (r1_in) {
+    const Rational& h = hi < m ? hi : m;
+    out.push_back(Real_root_access::make(shared, lo, h, s_lo * sa * sp));
+  }
+  if (r2_in && (limit <= 0 || static_cast<int>(out.size()) < limit)) {
+    const Rational& l = lo > m ? lo : m;
+    // p(l): p(lo) when l = lo, and p(m) (sign −a) at the vertex.
+    const int s_l = lo > m ? s_lo : -sa;
+    out.push_back(Real_root_access::make(shared, l, hi, s_l * sa * sp));
+  }
+  return out;
+}
+
 // The roots of p in (lo, hi), at most `limit` of them from the left (limit <= 0: all).
 std::vector<Real_root> roots_in(const Polynomial& p, const Rational& lo, const Rational& hi, int limit) {
   if (p.degree() < 1) return {};
+  if (p.degree() <= 2) return roots_of_low_degree(p, lo, hi, limit);
   {
     End_info ends;  // the has_root filter: most polynomials a certifier asks about have no root
     if (filter_has_root(p, lo, hi, ends) == 0) return {};

@@ -776,6 +776,64 @@ TEST(RealRoots, SmallCases) {
   EXPECT_FALSE(first_root(P({-2, 0, 1}), Q(2), Q(3)).has_value());
 }
 
+TEST(RealRoots, LinearAndQuadraticClosedFormsAgreeWithTheGeneralPath) {
+  // Degrees 1 and 2 take a closed form (the rational −c0/c1; the discriminant, a perfect
+  // square or not, and the vertex between the two roots). The general path (Descartes
+  // bisection, rational roots by modular counts and lifting) runs on p · (x² + 1), which
+  // has the same real roots, so the two answers must be the same numbers, equally rational,
+  // in the same order; every irrational answer's interval must pass Real_root's checked
+  // constructor (square-free, nonzero ends, one root inside). Hand cases first: x² − 2 on
+  // (−2, 2) (the vertex 0 splits ±√2), on (−2, 0) (−√2 only), on (0, 2), and on (3/2, 2)
+  // (none: both roots left of 3/2); 4x² − 4x + 1 = (2x − 1)² (Δ = 0: 1/2); 6x² − 5x + 1 =
+  // (2x − 1)(3x − 1) (Δ = 1: 1/3, 1/2); −x² + 3 (a < 0: ±√3).
+  struct Case {
+    Polynomial p;
+    Rational lo, hi;
+    std::size_t n;
+  };
+  std::vector<Case> cases{{P({-2, 0, 1}), Q(-2), Q(2), 2},      {P({-2, 0, 1}), Q(-2), Q(0), 1},
+                          {P({-2, 0, 1}), Q(0), Q(2), 1},       {P({-2, 0, 1}), Q(3, 2), Q(2), 0},
+                          {P({1, -4, 4}), Q(0), Q(1), 1},       {P({1, -5, 6}), Q(0), Q(1), 2},
+                          {P({1, -5, 6}), Q(1, 3), Q(1, 2), 0}, {P({3, 0, -1}), Q(-2), Q(2), 2},
+                          {P({-3, 7}), Q(0), Q(1), 1},          {P({-3, 7}), Q(3, 7), Q(1), 0}};
+  std::mt19937_64 rng(20261217);
+  std::uniform_int_distribution<long> coef(-60, 60), big(-(1L << 40), 1L << 40), end(-40, 40), den(1, 9);
+  for (int i = 0; i < 400; ++i) {
+    const bool large = i % 4 == 3;
+    auto c = [&]() { return large ? big(rng) : coef(rng); };
+    long a = c();
+    if (a == 0) a = 1;
+    Polynomial p = i % 5 == 0 ? P({c(), a}) : P({c(), c(), a});
+    if (i % 7 == 0) p = P({-3, 1}) * P({5, a % 7 == 0 ? 2 : a % 7});  // rational roots
+    Rational lo = Q(end(rng), den(rng)), hi = Q(end(rng), den(rng));
+    if (lo == hi) continue;
+    if (hi < lo) std::swap(lo, hi);
+    cases.push_back({p, lo, hi, 99});
+  }
+  for (auto& cs : cases) {
+    const std::string what = cs.p.to_string() + " on (" + cstate::to_string(cs.lo) + ", " + cstate::to_string(cs.hi) + ")";
+    auto fast = real_roots(cs.p, cs.lo, cs.hi);
+    auto general = real_roots(cs.p * P({1, 0, 1}), cs.lo, cs.hi);
+    if (cs.n != 99) {
+      EXPECT_EQ(fast.size(), cs.n) << what;
+    }
+    ASSERT_EQ(fast.size(), general.size()) << what;
+    for (std::size_t k = 0; k < fast.size(); ++k) {
+      EXPECT_EQ(fast[k].is_rational(), general[k].is_rational()) << what;
+      EXPECT_EQ(compare(fast[k], general[k]), 0) << what;
+      if (!fast[k].is_rational()) {
+        EXPECT_NO_THROW(Real_root(fast[k].polynomial(), fast[k].lo(), fast[k].hi())) << what;
+        EXPECT_TRUE(cs.lo <= fast[k].lo() && fast[k].hi() <= cs.hi) << what;
+      }
+    }
+    auto first = first_root(cs.p, cs.lo, cs.hi);
+    ASSERT_EQ(first.has_value(), !fast.empty()) << what;
+    if (first) {
+      EXPECT_EQ(compare(*first, fast[0]), 0) << what;
+    }
+  }
+}
+
 TEST(Polynomial, FilteredSignAgreesWithExactValue) {
   // sign_at (interval filter, then exact) against the sign of value_at (mpq, no filter), at
   // random rationals and at exact roots, on polynomials that vanish or nearly vanish there:
