@@ -179,26 +179,37 @@ std::vector<Principal_contact> mcn_pcs(const Polyhedron& a, const Polyhedron& b,
   return out;
 }
 
-bool is_lcn_cf(const Polyhedron& a, const Polyhedron& b, const Contact_formation& lcn, const Contact_formation& cf) {
+Lcn_test::Lcn_test(const Polyhedron& a, const Polyhedron& b, Contact_formation cf) : a_(&a), b_(&b), cf_(std::move(cf)) {
+  for (const auto& pc : cf_.pcs()) check_pc(a, b, pc);
+  admissible_ = std::all_of(cf_.pcs().begin(), cf_.pcs().end(),
+                            [&](const Principal_contact& pc) { return is_admissible(a, b, pc); });
+  if (!admissible_) return;
+  relaxed_.reserve(cf_.size());
+  for (const auto& pc : cf_.pcs()) relaxed_.push_back(lcn_pcs(a, b, pc));
+}
+
+bool Lcn_test::operator()(const Contact_formation& lcn) const {
+  const Polyhedron& a = *a_;
+  const Polyhedron& b = *b_;
   for (const auto& pc : lcn.pcs()) check_pc(a, b, pc);
-  for (const auto& pc : cf.pcs()) check_pc(a, b, pc);
   const auto admissible = [&](const Principal_contact& pc) { return is_admissible(a, b, pc); };
-  if (!std::all_of(lcn.pcs().begin(), lcn.pcs().end(), admissible) ||
-      !std::all_of(cf.pcs().begin(), cf.pcs().end(), admissible))
-    return false;
-  if (lcn.empty() || lcn.size() > cf.size() || lcn == cf) return false;
-  std::vector<std::vector<Principal_contact>> relaxed;
-  relaxed.reserve(cf.size());
-  for (const auto& pc : cf.pcs()) relaxed.push_back(lcn_pcs(a, b, pc));
+  if (!std::all_of(lcn.pcs().begin(), lcn.pcs().end(), admissible) || !admissible_) return false;
+  if (lcn.empty() || lcn.size() > cf_.size() || lcn == cf_) return false;
   std::vector<std::vector<int>> allowed(lcn.size());
   for (std::size_t i = 0; i < lcn.size(); ++i) {
     const auto& p = lcn.pcs()[i];
-    for (std::size_t j = 0; j < cf.size(); ++j)
-      if (cf.pcs()[j] == p || std::binary_search(relaxed[j].begin(), relaxed[j].end(), p))
+    for (std::size_t j = 0; j < cf_.size(); ++j)
+      if (cf_.pcs()[j] == p || std::binary_search(relaxed_[j].begin(), relaxed_[j].end(), p))
         allowed[i].push_back(static_cast<int>(j));
     if (allowed[i].empty()) return false;
   }
-  return perfect_left_matching(allowed, static_cast<int>(cf.size()));
+  return perfect_left_matching(allowed, static_cast<int>(cf_.size()));
+}
+
+bool is_lcn_cf(const Polyhedron& a, const Polyhedron& b, const Contact_formation& lcn, const Contact_formation& cf) {
+  // lcn's element ids are checked first, as before (the error names the first bad PC).
+  for (const auto& pc : lcn.pcs()) check_pc(a, b, pc);
+  return Lcn_test(a, b, cf)(lcn);
 }
 
 std::vector<Contact_formation> lcn_cfs(const Polyhedron& a, const Polyhedron& b, const Contact_formation& cf,

@@ -967,9 +967,11 @@ struct Relax_start::Impl {
   Scene s;
   Pose pose;
   Detect_result d;
+  Lcn_test is_lcn;  // whether a target is an LCN CF of CF_i (every relaxation checks its own)
   int dof_i = 0;
   bool rotation_fixed = false;  // CF_i's region has one rotation (DOF 0, or orientation rank 3)
-  Impl(const Contact_body& a, const Contact_body& b, const Pose& p) : s(a, b), pose(p), d(detect(a, b, p)) {
+  Impl(const Contact_body& a, const Contact_body& b, const Pose& p)
+      : s(a, b), pose(p), d(detect(a, b, p)), is_lcn(s.pa, s.pb, d.cf) {
     if (d.status != Detect_status::contact)
       throw Input_error("relax: A is " + std::string(to_string(d.status)) + " at pose '" + to_string(pose) +
                         "' (it must be in contact: the start of a relaxation is a contact state)");
@@ -1041,7 +1043,7 @@ Relax_result relax(const Relax_start& start, const Contact_formation& target, co
   const Pose& pose = start.impl().pose;
   const int dof_i = start.impl().dof_i;
   const Contact_formation& cf_i = start.impl().d.cf;
-  if (!target.empty() && !is_lcn_cf(s.pa, s.pb, target, cf_i))
+  if (!target.empty() && !start.impl().is_lcn(target))
     throw Input_error("relax: '" + to_string(target) + "' is not an LCN CF of the CF at the pose, '" + to_string(cf_i) + "'");
   Relax_result out;
   for (const auto& pc : target.pcs())

@@ -445,6 +445,18 @@ TEST_F(Boxes, LcnCfsDeduplicateSharedRelaxations) {
   EXPECT_FALSE(is_lcn_cf(a, b, twice, cf));
   EXPECT_FALSE(std::binary_search(lcns.begin(), lcns.end(), twice));
   for (const auto& c : lcns) ASSERT_TRUE(is_lcn_cf(a, b, c, cf));
+  // Lcn_test, cf's relaxations computed once, answers the same: every LCN CF, and the cases
+  // above that are not (relaxing e0 twice, cf itself, free space, a PC of neither, and cf
+  // as a candidate of one of its own LCN CFs); a bad element id is refused the same way.
+  const Lcn_test is_lcn(a, b, cf);
+  for (const auto& c : lcns) ASSERT_TRUE(is_lcn(c));
+  EXPECT_TRUE(is_lcn(v0));
+  EXPECT_FALSE(is_lcn(twice));
+  EXPECT_FALSE(is_lcn(cf));
+  EXPECT_FALSE(is_lcn(Contact_formation()));
+  EXPECT_FALSE(is_lcn(cf_of({pc(Pc_type::v_f, 4, 1)})));
+  EXPECT_FALSE(Lcn_test(a, b, v0)(cf));
+  EXPECT_THROW(is_lcn(cf_of({pc(Pc_type::v_f, 99, 1)})), Input_error);
 }
 
 TEST_F(Boxes, IsLcnCfNegativeCases) {

@@ -55,6 +55,24 @@ std::vector<Principal_contact> mcn_pcs(const Polyhedron& a, const Polyhedron& b,
 /// inadmissible PC.
 bool is_lcn_cf(const Polyhedron& a, const Polyhedron& b, const Contact_formation& lcn, const Contact_formation& cf);
 
+/// is_lcn_cf against one fixed CF: its PCs' admissibility and LCN PCs are computed once, and
+/// each call tests one candidate (the same answers, the same errors for bad element ids).
+/// For checking many candidates against one state's CF (relax checks each hypothesis). The
+/// polyhedra must outlive it.
+class Lcn_test {
+ public:
+  Lcn_test(const Polyhedron& a, const Polyhedron& b, Contact_formation cf);
+  /// is_lcn_cf(a, b, lcn, cf).
+  bool operator()(const Contact_formation& lcn) const;
+
+ private:
+  const Polyhedron* a_;
+  const Polyhedron* b_;
+  Contact_formation cf_;
+  bool admissible_ = true;                              // every PC of cf
+  std::vector<std::vector<Principal_contact>> relaxed_;  // lcn_pcs of each PC of cf
+};
+
 struct Lcn_options {
   /// Refuse (Precondition_error) when the keep/drop/relax choices exceed this many.
   std::size_t limit = 1000000;
