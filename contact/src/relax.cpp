@@ -10,12 +10,15 @@
 #include "cstate/contact/validity.hpp"
 #include "cstate/kernel/error.hpp"
 
+#include <CGAL/FPU.h>
 #include <CGAL/Gmpz.h>
+#include <CGAL/Interval_nt.h>
 #include <CGAL/Gmpzf.h>
 #include <CGAL/QP_functions.h>
 #include <CGAL/QP_models.h>
 
 #include <algorithm>
+#include <array>
 #include <climits>
 #include <cmath>
 #include <map>
@@ -711,18 +714,47 @@ struct Search {
         through_point(p, extra);
       }
     }
+    // The first-order rate g · (k × (x − p)) of each breaking witness (x, g), filtered: in
+    // intervals when certain (witnesses converted once), exactly otherwise (a zero: the
+    // line through the witness, or in its plane).
+    using I = CGAL::Interval_nt<false>;
+    using I3 = std::array<I, 3>;
+    auto to_iv = [](const Vec3& v) { return I3{I(CGAL::to_interval(v.x)), I(CGAL::to_interval(v.y)), I(CGAL::to_interval(v.z))}; };
+    std::vector<std::pair<I3, I3>> witness_iv;
+    {
+      CGAL::Protect_FPU_rounding<true> guard;
+      for (const auto& wv : breaking) witness_iv.emplace_back(to_iv(wv.point), to_iv(wv.normal));
+    }
+    auto rate_sign = [&](std::size_t i, const I3& p, const I3& k, const Vec3& pe, const Vec3& ke) {
+      {
+        CGAL::Protect_FPU_rounding<true> guard;
+        const auto& [x, g] = witness_iv[i];
+        const I d0 = x[0] - p[0], d1 = x[1] - p[1], d2 = x[2] - p[2];
+        const I v = g[0] * (k[1] * d2 - k[2] * d1) + g[1] * (k[2] * d0 - k[0] * d2) + g[2] * (k[0] * d1 - k[1] * d0);
+        if (v.inf() > 0) return 1;
+        if (v.sup() < 0) return -1;
+      }
+      return sgn(dot(breaking[i].normal, cross(ke, breaking[i].point - pe)));
+    };
     int tried = 0;
     for (const auto& [p, k] : lines) {
       if (tried++ >= opt.max_candidates) break;
       int sign = 0;
       bool ok = !breaking.empty();
-      for (const auto& wv : breaking) {
-        const Vec3 d = wv.point - p;
-        const int r = sgn(dot(wv.normal, cross(k, d)));
+      I3 p_iv, k_iv;
+      {
+        CGAL::Protect_FPU_rounding<true> guard;
+        p_iv = to_iv(p);
+        k_iv = to_iv(k);
+      }
+      for (std::size_t i = 0; i < breaking.size(); ++i) {
+        const Witness& wv = breaking[i];
+        const int r = rate_sign(i, p_iv, k_iv, p, k);
         if (r == 0) {
           // No first-order rate: the point moves on a circle about the line, and its signed
           // distance along g is (1 − cos θ)(−g·d⊥) (d⊥ the part of d across the line): it
           // leaves at second order, for either sense, iff g·d⊥ < 0.
+          const Vec3 d = wv.point - p;
           const Vec3 across = d - (dot(d, k) / dot(k, k)) * k;
           if (sgn(dot(wv.normal, across)) < 0) continue;
           ok = false;
