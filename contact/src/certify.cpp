@@ -524,6 +524,7 @@ class Segment_analysis {
     std::vector<Real_root> breaks;
     timelines_.assign(pairs_.size(), Timeline{});
     never_meet_.assign(pairs_.size(), 0);
+    in_plane_at_roots_.assign(pairs_.size(), 0);
     edge_params_.assign(pairs_.size(), std::nullopt);
     std::vector<std::size_t> order(pairs_.size());
     std::iota(order.begin(), order.end(), std::size_t(0));
@@ -619,6 +620,11 @@ class Segment_analysis {
   };
   std::vector<Timeline> timelines_;
   std::vector<char> never_meet_;  // per pair: separated() on all of [0, S]
+  // Per pair: its touch polynomial is the plane value of a corner of the element and every
+  // other corner's is zero or a constant multiple of it (a vertex; an edge with its other end
+  // in the plane all along, or parallel to the plane), so at each of its roots the whole
+  // element lies in the plane.
+  std::vector<char> in_plane_at_roots_;
   std::map<std::array<long, 4>, Polynomial> edge_plane_polys_;  // edge_plane_poly()'s
   std::vector<std::optional<std::array<Polynomial, 5>>> edge_params_;  // per pair: edge_param_polys()
   std::vector<int> corner_ids_;  // apart_at()'s, reused
@@ -978,11 +984,55 @@ class Segment_analysis {
                                      Sigma(nn - u).polynomial()};
     return *slot;
   }
-  std::optional<Pc_type> status_at_point(std::size_t k, Real_root& r) {
+  // The status of pair k at a root r of its touch polynomial when the element lies in the
+  // face's plane there by construction (in_plane_at_roots_: r is a root of the plane value of
+  // its one corner that is not in the plane identically): the pair test without its plane
+  // condition — the vertex's place in the face's loops, or the open edge against the open
+  // face — by the filter over r's narrowed interval, when every sign is certain. The full
+  // filter cannot: it asks the plane value's sign, which is exactly zero at r.
+  std::optional<std::optional<Pc_type>> in_face_at(std::size_t k, const Real_root& r) {
+    const auto& [e, f] = pairs_[k];
+    using K = Element_kind;
+    const bool b_face = f.kind == K::face;
+    const Elem& x = b_face ? e : f;
+    const int face = b_face ? f.index : e.index;
+    const Polyhedron& po = b_face ? A_.polyhedron() : B_.polyhedron();
+    CGAL::Protect_FPU_rounding<true> guard;
+    ra_->next_epoch();
+    rb_->next_epoch();
+    internal::Sigma_range_point rp(enclosure(r, r), r.to_double(), true);
+    const Range_world& wf = b_face ? *rb_ : *ra_;
+    const Range_world& wo = b_face ? *ra_ : *rb_;
+    bool touching = false;
+    try {
+      const Face_geom<internal::Sigma_range>& g = wf.face(face);
+      if (x.kind == K::vertex) {
+        touching = internal::locate(g.loops, internal::project(wo.vertex(x.index), g.drop)) == internal::Where::inside;
+      } else {
+        const auto& ends = po.edge(x.index).vertices;
+        touching = internal::open_segment_meets_open_region(g.loops, internal::project(wo.vertex(ends[0]), g.drop),
+                                                            internal::project(wo.vertex(ends[1]), g.drop));
+      }
+    } catch (const CGAL::Uncertain_conversion_exception&) {
+      return std::nullopt;
+    } catch (const Internal_error&) {
+      if (rp.uncertain()) return std::nullopt;
+      throw;
+    }
+    if (rp.uncertain()) return std::nullopt;
+    ++st_.filtered_pair_tests;
+    std::optional<Pc_type> t;
+    if (touching) t = x.kind == K::vertex ? (b_face ? Pc_type::v_f : Pc_type::f_v) : (b_face ? Pc_type::e_f : Pc_type::f_e);
+    return t;
+  }
+  // `root_of_touch`: r is a root of the pair's touch polynomial (in_face_at may apply).
+  std::optional<Pc_type> status_at_point(std::size_t k, Real_root& r, bool root_of_touch = false) {
     narrow(r);
     if (separated(k, enclosure(r, r), r.to_double())) return std::nullopt;
     if (off_plane(k, enclosure(r, r), r.to_double())) return std::nullopt;
     if (apart_at(k, r)) return std::nullopt;
+    if (root_of_touch && in_plane_at_roots_[k])
+      if (auto t = in_face_at(k, r)) return *t;
     if (auto t = filtered(k, enclosure(r, r), r.to_double())) return *t;
     if (r.is_rational()) {
       Sigma_point at(r.rational(), nullptr);
@@ -1021,7 +1071,7 @@ class Segment_analysis {
         for (const Real_root& r0 : cache_.roots(p->polynomial(), st_)) {
           Real_root r = r0;
           if (compare(r, Rational(0)) <= 0 || compare(r, curve_.length) >= 0) continue;
-          if (auto t = status_at_point(k, r)) {
+          if (auto t = status_at_point(k, r, true)) {
             out.points.push_back(std::move(r));
             out.at.push_back(t);
           }
@@ -1159,7 +1209,10 @@ class Segment_analysis {
         return std::nullopt;
       };
       if (x.kind == K::vertex) {
-        if (auto p = first_nonzero(std::array<int, 1>{x.index})) return p;
+        if (auto p = first_nonzero(std::array<int, 1>{x.index})) {
+          in_plane_at_roots_[k] = 1;
+          return p;
+        }
         // In the face's plane all along: never inside the open face when it stays at one of
         // its corners, or on the line of one of its edges when the face is convex.
         const P3<Sigma>& v = wo.vertex(x.index);
@@ -1172,7 +1225,22 @@ class Segment_analysis {
           }
         return std::nullopt;
       }
-      if (x.kind == K::edge) return first_nonzero(po.edge(x.index).vertices);
+      if (x.kind == K::edge) {
+        // Both ends' plane values: the first nonzero one is the polynomial; when the other is
+        // the zero polynomial or a constant multiple of it (the same primitive part up to
+        // sign: an edge parallel to the plane, translating), the whole edge is in the plane
+        // at its roots.
+        const auto& ends = po.edge(x.index).vertices;
+        std::optional<Sigma> p0 = nonzero(plane_sigma(pf, wf, face, wo.vertex(ends[0])));
+        std::optional<Sigma> p1 = nonzero(plane_sigma(pf, wf, face, wo.vertex(ends[1])));
+        bool together = p0.has_value() != p1.has_value();
+        if (p0 && p1 && p0->degree() == p1->degree()) {
+          const Polynomial q0 = p0->polynomial().primitive_part(), q1 = p1->polynomial().primitive_part();
+          together = q0 == q1 || q0 == -q1;
+        }
+        in_plane_at_roots_[k] = together ? 1 : 0;
+        return p0 ? p0 : p1;
+      }
       return first_nonzero(po.face(x.index).loops[0]);
     };
     auto components = [&](const P3<Sigma>& d) -> std::optional<Sigma> {

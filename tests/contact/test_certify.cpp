@@ -410,6 +410,91 @@ TEST(Certify, PairsThroughAKeptPointContactAreDecidedByTheirIdentities) {
   EXPECT_EQ(sg.separating_sign_tests, 2u);
 }
 
+TEST(Certify, ElementsInTheFacePlaneOutsideANonConvexFaceNeedNoExactTest) {
+  // The unit cube drops through the notch of the L-prism (ct::l_prism: the L (−1,−1), (3,−1),
+  // (3,0), (0,0), (0,3), (−1,3) extruded over z ∈ [−1, 2]; the notch x, y > 0 is empty at every
+  // height): footprint [1,2]², bottom at z = 5/2 − 2σ, σ ∈ [0, 1]. Nothing ever touches (the
+  // footprint is 1 from the notch's walls x = 0 and y = 0), so the claim "separated" holds.
+  // The L's top face z = 2 is not convex; its plane holds the cube's bottom at σ = 1/4 and its
+  // top at σ = 3/4: at each instant 4 vertices, 4 edges and 1 face lie in that plane, 18 pair
+  // tests whose plane value is exactly zero — a sign the filter's full test cannot certify
+  // once the coefficients outgrow doubles (and no edge plane of a convex face separates). A
+  // vertex's touch polynomial is its own plane value, and an edge's two ends have plane
+  // values equal up to a constant (the edge is parallel to the plane): at their roots the
+  // element lies in the plane by construction, and only its place in the L's loop is asked —
+  // outside, 1 from the boundary, which the filter decides. The two faces take the exact
+  // test: 2. (In the scene as given, with small integers, the filter may see some of those
+  // zeros exactly: at most 2 there.)
+  const Polyhedron cube = make(box(0, 0, 0, 1, 1, 1), "cube");
+  Contact_path p;
+  p.start = Pose(Quaternion(), Vec3(1, 1, Rational(5, 2)));
+  Path_segment seg;
+  seg.length = 1;
+  seg.t = {std::vector<Rational>{1}, std::vector<Rational>{1}, std::vector<Rational>{Rational(5, 2), -2}};
+  p.segments.push_back(seg);
+  const Contact_body A(cube), B(make(ct::l_prism(), "L"));
+  Certify_stats st;
+  const Certify_result r = certify(A, B, p, &st);
+  EXPECT_TRUE(r.certified) << (r.violation ? r.violation->message : "");
+  EXPECT_LE(st.exact_pair_tests, 2u);
+  const Pose g(Quaternion(982451653, 32452843, -15485863, 7), Vec3(Rational(1, 1000003), Rational(-7, 999983), Rational(1, 3)));
+  const Contact_body Bg(make(ct::moved(ct::l_prism(), g), "L"));
+  Certify_stats sg;
+  const Certify_result rg = certify(A, Bg, moved(p, g), &sg);
+  EXPECT_TRUE(rg.certified) << (rg.violation ? rg.violation->message : "");
+  EXPECT_EQ(sg.exact_pair_tests, 2u);
+  // Inside the face, the same test says touching: the cube turned by q = (3, 1, −1, 1) (its
+  // vertex v0 = 0 lowest: z' = (2x + y + 2z)/3 > 0 elsewhere on it) drops with v0 at
+  // (−1/2, 3/2, 5/2 − σ), over the L's arm x ∈ (−1, 0). v0 reaches the top face at σ = 1/2,
+  // strictly inside it, first of all the cube: "separated" fails there, by a new v-f(v0, top)
+  // at that instant, in the scene as given and moved alike.
+  Contact_path drop;
+  drop.start = Pose(Quaternion(3, 1, -1, 1), Vec3(Rational(-1, 2), Rational(3, 2), Rational(5, 2)));
+  Path_segment down;
+  down.length = 1;
+  down.t = {std::vector<Rational>{Rational(-1, 2)}, std::vector<Rational>{Rational(3, 2)},
+            std::vector<Rational>{Rational(5, 2), -1}};
+  drop.segments.push_back(down);
+  const Polyhedron lp = make(ct::l_prism(), "L");
+  const Contact_formation landed({{Pc_type::v_f, vertex_at(cube, Vec3(0, 0, 0)), face_with(lp, Vec3(0, 0, 1), 2)}});
+  for (const bool move : {false, true}) {
+    const Certify_result d = move ? certify(A, Bg, moved(drop, g)) : certify(A, B, drop);
+    ASSERT_FALSE(d.certified) << move;
+    EXPECT_EQ(d.violation->kind, Violation_kind::new_contact) << move;
+    EXPECT_TRUE(d.violation->instant) << move;
+    ASSERT_TRUE(d.violation->where.is_rational()) << move;
+    EXPECT_EQ(d.violation->where.rational(), Rational(1, 2)) << move;
+    EXPECT_EQ(d.violation->found.cf, landed) << move;
+  }
+  // At an irrational instant, where the state comes from the pairs' statuses (an instant at
+  // a rational σ is decided by detect): the cube from [1,2] × [−1/2,1/2] × [5/2,7/2] turns
+  // about the line y = 1, z = 3 along +x, tan(θ/2) = σ. A point at (dy, dz) from the axis
+  // goes to height 3 + dy sin θ + dz cos θ; the cube has dy ∈ [−3/2, −1/2], dz ∈ [−1/2, 1/2],
+  // so its lowest line is the bottom edge E at y = −1/2 (dy = −3/2, dz = −1/2), which
+  // reaches z = 2 when 3 sin θ + cos θ = 2: 3σ² − 6σ + 1 = 0, σ* = 1 − √6/3 ≈ 0.1835, at
+  // y = 1 − (3/2) cos θ + (1/2) sin θ ≈ −0.224, strictly inside the L's arm (−1 < y < 0,
+  // x ∈ [1, 2] ⊂ (−1, 3)). So "separated" fails first there, by e-f(E, top) (E's ends touch
+  // too, as v-f, dropped by the principal rule): the edge's and its ends' statuses at σ* come
+  // from their place in the L's loop, the plane condition holding by construction.
+  const int bottom_y = edge_between(cube, Vec3(0, 0, 0), Vec3(1, 0, 0));
+  const Pose hang(Quaternion(), Vec3(1, Rational(-1, 2), Rational(5, 2)));
+  Contact_path turn{hang, {}, {}};
+  turn.segments.push_back(rotation_segment(hang, Vec3(0, 1, 3), Vec3(1, 0, 0), Rational(1, 2), {}));
+  const Contact_formation edge_landed({{Pc_type::e_f, bottom_y, face_with(lp, Vec3(0, 0, 1), 2)}});
+  for (const bool move : {false, true}) {
+    const Certify_result d = move ? certify(A, Bg, moved(turn, g)) : certify(A, B, turn);
+    ASSERT_FALSE(d.certified) << move;
+    EXPECT_EQ(d.violation->kind, Violation_kind::new_contact) << move;
+    EXPECT_TRUE(d.violation->instant) << move;
+    Real_root w = d.violation->where;
+    EXPECT_FALSE(w.is_rational()) << move;
+    EXPECT_EQ(compare(w, Rational(18, 100)), 1) << move;
+    EXPECT_EQ(compare(w, Rational(19, 100)), -1) << move;
+    EXPECT_EQ(sign_at(Polynomial({Integer(1), Integer(-6), Integer(3)}), w), 0) << move;
+    EXPECT_EQ(d.violation->found.cf, edge_landed) << move;
+  }
+}
+
 TEST(Certify, ScenesUnderRandomRigidMotionsGiveTheSameAnswers) {
   // Moving the whole scene by a rational rigid motion g (B's points by g, every pose p by
   // g ∘ p) changes no incidence: the verdict, the violation kind and σ are the same.
