@@ -630,19 +630,19 @@ class Segment_analysis {
   std::vector<int> corner_ids_;  // apart_at()'s, reused
   std::vector<const P3<internal::Sigma_range>*> corner_scratch_;  // separated()'s corners, reused
 
-  // The status of pair k on the whole interval `range` when the filter decides it.
-  std::optional<std::optional<Pc_type>> filtered(std::size_t k, const Interval& range, double approx_at) {
-    // Deferred mode: an uncertain sign marks the point instead of throwing (sigma.hpp); the
-    // answer is kept only when no sign was uncertain, i.e. when every sign asked was
-    // certain on the whole interval (the same run as in throwing mode).
-    const auto& [e, f] = pairs_[k];
+  // A test run on the filter over σ ∈ range (the interval worlds at a new epoch), kept only
+  // when every sign it asked was certain there. Deferred mode: an uncertain sign marks the
+  // point instead of throwing (sigma.hpp), and the answer is dropped when marked — the same
+  // run as in throwing mode.
+  template <class F>
+  auto on_filter(const Interval& range, double approx_at, F&& test) -> std::optional<decltype(test())> {
     CGAL::Protect_FPU_rounding<true> guard;
     ra_->next_epoch();
     rb_->next_epoch();
     internal::Sigma_range_point rp(range, approx_at, true);
-    std::optional<Pc_type> t;
+    std::optional<decltype(test())> out;
     try {
-      t = internal::touch<internal::Sigma_range>(A_.polyhedron(), *ra_, e, B_.polyhedron(), *rb_, f);
+      out = test();
     } catch (const CGAL::Uncertain_conversion_exception&) {
       return std::nullopt;
     } catch (const Internal_error&) {
@@ -653,7 +653,14 @@ class Segment_analysis {
     }
     if (rp.uncertain()) return std::nullopt;
     ++st_.filtered_pair_tests;
-    return t;
+    return out;
+  }
+  // The status of pair k on the whole interval `range` when the filter decides it.
+  std::optional<std::optional<Pc_type>> filtered(std::size_t k, const Interval& range, double approx_at) {
+    const auto& [e, f] = pairs_[k];
+    return on_filter(range, approx_at, [&] {
+      return internal::touch<internal::Sigma_range>(A_.polyhedron(), *ra_, e, B_.polyhedron(), *rb_, f);
+    });
   }
   // The status of pair k at the current Sigma_point, exactly.
   std::optional<Pc_type> exact(std::size_t k) {
@@ -997,15 +1004,11 @@ class Segment_analysis {
     const Elem& x = b_face ? e : f;
     const int face = b_face ? f.index : e.index;
     const Polyhedron& po = b_face ? A_.polyhedron() : B_.polyhedron();
-    CGAL::Protect_FPU_rounding<true> guard;
-    ra_->next_epoch();
-    rb_->next_epoch();
-    internal::Sigma_range_point rp(enclosure(r, r), r.to_double(), true);
     const Range_world& wf = b_face ? *rb_ : *ra_;
     const Range_world& wo = b_face ? *ra_ : *rb_;
-    bool touching = false;
-    try {
+    return on_filter(enclosure(r, r), r.to_double(), [&]() -> std::optional<Pc_type> {
       const Face_geom<internal::Sigma_range>& g = wf.face(face);
+      bool touching = false;
       if (x.kind == K::vertex) {
         touching = internal::locate(g.loops, internal::project(wo.vertex(x.index), g.drop)) == internal::Where::inside;
       } else {
@@ -1013,17 +1016,9 @@ class Segment_analysis {
         touching = internal::open_segment_meets_open_region(g.loops, internal::project(wo.vertex(ends[0]), g.drop),
                                                             internal::project(wo.vertex(ends[1]), g.drop));
       }
-    } catch (const CGAL::Uncertain_conversion_exception&) {
-      return std::nullopt;
-    } catch (const Internal_error&) {
-      if (rp.uncertain()) return std::nullopt;
-      throw;
-    }
-    if (rp.uncertain()) return std::nullopt;
-    ++st_.filtered_pair_tests;
-    std::optional<Pc_type> t;
-    if (touching) t = x.kind == K::vertex ? (b_face ? Pc_type::v_f : Pc_type::f_v) : (b_face ? Pc_type::e_f : Pc_type::f_e);
-    return t;
+      if (!touching) return std::nullopt;
+      return x.kind == K::vertex ? (b_face ? Pc_type::v_f : Pc_type::f_v) : (b_face ? Pc_type::e_f : Pc_type::f_e);
+    });
   }
   // `root_of_touch`: r is a root of the pair's touch polynomial (in_face_at may apply).
   std::optional<Pc_type> status_at_point(std::size_t k, Real_root& r, bool root_of_touch = false) {
