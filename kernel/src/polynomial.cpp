@@ -825,10 +825,13 @@ std::vector<Rational> rational_roots(Polynomial s) {
       if (best_q != 0 && roots.size() >= best_roots.size()) break;  // no better than the best
     }
     if (!ok) continue;
-    // Stop after 12 usable primes, or 3 in a row that do not lower the count (more primes
-    // only save liftings, they never change the answer).
+    // Stop after 12 usable primes, or 6 in a row that do not lower the count (more primes
+    // only save liftings, they never change the answer). A prime costs q · deg evaluations
+    // mod q, a lifting tens of microseconds: with 3 in a row, 41 % of the liftings in the
+    // cube/table graph's growth found no rational root (a prime with no root came later);
+    // with 6, 21 %.
     if (best_q != 0 && roots.size() >= best_roots.size()) {
-      if (++usable >= 12 || ++since_better >= 3) break;
+      if (++usable >= 12 || ++since_better >= 6) break;
       continue;
     }
     best_q = q;
