@@ -992,11 +992,11 @@ class Segment_analysis {
     return *slot;
   }
   // The status of pair k at a root r of its touch polynomial when the element lies in the
-  // face's plane there by construction (in_plane_at_roots_: r is a root of the plane value of
-  // its one corner that is not in the plane identically): the pair test without its plane
-  // condition — the vertex's place in the face's loops, or the open edge against the open
-  // face — by the filter over r's narrowed interval, when every sign is certain. The full
-  // filter cannot: it asks the plane value's sign, which is exactly zero at r.
+  // face's plane there by construction (in_plane_at_roots_: r is a root of a corner's plane
+  // value, and every other corner's is zero or a constant multiple of it): the pair test
+  // without its plane condition — the vertex's place in the face's loops, or the open edge
+  // against the open face — by the filter over r's narrowed interval, when every sign is
+  // certain. The full filter cannot: it asks the plane value's sign, exactly zero at r.
   std::optional<std::optional<Pc_type>> in_face_at(std::size_t k, const Real_root& r) {
     const auto& [e, f] = pairs_[k];
     using K = Element_kind;
