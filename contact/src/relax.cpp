@@ -719,7 +719,9 @@ struct Search {
     // line through the witness, or in its plane).
     using I = CGAL::Interval_nt<false>;
     using I3 = std::array<I, 3>;
-    auto to_iv = [](const Vec3& v) { return I3{I(CGAL::to_interval(v.x)), I(CGAL::to_interval(v.y)), I(CGAL::to_interval(v.z))}; };
+    auto to_iv = [](const Vec3& v) {
+      return I3{I(CGAL::to_interval(v.x)), I(CGAL::to_interval(v.y)), I(CGAL::to_interval(v.z))};
+    };
     std::vector<std::pair<I3, I3>> witness_iv;
     {
       CGAL::Protect_FPU_rounding<true> guard;
