@@ -408,6 +408,33 @@ TEST(Certify, PairsThroughAKeptPointContactAreDecidedByTheirIdentities) {
   EXPECT_TRUE(rg.certified) << (rg.violation ? rg.violation->message : "");
   EXPECT_EQ(sg.exact_pair_tests, 0u);
   EXPECT_EQ(sg.separating_sign_tests, 2u);
+  // A touch through the contact point is not dismissed. Turn instead about the horizontal
+  // line through c along a = (2, −1, 0) (tan(θ/2) = σ|a| = σ√5): the cube edge E along
+  // R e_z = (−1, −2, 2)/3 is perpendicular to a and descends (a × R e_z has z = −5/3). A
+  // cube point α R e_x + β R e_y + γ R e_z at height z0 = (2α + β + 2γ)/3 with h = its
+  // horizontal part along (−1, −2)/√5, h = (−4α − 2β + 5γ)/(3√5), reaches z = 0 at
+  // tan θ = z0/h, and z0/h − 2/√5 = (18α + 9β)/(3√5·√5 h) >= 0: E first, all of it at once, at
+  // tan θ* = 2/√5, i.e. tan(θ*/2) = (3 − √5)/2, σ* = (3√5 − 5)/10 ≈ 0.1708, the root of
+  // 5σ² + 5σ − 1 in (0, 1/4). E then runs from c along (−1, −2)/√5, strictly inside the
+  // top face's corner: e-f(E, top), which bounds v-v. E's end at c lies exactly on both of
+  // the corner's edge planes and its far end strictly inside them, so no edge plane
+  // separates, and the in-plane test finds the open edge in the open face.
+  const int edge_z = edge_between(cube, Vec3(0, 0, 0), Vec3(0, 0, 1));
+  const Contact_formation e_on_top({{Pc_type::e_f, edge_z, face_with(table, Vec3(0, 0, 1), 0)}});
+  Contact_path tip{stand, vv, {}};
+  tip.segments.push_back(rotation_segment(stand, c, Vec3(2, -1, 0), Rational(1, 4), vv, vv));
+  for (const bool move : {false, true}) {
+    const Certify_result d = move ? certify(A, Bg, moved(tip, g)) : certify(A, B, tip);
+    ASSERT_FALSE(d.certified) << move;
+    EXPECT_EQ(d.violation->kind, Violation_kind::new_contact) << move;
+    EXPECT_TRUE(d.violation->instant) << move;
+    Real_root w = d.violation->where;
+    EXPECT_FALSE(w.is_rational()) << move;
+    EXPECT_EQ(sign_at(Polynomial({Integer(-1), Integer(5), Integer(5)}), w), 0) << move;
+    EXPECT_EQ(compare(w, Rational(17, 100)), 1) << move;
+    EXPECT_EQ(compare(w, Rational(18, 100)), -1) << move;
+    EXPECT_EQ(d.violation->found.cf, e_on_top) << move;
+  }
 }
 
 TEST(Certify, ElementsInTheFacePlaneOutsideANonConvexFaceNeedNoExactTest) {
