@@ -41,6 +41,25 @@ Certify_result run(const Polyhedron& a, const Polyhedron& b, const Contact_path&
   return certify(A, B, p);
 }
 
+// Path p fails, in B and moved by g in Bg (B moved by g) alike, first by a new contact at an
+// irrational instant: the root of `root_of` in (lo, hi), where the pairs' statuses give `found`.
+void expect_new_contact_at_root(const Contact_body& A, const Contact_body& B, const Contact_body& Bg, const Pose& g,
+                                const Contact_path& p, const Polynomial& root_of, const Rational& lo,
+                                const Rational& hi, const Contact_formation& found) {
+  for (const bool move : {false, true}) {
+    const Certify_result d = move ? certify(A, Bg, moved(p, g)) : certify(A, B, p);
+    ASSERT_FALSE(d.certified) << move;
+    EXPECT_EQ(d.violation->kind, Violation_kind::new_contact) << move;
+    EXPECT_TRUE(d.violation->instant) << move;
+    Real_root w = d.violation->where;
+    EXPECT_FALSE(w.is_rational()) << move;
+    EXPECT_EQ(sign_at(root_of, w), 0) << move;
+    EXPECT_EQ(compare(w, lo), 1) << move;
+    EXPECT_EQ(compare(w, hi), -1) << move;
+    EXPECT_EQ(d.violation->found.cf, found) << move;
+  }
+}
+
 // Rotation of the flat cube about its bottom edge x = 1, z = 0 (axis +y through (1,0,0)):
 // tan(θ/2) = σ, so the cube tilts up on that edge (e-f) for σ in (0, 1) and its face x = 1
 // lands on the table at σ = 1 (θ = 90°: R_y(90°)·(1,0,0) = (0,0,−1)).
@@ -423,18 +442,8 @@ TEST(Certify, PairsThroughAKeptPointContactAreDecidedByTheirIdentities) {
   const Contact_formation e_on_top({{Pc_type::e_f, edge_z, face_with(table, Vec3(0, 0, 1), 0)}});
   Contact_path tip{stand, vv, {}};
   tip.segments.push_back(rotation_segment(stand, c, Vec3(2, -1, 0), Rational(1, 4), vv, vv));
-  for (const bool move : {false, true}) {
-    const Certify_result d = move ? certify(A, Bg, moved(tip, g)) : certify(A, B, tip);
-    ASSERT_FALSE(d.certified) << move;
-    EXPECT_EQ(d.violation->kind, Violation_kind::new_contact) << move;
-    EXPECT_TRUE(d.violation->instant) << move;
-    Real_root w = d.violation->where;
-    EXPECT_FALSE(w.is_rational()) << move;
-    EXPECT_EQ(sign_at(Polynomial({Integer(-1), Integer(5), Integer(5)}), w), 0) << move;
-    EXPECT_EQ(compare(w, Rational(17, 100)), 1) << move;
-    EXPECT_EQ(compare(w, Rational(18, 100)), -1) << move;
-    EXPECT_EQ(d.violation->found.cf, e_on_top) << move;
-  }
+  expect_new_contact_at_root(A, B, Bg, g, tip, Polynomial({Integer(-1), Integer(5), Integer(5)}), Rational(17, 100),
+                             Rational(18, 100), e_on_top);
 }
 
 TEST(Certify, ElementsInTheFacePlaneOutsideANonConvexFaceNeedNoExactTest) {
@@ -508,18 +517,8 @@ TEST(Certify, ElementsInTheFacePlaneOutsideANonConvexFaceNeedNoExactTest) {
   Contact_path turn{hang, {}, {}};
   turn.segments.push_back(rotation_segment(hang, Vec3(0, 1, 3), Vec3(1, 0, 0), Rational(1, 2), {}));
   const Contact_formation edge_landed({{Pc_type::e_f, bottom_y, face_with(lp, Vec3(0, 0, 1), 2)}});
-  for (const bool move : {false, true}) {
-    const Certify_result d = move ? certify(A, Bg, moved(turn, g)) : certify(A, B, turn);
-    ASSERT_FALSE(d.certified) << move;
-    EXPECT_EQ(d.violation->kind, Violation_kind::new_contact) << move;
-    EXPECT_TRUE(d.violation->instant) << move;
-    Real_root w = d.violation->where;
-    EXPECT_FALSE(w.is_rational()) << move;
-    EXPECT_EQ(compare(w, Rational(18, 100)), 1) << move;
-    EXPECT_EQ(compare(w, Rational(19, 100)), -1) << move;
-    EXPECT_EQ(sign_at(Polynomial({Integer(1), Integer(-6), Integer(3)}), w), 0) << move;
-    EXPECT_EQ(d.violation->found.cf, edge_landed) << move;
-  }
+  expect_new_contact_at_root(A, B, Bg, g, turn, Polynomial({Integer(1), Integer(-6), Integer(3)}), Rational(18, 100),
+                             Rational(19, 100), edge_landed);
 }
 
 TEST(Certify, ScenesUnderRandomRigidMotionsGiveTheSameAnswers) {
