@@ -623,11 +623,13 @@ class Segment_analysis {
   // Per pair: its touch polynomial is the plane value of a corner of the element and every
   // other corner's is zero or a constant multiple of it (a vertex; an edge with its other end
   // in the plane all along, or parallel to the plane), so at each of its roots the whole
-  // element lies in the plane.
-  std::vector<char> in_plane_at_roots_;
+  // element lies in the plane. An edge whose first end gives the polynomial is decided on
+  // first use (in_plane_at_roots()).
+  std::vector<char> in_plane_at_roots_;  // 0, 1, or `undecided`: see in_plane_at_roots()
+  static constexpr char undecided = 2;
   std::map<std::array<long, 4>, Polynomial> edge_plane_polys_;  // edge_plane_poly()'s
   std::vector<std::optional<std::array<Polynomial, 5>>> edge_params_;  // per pair: edge_param_polys()
-  std::vector<int> corner_ids_;  // apart_at()'s, reused
+  std::vector<int> corner_ids_;  // element_corners()' answers for separated() and apart_at(), reused
   std::vector<const P3<internal::Sigma_range>*> corner_scratch_;  // separated()'s corners, reused
 
   // A test run on the filter over σ ∈ range (the interval worlds at a new epoch), kept only
@@ -684,20 +686,32 @@ class Segment_analysis {
   // For A's edge a0a1 and B's edge b0b1 (interval placement): |n|² with n = da × db, and
   // the numerators t = (w × db) · n, u = (w × da) · n (w = b0 − a0) of the parameters
   // t/|n|², u/|n|² where the lines meet when they are coplanar (edge_edge's).
+  // The corners of element x of p (a face: its outer loop, whose hull holds the face), in ids.
+  static void element_corners(const Polyhedron& p, const Elem& x, std::vector<int>& out) {
+    out.clear();
+    if (x.kind == Element_kind::vertex) out.push_back(x.index);
+    else if (x.kind == Element_kind::edge) out.assign(p.edge(x.index).vertices.begin(), p.edge(x.index).vertices.end());
+    else out = p.face(x.index).loops[0];
+  }
+  template <class T>
   struct Edge_lines {
-    internal::Sigma_range nn, t, u;
+    T nn, t, u;
   };
-  Edge_lines edge_lines(int ea, int eb) const {
+  // Over the interval worlds (T = Sigma_range) or the exact ones (T = Sigma).
+  template <class T, class W>
+  Edge_lines<T> edge_lines(const W& wa, const W& wb, int ea, int eb) const {
     const Polyhedron& pa = A_.polyhedron();
     const Polyhedron& pb = B_.polyhedron();
-    const auto& a0 = ra_->vertex(pa.edge(ea).vertices[0]);
-    const auto& a1 = ra_->vertex(pa.edge(ea).vertices[1]);
-    const auto& b0 = rb_->vertex(pb.edge(eb).vertices[0]);
-    const auto& b1 = rb_->vertex(pb.edge(eb).vertices[1]);
-    using R = internal::Sigma_range;
-    const P3<R> da = a1 - a0, db = b1 - b0, w = b0 - a0;
-    const P3<R> n = internal::cross(da, db);
+    const auto& a0 = wa.vertex(pa.edge(ea).vertices[0]);
+    const auto& a1 = wa.vertex(pa.edge(ea).vertices[1]);
+    const auto& b0 = wb.vertex(pb.edge(eb).vertices[0]);
+    const auto& b1 = wb.vertex(pb.edge(eb).vertices[1]);
+    const P3<T> da = a1 - a0, db = b1 - b0, w = b0 - a0;
+    const P3<T> n = internal::cross(da, db);
     return {internal::dot(n, n), internal::dot(internal::cross(w, db), n), internal::dot(internal::cross(w, da), n)};
+  }
+  Edge_lines<internal::Sigma_range> edge_lines(int ea, int eb) const {
+    return edge_lines<internal::Sigma_range>(*ra_, *rb_, ea, eb);
   }
   // Whether pair k's closed elements certainly do not meet for any σ in s: their boxes miss
   // each other there (apart), or some plane certainly separates them on all of s:
@@ -741,16 +755,10 @@ class Segment_analysis {
         out = neg(t) || pos(R(t - nn)) || neg(u) || pos(R(u - nn));
       } else {
         // The corners of an element (a face: its outer loop, whose hull holds the face).
-        auto corners = [](const Polyhedron& p, const Range_world& w, const Elem& x, std::vector<const P3<R>*>& c) {
+        auto corners = [&](const Polyhedron& p, const Range_world& w, const Elem& x, std::vector<const P3<R>*>& c) {
+          element_corners(p, x, corner_ids_);
           c.clear();
-          if (x.kind == K::vertex) {
-            c.push_back(&w.vertex(x.index));
-          } else if (x.kind == K::edge) {
-            c.push_back(&w.vertex(p.edge(x.index).vertices[0]));
-            c.push_back(&w.vertex(p.edge(x.index).vertices[1]));
-          } else {
-            for (int v : p.face(x.index).loops[0]) c.push_back(&w.vertex(v));
-          }
+          for (int v : corner_ids_) c.push_back(&w.vertex(v));
         };
         // Face `face` of a body (polyhedron p, world w, convexity flags) against corners q.
         auto face_separates = [&](const Polyhedron& p, const Range_world& w, const std::vector<char>& convex, int face,
@@ -910,10 +918,7 @@ class Segment_analysis {
       const Range_world& wf = a_face ? *ra_ : *rb_;
       const Range_world& wo = a_face ? *rb_ : *ra_;
       std::vector<int>& corners = corner_ids_;
-      corners.clear();
-      if (x.kind == K::vertex) corners.push_back(x.index);
-      else if (x.kind == K::edge) corners.assign(po.edge(x.index).vertices.begin(), po.edge(x.index).vertices.end());
-      else corners = po.face(x.index).loops[0];
+      element_corners(po, x, corners);
       const auto& loop = pf.face(face).loops[0];
       if (loop.size() * corners.size() > 64) return false;
       // Per edge of the face: the corners whose side the filter cannot tell (none certainly
@@ -976,17 +981,8 @@ class Segment_analysis {
   const std::array<Polynomial, 5>& edge_param_polys(std::size_t k) {
     auto& slot = edge_params_[k];
     if (slot) return *slot;
-    const Polyhedron& pa = A_.polyhedron();
-    const Polyhedron& pb = B_.polyhedron();
     const auto& [e, f] = pairs_[k];
-    const auto& a0 = wa_->vertex(pa.edge(e.index).vertices[0]);
-    const auto& a1 = wa_->vertex(pa.edge(e.index).vertices[1]);
-    const auto& b0 = wb_->vertex(pb.edge(f.index).vertices[0]);
-    const auto& b1 = wb_->vertex(pb.edge(f.index).vertices[1]);
-    const P3<Sigma> da = a1 - a0, db = b1 - b0, w = b0 - a0;
-    const P3<Sigma> n = internal::cross(da, db);
-    const Sigma nn = internal::dot(n, n), t = internal::dot(internal::cross(w, db), n),
-                u = internal::dot(internal::cross(w, da), n);
+    const auto [nn, t, u] = edge_lines<Sigma>(*wa_, *wb_, e.index, f.index);
     slot = std::array<Polynomial, 5>{nn.polynomial(), t.polynomial(), Sigma(nn - t).polynomial(), u.polynomial(),
                                      Sigma(nn - u).polynomial()};
     return *slot;
@@ -1020,13 +1016,36 @@ class Segment_analysis {
       return x.kind == K::vertex ? (b_face ? Pc_type::v_f : Pc_type::f_v) : (b_face ? Pc_type::e_f : Pc_type::f_e);
     });
   }
+  // in_plane_at_roots_[k], deciding an edge's entry on first use: its touch polynomial is the
+  // first end's plane value, and the whole edge is in the plane at its roots when the second
+  // end's plane value is zero or a constant multiple of it (the same primitive part up to
+  // sign: an edge parallel to the plane, translating) — asked only for pairs with a root
+  // inside.
+  bool in_plane_at_roots(std::size_t k) {
+    char& flag = in_plane_at_roots_[k];
+    if (flag == undecided) {
+      const auto& [e, f] = pairs_[k];
+      const bool b_face = f.kind == Element_kind::face;
+      const Elem& x = b_face ? e : f;
+      const Polyhedron& pf = b_face ? B_.polyhedron() : A_.polyhedron();
+      const Sigma_world& wf = b_face ? *wb_ : *wa_;
+      const Sigma_world& wo = b_face ? *wa_ : *wb_;
+      const int face = b_face ? f.index : e.index;
+      const auto& ends = (b_face ? A_.polyhedron() : B_.polyhedron()).edge(x.index).vertices;
+      const Polynomial q0 = plane_sigma(pf, wf, face, wo.vertex(ends[0])).polynomial().primitive_part();
+      const Polynomial q1 = plane_sigma(pf, wf, face, wo.vertex(ends[1])).polynomial().primitive_part();
+      // The second end in the plane all along, or together with the first.
+      flag = (q1.is_zero() || q0 == q1 || q0 == -q1) ? 1 : 0;
+    }
+    return flag == 1;
+  }
   // `root_of_touch`: r is a root of the pair's touch polynomial (in_face_at may apply).
   std::optional<Pc_type> status_at_point(std::size_t k, Real_root& r, bool root_of_touch = false) {
     narrow(r);
     if (separated(k, enclosure(r, r), r.to_double())) return std::nullopt;
     if (off_plane(k, enclosure(r, r), r.to_double())) return std::nullopt;
     if (apart_at(k, r)) return std::nullopt;
-    if (root_of_touch && in_plane_at_roots_[k])
+    if (root_of_touch && in_plane_at_roots(k))
       if (auto t = in_face_at(k, r)) return *t;
     if (auto t = filtered(k, enclosure(r, r), r.to_double())) return *t;
     if (r.is_rational()) {
@@ -1221,20 +1240,17 @@ class Segment_analysis {
         return std::nullopt;
       }
       if (x.kind == K::edge) {
-        // Both ends' plane values: the first nonzero one is the polynomial; when the other is
-        // the zero polynomial or a constant multiple of it (the same primitive part up to
-        // sign: an edge parallel to the plane, translating), the whole edge is in the plane
-        // at its roots.
+        // The first end's plane value when nonzero (whether the other end's is a multiple of
+        // it is asked at the first root inside, in_plane_at_roots()); else the second end's,
+        // with the first end in the plane all along.
         const auto& ends = po.edge(x.index).vertices;
-        std::optional<Sigma> p0 = nonzero(plane_sigma(pf, wf, face, wo.vertex(ends[0])));
-        std::optional<Sigma> p1 = nonzero(plane_sigma(pf, wf, face, wo.vertex(ends[1])));
-        bool together = p0.has_value() != p1.has_value();
-        if (p0 && p1 && p0->degree() == p1->degree()) {
-          const Polynomial q0 = p0->polynomial().primitive_part(), q1 = p1->polynomial().primitive_part();
-          together = q0 == q1 || q0 == -q1;
+        if (auto p0 = nonzero(plane_sigma(pf, wf, face, wo.vertex(ends[0])))) {
+          in_plane_at_roots_[k] = undecided;
+          return p0;
         }
-        in_plane_at_roots_[k] = together ? 1 : 0;
-        return p0 ? p0 : p1;
+        auto p1 = nonzero(plane_sigma(pf, wf, face, wo.vertex(ends[1])));
+        if (p1) in_plane_at_roots_[k] = 1;
+        return p1;
       }
       return first_nonzero(po.face(x.index).loops[0]);
     };
