@@ -350,6 +350,97 @@ Keeping_axes keeping_axes(const Polyhedron& a, const Polyhedron& b, const Contac
   return out;
 }
 
+namespace {
+
+// The set F of rotations a CF is confined to: the one rotation R (`point`), or the circle of
+// turns about the axis n through R.
+struct Rotation_set {
+  bool point;
+  Vec3 n;
+  std::string why;
+};
+
+// Why some PC of h cannot be principal anywhere on F (a larger contact kept along it), or
+// nothing: the conflicts listed at orientation_conflict (constraints.hpp).
+std::optional<std::string> dominated_along(const Polyhedron& a, const Polyhedron& b, const Contact_formation& h,
+                                           const Rotation_matrix& R, const Rotation_set& F) {
+  // World vector x (R applied to A's vectors) stays perpendicular to m on F; u stays
+  // antiparallel to m (u = R n_A, m = n_B).
+  auto stays_perpendicular = [](const Rotation_set& set, const Vec3& x, const Vec3& m) {
+    if (sgn(dot(x, m)) != 0) return false;
+    if (set.point) return true;
+    // R_θ x = (x·n̂)n̂ + cos θ (x − (x·n̂)n̂) + sin θ (n̂ × x): its dot with m vanishes for all
+    // θ iff (x·n)(n·m) = 0, x·m = (x·n)(n·m)/|n|² and (n × x)·m = 0.
+    return sgn(dot(x, set.n) * dot(set.n, m)) == 0 && sgn(dot(cross(set.n, x), m)) == 0;
+  };
+  auto stays_parallel = [](const Rotation_set& set, const Vec3& x, const Vec3& d) {
+    return cross(x, d).is_zero() && (set.point || cross(x, set.n).is_zero());
+  };
+  auto stays_opposite = [](const Rotation_set& set, const Vec3& u, const Vec3& m) {
+    if (!cross(u, m).is_zero() || sgn(dot(u, m)) >= 0) return false;
+    return set.point || cross(u, set.n).is_zero();  // on the circle, u is fixed iff it lies along the axis
+  };
+  using K = Element_kind;
+  auto name = [](K k, int i) { return to_string(Element_ref{k, i}); };
+  // The first element i of `ids` that stays so (`holds`), said as "the <kind> i at <at> <how>".
+  auto first = [&](const std::vector<int>& ids, K kind, const std::string& at, auto holds, const std::string& how) {
+    for (int i : ids)
+      if (holds(i)) return "the " + std::string(kind == K::edge ? "edge " : "face ") + name(kind, i) + " at " + at + " " + how;
+    return std::string();
+  };
+  for (const auto& pc : h.pcs()) {
+    const Element_ref ra = pc.a_ref(), rb = pc.b_ref();
+    const std::string sa = to_string(ra), sb = to_string(rb);
+    std::string larger;
+    switch (pc.type) {
+      case Pc_type::v_f:
+        larger = first(a.vertex(pc.a).edges, K::edge, sa,
+                       [&](int e) { return stays_perpendicular(F, R.apply(a.edge_direction(e)), b.face(pc.b).normal); },
+                       "stays parallel to " + sb + "'s plane, so with the vertex inside the face the edge touches it too (e-f)");
+        break;
+      case Pc_type::f_v:
+        larger = first(b.vertex(pc.b).edges, K::edge, sb,
+                       [&](int e) { return stays_perpendicular(F, R.apply(a.face(pc.a).normal), b.edge_direction(e)); },
+                       "stays parallel to " + sa + "'s plane, so with the vertex inside the face the edge touches it too (f-e)");
+        break;
+      case Pc_type::e_f:
+        larger = first(a.incident_faces(ra), K::face, sa,
+                       [&](int f) { return stays_opposite(F, R.apply(a.face(f).normal), b.face(pc.b).normal); },
+                       "stays parallel to " + sb + ", so with the edge inside the face the two faces touch (f-f)");
+        break;
+      case Pc_type::f_e:
+        larger = first(b.incident_faces(rb), K::face, sb,
+                       [&](int f) { return stays_opposite(F, R.apply(a.face(pc.a).normal), b.face(f).normal); },
+                       "stays parallel to " + sa + ", so with the edge inside the face the two faces touch (f-f)");
+        break;
+      case Pc_type::e_v:
+        larger = first(b.vertex(pc.b).edges, K::edge, sb,
+                       [&](int e) { return stays_parallel(F, R.apply(a.edge_direction(pc.a)), b.edge_direction(e)); },
+                       "stays parallel to " + sa + ", so with the vertex inside that edge the two edges overlap (e-e-touch)");
+        break;
+      case Pc_type::v_e:
+        larger = first(a.vertex(pc.a).edges, K::edge, sa,
+                       [&](int e) { return stays_parallel(F, R.apply(a.edge_direction(e)), b.edge_direction(pc.b)); },
+                       "stays parallel to " + sb + ", so with the vertex inside that edge the two edges overlap (e-e-touch)");
+        break;
+      case Pc_type::e_e_cross:
+        larger = first(a.incident_faces(ra), K::face, sa,
+                       [&](int f) { return stays_perpendicular(F, R.apply(a.face(f).normal), b.edge_direction(pc.b)); },
+                       "keeps " + sb + " parallel to its plane, so crossing " + sa + " the edge enters the face (f-e)");
+        if (larger.empty())
+          larger = first(b.incident_faces(rb), K::face, sb,
+                         [&](int f) { return stays_perpendicular(F, R.apply(a.edge_direction(pc.a)), b.face(f).normal); },
+                         "keeps " + sa + " parallel to its plane, so crossing " + sb + " the edge enters the face (e-f)");
+        break;
+      default: break;
+    }
+    if (!larger.empty()) return to_string(pc) + " cannot be principal: " + F.why + ", along which " + larger;
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
 std::optional<std::string> orientation_conflict(const Polyhedron& a, const Polyhedron& b, const Contact_formation& h,
                                                 const Quaternion& rotation, bool region_rotation_fixed) {
   const Rotation_matrix R(rotation);
@@ -391,92 +482,41 @@ std::optional<std::string> orientation_conflict(const Polyhedron& a, const Polyh
     }
   }
   // The sets F to test: the point, else each f-f's circle (about its B normal n).
-  struct Set {
-    bool point;
-    Vec3 n;
-    std::string why;
-  };
-  std::vector<Set> sets;
+  std::vector<Rotation_set> sets;
   if (point) sets.push_back({true, Vec3(), why_point});
   else
     for (const auto* pc : ff)
       sets.push_back({false, b.face(pc->b).normal,
                       "the orientation equalities of " + to_string(*pc) + " keep every rotation on one circle (turns about " +
                           to_string(Element_ref{Element_kind::face, pc->b}) + "'s normal)"});
-  // World vector x (R applied to A's vectors) stays perpendicular to m on F; u stays
-  // antiparallel to m (u = R n_A, m = n_B).
-  auto stays_perpendicular = [](const Set& F, const Vec3& x, const Vec3& m) {
-    if (sgn(dot(x, m)) != 0) return false;
-    if (F.point) return true;
-    // R_θ x = (x·n̂)n̂ + cos θ (x − (x·n̂)n̂) + sin θ (n̂ × x): its dot with m vanishes for all
-    // θ iff (x·n)(n·m) = 0, x·m = (x·n)(n·m)/|n|² and (n × x)·m = 0.
-    return sgn(dot(x, F.n) * dot(F.n, m)) == 0 && sgn(dot(cross(F.n, x), m)) == 0;
-  };
-  auto stays_parallel = [](const Set& F, const Vec3& x, const Vec3& d) {
-    return cross(x, d).is_zero() && (F.point || cross(x, F.n).is_zero());
-  };
-  auto stays_opposite = [](const Set& F, const Vec3& u, const Vec3& m) {
-    if (!cross(u, m).is_zero() || sgn(dot(u, m)) >= 0) return false;
-    return F.point || cross(u, F.n).is_zero();  // on the circle, u is fixed iff it lies along the axis
-  };
-  using K = Element_kind;
-  auto name = [](K k, int i) { return to_string(Element_ref{k, i}); };
-  // The first element i of `ids` that stays so (`holds`), said as "the <kind> i at <at> <how>".
-  auto first = [&](const std::vector<int>& ids, K kind, const std::string& at, auto holds, const std::string& how) {
-    for (int i : ids)
-      if (holds(i)) return "the " + std::string(kind == K::edge ? "edge " : "face ") + name(kind, i) + " at " + at + " " + how;
-    return std::string();
-  };
-  for (const Set& F : sets)
-    for (const auto& pc : h.pcs()) {
-      const Element_ref ra = pc.a_ref(), rb = pc.b_ref();
-      const std::string sa = to_string(ra), sb = to_string(rb);
-      std::string larger;
-      switch (pc.type) {
-        case Pc_type::v_f:
-          larger = first(a.vertex(pc.a).edges, K::edge, sa,
-                         [&](int e) { return stays_perpendicular(F, R.apply(a.edge_direction(e)), b.face(pc.b).normal); },
-                         "stays parallel to " + sb + "'s plane, so with the vertex inside the face the edge touches it too (e-f)");
-          break;
-        case Pc_type::f_v:
-          larger = first(b.vertex(pc.b).edges, K::edge, sb,
-                         [&](int e) { return stays_perpendicular(F, R.apply(a.face(pc.a).normal), b.edge_direction(e)); },
-                         "stays parallel to " + sa + "'s plane, so with the vertex inside the face the edge touches it too (f-e)");
-          break;
-        case Pc_type::e_f:
-          larger = first(a.incident_faces(ra), K::face, sa,
-                         [&](int f) { return stays_opposite(F, R.apply(a.face(f).normal), b.face(pc.b).normal); },
-                         "stays parallel to " + sb + ", so with the edge inside the face the two faces touch (f-f)");
-          break;
-        case Pc_type::f_e:
-          larger = first(b.incident_faces(rb), K::face, sb,
-                         [&](int f) { return stays_opposite(F, R.apply(a.face(pc.a).normal), b.face(f).normal); },
-                         "stays parallel to " + sa + ", so with the edge inside the face the two faces touch (f-f)");
-          break;
-        case Pc_type::e_v:
-          larger = first(b.vertex(pc.b).edges, K::edge, sb,
-                         [&](int e) { return stays_parallel(F, R.apply(a.edge_direction(pc.a)), b.edge_direction(e)); },
-                         "stays parallel to " + sa + ", so with the vertex inside that edge the two edges overlap (e-e-touch)");
-          break;
-        case Pc_type::v_e:
-          larger = first(a.vertex(pc.a).edges, K::edge, sa,
-                         [&](int e) { return stays_parallel(F, R.apply(a.edge_direction(e)), b.edge_direction(pc.b)); },
-                         "stays parallel to " + sb + ", so with the vertex inside that edge the two edges overlap (e-e-touch)");
-          break;
-        case Pc_type::e_e_cross:
-          larger = first(a.incident_faces(ra), K::face, sa,
-                         [&](int f) { return stays_perpendicular(F, R.apply(a.face(f).normal), b.edge_direction(pc.b)); },
-                         "keeps " + sb + " parallel to its plane, so crossing " + sa + " the edge enters the face (f-e)");
-          if (larger.empty())
-            larger = first(b.incident_faces(rb), K::face, sb,
-                           [&](int f) { return stays_perpendicular(F, R.apply(a.edge_direction(pc.a)), b.face(f).normal); },
-                           "keeps " + sa + " parallel to its plane, so crossing " + sb + " the edge enters the face (e-f)");
-          break;
-        default: break;
-      }
-      if (!larger.empty()) return to_string(pc) + " cannot be principal: " + F.why + ", along which " + larger;
-    }
+  for (const Rotation_set& F : sets)
+    if (auto why = dominated_along(a, b, h, R, F)) return why;
   return std::nullopt;
+}
+
+std::optional<std::string> fixed_turn_conflict(const Polyhedron& a, const Polyhedron& b, const Contact_formation& h,
+                                               const Quaternion& rotation) {
+  const Rotation_matrix R(rotation);
+  const Pose at(rotation, Vec3());
+  for (const auto& pc : h.pcs()) {
+    if (pc.type == Pc_type::e_e_cross) continue;
+    for (const auto& e : equalities(a, b, pc, at).orientation)
+      if (sgn(dot(R.apply(e.a_vector), e.b_vector)) != 0) return std::nullopt;
+  }
+  const Keeping_axes K = keeping_axes(a, b, h, at);
+  if (K.any) return std::nullopt;
+  // The translations keep the rotation; the turns keep h's equalities about a keeping axis
+  // only. Every set must conflict.
+  std::vector<Rotation_set> sets{{true, Vec3(), "a translation keeps the rotation"}};
+  for (const Vec3& k : K.directions)
+    sets.push_back({false, k, "a turn keeping its orientation equalities turns about " + to_string(k)});
+  std::string why;
+  for (const Rotation_set& F : sets) {
+    const auto d = dominated_along(a, b, h, R, F);
+    if (!d) return std::nullopt;
+    why += (why.empty() ? "" : "; ") + *d;
+  }
+  return why;
 }
 
 }  // namespace cstate

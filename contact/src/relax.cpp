@@ -1124,6 +1124,34 @@ Relax_result relax(const Relax_start& start, const Contact_formation& target, co
                  "its equalities moves every breaking contact apart (each would stay touching or penetrate)";
     return out;
   }
+  // Beyond the search's motions: every transition the search proposes turns about one fixed
+  // axis (translating as it likes) from the pose's rotation — from the pose, or after
+  // translations within CF_i — or from the rotation at the end of one of the reconfiguration
+  // turns that keep CF_i. When no such motion can hold CF_j at any of those rotations
+  // (fixed_turn_conflict), the search would not find it: not found without a search (the
+  // same answer), and nothing proved about CF_j.
+  if (options.skip_out_of_reach && !target.empty()) {
+    std::string why;
+    bool out_of_reach = true;
+    std::vector<Quaternion> rotations{pose.rotation()};
+    for (std::size_t k = 0; k < rotations.size() && out_of_reach; ++k) {
+      const auto c = fixed_turn_conflict(s.pa, s.pb, target, rotations[k]);
+      if (!c) out_of_reach = false;
+      else if (why.empty()) why = *c;
+      if (k == 0 && out_of_reach)
+        for (const auto& turn : start.impl().turns())
+          if (turn.keeps && std::find(rotations.begin(), rotations.end(), turn.there.rotation()) == rotations.end())
+            rotations.push_back(turn.there.rotation());
+    }
+    if (out_of_reach) {
+      out.status = Relax_status::not_found;
+      out.out_of_reach = true;
+      out.reason = "no turn about a fixed axis from the pose's rotation" +
+                   std::string(rotations.size() > 1 ? " or a reconfiguration turn's" : "") + " holds '" +
+                   to_string(target) + "' (the search's motions; a turn about a moving axis may): " + why;
+      return out;
+    }
+  }
   Search search{s, options, out.stats};
   auto finish = [&](Contact_path path) {
     out.status = Relax_status::found;

@@ -479,6 +479,7 @@ State_id grow_gcr(const Contact_body& a, const Contact_body& b, const Pose& seed
       }
       if (r.status == Relax_status::not_found) {
         ++st.not_found;
+        if (r.out_of_reach) ++st.out_of_reach;
         reject(h, Rejection::not_found, r.reason);
         continue;
       }
@@ -638,6 +639,7 @@ std::string summary(const Gcr_graph& graph) {
     << " by " << s.element_lps << " exact LPs, orientation " << s.pruned_orientation << "), motion searches "
     << s.motion_searches
     << " (found " << s.found << ", proved infeasible " << s.proved_infeasible << ", not found " << s.not_found
+    << ", " << s.out_of_reach << " of them out of the search's reach"
     << "), not tried (budget) " << s.budget_stops << "\n";
   o << "  identity checks " << s.joins_tried << " (joined " << s.joins_proved << "), proved distinct without a check "
     << s.proved_distinct << "\n";

@@ -91,6 +91,7 @@ nlohmann::json to_json(const Gcr_graph& graph) {
                 {"found", s.found},
                 {"proved_infeasible", s.proved_infeasible},
                 {"not_found", s.not_found},
+                {"out_of_reach", s.out_of_reach},
                 {"budget_stops", s.budget_stops},
                 {"states_over_hypothesis_limit", s.states_over_hypothesis_limit},
                 {"joins_tried", s.joins_tried},
@@ -198,6 +199,7 @@ Gcr_graph gcr_graph_from_json(const nlohmann::json& j, std::string_view where, c
     t.found = u64("found");
     t.proved_infeasible = u64("proved_infeasible");
     t.not_found = u64("not_found");
+    t.out_of_reach = u64("out_of_reach");
     t.budget_stops = u64("budget_stops");
     t.states_over_hypothesis_limit = u64("states_over_hypothesis_limit");
     t.joins_tried = u64("joins_tried");

@@ -549,6 +549,69 @@ TEST(Constraints, OrientationConflict) {
   }
 }
 
+// The motions that turn about one fixed axis (fixed_turn_conflict), in the scene above (the
+// unit box at the identity in corner_block). A turn about k keeps an orientation equality
+// (R x)·m = 0 that holds at the identity exactly when k ∥ x or k ∥ m; a translation keeps the
+// identity.
+//  1. e-f(edge (1,0,0)–(1,1,0), floor) + v-f((0,1,0), wall x): keeping axes +y (the edge) and
+//     +z (the floor's normal). At the identity and along turns about +z the bottom face z0 at
+//     the edge stays flat on the floor (f-f); along turns about +y the box edge
+//     (0,0,0)–(0,1,0) at the vertex stays along +y, parallel to the wall x = 0 (e-f): no
+//     such motion holds the CF. Yet it is a contact state next to the box's seed pose in
+//     the corner (tests/graph/test_gcr.cpp: q = (1, x, y, z) with x = −yz, y, z > 0 small
+//     makes r_32 = 0, r_31 < 0 and r_12 < 0: the floor gets that edge, wall x that vertex),
+//     reached by a turn about a moving axis.
+//  2. e-f(edge (1,0,0)–(1,1,0), floor) alone: along turns about +y both faces at the edge
+//     (normals −z and +x) turn: nothing (the box tips over that edge).
+//  3. v-f((1,1,0), floor): no orientation equality, every axis keeps it: nothing.
+//  4. f-f(z0, floor) + e-f(edge (0,0,0)–(0,0,1), wall x): keeping axis +z only; at the
+//     identity the face x0 at the edge lies flat on the wall, but along turns about +z both
+//     faces at the vertical edge turn (orientation case 2): nothing.
+//  5. f-f(z0, floor) + e-f(edge (0,0,1)–(0,1,1), wall x): the floor keeps +z, the edge +x or
+//     +y: no common axis, so only translations — and at the identity the face x0 at that
+//     edge lies flat on the wall (f-f): a conflict.
+//  6. f-f(z0, wall x): the face's normal −z is not opposite +x at the identity (an
+//     orientation equality fails there): nothing.
+// Each answer is the same after a random rational rigid motion of the whole scene.
+TEST(Constraints, FixedTurnConflict) {
+  const test::Mesh ma = box(0, 0, 0, 1, 1, 1), mb = test::ct::corner_block();
+  const Polyhedron a = make(ma, "box"), b = make(mb, "corner");
+  const int x0 = face_with(a, Vec3(-1, 0, 0), 0), z0 = face_with(a, Vec3(0, 0, -1), 0);
+  const int wall_x = face_with(b, Vec3(1, 0, 0), 0), floor = face_with(b, Vec3(0, 0, 1), 0);
+  using T = Pc_type;
+  const Principal_contact ff_z{T::f_f, z0, floor};
+  const int far_edge = edge_between(a, Vec3(1, 0, 0), Vec3(1, 1, 0));
+  const Principal_contact tip{T::e_f, far_edge, floor};
+  struct Case {
+    Contact_formation h;
+    bool conflict;
+    std::vector<std::string> names;  // what the reason must name
+  };
+  const std::vector<Case> cases = {
+      {Contact_formation({tip, {T::v_f, vertex_at(a, Vec3(0, 1, 0)), wall_x}}), true,
+       {to_string(Element_ref{Element_kind::face, z0}), to_string(Element_ref{Element_kind::edge, edge_between(a, Vec3(0, 0, 0), Vec3(0, 1, 0))})}},
+      {Contact_formation({tip}), false, {}},
+      {Contact_formation({{T::v_f, vertex_at(a, Vec3(1, 1, 0)), floor}}), false, {}},
+      {Contact_formation({ff_z, {T::e_f, edge_between(a, Vec3(0, 0, 0), Vec3(0, 0, 1)), wall_x}}), false, {}},
+      {Contact_formation({ff_z, {T::e_f, edge_between(a, Vec3(0, 0, 1), Vec3(0, 1, 1)), wall_x}}), true,
+       {to_string(Element_ref{Element_kind::face, x0}), "a translation keeps the rotation"}},
+      {Contact_formation({{T::f_f, z0, wall_x}}), false, {}},
+  };
+  for (const auto& c : cases) {
+    const auto why = fixed_turn_conflict(a, b, c.h, Quaternion());
+    ASSERT_EQ(why.has_value(), c.conflict) << to_string(c.h) << ": " << why.value_or("");
+    for (const auto& n : c.names) EXPECT_NE(why->find(n), std::string::npos) << n << " in " << *why;
+  }
+  std::mt19937 rng(20261218);
+  for (int i = 0; i < 20; ++i) {
+    const Pose g = test::ct::random_motion(rng);
+    const Polyhedron bm = make(test::ct::moved(mb, g), "B moved");
+    for (const auto& c : cases)
+      ASSERT_EQ(fixed_turn_conflict(a, bm, c.h, g.rotation()).has_value(), c.conflict)
+          << to_string(c.h) << " g=" << to_string(g);
+  }
+}
+
 // The same scene moved as a whole by a random rational rigid motion g (B's mesh points mapped
 // by g and the polyhedron rebuilt — element ids depend only on the input order and stay the
 // same; A's pose becomes g∘pose) has the same DOF, its equalities still hold, and still fail

@@ -202,6 +202,53 @@ TEST(Relax, EveryRelaxationOfABoxInACorner) {
   }
 }
 
+// Targets out of the search's reach (Relax_options::skip_out_of_reach, fixed_turn_conflict).
+// From the box's one-pose region in the corner every transition the search proposes turns
+// about one fixed axis from the identity. For e-f(edge (1,0,0)–(1,1,0), floor) + v-f((0,1,0),
+// wall x) the keeping axes are +y and +z, and along each (and at the identity) a PC keeps a
+// larger contact (test_constraints.cpp, FixedTurnConflict, case 1): not found, no search run
+// — though the CF is next to the seed (test_gcr.cpp derives it), through a turn about a
+// moving axis. Over all 5,830 LCN CFs (1,893 are answered so): every target answered so is
+// not found by the search either (the same answer with the option off), and the others'
+// answers do not depend on the option (a sample of 133).
+TEST(Relax, TargetsOutOfTheSearchsReachAreNotFoundByItEither) {
+  const Polyhedron box1 = make(box(0, 0, 0, 1, 1, 1), "box"), corner = make(ct::corner_block(), "corner");
+  const Contact_body A(box1), B(corner);
+  const Relax_start start(A, B, Pose());
+  const int floor = face_with(corner, Vec3(0, 0, 1), 0), wall_x = face_with(corner, Vec3(1, 0, 0), 0);
+  const Contact_formation moving({{Pc_type::e_f, edge_between(box1, Vec3(1, 0, 0), Vec3(1, 1, 0)), floor},
+                                  {Pc_type::v_f, vertex_at(box1, Vec3(0, 1, 0)), wall_x}});
+  ASSERT_TRUE(is_lcn_cf(box1, corner, moving, start.cf()));
+  const Relax_result r = relax(start, moving);
+  EXPECT_EQ(r.status, Relax_status::not_found);
+  EXPECT_TRUE(r.out_of_reach);
+  EXPECT_NE(r.reason.find("turn about a fixed axis"), std::string::npos) << r.reason;
+  Relax_options searching;
+  searching.skip_out_of_reach = false;
+  const Relax_result s = relax(start, moving, searching);
+  EXPECT_EQ(s.status, Relax_status::not_found) << s.reason;
+  EXPECT_FALSE(s.out_of_reach);
+  EXPECT_GT(s.stats.candidates + s.stats.reconfigurations_tried, 0u);
+  int out = 0, compared = 0;
+  const auto all = lcn_cfs(box1, corner, start.cf());
+  for (std::size_t i = 0; i < all.size(); ++i) {
+    const Relax_result a = relax(start, all[i]);
+    if (a.out_of_reach) {
+      ++out;
+      ASSERT_EQ(a.status, Relax_status::not_found);
+      const Relax_result b = relax(start, all[i], searching);
+      EXPECT_EQ(b.status, Relax_status::not_found) << to_string(all[i]) << ": " << a.reason;
+    } else if (i % 29 == 0) {
+      ++compared;
+      const Relax_result b = relax(start, all[i], searching);
+      EXPECT_EQ(a.status, b.status) << to_string(all[i]);
+      EXPECT_EQ(a.reason, b.reason) << to_string(all[i]);
+    }
+  }
+  EXPECT_GT(out, 1000);  // 1,893 when written
+  EXPECT_GT(compared, 100);
+}
+
 TEST(Relax, BadInputIsRefusedWithAMessage) {
   const Polyhedron cube = make(box(0, 0, 0, 1, 1, 1), "cube"), table = make(box(-5, -5, -1, 5, 5, 0), "table");
   const Contact_body A(cube), B(table);

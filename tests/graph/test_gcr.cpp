@@ -391,6 +391,23 @@ TEST(Gcr, BoxInACornerSeedLcnStatesByHand) {
     EXPECT_TRUE(found.count(cf)) << to_string(cf) << " (a turn about a diagonal)";
   }
   EXPECT_EQ(found.size(), boost::num_vertices(g) - 1);  // one state per CF
+  // A real neighbour no search segment reaches (q = (1, −yz, y, z), y, z > 0: the floor gets
+  // the edge at x = 1, wall x the vertex (0,1,0); contact/test_relax.cpp): not found without a
+  // search, and said so.
+  const int floor = face_with(corner, Vec3(0, 0, 1), 0), wall_x = face_with(corner, Vec3(1, 0, 0), 0);
+  const Contact_formation moving({{T::e_f, ct::edge_between(box1, Vec3(1, 0, 0), Vec3(1, 1, 0)), floor},
+                                  {T::v_f, ct::vertex_at(box1, Vec3(0, 1, 0)), wall_x}});
+  ASSERT_TRUE(derived.count(moving));
+  bool said = false;
+  for (const auto& r : graph.rejected)
+    if (r.cf == moving) {
+      EXPECT_EQ(r.reason, Rejection::not_found);
+      EXPECT_NE(r.why.find("turn about a fixed axis"), std::string::npos) << r.why;
+      said = true;
+    }
+  EXPECT_TRUE(said);
+  EXPECT_GT(graph.stats.out_of_reach, 0u);
+  EXPECT_LE(graph.stats.out_of_reach, graph.stats.not_found);
 }
 
 // The unreachable filter. The cube at t = (0, 1/2, 0) touches the corner's floor z = 0 and

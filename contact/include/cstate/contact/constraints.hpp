@@ -86,4 +86,17 @@ Keeping_axes keeping_axes(const Polyhedron& a, const Polyhedron& b, const Contac
 std::optional<std::string> orientation_conflict(const Polyhedron& a, const Polyhedron& b, const Contact_formation& h,
                                                 const Quaternion& rotation, bool region_rotation_fixed);
 
+/// The same conflicts for the motions that turn about one fixed axis from `rotation`
+/// (translating as they like) — every transition a motion search proposes from a pose at
+/// that rotation: why none of them holds h, neither at `rotation` itself (a translation that
+/// ends in h) nor on an open interval of time (a turn), or nothing. A turn keeps h's
+/// orientation equalities on an interval only about a keeping axis of h at `rotation`
+/// (keeping_axes: with x·m = 0, (R_θ x)·m vanishes for all θ iff the axis is along x or m);
+/// so when some PC of h keeps a larger contact at the rotation and along the circle of each
+/// keeping axis, no such motion holds h. This proves nothing about other motions (a turn
+/// about a moving axis may reach h): a search's answer stays "not found". Nothing when h has
+/// no orientation equality (every axis keeps them) or one fails at `rotation`.
+std::optional<std::string> fixed_turn_conflict(const Polyhedron& a, const Polyhedron& b, const Contact_formation& h,
+                                               const Quaternion& rotation);
+
 }  // namespace cstate

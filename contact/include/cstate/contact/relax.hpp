@@ -12,7 +12,13 @@
 //                       rotations CF_j allows keep a larger contact with one of its PCs —
 //                       "The orientation filter" — or CF_j's equalities cannot hold together
 //                       with no PC of CF_i beyond them);
-//   not_found         — nothing certified within the budget (proves nothing).
+//   not_found         — nothing certified within the budget (proves nothing); or, without a
+//                       search (`out_of_reach`), no motion the search proposes can hold CF_j:
+//                       each of its transitions turns about one fixed axis from a rotation it
+//                       knows (the pose's, a reconfiguration turn's), and about every axis
+//                       that keeps CF_j's orientation equalities a PC of CF_j keeps a larger
+//                       contact (fixed_turn_conflict). CF_j may still be next to CF_i's
+//                       region, reached by a turn about a moving axis.
 //
 // Method (contact/README.md, "Relaxation"): the transition is sought among motions that keep
 // CF_j's equalities exactly — a rotation about an axis that keeps CF_j's orientation
@@ -44,6 +50,11 @@ struct Relax_options {
   int max_shortenings = 12;          ///< per candidate transition: shorter S until it certifies
   int reconfiguration_targets = 12;  ///< reconfiguration poses tried (exact constructions first)
   int max_candidates = 24;           ///< transition directions tried per pose
+  /// Answer not_found at once (`out_of_reach`) when no motion the search proposes can hold
+  /// the target (fixed_turn_conflict, constraints.hpp, at every rotation a transition of the
+  /// search starts from): the search would not find it either. Off: the search runs (tests
+  /// compare the two).
+  bool skip_out_of_reach = true;
 };
 
 struct Relax_stats {
@@ -60,6 +71,9 @@ struct Relax_result {
   Pose reached;                    ///< found: the end of the path
   Contact_formation reached_cf;    ///< found: CF_j
   bool reconfigured = false;       ///< found: the path has reconfiguration segments
+  /// not_found without a search: no motion the search proposes can hold the target
+  /// (fixed_turn_conflict at every rotation a transition could start from); nothing proved
+  bool out_of_reach = false;
   std::string reason;              ///< proved_infeasible / not_found: why
   Relax_stats stats;
 };

@@ -80,6 +80,7 @@ struct Graph_stats {
   std::uint64_t found = 0;
   std::uint64_t proved_infeasible = 0;
   std::uint64_t not_found = 0;
+  std::uint64_t out_of_reach = 0;        ///< of not_found: no motion of the search can hold it (relax, no search run)
   std::uint64_t joins_tried = 0;         ///< same-CF identity checks (connect)
   std::uint64_t joins_proved = 0;
   std::uint64_t proved_distinct = 0;     ///< same-CF pairs proved different regions (no connect tried)
@@ -103,6 +104,7 @@ struct Graph_stats {
     found += o.found;
     proved_infeasible += o.proved_infeasible;
     not_found += o.not_found;
+    out_of_reach += o.out_of_reach;
     joins_tried += o.joins_tried;
     joins_proved += o.joins_proved;
     proved_distinct += o.proved_distinct;
