@@ -940,6 +940,17 @@ bool first_order_blocked(const Scene& s, const Pose& pose, const Contact_formati
     for (const auto& z : Z) r.push_back(pg.x * z[0] + pg.y * z[1] + pg.z * z[2] + w.normal.x * z[3] + w.normal.y * z[4] + w.normal.z * z[5]);
     rows.push_back(std::move(r));
   }
+  // A nonzero member of the cone shows it at once: ±e_j when every row's j-th entry has
+  // that sign or is 0 (no row: every direction). Else the LPs decide.
+  for (std::size_t j = 0; j < Z.size(); ++j) {
+    bool up = true, down = true;
+    for (const auto& r : rows) {
+      const int g = sgn(r[j]);
+      up = up && g >= 0;
+      down = down && g <= 0;
+    }
+    if (up || down) return false;
+  }
   for (std::size_t j = 0; j < Z.size(); ++j)
     for (int sense : {1, -1}) {
       std::vector<Rational> c(Z.size(), Rational(0));
