@@ -310,7 +310,9 @@ Interval range(const internal::Sigma_range& p, const Interval& s) {
 // elements of B that the motion never comes near, each of which then costs an exact
 // timeline. A pair is a candidate when its boxes meet on some piece (the pieces' intervals,
 // rounded outwards, cover [0, S], so a pair left out never meets).
-constexpr int kSweptPieces = 8;
+// Sixteen (eight before): on the cube/table graph 28 candidate pairs per segment instead of
+// 32, 41 instead of 53 on the turns about a kept vertex contact; the graphs are unchanged.
+constexpr int kSweptPieces = 16;
 
 // The pieces' σ-intervals: [Sup·m/K, Sup·(m+1)/K] rounded outwards (Sup ≥ S, the upper end of
 // S's double enclosure; the first starts at 0), with their midpoints.
