@@ -244,8 +244,9 @@ std::vector<Contact_formation> lcn_cfs(const Polyhedron& a, const Polyhedron& b,
     found.insert(Contact_formation(std::move(pcs)));
   }
   std::vector<Contact_formation> out;
+  const Lcn_test is_lcn(a, b, cf);  // cf's relaxations computed once for all candidates
   for (const auto& c : found)
-    if (is_lcn_cf(a, b, c, cf)) out.push_back(c);
+    if (is_lcn(c)) out.push_back(c);
   return out;
 }
 

@@ -345,6 +345,18 @@ State_id grow_gcr(const Contact_body& a, const Contact_body& b, const Pose& seed
     std::map<Principal_contact, Meet_range> range_alone;
     std::map<Principal_contact, bool> meets_alone;
     std::map<Principal_contact, int> at_pose;  // DOF 0: 0 valid at the pose, 1 elements apart, 2 equalities fail
+    // DOF of a hypothesis at the pose, dof()'s answer from each PC's Jacobian rows computed
+    // once per state (the hypotheses share their PCs).
+    std::map<Principal_contact, std::vector<std::array<Vec3, 2>>> jacobian_at_pose;
+    auto dof_at_pose = [&](const Contact_formation& h) {
+      std::vector<std::array<Vec3, 2>> rows;
+      for (const auto& pc : h.pcs()) {
+        auto it = jacobian_at_pose.find(pc);
+        if (it == jacobian_at_pose.end()) it = jacobian_at_pose.emplace(pc, jacobian_rows(pa, pb, pc, pose)).first;
+        rows.insert(rows.end(), it->second.begin(), it->second.end());
+      }
+      return 6 - exact_rank(rows);
+    };
     auto reachable = [&](const Contact_formation& h) {
       std::vector<Principal_contact> added;
       for (const auto& pc : h.pcs())
@@ -419,7 +431,7 @@ State_id grow_gcr(const Contact_body& a, const Contact_body& b, const Pose& seed
             break;
           }
         }
-        if (!pruned && dof(pa, pb, h, pose) == 0)
+        if (!pruned && dof_at_pose(h) == 0)
           pruned = "the state's region is one pose (DOF 0) and the equalities of the hypothesis have rank 6 there";
       }
       if (pruned) {
