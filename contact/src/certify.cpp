@@ -310,20 +310,23 @@ Interval range(const internal::Sigma_range& p, const Interval& s) {
 // elements of B that the motion never comes near, each of which then costs an exact
 // timeline. A pair is a candidate when its boxes meet on some piece (the pieces' intervals,
 // rounded outwards, cover [0, S], so a pair left out never meets).
-// Sixteen (eight before): on the cube/table graph 28 candidate pairs per segment instead of
-// 32, 41 instead of 53 on the turns about a kept vertex contact; the graphs are unchanged.
-constexpr int kSweptPieces = 16;
+// Sixteen for a turn, eight for a translation (eight for both before): a turning body's boxes
+// shrink with the pieces (on the cube/table graph 30 candidate pairs per turn instead of 38,
+// 41 instead of 53 on the turns about a kept vertex contact), a translating body's hardly
+// (its positions are linear in σ, their enclosures tight), and every piece costs. The graphs
+// are the same either way.
+constexpr int kSweptPiecesTurn = 16, kSweptPiecesTranslation = 8;
 
 // The pieces' σ-intervals: [Sup·m/K, Sup·(m+1)/K] rounded outwards (Sup ≥ S, the upper end of
 // S's double enclosure; the first starts at 0), with their midpoints.
-std::vector<std::pair<Interval, double>> sigma_pieces(const Rational& S) {
+std::vector<std::pair<Interval, double>> sigma_pieces(const Rational& S, int count) {
   CGAL::Protect_FPU_rounding<true> guard;
   const double Sup = CGAL::to_interval(S).second;
   std::vector<std::pair<Interval, double>> out;
-  for (int m = 0; m < kSweptPieces; ++m) {
-    const Interval lo = Interval(Sup) * Interval(m) / Interval(kSweptPieces);
-    const Interval hi = Interval(Sup) * Interval(m + 1) / Interval(kSweptPieces);
-    out.emplace_back(Interval(m == 0 ? 0.0 : lo.inf(), hi.sup()), Sup * (m + 0.5) / kSweptPieces);
+  for (int m = 0; m < count; ++m) {
+    const Interval lo = Interval(Sup) * Interval(m) / Interval(count);
+    const Interval hi = Interval(Sup) * Interval(m + 1) / Interval(count);
+    out.emplace_back(Interval(m == 0 ? 0.0 : lo.inf(), hi.sup()), Sup * (m + 0.5) / count);
   }
   return out;
 }
@@ -486,7 +489,7 @@ class Segment_analysis {
     rb_.emplace(b.polyhedron(), Access::integers(b), to_ranges(frame_.b));
     whole_ = enclosure(Real_root(Rational(0)), Real_root(c.length));
     whole_mid_ = Rational(c.length / 2).get_d();
-    pieces_ = sigma_pieces(c.length);
+    pieces_ = sigma_pieces(c.length, c.axis.is_zero() ? kSweptPiecesTranslation : kSweptPiecesTurn);
     boxes_.emplace(a.polyhedron(), *ra_, *wa_, frame_.D, c.length, pieces_);
     Swept_boxes& boxes = *boxes_;
     const auto ea = internal::element_list(a.polyhedron());
