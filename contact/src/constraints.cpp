@@ -382,55 +382,81 @@ std::optional<std::string> dominated_along(const Polyhedron& a, const Polyhedron
   };
   using K = Element_kind;
   auto name = [](K k, int i) { return to_string(Element_ref{k, i}); };
-  // The first element i of `ids` that stays so (`holds`), said as "the <kind> i at <at> <how>".
-  auto first = [&](const std::vector<int>& ids, K kind, const std::string& at, auto holds, const std::string& how) {
+  // The first element i of `ids` that stays so (`holds`), said as "the <kind> i at <at> <how>"
+  // (the words made only then: this runs for every hypothesis).
+  auto first = [&](const std::vector<int>& ids, K kind, auto at, auto holds, auto how) {
     for (int i : ids)
-      if (holds(i)) return "the " + std::string(kind == K::edge ? "edge " : "face ") + name(kind, i) + " at " + at + " " + how;
+      if (holds(i)) return "the " + std::string(kind == K::edge ? "edge " : "face ") + name(kind, i) + " at " + at() + " " + how();
     return std::string();
   };
   for (const auto& pc : h.pcs()) {
     const Element_ref ra = pc.a_ref(), rb = pc.b_ref();
-    const std::string sa = to_string(ra), sb = to_string(rb);
+    const auto sa = [&] { return to_string(ra); };
+    const auto sb = [&] { return to_string(rb); };
     std::string larger;
     switch (pc.type) {
       case Pc_type::v_f:
         larger = first(a.vertex(pc.a).edges, K::edge, sa,
                        [&](int e) { return stays_perpendicular(F, R.apply(a.edge_direction(e)), b.face(pc.b).normal); },
-                       "stays parallel to " + sb + "'s plane, so with the vertex inside the face the edge touches it too (e-f)");
+                       [&] {
+                         return "stays parallel to " + sb() + "'s plane,"
+                                " so with the vertex inside the face the edge touches it too (e-f)";
+                       });
         break;
       case Pc_type::f_v:
         larger = first(b.vertex(pc.b).edges, K::edge, sb,
                        [&](int e) { return stays_perpendicular(F, R.apply(a.face(pc.a).normal), b.edge_direction(e)); },
-                       "stays parallel to " + sa + "'s plane, so with the vertex inside the face the edge touches it too (f-e)");
+                       [&] {
+                         return "stays parallel to " + sa() + "'s plane,"
+                                " so with the vertex inside the face the edge touches it too (f-e)";
+                       });
         break;
       case Pc_type::e_f:
         larger = first(a.incident_faces(ra), K::face, sa,
                        [&](int f) { return stays_opposite(F, R.apply(a.face(f).normal), b.face(pc.b).normal); },
-                       "stays parallel to " + sb + ", so with the edge inside the face the two faces touch (f-f)");
+                       [&] {
+                         return "stays parallel to " + sb() + ","
+                                " so with the edge inside the face the two faces touch (f-f)";
+                       });
         break;
       case Pc_type::f_e:
         larger = first(b.incident_faces(rb), K::face, sb,
                        [&](int f) { return stays_opposite(F, R.apply(a.face(pc.a).normal), b.face(f).normal); },
-                       "stays parallel to " + sa + ", so with the edge inside the face the two faces touch (f-f)");
+                       [&] {
+                         return "stays parallel to " + sa() + ","
+                                " so with the edge inside the face the two faces touch (f-f)";
+                       });
         break;
       case Pc_type::e_v:
         larger = first(b.vertex(pc.b).edges, K::edge, sb,
                        [&](int e) { return stays_parallel(F, R.apply(a.edge_direction(pc.a)), b.edge_direction(e)); },
-                       "stays parallel to " + sa + ", so with the vertex inside that edge the two edges overlap (e-e-touch)");
+                       [&] {
+                         return "stays parallel to " + sa() + ","
+                                " so with the vertex inside that edge the two edges overlap (e-e-touch)";
+                       });
         break;
       case Pc_type::v_e:
         larger = first(a.vertex(pc.a).edges, K::edge, sa,
                        [&](int e) { return stays_parallel(F, R.apply(a.edge_direction(e)), b.edge_direction(pc.b)); },
-                       "stays parallel to " + sb + ", so with the vertex inside that edge the two edges overlap (e-e-touch)");
+                       [&] {
+                         return "stays parallel to " + sb() + ","
+                                " so with the vertex inside that edge the two edges overlap (e-e-touch)";
+                       });
         break;
       case Pc_type::e_e_cross:
         larger = first(a.incident_faces(ra), K::face, sa,
                        [&](int f) { return stays_perpendicular(F, R.apply(a.face(f).normal), b.edge_direction(pc.b)); },
-                       "keeps " + sb + " parallel to its plane, so crossing " + sa + " the edge enters the face (f-e)");
+                       [&] {
+                         return "keeps " + sb() + " parallel to its plane,"
+                                " so crossing " + sa() + " the edge enters the face (f-e)";
+                       });
         if (larger.empty())
           larger = first(b.incident_faces(rb), K::face, sb,
                          [&](int f) { return stays_perpendicular(F, R.apply(a.edge_direction(pc.a)), b.face(f).normal); },
-                         "keeps " + sa + " parallel to its plane, so crossing " + sb + " the edge enters the face (e-f)");
+                         [&] {
+                           return "keeps " + sa() + " parallel to its plane,"
+                                  " so crossing " + sb() + " the edge enters the face (e-f)";
+                         });
         break;
       default: break;
     }
@@ -496,10 +522,18 @@ std::optional<std::string> orientation_conflict(const Polyhedron& a, const Polyh
 
 std::optional<std::string> fixed_turn_conflict(const Polyhedron& a, const Polyhedron& b, const Contact_formation& h,
                                                const Quaternion& rotation) {
+  // Cheapest first: no PC with an orientation equality (every axis keeps h), then no
+  // conflict at the rotation itself (each motion passes it) — both answer nothing.
+  const auto has_equality = [](const Principal_contact& pc) {
+    return pc.type == Pc_type::f_f || pc.type == Pc_type::e_f || pc.type == Pc_type::f_e || pc.type == Pc_type::e_e_touch;
+  };
+  if (std::none_of(h.pcs().begin(), h.pcs().end(), has_equality)) return std::nullopt;
   const Rotation_matrix R(rotation);
+  const auto at_rotation = dominated_along(a, b, h, R, {true, Vec3(), "a translation keeps the rotation"});
+  if (!at_rotation) return std::nullopt;
   const Pose at(rotation, Vec3());
   for (const auto& pc : h.pcs()) {
-    if (pc.type == Pc_type::e_e_cross) continue;
+    if (!has_equality(pc)) continue;
     for (const auto& e : equalities(a, b, pc, at).orientation)
       if (sgn(dot(R.apply(e.a_vector), e.b_vector)) != 0) return std::nullopt;
   }
@@ -507,14 +541,11 @@ std::optional<std::string> fixed_turn_conflict(const Polyhedron& a, const Polyhe
   if (K.any) return std::nullopt;
   // The translations keep the rotation; the turns keep h's equalities about a keeping axis
   // only. Every set must conflict.
-  std::vector<Rotation_set> sets{{true, Vec3(), "a translation keeps the rotation"}};
-  for (const Vec3& k : K.directions)
-    sets.push_back({false, k, "a turn keeping its orientation equalities turns about " + to_string(k)});
-  std::string why;
-  for (const Rotation_set& F : sets) {
-    const auto d = dominated_along(a, b, h, R, F);
+  std::string why = *at_rotation;
+  for (const Vec3& k : K.directions) {
+    const auto d = dominated_along(a, b, h, R, {false, k, "a turn keeping its orientation equalities turns about " + to_string(k)});
     if (!d) return std::nullopt;
-    why += (why.empty() ? "" : "; ") + *d;
+    why += "; " + *d;
   }
   return why;
 }
