@@ -389,59 +389,45 @@ std::optional<std::string> dominated_along(const Polyhedron& a, const Polyhedron
       if (holds(i)) return "the " + std::string(kind == K::edge ? "edge " : "face ") + name(kind, i) + " at " + at() + " " + how();
     return std::string();
   };
+  // "stays parallel to <the other element><tail>", worded when asked.
+  auto parallel_to = [](auto other, const char* tail) {
+    return [other, tail] { return "stays parallel to " + other() + tail; };
+  };
   for (const auto& pc : h.pcs()) {
     const Element_ref ra = pc.a_ref(), rb = pc.b_ref();
-    const auto sa = [&] { return to_string(ra); };
-    const auto sb = [&] { return to_string(rb); };
+    const auto sa = [ra] { return to_string(ra); };
+    const auto sb = [rb] { return to_string(rb); };
     std::string larger;
     switch (pc.type) {
       case Pc_type::v_f:
         larger = first(a.vertex(pc.a).edges, K::edge, sa,
                        [&](int e) { return stays_perpendicular(F, R.apply(a.edge_direction(e)), b.face(pc.b).normal); },
-                       [&] {
-                         return "stays parallel to " + sb() + "'s plane,"
-                                " so with the vertex inside the face the edge touches it too (e-f)";
-                       });
+                       parallel_to(sb, "'s plane, so with the vertex inside the face the edge touches it too (e-f)"));
         break;
       case Pc_type::f_v:
         larger = first(b.vertex(pc.b).edges, K::edge, sb,
                        [&](int e) { return stays_perpendicular(F, R.apply(a.face(pc.a).normal), b.edge_direction(e)); },
-                       [&] {
-                         return "stays parallel to " + sa() + "'s plane,"
-                                " so with the vertex inside the face the edge touches it too (f-e)";
-                       });
+                       parallel_to(sa, "'s plane, so with the vertex inside the face the edge touches it too (f-e)"));
         break;
       case Pc_type::e_f:
         larger = first(a.incident_faces(ra), K::face, sa,
                        [&](int f) { return stays_opposite(F, R.apply(a.face(f).normal), b.face(pc.b).normal); },
-                       [&] {
-                         return "stays parallel to " + sb() + ","
-                                " so with the edge inside the face the two faces touch (f-f)";
-                       });
+                       parallel_to(sb, ", so with the edge inside the face the two faces touch (f-f)"));
         break;
       case Pc_type::f_e:
         larger = first(b.incident_faces(rb), K::face, sb,
                        [&](int f) { return stays_opposite(F, R.apply(a.face(pc.a).normal), b.face(f).normal); },
-                       [&] {
-                         return "stays parallel to " + sa() + ","
-                                " so with the edge inside the face the two faces touch (f-f)";
-                       });
+                       parallel_to(sa, ", so with the edge inside the face the two faces touch (f-f)"));
         break;
       case Pc_type::e_v:
         larger = first(b.vertex(pc.b).edges, K::edge, sb,
                        [&](int e) { return stays_parallel(F, R.apply(a.edge_direction(pc.a)), b.edge_direction(e)); },
-                       [&] {
-                         return "stays parallel to " + sa() + ","
-                                " so with the vertex inside that edge the two edges overlap (e-e-touch)";
-                       });
+                       parallel_to(sa, ", so with the vertex inside that edge the two edges overlap (e-e-touch)"));
         break;
       case Pc_type::v_e:
         larger = first(a.vertex(pc.a).edges, K::edge, sa,
                        [&](int e) { return stays_parallel(F, R.apply(a.edge_direction(e)), b.edge_direction(pc.b)); },
-                       [&] {
-                         return "stays parallel to " + sb() + ","
-                                " so with the vertex inside that edge the two edges overlap (e-e-touch)";
-                       });
+                       parallel_to(sb, ", so with the vertex inside that edge the two edges overlap (e-e-touch)"));
         break;
       case Pc_type::e_e_cross:
         larger = first(a.incident_faces(ra), K::face, sa,
