@@ -529,7 +529,8 @@ std::optional<std::string> fixed_turn_conflict(const Polyhedron& a, const Polyhe
   // only. Every set must conflict.
   std::string why = *at_rotation;
   for (const Vec3& k : K.directions) {
-    const auto d = dominated_along(a, b, h, R, {false, k, "a turn keeping its orientation equalities turns about " + to_string(k)});
+    const Rotation_set circle{false, k, "a turn keeping its orientation equalities turns about the direction (" + to_string(k) + ")"};
+    const auto d = dominated_along(a, b, h, R, circle);
     if (!d) return std::nullopt;
     why += "; " + *d;
   }
