@@ -566,6 +566,15 @@ struct Search {
 
   // Certifies the one-segment path from pose with claim `target`, shortening S at the
   // first violation. Returns the certified segment.
+  //
+  // One certification decides a shortening too. certify() reports the FIRST violation in
+  // the order of traversal, at σ_v > 0 (the cases below give up otherwise), from the exact
+  // cells of the whole curve on [0, S]: every cell before it — the open cells and the
+  // instants between them — has the claimed state. So on (0, σ_v) the state is the claim
+  // (for an open cell that is wrong, σ_v is its left end, an instant that is right). A
+  // forward segment of length S' < σ_v is the same curve on [0, S'] (its numerators and
+  // axis do not involve S), with the claim on (0, S') and, when the end CF is the open
+  // one, at S' too: it certifies. The certifier would only recompute those cells.
   std::optional<Path_segment> shorten_until_certified(const Pose& pose, const Contact_formation& start_cf,
                                                       Path_segment seg) {
     // A probe first: the claimed CF at σ = S / 2^max_shortenings (detect() at one pose, far
@@ -596,6 +605,10 @@ struct Search {
       if (!below) return std::nullopt;
       seg.length = std::min(seg.length / 2, *below / 2);
       // Family A segments are parameterized in σ directly: S is all that changes.
+      if (i < opt.max_shortenings && !opt.recertify_shortenings && !seg.reversed && seg.final_cf() == seg.cf) {
+        ++st.shortened_by_implication;
+        return seg;
+      }
     }
     return std::nullopt;
   }

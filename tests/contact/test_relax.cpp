@@ -249,6 +249,51 @@ TEST(Relax, TargetsOutOfTheSearchsReachAreNotFoundByItEither) {
   EXPECT_GT(compared, 100);
 }
 
+// A transition segment whose certification fails at σ_v > 0 is shortened below σ_v and
+// accepted without certifying it again: the failed run's cells already show the claim on
+// (0, σ_v) (relax.cpp, shorten_until_certified). The answers must be the ones the search
+// gives when it does certify the shorter segment again: the same status, reason and path,
+// for every LCN CF of the box in the corner and of the cube tipped on an edge of the
+// table (where tilting transitions run into the table and are shortened).
+TEST(Relax, ShortenedSegmentsNeedNoSecondCertification) {
+  Relax_options again;
+  again.recertify_shortenings = true;
+  std::uint64_t by_implication = 0, recertified = 0;
+  auto compare_all = [&](const Polyhedron& pa, const Polyhedron& pb, const Pose& pose) {
+    const Contact_body A(pa), B(pb);
+    const Relax_start start(A, B, pose);
+    auto targets = lcn_cfs(pa, pb, start.cf());
+    targets.push_back(Contact_formation());
+    for (const auto& target : targets) {
+      const Relax_result a = relax(start, target), b = relax(start, target, again);
+      ASSERT_EQ(a.status, b.status) << to_string(target);
+      EXPECT_EQ(a.reason, b.reason) << to_string(target);
+      EXPECT_EQ(b.stats.shortened_by_implication, 0u);
+      by_implication += a.stats.shortened_by_implication;
+      recertified += b.stats.certifications - a.stats.certifications;
+      if (a.status != Relax_status::found) continue;
+      EXPECT_EQ(a.path.start, b.path.start);
+      ASSERT_EQ(a.path.segments.size(), b.path.segments.size()) << to_string(target);
+      for (std::size_t k = 0; k < a.path.segments.size(); ++k) {
+        const Path_segment &x = a.path.segments[k], &y = b.path.segments[k];
+        EXPECT_EQ(x.axis, y.axis);
+        EXPECT_EQ(x.length, y.length) << to_string(target);
+        EXPECT_EQ(x.t, y.t);
+        EXPECT_EQ(x.cf, y.cf);
+        EXPECT_EQ(x.final_cf(), y.final_cf());
+      }
+      expect_found(A, B, pose, target, a);
+    }
+  };
+  const Polyhedron box1 = make(box(0, 0, 0, 1, 1, 1), "box"), corner = make(ct::corner_block(), "corner");
+  compare_all(box1, corner, Pose());
+  const Polyhedron table = make(box(-5, -5, -1, 5, 5, 0), "table");
+  // On the bottom edge x = 1 at tan(θ/2) = 1/2 (EdgeFaceToVertexFace's pose).
+  compare_all(box1, table, Pose(Quaternion(2, 0, 1, 0), Vec3(Rational(2, 5), 0, Rational(4, 5))));
+  EXPECT_GT(by_implication, 10u);  // 19 when written
+  EXPECT_EQ(recertified, by_implication);  // one certify() call saved per shortening
+}
+
 TEST(Relax, BadInputIsRefusedWithAMessage) {
   const Polyhedron cube = make(box(0, 0, 0, 1, 1, 1), "cube"), table = make(box(-5, -5, -1, 5, 5, 0), "table");
   const Contact_body A(cube), B(table);

@@ -55,12 +55,20 @@ struct Relax_options {
   /// search starts from): the search would not find it either. Off: the search runs (tests
   /// compare the two).
   bool skip_out_of_reach = true;
+  /// Certify a transition segment again after shortening it. Off (the default): the failed
+  /// certification of the longer segment proves the shorter one (relax.cpp,
+  /// shorten_until_certified), and it is accepted without another certify() call. On: the
+  /// certifier runs again (tests compare the two).
+  bool recertify_shortenings = false;
 };
 
 struct Relax_stats {
   std::uint64_t lps = 0;                    ///< exact LPs solved
   std::uint64_t candidates = 0;             ///< transition segments built
   std::uint64_t certifications = 0;         ///< certify() calls
+  /// Shortened transition segments accepted without another certify() call: the failed
+  /// certification of the longer one proves them (relax.cpp, shorten_until_certified)
+  std::uint64_t shortened_by_implication = 0;
   std::uint64_t reconfigurations_tried = 0;
   Certify_stats certify;
 };
