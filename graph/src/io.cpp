@@ -72,13 +72,26 @@ nlohmann::json to_json(const Gcr_graph& graph) {
                      {"not_joined", nj},
                      {"distinct", ds}});
   }
-  for (auto e : boost::make_iterator_range(boost::edges(g)))
-    edges.push_back({{"from", boost::source(e, g)},
-                     {"to", boost::target(e, g)},
-                     {"relation", to_string(g[e].relation)},
-                     {"path", to_json(g[e].path)}});
-  for (const auto& r : graph.rejected)
-    rejected.push_back({{"from", r.from}, {"cf", to_json(r.cf)}, {"text", to_string(r.cf)}, {"reason", to_string(r.reason)}, {"why", r.why}});
+  for (auto e : boost::make_iterator_range(boost::edges(g))) {
+    json j = json::object();
+    j["from"] = boost::source(e, g);
+    j["to"] = boost::target(e, g);
+    j["relation"] = to_string(g[e].relation);
+    j["path"] = to_json(g[e].path);
+    edges.push_back(std::move(j));
+  }
+  // Objects are filled member by member and moved in: a braced list would copy every
+  // sub-object (its elements are const), and the rejected hypotheses run to tens of thousands.
+  rejected.get_ref<json::array_t&>().reserve(graph.rejected.size());
+  for (const auto& r : graph.rejected) {
+    json j = json::object();
+    j["from"] = r.from;
+    j["cf"] = to_json(r.cf);
+    j["text"] = to_string(r.cf);
+    j["reason"] = to_string(r.reason);
+    j["why"] = r.why;
+    rejected.push_back(std::move(j));
+  }
   const Graph_stats& s = graph.stats;
   json stats = {{"hypotheses", s.hypotheses},
                 {"pruned_convexity", s.pruned_convexity},
@@ -98,12 +111,14 @@ nlohmann::json to_json(const Gcr_graph& graph) {
                 {"joins_proved", s.joins_proved},
                 {"proved_distinct", s.proved_distinct}};
   // Times stay out of the file (the summary prints them): the same input gives the same bytes.
-  return {{"format", "cstate-graph/1"},
-          {"models", {{"a", {{"name", graph.model_a}, {"hash", graph.hash_a}}}, {"b", {{"name", graph.model_b}, {"hash", graph.hash_b}}}}},
-          {"nodes", nodes},
-          {"edges", edges},
-          {"rejected", rejected},
-          {"stats", stats}};
+  json out = json::object();
+  out["format"] = "cstate-graph/1";
+  out["models"] = {{"a", {{"name", graph.model_a}, {"hash", graph.hash_a}}}, {"b", {{"name", graph.model_b}, {"hash", graph.hash_b}}}};
+  out["nodes"] = std::move(nodes);
+  out["edges"] = std::move(edges);
+  out["rejected"] = std::move(rejected);
+  out["stats"] = std::move(stats);
+  return out;
 }
 
 Gcr_graph gcr_graph_from_json(const nlohmann::json& j, std::string_view where, const Polyhedron* a, const Polyhedron* b) {

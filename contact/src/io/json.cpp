@@ -103,16 +103,23 @@ nlohmann::json to_json(const Contact_path& path) {
     for (const auto& n : seg.t) {
       nlohmann::json c = nlohmann::json::array();
       for (const auto& x : n) c.push_back(to_string(x));
-      t.push_back(c);
+      t.push_back(std::move(c));
     }
-    nlohmann::json j = {{"axis", to_json(seg.axis)}, {"end", to_string(seg.length)}, {"t", t}, {"cf", to_json(seg.cf)}};
+    // Member by member, moved in (a braced list copies its elements).
+    nlohmann::json j = nlohmann::json::object();
+    j["axis"] = to_json(seg.axis);
+    j["end"] = to_string(seg.length);
+    j["t"] = std::move(t);
+    j["cf"] = to_json(seg.cf);
     if (seg.end_cf && *seg.end_cf != seg.cf) j["end_cf"] = to_json(*seg.end_cf);
     if (seg.reversed) j["reversed"] = true;
-    segs.push_back(j);
+    segs.push_back(std::move(j));
   }
-  return {{"format", "cstate-path/1"},
-          {"start", {{"pose", to_json(path.start)}, {"cf", to_json(path.start_cf)}}},
-          {"segments", segs}};
+  nlohmann::json out = nlohmann::json::object();
+  out["format"] = "cstate-path/1";
+  out["start"] = {{"pose", to_json(path.start)}, {"cf", to_json(path.start_cf)}};
+  out["segments"] = std::move(segs);
+  return out;
 }
 
 Contact_path contact_path_from_json(const nlohmann::json& j0, std::string_view where, const Polyhedron* a,
