@@ -256,6 +256,16 @@ int edge_edge(const P3<T>& a1, const P3<T>& a2, const P3<T>& b1, const P3<T>& b2
   return (sign_of(s) > 0 && less(s, nn) && sign_of(r) > 0 && less(r, nn)) ? 1 : 0;
 }
 
+/// Whether a run of the interval filter has met an uncertain sign already: in deferred mode
+/// (sigma.hpp, Sigma_range_point) such a run goes on with that sign answered 0, and its answer
+/// is dropped at the end, so the tests below stop at that point instead of running their
+/// region tests for nothing. Found by argument-dependent lookup (sigma.hpp overloads it for
+/// Sigma_range); exact scalars never stop.
+template <class T>
+constexpr bool filter_gave_up(const T*) {
+  return false;
+}
+
 /// Open vertex p in open edge (a, b).
 template <class T>
 bool vertex_edge(const P3<T>& p, const P3<T>& a, const P3<T>& b) {
@@ -268,14 +278,15 @@ bool vertex_edge(const P3<T>& p, const P3<T>& a, const P3<T>& b) {
 /// Vertex p in the open face g.
 template <class T>
 bool vertex_face(const P3<T>& p, const Face_geom<T>& g) {
-  if (sign_of(T(dot(g.n, p) - g.d)) != 0) return false;
+  if (sign_of(T(dot(g.n, p) - g.d)) != 0 || filter_gave_up(static_cast<const T*>(nullptr))) return false;
   return locate(g.loops, project(p, g.drop), g.compact_loops()) == Where::inside;
 }
 
 /// Open edge (a, b) in the open face g: the edge lies in the plane and meets the open face.
 template <class T>
 bool edge_face(const P3<T>& a, const P3<T>& b, const Face_geom<T>& g) {
-  if (!all_zero(T(dot(g.n, a) - g.d), T(dot(g.n, b) - g.d))) return false;
+  if (!all_zero(T(dot(g.n, a) - g.d), T(dot(g.n, b) - g.d)) || filter_gave_up(static_cast<const T*>(nullptr)))
+    return false;
   return open_segment_meets_open_region(g.loops, project(a, g.drop), project(b, g.drop), g.compact_loops());
 }
 
@@ -300,6 +311,7 @@ bool face_face(const Polyhedron& pa, int fa, const WA& wa, int fb, const WB& wb)
   const Face_geom<T>& B = wb.face(fb);
   if (!is_zero(cross(A.n, B.n)) || sign_of(T(dot(A.n, B.n))) >= 0) return false;
   if (sign_of(T(dot(B.n, A.interior) - B.d)) != 0) return false;
+  if (filter_gave_up(static_cast<const T*>(nullptr))) return false;
   const int drop = B.drop;  // A.n ∥ B.n: the same axis projects both bijectively
   // A's loops as stored when A was projected along the same axis (parallel normals usually
   // pick the same one), else projected again.
