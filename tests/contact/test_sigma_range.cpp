@@ -5,6 +5,7 @@
 // only when unmarked, so it keeps the answers of the throwing mode).
 #include "cstate/contact/internal/geometry.hpp"
 #include "cstate/contact/internal/sigma.hpp"
+#include "cstate/contact/internal/world.hpp"
 
 #include <gtest/gtest.h>
 
@@ -82,6 +83,54 @@ TEST(SigmaRange, UncertainComparisonsAreFalseBothWays) {
   EXPECT_FALSE(internal::less(zero, x));
   EXPECT_FALSE(internal::less(x, x));
   EXPECT_TRUE(at.uncertain());
+}
+
+// The element tests stop once a deferred run has met an uncertain sign (world.hpp,
+// filter_gave_up): its answer is dropped anyway. The unit square z = 0 (normal +z, corners
+// (0,0), (1,0), (1,1), (0,1) after dropping z) against the vertex (1/2, 1/2, σ − 1/2):
+//  - σ ∈ [3/4, 1]: the vertex is above the plane (z ≥ 1/4), certainly: not in the face;
+//  - the vertex (1/2, 1/2, 0) instead (z identically 0; the filter proves a zero only from
+//    zero coefficients): inside the square, in the face, certainly;
+//  - σ ∈ [0, 1]: z changes sign, the plane test is uncertain: marked, and the test stops
+//    there (it answers false; on with z taken as 0 it would have located the point inside,
+//    true — either answer is dropped). A throwing run throws at that sign instead.
+TEST(SigmaRange, ElementTestsStopOnceADeferredRunIsUncertain) {
+  CGAL::Protect_FPU_rounding<true> guard;
+  using P3 = internal::P3<Sigma_range>;
+  using P2 = internal::P2<Sigma_range>;
+  internal::Face_geom<Sigma_range> g;
+  g.n = P3{Sigma_range(0), Sigma_range(0), Sigma_range(1)};
+  g.d = Sigma_range(0);
+  g.drop = 2;
+  g.loops = {{P2{Sigma_range(0), Sigma_range(0)}, P2{Sigma_range(2), Sigma_range(0)}, P2{Sigma_range(2), Sigma_range(2)},
+              P2{Sigma_range(0), Sigma_range(2)}}};
+  // Coordinates doubled (the square [0, 2]², the vertex (1, 1, 2σ − 1)): integers throughout.
+  const P3 v{Sigma_range(1), Sigma_range(1), Sigma_range(Polynomial({Integer(-1), Integer(2)}))};
+  {
+    Sigma_range_point at(I(0.75, 1), 0.875, true);
+    EXPECT_FALSE(internal::vertex_face(v, g));
+    EXPECT_FALSE(at.uncertain());
+    EXPECT_FALSE(internal::filter_gave_up(static_cast<const Sigma_range*>(nullptr)));
+  }
+  {
+    // The vertex (1, 1, 0) stays in the plane (an exactly zero polynomial): certainly in.
+    Sigma_range_point at(I(0, 1), 0.5, true);
+    EXPECT_TRUE(internal::vertex_face(P3{Sigma_range(1), Sigma_range(1), Sigma_range(0)}, g));
+    EXPECT_FALSE(at.uncertain());
+  }
+  {
+    Sigma_range_point at(I(0, 1), 0.5, true);
+    EXPECT_FALSE(internal::vertex_face(v, g));
+    EXPECT_TRUE(at.uncertain());
+    EXPECT_TRUE(internal::filter_gave_up(static_cast<const Sigma_range*>(nullptr)));
+  }
+  {
+    Sigma_range_point at(I(0, 1), 0.5);
+    EXPECT_THROW(internal::vertex_face(v, g), CGAL::Uncertain_conversion_exception);
+    EXPECT_FALSE(internal::filter_gave_up(static_cast<const Sigma_range*>(nullptr)));
+  }
+  // Exact scalars never stop.
+  EXPECT_FALSE(internal::filter_gave_up(static_cast<const Integer*>(nullptr)));
 }
 
 }  // namespace
