@@ -200,7 +200,7 @@ class Poly_world {
  private:
   static T one(const Integer& x) {
     if constexpr (std::is_same_v<T, Sigma>) return konst(x);
-    else return T(Polynomial::constant(x));
+    else return T::constant(x);
   }
   static P3<T> lift(const P3<Integer>& x) { return {one(x.x), one(x.y), one(x.z)}; }
   const Polyhedron* p_;

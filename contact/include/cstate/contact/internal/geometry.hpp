@@ -259,6 +259,16 @@ int orient2(const P2<T>& a, const P2<T>& b, const H2<T>& q) {
 template <class T>
 bool less(const T& a, const T& b) { return sign_of(T(b - a)) > 0; }
 
+/// Whether a run of the interval filter has met an uncertain sign already: in deferred mode
+/// (sigma.hpp, Sigma_range_point) such a run goes on with that sign answered 0, and its answer
+/// is dropped at the end, so the element tests (here and world.hpp) stop at that point
+/// instead of running their region tests for nothing. Found by argument-dependent lookup
+/// (sigma.hpp overloads it for Sigma_range); exact scalars never stop.
+template <class T>
+constexpr bool filter_gave_up(const T*) {
+  return false;
+}
+
 /// q, known to lie on the line through a and b, on the closed segment [a, b].
 template <class T>
 bool on_closed_segment_of_line(const P2<T>& a, const P2<T>& b, const H2<T>& q) {
@@ -541,6 +551,7 @@ bool open_segment_meets_open_region(const std::vector<std::vector<P2<T>>>& loops
   boundary_hits(loops, p, q, ts, compact);
   const Param<T> zero{T(0), T(1)}, one{T(1), T(1)};
   for (std::size_t i = 0; i <= ts.size(); ++i) {
+    if (filter_gave_up(static_cast<const T*>(nullptr))) return false;
     const Param<T>& from = i == 0 ? zero : ts[i - 1];
     const Param<T>& to = i == ts.size() ? one : ts[i];
     if (locate(loops, midpoint(p, q, from, to), compact) == Where::inside) return true;

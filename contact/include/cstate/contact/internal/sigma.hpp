@@ -351,6 +351,15 @@ class Sigma_range {
     std::copy_n(o.c_.begin(), n_, c_.begin());
     return *this;
   }
+  /// The constant c (an enclosure of it when it has more than 53 bits).
+  static Sigma_range constant(const Integer& c) {
+    Sigma_range r;
+    if (sgn(c) != 0) {
+      r.n_ = 1;
+      r.c_[0] = I(CGAL::to_interval(c));
+    }
+    return r;
+  }
   explicit Sigma_range(const Polynomial& p) : n_(p.degree() + 1) {
     if (n_ > capacity) throw CGAL::Uncertain_conversion_exception("Sigma_range: degree too high");
     for (int i = 0; i < n_; ++i) c_[static_cast<std::size_t>(i)] = I(CGAL::to_interval(p.coefficients()[static_cast<std::size_t>(i)]));

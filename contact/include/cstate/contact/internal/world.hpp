@@ -256,16 +256,6 @@ int edge_edge(const P3<T>& a1, const P3<T>& a2, const P3<T>& b1, const P3<T>& b2
   return (sign_of(s) > 0 && less(s, nn) && sign_of(r) > 0 && less(r, nn)) ? 1 : 0;
 }
 
-/// Whether a run of the interval filter has met an uncertain sign already: in deferred mode
-/// (sigma.hpp, Sigma_range_point) such a run goes on with that sign answered 0, and its answer
-/// is dropped at the end, so the tests below stop at that point instead of running their
-/// region tests for nothing. Found by argument-dependent lookup (sigma.hpp overloads it for
-/// Sigma_range); exact scalars never stop.
-template <class T>
-constexpr bool filter_gave_up(const T*) {
-  return false;
-}
-
 /// Open vertex p in open edge (a, b).
 template <class T>
 bool vertex_edge(const P3<T>& p, const P3<T>& a, const P3<T>& b) {
@@ -327,11 +317,15 @@ bool face_face(const Polyhedron& pa, int fa, const WA& wa, int fb, const WB& wb)
   if (locate(lb, project(A.interior, drop), cb) == Where::inside) return true;
   if (locate(la, project(B.interior, drop), ca) == Where::inside) return true;
   for (const auto& loop : la)
-    for (std::size_t i = 0; i < loop.size(); ++i)
+    for (std::size_t i = 0; i < loop.size(); ++i) {
       if (open_segment_meets_open_region(lb, loop[i], loop[(i + 1) % loop.size()], cb)) return true;
+      if (filter_gave_up(static_cast<const T*>(nullptr))) return false;
+    }
   for (const auto& loop : lb)
-    for (std::size_t i = 0; i < loop.size(); ++i)
+    for (std::size_t i = 0; i < loop.size(); ++i) {
       if (open_segment_meets_open_region(la, loop[i], loop[(i + 1) % loop.size()], ca)) return true;
+      if (filter_gave_up(static_cast<const T*>(nullptr))) return false;
+    }
   return false;
 }
 
