@@ -268,6 +268,11 @@ template <class T>
 constexpr bool filter_gave_up(const T*) {
   return false;
 }
+/// filter_gave_up for the scalar type T of the calling test.
+template <class T>
+bool gave_up() {
+  return filter_gave_up(static_cast<const T*>(nullptr));
+}
 
 /// q, known to lie on the line through a and b, on the closed segment [a, b].
 template <class T>
@@ -551,7 +556,7 @@ bool open_segment_meets_open_region(const std::vector<std::vector<P2<T>>>& loops
   boundary_hits(loops, p, q, ts, compact);
   const Param<T> zero{T(0), T(1)}, one{T(1), T(1)};
   for (std::size_t i = 0; i <= ts.size(); ++i) {
-    if (filter_gave_up(static_cast<const T*>(nullptr))) return false;
+    if (gave_up<T>()) return false;
     const Param<T>& from = i == 0 ? zero : ts[i - 1];
     const Param<T>& to = i == ts.size() ? one : ts[i];
     if (locate(loops, midpoint(p, q, from, to), compact) == Where::inside) return true;

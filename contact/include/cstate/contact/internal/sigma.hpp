@@ -480,8 +480,9 @@ inline int sign_of(const Sigma_range& x) {
   return 0;
 }
 inline double approx(const Sigma_range& x) { return Sigma_range_point::get().approx(x); }
-/// For the element tests (world.hpp, filter_gave_up): a deferred run that met an uncertain
-/// sign stops (its answer is dropped anyway); a throwing run never gets here uncertain.
+/// For the element tests (geometry.hpp, world.hpp: filter_gave_up): a deferred run that met
+/// an uncertain sign stops (its answer is dropped anyway); a throwing run never gets here
+/// uncertain.
 inline bool filter_gave_up(const Sigma_range*) {
   const Sigma_range_point& at = Sigma_range_point::get();
   return at.deferring() && at.uncertain();

@@ -268,15 +268,14 @@ bool vertex_edge(const P3<T>& p, const P3<T>& a, const P3<T>& b) {
 /// Vertex p in the open face g.
 template <class T>
 bool vertex_face(const P3<T>& p, const Face_geom<T>& g) {
-  if (sign_of(T(dot(g.n, p) - g.d)) != 0 || filter_gave_up(static_cast<const T*>(nullptr))) return false;
+  if (sign_of(T(dot(g.n, p) - g.d)) != 0 || gave_up<T>()) return false;
   return locate(g.loops, project(p, g.drop), g.compact_loops()) == Where::inside;
 }
 
 /// Open edge (a, b) in the open face g: the edge lies in the plane and meets the open face.
 template <class T>
 bool edge_face(const P3<T>& a, const P3<T>& b, const Face_geom<T>& g) {
-  if (!all_zero(T(dot(g.n, a) - g.d), T(dot(g.n, b) - g.d)) || filter_gave_up(static_cast<const T*>(nullptr)))
-    return false;
+  if (!all_zero(T(dot(g.n, a) - g.d), T(dot(g.n, b) - g.d)) || gave_up<T>()) return false;
   return open_segment_meets_open_region(g.loops, project(a, g.drop), project(b, g.drop), g.compact_loops());
 }
 
@@ -301,7 +300,7 @@ bool face_face(const Polyhedron& pa, int fa, const WA& wa, int fb, const WB& wb)
   const Face_geom<T>& B = wb.face(fb);
   if (!is_zero(cross(A.n, B.n)) || sign_of(T(dot(A.n, B.n))) >= 0) return false;
   if (sign_of(T(dot(B.n, A.interior) - B.d)) != 0) return false;
-  if (filter_gave_up(static_cast<const T*>(nullptr))) return false;
+  if (gave_up<T>()) return false;
   const int drop = B.drop;  // A.n ∥ B.n: the same axis projects both bijectively
   // A's loops as stored when A was projected along the same axis (parallel normals usually
   // pick the same one), else projected again.
@@ -319,12 +318,12 @@ bool face_face(const Polyhedron& pa, int fa, const WA& wa, int fb, const WB& wb)
   for (const auto& loop : la)
     for (std::size_t i = 0; i < loop.size(); ++i) {
       if (open_segment_meets_open_region(lb, loop[i], loop[(i + 1) % loop.size()], cb)) return true;
-      if (filter_gave_up(static_cast<const T*>(nullptr))) return false;
+      if (gave_up<T>()) return false;
     }
   for (const auto& loop : lb)
     for (std::size_t i = 0; i < loop.size(); ++i) {
       if (open_segment_meets_open_region(la, loop[i], loop[(i + 1) % loop.size()], ca)) return true;
-      if (filter_gave_up(static_cast<const T*>(nullptr))) return false;
+      if (gave_up<T>()) return false;
     }
   return false;
 }
