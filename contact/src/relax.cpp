@@ -1580,6 +1580,121 @@ Meet_range elements_meet_range(const Polyhedron& a, const Polyhedron& b, const s
   return out;
 }
 
+namespace {
+// The vertices of element r (a face: its boundary vertices, whose convex hull holds it).
+std::vector<int> element_vertices(const Polyhedron& p, const Element_ref& r) {
+  switch (r.kind) {
+    case Element_kind::vertex: return {r.index};
+    case Element_kind::edge: return {p.edge(r.index).vertices[0], p.edge(r.index).vertices[1]};
+    case Element_kind::face: return p.face(r.index).vertices;
+  }
+  return {};
+}
+// [lo, hi] of n·x − c over element r's vertices (so over its convex hull).
+std::pair<Rational, Rational> plane_values(const Polyhedron& p, const Element_ref& r, const Vec3& n, const Rational& c) {
+  const std::vector<int> vs = element_vertices(p, r);
+  std::pair<Rational, Rational> out;
+  for (std::size_t i = 0; i < vs.size(); ++i) {
+    const Rational v = dot(n, p.vertex(vs[i]).point) - c;
+    if (i == 0 || v < out.first) out.first = v;
+    if (i == 0 || v > out.second) out.second = v;
+  }
+  return out;
+}
+// The largest squared distance of element r's points from the point o, or from the line
+// o + s·u when u ≠ 0 (both convex functions: the largest is at a vertex).
+Rational max_squared_distance(const Polyhedron& p, const Element_ref& r, const Vec3& o, const Vec3& u) {
+  Rational out = 0;
+  for (int v : element_vertices(p, r)) {
+    const Vec3 d = p.vertex(v).point - o;
+    Rational d2 = dot(d, d);
+    if (!u.is_zero()) {
+      const Rational along = dot(d, u);
+      d2 -= along * along / dot(u, u);
+    }
+    out = std::max(out, d2);
+  }
+  return out;
+}
+// sign(p·√P − q·√Q) for P, Q ≥ 0, exactly.
+int sign_of_root_difference(const Rational& p, const Rational& P, const Rational& q, const Rational& Q) {
+  const int sp = sgn(p) * sgn(P), sq = sgn(q) * sgn(Q);
+  if (sp != sq) return sp > sq ? 1 : -1;
+  if (sp == 0) return 0;
+  return sp * sgn(Rational(p * p * P - q * q * Q));
+}
+std::string root_text(const Rational& x2) {
+  if (mpz_perfect_square_p(x2.get_num_mpz_t()) && mpz_perfect_square_p(x2.get_den_mpz_t())) {
+    Integer n, d;
+    mpz_sqrt(n.get_mpz_t(), x2.get_num_mpz_t());
+    mpz_sqrt(d.get_mpz_t(), x2.get_den_mpz_t());
+    return to_string(Rational(n, d));
+  }
+  return "√(" + to_string(x2) + ")";
+}
+// " at height h" / " at heights [l, h]" for plane values [lo, hi] of a normal with |n|² = N.
+std::string heights_text(const Rational& lo, const Rational& hi, const Rational& N) {
+  if (lo == hi) return " at height " + (sgn(lo) < 0 ? "−" : std::string()) + root_text(lo * lo / N);
+  auto one = [&](const Rational& x) { return (sgn(x) < 0 ? "−" : std::string()) + root_text(x * x / N); };
+  return " at heights [" + one(lo) + ", " + one(hi) + "]";
+}
+}  // namespace
+
+std::optional<std::string> height_conflict(const Polyhedron& a, const Polyhedron& b, const Contact_formation& cf,
+                                           const Principal_contact& pc) {
+  const Element_ref ra = pc.a_ref(), rb = pc.b_ref();
+  for (const auto& k : cf.pcs()) {
+    const std::string head = "the state's " + to_string(k);
+    if (k.type == Pc_type::f_f) {
+      const Face& fa = a.face(k.a);
+      const Face& fb = b.face(k.b);
+      // Heights above fb's plane times |n_b| (B's element), and times |n_a| (A's element,
+      // from its body coordinates: off_a − n_a·x).
+      const auto [b_lo, b_hi] = plane_values(b, rb, fb.normal, fb.offset);
+      const auto [m_lo, m_hi] = plane_values(a, ra, fa.normal, fa.offset);  // n_a·x − off_a = −height·|n_a|
+      const Rational a_lo = -m_hi, a_hi = -m_lo;
+      const Rational Na = dot(fa.normal, fa.normal), Nb = dot(fb.normal, fb.normal);
+      // A's element lies at heights [a_lo, a_hi] / |n_a|, B's at [b_lo, b_hi] / |n_b|; apart
+      // when a_hi/|n_a| < b_lo/|n_b| (a_hi·|n_b| − b_lo·|n_a| < 0) or b_hi/|n_b| < a_lo/|n_a|.
+      const bool below = sign_of_root_difference(a_hi, Nb, b_lo, Na) < 0;
+      const bool above = sign_of_root_difference(a_lo, Nb, b_hi, Na) > 0;
+      if (!below && !above) continue;
+      return head + " keeps every point of A at a height above the plane of " +
+             to_string(Element_ref{Element_kind::face, k.b}) + " fixed by its body coordinates, and the elements of " +
+             to_string(pc) + " lie at heights that do not overlap (" + to_string(ra) + heights_text(a_lo, a_hi, Na) +
+             (below ? " below " : " above ") + to_string(rb) + heights_text(b_lo, b_hi, Nb) + ")";
+    }
+    // A point or line of one body kept in a plane of the other (v-f, e-f: A's vertex or edge
+    // line in B's face plane; f-v, f-e: B's in A's): a point x of the first body is then no
+    // farther from that plane than from the kept point or line (its distance from it, r,
+    // does not change with the pose), so its element, all within r_max of it, lies within
+    // r_max of the plane. The other element's distances from the plane are fixed (it belongs
+    // to the plane's body): apart when all of them exceed r_max on one side.
+    const bool a_kept = k.type == Pc_type::v_f || k.type == Pc_type::e_f;
+    const bool b_kept = k.type == Pc_type::f_v || k.type == Pc_type::f_e;
+    if (!a_kept && !b_kept) continue;
+    const Polyhedron& moving = a_kept ? a : b;   // the body whose point or line is kept in the plane
+    const Polyhedron& planar = a_kept ? b : a;   // the body of the face
+    const Element_ref kept = a_kept ? k.a_ref() : k.b_ref();
+    const Face& f = planar.face(a_kept ? k.b : k.a);
+    const Element_ref near = a_kept ? ra : rb, fixed = a_kept ? rb : ra;
+    const Vec3 o = kept.kind == Element_kind::vertex ? moving.vertex(kept.index).point : moving.edge_source(kept.index);
+    const Vec3 u = kept.kind == Element_kind::vertex ? Vec3() : moving.edge_direction(kept.index);
+    const Rational r2 = max_squared_distance(moving, near, o, u);
+    const auto [lo, hi] = plane_values(planar, fixed, f.normal, f.offset);
+    const Rational N = dot(f.normal, f.normal);
+    // lo/√N > √r2, or hi/√N < −√r2.
+    const bool beyond = sign_of_root_difference(lo, Rational(1), Rational(1), N * r2) > 0;
+    const bool under = sign_of_root_difference(hi, Rational(1), Rational(-1), N * r2) < 0;
+    if (!beyond && !under) continue;
+    return head + " keeps " + to_string(kept) + " in the plane of " + to_string(Element_ref{Element_kind::face, a_kept ? k.b : k.a}) +
+           ", so no point of " + to_string(near) + " gets farther from that plane than " + root_text(r2) +
+           " (its largest distance from " + to_string(kept) + "), and " + to_string(fixed) + " lies" +
+           heights_text(lo, hi, N) + " from it: the elements of " + to_string(pc) + " cannot meet";
+  }
+  return std::nullopt;
+}
+
 Connect_result connect(const Contact_body& a, const Contact_body& b, const Pose& from, const Pose& to,
                        const Connect_options& options) {
   const Scene s(a, b);

@@ -344,6 +344,7 @@ State_id grow_gcr(const Contact_body& a, const Contact_body& b, const Pose& seed
     std::size_t joint_lps = 0;
     std::map<Principal_contact, Meet_range> range_alone;
     std::map<Principal_contact, bool> meets_alone;
+    std::map<Principal_contact, std::optional<std::string>> height_apart;  // height_conflict per new PC
     std::map<Principal_contact, int> at_pose;  // DOF 0: 0 valid at the pose, 1 elements apart, 2 equalities fail
     // DOF of a hypothesis at the pose, dof()'s answer from each PC's Jacobian rows computed
     // once per state (the hypotheses share their PCs).
@@ -461,6 +462,29 @@ State_id grow_gcr(const Contact_body& a, const Contact_body& b, const Pose& seed
                "the state's rotation is fixed (its orientation equalities have rank 3) and at that rotation no "
                "translation makes the elements of every PC of the state and of the hypothesis meet");
         continue;
+      }
+      // A turning region (DOF > 0, rotation not fixed) keeps its PCs' equalities: a face on a
+      // face fixes the height of every point of A above that plane, a point or line kept in a
+      // plane bounds the heights of the other body's points by their distances from it. A new
+      // PC whose elements lie at heights that cannot overlap cannot start to hold from the
+      // region or its closure (height_conflict, relax.hpp).
+      if (options.height_filter && dof_s > 0 && !fixed_rotation && !h.empty()) {
+        for (const auto& pc : h.pcs()) {
+          if (cf.contains(pc)) continue;
+          auto it = height_apart.find(pc);
+          if (it == height_apart.end()) it = height_apart.emplace(pc, height_conflict(pa, pb, cf, pc)).first;
+          if (it->second) {
+            pruned = *it->second;
+            break;
+          }
+        }
+        if (pruned) {
+          st.seconds_pruning += since(t0);
+          ++st.pruned_unreachable;
+          ++st.pruned_by_height;
+          reject(h, Rejection::pruned_unreachable, *pruned);
+          continue;
+        }
       }
       // Orientation compatibility: along the rotations h allows next to the region, a PC of h
       // keeps a larger contact with it (contact/README.md, "Orientation filter").
@@ -648,7 +672,8 @@ std::string summary(const Gcr_graph& graph) {
   o << "\n  hypotheses " << s.hypotheses << ": pruned "
     << (s.pruned_convexity + s.pruned_isolated + s.pruned_unreachable + s.pruned_orientation) << " (convexity "
     << s.pruned_convexity << ", isolated region " << s.pruned_isolated << ", unreachable " << s.pruned_unreachable
-    << " by " << s.element_lps << " exact LPs, orientation " << s.pruned_orientation << "), motion searches "
+    << " (" << s.pruned_by_height << " by kept contacts' heights, the rest by " << s.element_lps
+    << " exact LPs), orientation " << s.pruned_orientation << "), motion searches "
     << s.motion_searches
     << " (found " << s.found << ", proved infeasible " << s.proved_infeasible << ", not found " << s.not_found
     << ", " << s.out_of_reach << " of them out of the search's reach"

@@ -97,6 +97,7 @@ nlohmann::json to_json(const Gcr_graph& graph) {
                 {"pruned_convexity", s.pruned_convexity},
                 {"pruned_isolated", s.pruned_isolated},
                 {"pruned_unreachable", s.pruned_unreachable},
+                {"pruned_by_height", s.pruned_by_height},
                 {"pruned_orientation", s.pruned_orientation},
                 {"element_lps", s.element_lps},
                 {"certifications", s.certifications},
@@ -207,6 +208,7 @@ Gcr_graph gcr_graph_from_json(const nlohmann::json& j, std::string_view where, c
     t.pruned_convexity = u64("pruned_convexity");
     t.pruned_isolated = u64("pruned_isolated");
     t.pruned_unreachable = u64("pruned_unreachable");
+    t.pruned_by_height = u64("pruned_by_height");
     t.pruned_orientation = u64("pruned_orientation");
     t.element_lps = u64("element_lps");
     t.certifications = u64("certifications");

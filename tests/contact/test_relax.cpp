@@ -496,5 +496,115 @@ TEST(RelaxFilters, FixedOrientationAndElementsThatCanMeet) {
   EXPECT_FALSE(range({fe_low}).feasible);  // the edge at z = −1: never on the line z = 0
 }
 
+// height_conflict with a kept point or line in a plane: every point of the other body is no
+// farther from the plane than from the kept point (line), a distance that does not change.
+//  * The cube's vertex (0,0,0) on the corner block's floor z = 0 (v-f): the cube's vertex
+//    (0,0,1) is 1 from it, the top face's vertices 1, √2, √2, √3, the far vertex (1,1,1) √3.
+//    The block's top face z = 2 and its top edge (0,0,2)–(2,0,2) are at height 2 > √3: none
+//    of those reaches them. The wall x = 0 spans heights [0, 2]: no conflict. Below the
+//    floor, the block's bottom face z = −1: the vertex (0,0,1) reaches exactly depth 1 (a
+//    half turn about the kept vertex), so nothing is claimed; the kept vertex itself (0 from
+//    it) cannot.
+//  * The cube's bottom edge (0,0,0)–(1,0,0) on the floor (e-f): the vertex (0,1,1) is √2
+//    from that line, below the top face's height 2.
+//  * B's point in A's plane (f-v, f-e): the bar [0,1]² × [0,3] with its bottom face z = 0
+//    (normal −z, plane −z = 0) on the table [−5,5]² × [−1,0]'s corner vertex (5,5,0), or on
+//    its top edge x = 5: the table's lower vertex (5,5,−1) is 1 from both, so it stays within
+//    1 of the bar's bottom plane, while the bar's top face lies 3 behind it: apart. The
+//    bar's vertex (0,0,1), 1 behind it, is exactly within reach: nothing claimed.
+TEST(RelaxFilters, DistancesKeptByAPointOrLineInAPlane) {
+  const Polyhedron cube = make(box(0, 0, 0, 1, 1, 1), "cube");
+  const Polyhedron corner = make(ct::corner_block(), "corner");
+  const int floor = face_with(corner, Vec3(0, 0, 1), 0), block_top = face_with(corner, Vec3(0, 0, 1), 2);
+  const int block_bottom = face_with(corner, Vec3(0, 0, -1), 1), wall = face_with(corner, Vec3(1, 0, 0), 0);
+  const int top_edge = edge_between(corner, Vec3(0, 0, 2), Vec3(2, 0, 2));
+  const int origin = vertex_at(cube, Vec3(0, 0, 0)), up = vertex_at(cube, Vec3(0, 0, 1)), far = vertex_at(cube, Vec3(1, 1, 1));
+  const int cube_top = face_with(cube, Vec3(0, 0, 1), 1);
+  const Contact_formation on_vertex({{Pc_type::v_f, origin, floor}});
+  const auto v = height_conflict(cube, corner, on_vertex, {Pc_type::v_f, up, block_top});
+  ASSERT_TRUE(v);
+  EXPECT_NE(v->find("farther from that plane than 1 "), std::string::npos) << *v;
+  EXPECT_TRUE(height_conflict(cube, corner, on_vertex, {Pc_type::f_f, cube_top, block_top}));
+  const auto e = height_conflict(cube, corner, on_vertex, {Pc_type::v_e, far, top_edge});
+  ASSERT_TRUE(e);
+  EXPECT_NE(e->find("√(3)"), std::string::npos) << *e;
+  EXPECT_FALSE(height_conflict(cube, corner, on_vertex, {Pc_type::v_f, far, wall}));
+  EXPECT_FALSE(height_conflict(cube, corner, on_vertex, {Pc_type::v_f, up, block_bottom}));
+  EXPECT_TRUE(height_conflict(cube, corner, on_vertex, {Pc_type::v_f, origin, block_bottom}));
+  const Contact_formation on_edge({{Pc_type::e_f, edge_between(cube, Vec3(0, 0, 0), Vec3(1, 0, 0)), floor}});
+  EXPECT_TRUE(height_conflict(cube, corner, on_edge, {Pc_type::v_f, vertex_at(cube, Vec3(0, 1, 1)), block_top}));
+  EXPECT_FALSE(height_conflict(cube, corner, on_edge, {Pc_type::v_f, vertex_at(cube, Vec3(0, 1, 1)), wall}));
+
+  const Polyhedron bar = make(box(0, 0, 0, 1, 1, 3), "bar"), table = make(box(-5, -5, -1, 5, 5, 0), "table");
+  const int lower = vertex_at(table, Vec3(5, 5, -1));
+  auto held = [&](const Polyhedron& p) {
+    const int bottom = face_with(p, Vec3(0, 0, -1), 0);
+    return std::vector<Contact_formation>{
+        Contact_formation({{Pc_type::f_v, bottom, vertex_at(table, Vec3(5, 5, 0))}}),
+        Contact_formation({{Pc_type::f_e, bottom, edge_between(table, Vec3(5, -5, 0), Vec3(5, 5, 0))}})};
+  };
+  for (const Contact_formation& cf : held(bar)) {
+    EXPECT_TRUE(height_conflict(bar, table, cf, {Pc_type::f_v, face_with(bar, Vec3(0, 0, 1), 3), lower})) << to_string(cf);
+    // The vertical edge reaches from the plane to 3 behind it: within reach.
+    EXPECT_FALSE(height_conflict(bar, table, cf, {Pc_type::e_v, edge_between(bar, Vec3(0, 0, 0), Vec3(0, 0, 3)), lower}))
+        << to_string(cf);
+  }
+  for (const Contact_formation& cf : held(cube))  // the cube's top vertex, 1 behind the plane: exactly within reach
+    EXPECT_FALSE(height_conflict(cube, table, cf, {Pc_type::v_v, up, lower})) << to_string(cf);
+}
+
+// height_conflict: a kept f-f fixes each point's height above B's face plane.
+//  * The unit cube on the corner block's floor z = 0 (its bottom face, normal −z, on the
+//    floor, normal +z): a cube point (x, y, z) is at height (0 − (−z))/1 = z, so the cube's
+//    elements lie at heights in [0, 1]. The block's top face z = 2 and its top edge
+//    (0,0,2)–(2,0,2) are at height 2: the cube's top vertex (0,0,1) (height 1) and every
+//    cube element are below them. The wall x = 0 spans heights [0, 2] and the concave edge
+//    (0,0,0)–(2,0,0) height 0: they overlap the cube's [0, 1] (the vertical edge at x = y = 0
+//    reaches height 0). The block's outer bottom face z = −1 is at height −1, below the
+//    cube's bottom vertex (0,0,0) at height 0. A CF without an f-f fixes no height.
+//  * A floor with an irrational unit normal: B is the profile (2,−2), (−2,2), (0,4), (−4,4),
+//    (−4,−4) over z ∈ [0, 1]; its face from (2,−2) to (−2,2) is the plane x + y = 0 with
+//    normal (1, 1, 0), and the wall beyond its end rises to the vertex (0, 4, 0) at height
+//    4/√2 = 2√2 above it. A = [0, L] × [0, 1]², its face x = 0 (normal −x) on that floor:
+//    A's point (x, y, z) is at height x. The far vertex (L, 0, 0) is below 2√2 for L = 14/5
+//    (L² = 196/25 < 8) and above it for L = 17/6 (L² = 289/36 > 8); the edge along x spans
+//    [0, L], which holds 2√2 for L = 17/6 only.
+TEST(RelaxFilters, HeightsKeptByAFaceOnAFace) {
+  const Polyhedron cube = make(box(0, 0, 0, 1, 1, 1), "cube");
+  const Polyhedron corner = make(ct::corner_block(), "corner");
+  const int bottom = face_with(cube, Vec3(0, 0, -1), 0), floor = face_with(corner, Vec3(0, 0, 1), 0);
+  const Contact_formation on_floor({{Pc_type::f_f, bottom, floor}});
+  const int top_vertex = vertex_at(cube, Vec3(0, 0, 1)), low_vertex = vertex_at(cube, Vec3(0, 0, 0));
+  const int vertical = edge_between(cube, Vec3(0, 0, 0), Vec3(0, 0, 1));
+  const int block_top = face_with(corner, Vec3(0, 0, 1), 2), block_bottom = face_with(corner, Vec3(0, 0, -1), 1);
+  const int top_edge = edge_between(corner, Vec3(0, 0, 2), Vec3(2, 0, 2));
+  const int wall = face_with(corner, Vec3(1, 0, 0), 0), concave = edge_between(corner, Vec3(0, 0, 0), Vec3(2, 0, 0));
+  const auto below_top = height_conflict(cube, corner, on_floor, {Pc_type::v_f, top_vertex, block_top});
+  ASSERT_TRUE(below_top);
+  EXPECT_NE(below_top->find("below"), std::string::npos) << *below_top;
+  EXPECT_NE(below_top->find(to_string(Principal_contact{Pc_type::f_f, bottom, floor})), std::string::npos) << *below_top;
+  EXPECT_TRUE(height_conflict(cube, corner, on_floor, {Pc_type::v_e, top_vertex, top_edge}));
+  EXPECT_TRUE(height_conflict(cube, corner, on_floor, {Pc_type::f_f, face_with(cube, Vec3(0, 0, 1), 1), block_top}));
+  EXPECT_FALSE(height_conflict(cube, corner, on_floor, {Pc_type::v_f, top_vertex, wall}));
+  EXPECT_FALSE(height_conflict(cube, corner, on_floor, {Pc_type::e_e_touch, vertical, concave}));
+  const auto above_bottom = height_conflict(cube, corner, on_floor, {Pc_type::v_f, low_vertex, block_bottom});
+  ASSERT_TRUE(above_bottom);
+  EXPECT_NE(above_bottom->find("above"), std::string::npos) << *above_bottom;
+  const Contact_formation edge_on_wall({{Pc_type::e_e_touch, vertical, concave}});  // no point or plane kept
+  EXPECT_FALSE(height_conflict(cube, corner, edge_on_wall, {Pc_type::v_f, top_vertex, block_top}));
+
+  const Polyhedron slope = make(extrude({{2, -2}, {-2, 2}, {0, 4}, {-4, 4}, {-4, -4}}, 0, 1), "slope");
+  const int slant = face_with(slope, Vec3(1, 1, 0), 0), peak = vertex_at(slope, Vec3(0, 4, 0));
+  for (const auto& [L, far_side] : {std::pair<Rational, const char*>{Rational(14, 5), "below"}, {Rational(17, 6), "above"}}) {
+    const Polyhedron bar = make(box(0, 0, 0, L, 1, 1), "bar");
+    const Contact_formation on_slant({{Pc_type::f_f, face_with(bar, Vec3(-1, 0, 0), 0), slant}});
+    const auto v = height_conflict(bar, slope, on_slant, {Pc_type::v_v, vertex_at(bar, Vec3(L, 0, 0)), peak});
+    ASSERT_TRUE(v) << to_string(L);
+    EXPECT_NE(v->find(far_side), std::string::npos) << *v;
+    const int along = edge_between(bar, Vec3(0, 0, 0), Vec3(L, 0, 0));
+    EXPECT_EQ(height_conflict(bar, slope, on_slant, {Pc_type::e_v, along, peak}).has_value(), L == Rational(14, 5));
+  }
+}
+
 }  // namespace
 }  // namespace cstate::test

@@ -450,6 +450,47 @@ TEST(Gcr, FixedRotationStatesPruneUnreachableElements) {
   EXPECT_GT(graph.stats.element_lps, 0u);
 }
 
+// The kept-contact filter of turning regions proves only what the search cannot find. The
+// cube turned about z by q = (2, 0, 0, 1) (cos θ = 3/5, sin θ = 4/5: its corners (0,0),
+// (1,0), (0,1), (1,1) go to (0,0), (3/5,4/5), (−4/5,3/5), (−1/5,7/5)) and moved by
+// t = (4/5, 1/2, 0) stands on the corner's floor z = 0 with its vertical edge through
+// (0,1,·) on the wall x = 0 (at y = 11/10) and its lowest y at 1/2: f-f + e-f, DOF 2, its
+// rotation turning about z. The hypotheses whose new PCs lie at heights that the floor's
+// f-f or the wall's e-f keep apart (the walls' top edges at height 2 against the cube's
+// [0, 1]; the cube's points more than their distance from the kept edge from the wall) are
+// pruned; grown without the filter, the same graph results (states, poses, edges, paths)
+// and each of those hypotheses is rejected by the search or a later filter.
+TEST(Gcr, KeptContactHeightsPruneOnlyWhatTheSearchCannotFind) {
+  const Polyhedron box1 = make(box(0, 0, 0, 1, 1, 1), "box"), corner = make(ct::corner_block(), "corner");
+  const Contact_body A(box1), B(corner);
+  const Pose seed(Quaternion(2, 0, 0, 1), Vec3(Rational(4, 5), Rational(1, 2), 0));
+  Gcr_options opt;
+  opt.max_depth = 1;
+  Gcr_graph with, without;
+  grow_gcr(A, B, seed, with, opt);
+  opt.height_filter = false;
+  grow_gcr(A, B, seed, without, opt);
+  ASSERT_EQ(with.g[0].cf.size(), 2u);
+  EXPECT_EQ(with.g[0].dof, 2);
+  EXPECT_GT(with.stats.pruned_by_height, 0u);
+  EXPECT_EQ(without.stats.pruned_by_height, 0u);
+  // Each of those hypotheses went to the orientation filter or the search instead.
+  EXPECT_EQ(with.stats.motion_searches + with.stats.pruned_orientation + with.stats.pruned_by_height,
+            without.stats.motion_searches + without.stats.pruned_orientation);
+  EXPECT_EQ(to_json(with)["nodes"], to_json(without)["nodes"]);
+  EXPECT_EQ(to_json(with)["edges"], to_json(without)["edges"]);
+  std::map<std::string, Rejection> off;
+  for (const auto& r : without.rejected) off[to_string(r.cf)] = r.reason;
+  std::size_t by_height = 0;
+  for (const auto& r : with.rejected) {
+    if (r.reason != Rejection::pruned_unreachable || r.why.find("the state's rotation") == 0) continue;
+    ++by_height;
+    ASSERT_TRUE(off.count(to_string(r.cf))) << to_string(r.cf);
+    EXPECT_NE(off[to_string(r.cf)], Rejection::pruned_unreachable) << to_string(r.cf);  // no other filter took it
+  }
+  EXPECT_EQ(by_height, with.stats.pruned_by_height);
+}
+
 // The cube on its vertex (1,0,0) (a v-f state of the f-f graph) grows a GCR graph whose
 // states all relax v-f; merging it into the f-f graph joins every shared state, so the merge
 // has the CFs of the f-f graph — the same as growing the v-f seed into the f-f graph.

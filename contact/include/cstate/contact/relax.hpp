@@ -159,4 +159,16 @@ struct Meet_range {
 Meet_range elements_meet_range(const Polyhedron& a, const Polyhedron& b, const std::vector<Principal_contact>& pcs,
                                const Quaternion& rotation, const Vec3& t0, const Vec3& d);
 
+/// Why the elements of `pc` cannot meet at any pose where the equalities of every PC of `cf`
+/// hold, from one kept PC of cf, or nothing. A kept f-f fixes the height of each point of A
+/// above B's face plane ((off_a − n_a·x)/|n_a| for A's face n_a·x = off_a: R n_a is −n_b
+/// scaled and the planes coincide); a kept v-f or e-f keeps each point of A no farther from
+/// B's face plane than its (fixed) distance from the kept vertex or edge line, and f-v, f-e
+/// the same for B's points and A's face plane. pc's elements (their vertices' convex hulls)
+/// then lie at heights that cannot overlap. Exact (lengths compared squared). A transition
+/// into a CF with pc starts where pc's elements meet (a closed condition), on a region of cf
+/// or its closure, so the answer proves that no transition from a region of cf reaches it.
+std::optional<std::string> height_conflict(const Polyhedron& a, const Polyhedron& b, const Contact_formation& cf,
+                                           const Principal_contact& pc);
+
 }  // namespace cstate

@@ -53,7 +53,8 @@ using State_id = Contact_state_graph::vertex_descriptor;
 enum class Rejection {
   pruned_convexity,       ///< a PC cannot hold without penetration (neighbours.hpp)
   pruned_isolated,        ///< the state's region is one pose and the hypothesis is not next to it
-  pruned_unreachable,     ///< the state's rotation is fixed and no translation makes all the elements meet
+  pruned_unreachable,     ///< no pose of the state's region (closure) lets all the elements meet: its rotation is
+                          ///< fixed and no translation does, or a kept f-f fixes heights that keep them apart
   pruned_orientation,     ///< the rotations the hypothesis allows keep a larger contact with one of its PCs
   proved_infeasible,      ///< relax() proved it
   not_found,              ///< relax() found nothing within its budget
@@ -74,6 +75,7 @@ struct Graph_stats {
   std::uint64_t pruned_convexity = 0;
   std::uint64_t pruned_isolated = 0;
   std::uint64_t pruned_unreachable = 0;
+  std::uint64_t pruned_by_height = 0;    ///< of pruned_unreachable: turning regions, a kept f-f's heights (height_conflict)
   std::uint64_t pruned_orientation = 0;  ///< orientation compatibility (constraints.hpp, orientation_conflict)
   std::uint64_t element_lps = 0;         ///< exact LPs of the unreachable filter
   std::uint64_t motion_searches = 0;     ///< relax() calls
@@ -96,6 +98,7 @@ struct Graph_stats {
     pruned_convexity += o.pruned_convexity;
     pruned_isolated += o.pruned_isolated;
     pruned_unreachable += o.pruned_unreachable;
+    pruned_by_height += o.pruned_by_height;
     pruned_orientation += o.pruned_orientation;
     element_lps += o.element_lps;
     certifications += o.certifications;

@@ -37,6 +37,10 @@ struct Gcr_options {
   /// product over its PCs of 2 + its LCN PC count) is left unexpanded and counted.
   std::size_t max_hypotheses_per_state = 1000000;
   bool include_free_space = true;        ///< hypothesize "none" (separation) too
+  /// The kept-contact filter of turning regions (height_conflict: a kept f-f fixes heights, a
+  /// kept point or line in a plane bounds them); off, those hypotheses go to the motion
+  /// search (the tests compare both).
+  bool height_filter = true;
   /// Identity checks: after the straight-line connect() fails, a roadmap of exact samples
   /// (plan_in_cf) with at most this many samples and connect() attempts; 0 disables it.
   /// Off by default: measured on the cube/table graph, 8 samples / 16 edges joined 3 more
