@@ -1695,6 +1695,30 @@ std::optional<std::string> height_conflict(const Polyhedron& a, const Polyhedron
   return std::nullopt;
 }
 
+namespace {
+// A necessary condition of certify(), one detect() per segment: the segment's claimed CF at
+// its midpoint, which the claim on the open segment covers. The first violation seen, or
+// nothing (then certify() decides). Most failed candidates of connect() fail here — for a
+// CF of several PCs, the anchored path of one PC breaks the others' contacts half way — at a
+// small part of a certification's cost; a candidate it passes is certified as before.
+std::optional<std::string> midpoint_violation(const Scene& s, const Contact_path& p, bool on = true) {
+  if (!on) return std::nullopt;
+  Pose from = p.start;
+  for (std::size_t k = 0; k < p.segments.size(); ++k) {
+    const Path_segment& seg = p.segments[k];
+    const Segment_curve c = curve_from(from, seg);
+    const Detect_result d = detect(s.A, s.B, c.at(c.length / 2));
+    const Path_state found{d.status, d.cf};
+    const Path_state claimed = seg.cf.empty() ? Path_state{Detect_status::separated, {}} : Path_state{Detect_status::contact, seg.cf};
+    if (found != claimed)
+      return "segment " + std::to_string(k) + " at its midpoint: claimed " + to_string(claimed) + ", found " +
+             to_string(found);
+    from = c.at(c.end_parameter());
+  }
+  return std::nullopt;
+}
+}  // namespace
+
 Connect_result connect(const Contact_body& a, const Contact_body& b, const Pose& from, const Pose& to,
                        const Connect_options& options) {
   const Scene s(a, b);
@@ -1711,13 +1735,17 @@ Connect_result connect(const Contact_body& a, const Contact_body& b, const Pose&
   if (d0.cf.size() == 1) {
     auto p = connect_one_pc(s, d0.cf.pcs().front(), d0.cf, from, to, out.reason);
     if (!p) return out;
-    const Certify_result r = certify(a, b, *p, &out.stats);
-    if (r.certified) {
-      out.found = true;
-      out.path = std::move(*p);
-      return out;
+    if (auto why = midpoint_violation(s, *p, options.midpoint_probe)) {
+      out.reason = "the path keeping a contact point of the PC on both elements leaves the CF: " + *why;
+    } else {
+      const Certify_result r = certify(a, b, *p, &out.stats);
+      if (r.certified) {
+        out.found = true;
+        out.path = std::move(*p);
+        return out;
+      }
+      out.reason = "the path keeping a contact point of the PC on both elements leaves the CF: " + r.violation->message;
     }
-    out.reason = "the path keeping a contact point of the PC on both elements leaves the CF: " + r.violation->message;
     if (!options.waypoints) return out;
     // Through a waypoint turned towards the middle of the PC's free orientations, made at
     // either end.
@@ -1732,7 +1760,7 @@ Connect_result connect(const Contact_body& a, const Contact_body& b, const Pose&
       auto p2 = connect_one_pc(s, pc, d0.cf, *wp, to, why);
       if (!p1 || !p2) continue;
       p1->segments.insert(p1->segments.end(), p2->segments.begin(), p2->segments.end());
-      if (certify(a, b, *p1, &out.stats).certified) {
+      if (!midpoint_violation(s, *p1, options.midpoint_probe) && certify(a, b, *p1, &out.stats).certified) {
         out.found = true;
         out.path = std::move(*p1);
         out.reason.clear();
@@ -1756,7 +1784,7 @@ Connect_result connect(const Contact_body& a, const Contact_body& b, const Pose&
         if (w0 != from) p.segments.push_back(translation_segment(from, w0.translation() - from.translation(), Rational(1), d0.cf));
         p.segments.insert(p.segments.end(), mid->segments.begin(), mid->segments.end());
         if (w1 != to) p.segments.push_back(translation_segment(w1, to.translation() - w1.translation(), Rational(1), d0.cf));
-        if (certify(a, b, p, &out.stats).certified) {
+        if (!midpoint_violation(s, p, options.midpoint_probe) && certify(a, b, p, &out.stats).certified) {
           out.found = true;
           out.path = std::move(p);
           out.reason.clear();
@@ -1773,7 +1801,7 @@ Connect_result connect(const Contact_body& a, const Contact_body& b, const Pose&
     for (const auto& pc : d0.cf.pcs()) {
       std::string why;
       auto p = connect_one_pc(s, pc, d0.cf, from, to, why);
-      if (!p) continue;
+      if (!p || midpoint_violation(s, *p, options.midpoint_probe)) continue;
       if (certify(a, b, *p, &out.stats).certified) {
         out.found = true;
         out.path = std::move(*p);
@@ -1834,6 +1862,10 @@ Connect_result connect(const Contact_body& a, const Contact_body& b, const Pose&
       cur = traversal_end(cur, p.segments.back());
     }
     if (!built) continue;
+    if (auto why = midpoint_violation(s, p, options.midpoint_probe)) {
+      out.reason = "the straight-line path in the CF's parameterization leaves the CF: " + *why;
+      continue;
+    }
     const Certify_result r = certify(a, b, p, &out.stats);
     if (!r.certified) {
       out.reason = "the straight-line path in the CF's parameterization leaves the CF: " + r.violation->message;

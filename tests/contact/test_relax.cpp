@@ -448,6 +448,48 @@ TEST(Connect, OneVertexOnATurningFace) {
   EXPECT_TRUE(certify(A, B, r.path).certified);
 }
 
+// connect()'s midpoint probe changes no answer, only the certifications spent. The cube
+// turned about z by q = (w, 0, 0, 1) — tan(θ/2) = 1/w, so (cos θ, sin θ) = ((w²−1), 2w)/(w²+1):
+// (3/5, 4/5), (4/5, 3/5), (15/17, 8/17) for w = 2, 3, 4 — sends its corner (0, 1) to
+// (−sin θ, cos θ); moved by t = (sin θ, 1/2, 0) it stands on the corner's floor with its
+// vertical edge over (0, 1) on the wall x = 0 (at y = cos θ + 1/2 < 2) and its lowest y at
+// 1/2 (the corner (0, 0)); its largest x and y, cos θ + sin θ and that + 1/2, stay below 2:
+// f-f + e-f at each. Between every two of them, both ways, connect with and without the
+// probe: the same answer and path; never more certifications with it, and fewer in all.
+TEST(Connect, MidpointProbeChangesNoAnswer) {
+  const Polyhedron cube = make(box(0, 0, 0, 1, 1, 1), "cube"), corner = make(ct::corner_block(), "corner");
+  const Contact_body A(cube), B(corner);
+  std::vector<Pose> poses;
+  for (int w : {2, 3, 4}) {
+    Rational sin_t(2 * w, w * w + 1);
+    sin_t.canonicalize();
+    poses.emplace_back(Quaternion(w, 0, 0, 1), Vec3(sin_t, Rational(1, 2), 0));
+  }
+  const Contact_formation cf = detect(A, B, poses[0]).cf;
+  ASSERT_EQ(cf.size(), 2u) << to_string(cf);
+  for (const auto& p : poses) ASSERT_EQ(detect(A, B, p).cf, cf) << to_string(p);
+  Connect_options off;
+  off.midpoint_probe = false;
+  std::uint64_t with = 0, without = 0;
+  for (const auto& p : poses)
+    for (const auto& q : poses) {
+      if (p == q) continue;
+      const Connect_result r1 = connect(A, B, p, q), r0 = connect(A, B, p, q, off);
+      EXPECT_EQ(r1.found, r0.found) << to_string(p) << " -> " << to_string(q);
+      EXPECT_EQ(r1.path.segments.size(), r0.path.segments.size());
+      if (r1.found && r0.found) {
+        EXPECT_EQ(segment_start_poses(r1.path), segment_start_poses(r0.path));
+        EXPECT_TRUE(certify(A, B, r1.path).certified);
+      }
+      EXPECT_LE(r1.stats.calls, r0.stats.calls);
+      with += r1.stats.calls;
+      without += r0.stats.calls;
+    }
+  // The anchored path of one PC, keeping a contact point of it, does not keep the other
+  // PC's contact: it has another CF half way, and the probe skips its certification.
+  EXPECT_LT(with, without);
+}
+
 // The filters before a motion search. The cube at the identity on the table [−5,5]² × [−1,0]:
 //  * orientation_fixed: f-f alone leaves the turn about the table normal (rank 2); the floor
 //    and a wall of a corner fix it (rank 3), as do three faces.

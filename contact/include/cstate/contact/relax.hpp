@@ -122,6 +122,10 @@ struct Connect_options {
   /// Detours through waypoints for one-PC CFs. A roadmap's local planner turns them off
   /// (its samples are the detours).
   bool waypoints = true;
+  /// Before certifying a candidate path, detect() at each segment's midpoint: a wrong CF
+  /// there proves certify() would fail (the claim covers the open segment), at the cost of
+  /// one detect. Off: every candidate is certified (the tests compare both).
+  bool midpoint_probe = true;
 };
 struct Connect_result {
   bool found = false;
