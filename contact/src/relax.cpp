@@ -1110,6 +1110,16 @@ Relax_result relax(const Relax_start& start, const Contact_formation& target, co
       out.reason = "the PC " + to_string(pc) + " cannot hold without penetration: " + *why;
       return out;
     }
+  // Kept-contact heights (height_conflict): CF_i's PCs bound, on its whole region and its
+  // closure, where the elements of a PC new in CF_j can be; a transition starts where they
+  // meet.
+  for (const auto& pc : target.pcs())
+    if (!cf_i.contains(pc))
+      if (auto why = height_conflict(s.pa, s.pb, cf_i, pc)) {
+        out.status = Relax_status::proved_infeasible;
+        out.reason = *why;
+        return out;
+      }
   // Orientation compatibility (constraints.hpp): a PC of CF_j that the rotations CF_j allows
   // next to CF_i's region keep dominated.
   if (!target.empty())

@@ -196,7 +196,11 @@ TEST(Relax, EveryRelaxationOfABoxInACorner) {
       const bool translation = r.reason.find("fix the rotation") != std::string::npos &&
                                orientation_fixed(box1, corner, target, home);
       const bool orientation = orientation_conflict(box1, corner, target, home.rotation(), true).has_value();
-      EXPECT_TRUE(conflict || first_order || translation || orientation || dof(box1, corner, target, home) == 0)
+      bool heights = false;  // a new PC's elements at heights the three f-f keep apart (height_conflict)
+      for (const auto& pc : target.pcs())
+        if (!heights && !d.cf.contains(pc))
+          if (auto why = height_conflict(box1, corner, d.cf, pc)) heights = *why == r.reason;
+      EXPECT_TRUE(conflict || heights || first_order || translation || orientation || dof(box1, corner, target, home) == 0)
           << to_string(target) << ": " << r.reason;
     }
   }
@@ -208,7 +212,8 @@ TEST(Relax, EveryRelaxationOfABoxInACorner) {
 // wall x) the keeping axes are +y and +z, and along each (and at the identity) a PC keeps a
 // larger contact (test_constraints.cpp, FixedTurnConflict, case 1): not found, no search run
 // — though the CF is next to the seed (test_gcr.cpp derives it), through a turn about a
-// moving axis. Over all 5,830 LCN CFs (1,893 are answered so): every target answered so is
+// moving axis. Over all 5,830 LCN CFs (501 are answered so; 1,893 before the kept-contact
+// heights proved most of the others infeasible first): every target answered so is
 // not found by the search either (the same answer with the option off), and the others'
 // answers do not depend on the option (a sample of 133).
 TEST(Relax, TargetsOutOfTheSearchsReachAreNotFoundByItEither) {
@@ -245,7 +250,7 @@ TEST(Relax, TargetsOutOfTheSearchsReachAreNotFoundByItEither) {
       EXPECT_EQ(a.reason, b.reason) << to_string(all[i]);
     }
   }
-  EXPECT_GT(out, 1000);  // 1,893 when written
+  EXPECT_GT(out, 400);  // 501 when written
   EXPECT_GT(compared, 100);
 }
 
@@ -593,6 +598,32 @@ TEST(RelaxFilters, DistancesKeptByAPointOrLineInAPlane) {
   }
   for (const Contact_formation& cf : held(cube))  // the cube's top vertex, 1 behind the plane: exactly within reach
     EXPECT_FALSE(height_conflict(cube, table, cf, {Pc_type::v_v, up, lower})) << to_string(cf);
+}
+
+// relax() answers proved_infeasible, with height_conflict's reason, for every target (that
+// the convexity filter lets through) whose new PC height_conflict rules out. The cube turned about z
+// by q = (2, 0, 0, 1) and moved by (4/5, 1/2, 0) stands on the corner's floor with its
+// vertical edge over (0, 1) on the wall x = 0 (tests/graph/test_gcr.cpp derives it): its
+// points stay at heights [0, 1] above the floor, the walls' top edges are at height 2.
+TEST(RelaxFilters, RelaxProvesTheKeptContactHeights) {
+  const Polyhedron cube = make(box(0, 0, 0, 1, 1, 1), "cube"), corner = make(ct::corner_block(), "corner");
+  const Contact_body A(cube), B(corner);
+  const Relax_start start(A, B, Pose(Quaternion(2, 0, 0, 1), Vec3(Rational(4, 5), Rational(1, 2), 0)));
+  ASSERT_EQ(start.cf().size(), 2u);
+  std::size_t by_height = 0;
+  for (const auto& target : lcn_cfs(cube, corner, start.cf())) {
+    std::optional<std::string> why;
+    for (const auto& pc : target.pcs())
+      if (!why && !start.cf().contains(pc)) why = height_conflict(cube, corner, start.cf(), pc);
+    bool convex = true;  // the convexity filter answers first
+    for (const auto& pc : target.pcs()) convex = convex && !convexity_conflict(cube, corner, pc);
+    if (!why || !convex) continue;
+    ++by_height;
+    const Relax_result r = relax(start, target);
+    EXPECT_EQ(r.status, Relax_status::proved_infeasible) << to_string(target);
+    EXPECT_EQ(r.reason, *why) << to_string(target);
+  }
+  EXPECT_GT(by_height, 0u);
 }
 
 // height_conflict: a kept f-f fixes each point's height above B's face plane.
