@@ -1654,7 +1654,6 @@ std::optional<std::string> height_conflict(const Polyhedron& a, const Polyhedron
                                            const Principal_contact& pc) {
   const Element_ref ra = pc.a_ref(), rb = pc.b_ref();
   for (const auto& k : cf.pcs()) {
-    const std::string head = "the state's " + to_string(k);
     if (k.type == Pc_type::f_f) {
       const Face& fa = a.face(k.a);
       const Face& fb = b.face(k.b);
@@ -1669,7 +1668,7 @@ std::optional<std::string> height_conflict(const Polyhedron& a, const Polyhedron
       const bool below = sign_of_root_difference(a_hi, Nb, b_lo, Na) < 0;
       const bool above = sign_of_root_difference(a_lo, Nb, b_hi, Na) > 0;
       if (!below && !above) continue;
-      return head + " keeps every point of A at a height above the plane of " +
+      return "the state's " + to_string(k) + " keeps every point of A at a height above the plane of " +
              to_string(Element_ref{Element_kind::face, k.b}) + " fixed by its body coordinates, and the elements of " +
              to_string(pc) + " lie at heights that do not overlap (" + to_string(ra) + heights_text(a_lo, a_hi, Na) +
              (below ? " below " : " above ") + to_string(rb) + heights_text(b_lo, b_hi, Nb) + ")";
@@ -1697,7 +1696,7 @@ std::optional<std::string> height_conflict(const Polyhedron& a, const Polyhedron
     const bool beyond = sign_of_root_difference(lo, Rational(1), Rational(1), N * r2) > 0;
     const bool under = sign_of_root_difference(hi, Rational(1), Rational(-1), N * r2) < 0;
     if (!beyond && !under) continue;
-    return head + " keeps " + to_string(kept) + " in the plane of " + to_string(Element_ref{Element_kind::face, a_kept ? k.b : k.a}) +
+    return "the state's " + to_string(k) + " keeps " + to_string(kept) + " in the plane of " + to_string(Element_ref{Element_kind::face, a_kept ? k.b : k.a}) +
            ", so no point of " + to_string(near) + " gets farther from that plane than " + root_text(r2) +
            " (its largest distance from " + to_string(kept) + "), and " + to_string(fixed) + " lies" +
            heights_text(lo, hi, N) + " from it: the elements of " + to_string(pc) + " cannot meet";
