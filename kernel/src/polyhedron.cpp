@@ -538,6 +538,14 @@ void classify(std::vector<Vertex>& vertices, std::vector<Edge>& edges, const std
 Polyhedron::Polyhedron(std::vector<Vec3> points, std::vector<std::vector<int>> faces, std::string name)
     : name_(std::move(name)), points_(std::move(points)), input_faces_(std::move(faces)) {
   const Reporter fail{name_};
+  // Coordinates built from (numerator, denominator) are not canonical until told so (gmpxx);
+  // every comparison of the model's points is by value.
+  for (Vec3& p : points_)
+    for (Rational* c : {&p.x, &p.y, &p.z})
+      if (c->get_den() != 1) {
+        if (sgn(c->get_den()) == 0) fail("a vertex coordinate has denominator 0");
+        c->canonicalize();
+      }
   validate_indices(points_.size(), input_faces_, fail);
   validate_vertices(points_, input_faces_, fail);
   const Topology topo = build_topology(input_faces_, fail);

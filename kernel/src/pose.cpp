@@ -8,7 +8,15 @@
 
 namespace cstate {
 
-Pose::Pose(Quaternion q, Vec3 t) : q_(std::move(q)), t_(std::move(t)), m_(q_) {}
+Pose::Pose(Quaternion q, Vec3 t) : q_(std::move(q)), t_(std::move(t)), m_(q_) {
+  // A rational built from (numerator, denominator) is not canonical until told so (gmpxx):
+  // poses compare, hash and print by value, so each translation component is made canonical.
+  for (Rational* c : {&t_.x, &t_.y, &t_.z})
+    if (c->get_den() != 1) {
+      if (sgn(c->get_den()) == 0) throw Input_error("pose: a translation component has denominator 0");
+      c->canonicalize();
+    }
+}
 
 Vec3 Pose::apply(const Vec3& x) const { return m_.apply(x) + t_; }
 Vec3 Pose::apply_to_vector(const Vec3& v) const { return m_.apply(v); }

@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 
 using cstate::Element_kind;
@@ -219,6 +220,22 @@ std::string message(const T::Mesh& m) {
 }
 
 }  // namespace
+
+// Coordinates given as rationals that gmpxx has not canonicalized (2/2, 4/4, 6/3 built from
+// their numerators and denominators) are the box [0,1]² × [0,2] all the same: its vertices
+// compare equal to the canonical points. A coordinate with denominator 0 is refused by name.
+TEST(Polyhedron, NonCanonicalCoordinatesAreTheirValues) {
+  const Rational one(2, 2), also_one(4, 4), two(6, 3);
+  ASSERT_NE(one.get_den(), 1);  // gmpxx keeps what it was given
+  const Polyhedron p = T::make(T::box(0, 0, 0, one, also_one, two));
+  EXPECT_EQ(p.volume(), Rational(2));
+  for (const auto& x : {Vec3(1, 1, 2), Vec3(0, 1, 0), Vec3(1, 0, 2)})
+    EXPECT_TRUE(std::any_of(p.vertices().begin(), p.vertices().end(), [&](const auto& v) { return v.point == x; }))
+        << cstate::to_string(x);
+  T::Mesh bad = T::box(0, 0, 0, 1, 1, 1);
+  mpq_set_si(bad.points[0].x.get_mpq_t(), 1, 0);
+  EXPECT_EQ(message(bad), "m: a vertex coordinate has denominator 0");
+}
 
 TEST(Polyhedron, ManySidedPrism) {
   for (int k : {20, 31, 32, 100, 1000}) {  // caps of k + 1 vertices: both sides of the 32 threshold

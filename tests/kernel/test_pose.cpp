@@ -134,6 +134,24 @@ TEST(Pose, RotationAboutAxisFixesTheAxis) {
   EXPECT_THROW(Pose::rotation_about_axis(Vec3(), Vec3(), Rational(1)), Input_error);
 }
 
+// A translation given as rationals gmpxx has not canonicalized (6/10 built from 6 and 10) is
+// its value: the pose equals the one with 3/5 and prints it; denominator 0 is refused.
+TEST(Pose, NonCanonicalTranslationIsItsValue) {
+  const Rational six_tenths(6, 10);
+  ASSERT_NE(six_tenths.get_den(), 5);  // gmpxx keeps what it was given
+  const Pose p(Quaternion(2, 0, 0, 1), Vec3(six_tenths, Rational(4, 2), 0));
+  EXPECT_EQ(p, Pose(Quaternion(2, 0, 0, 1), Vec3(Rational(3, 5), 2, 0)));
+  EXPECT_EQ(cstate::to_string(p), "q=2,0,0,1 t=3/5,2,0");
+  Rational zero_den;
+  mpq_set_si(zero_den.get_mpq_t(), 1, 0);
+  try {
+    Pose(Quaternion(), Vec3(0, zero_den, 0));
+    FAIL() << "accepted a denominator 0";
+  } catch (const Input_error& e) {
+    EXPECT_STREQ(e.what(), "pose: a translation component has denominator 0");
+  }
+}
+
 TEST(Pose, ParseAndPrint) {
   Pose p = cstate::parse_pose("q=1,0,0,1 t=0.5,-1/3,2");
   EXPECT_EQ(p.rotation(), Quaternion(1, 0, 0, 1));
