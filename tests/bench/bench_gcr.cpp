@@ -40,23 +40,16 @@ void run(benchmark::State& state, const char* b_name, const Pose& seed, std::siz
     grow_gcr(A, B, seed, g, opt);
     nodes += boost::num_vertices(g.g);
     ++runs;
-    total.seconds += g.stats.seconds;
-    total.seconds_pruning += g.stats.seconds_pruning;
-    total.seconds_motion += g.stats.seconds_motion;
-    total.seconds_joining += g.stats.seconds_joining;
-    total.seconds_certifying += g.stats.seconds_certifying;
-    total.certifications += g.stats.certifications;
-    total.hypotheses += g.stats.hypotheses;
-    total.motion_searches += g.stats.motion_searches;
-    total.found += g.stats.found;
-    total.proved_infeasible += g.stats.proved_infeasible;
-    total.not_found += g.stats.not_found;
-    total.joins_tried += g.stats.joins_tried;
+    total += g.stats;
   }
   state.counters["nodes"] = static_cast<double>(nodes) / static_cast<double>(runs);
   state.counters["ms_per_node"] = 1000.0 * total.seconds / static_cast<double>(nodes);
   state.counters["hypotheses"] = static_cast<double>(total.hypotheses) / static_cast<double>(runs);
   state.counters["motion_searches"] = static_cast<double>(total.motion_searches) / static_cast<double>(runs);
+  state.counters["pruned"] = static_cast<double>(total.pruned_convexity + total.pruned_isolated +
+                                                 total.pruned_unreachable + total.pruned_orientation) /
+                             static_cast<double>(runs);
+  state.counters["pruned_by_height"] = static_cast<double>(total.pruned_by_height) / static_cast<double>(runs);
   state.counters["share_pruning"] = total.seconds_pruning / total.seconds;
   state.counters["share_motion"] = total.seconds_motion / total.seconds;
   state.counters["share_joining"] = total.seconds_joining / total.seconds;
