@@ -173,6 +173,49 @@ Vec3 normal_sum(const Polyhedron& p, const Unit_vectors& units, const Element_re
 
 // The touching element pairs of the pose that no PC of `target` keeps (a pair is kept when
 // its elements lie in the closures of one target PC's elements), as witnesses.
+// The witness points of a touching pair of collinear edges (e-e-touch) that a relaxation
+// into `target` breaks. The overlap of the two edges ends at a vertex of A's edge or of B's
+// (or both). When a PC of the target is the contact at one end itself (its elements are the
+// elements there: the vertex, or the edge the end lies inside — v-e, e-v, v-v), that end
+// stays in contact, with rate zero along every motion that keeps the target, so a witness
+// there would make every motion's LP fail (a cube edge lying along a table edge that tilts
+// off it about one end); the witnesses are then the other end. Otherwise one point of the
+// overlap's lines, A's edge source, as for the other degenerate pairs. Proposals only (the
+// LP's rows; the motion is certified).
+std::vector<Vec3> e_e_touch_witness_points(const Scene& s, const Pose& pose, const Principal_contact& pc,
+                                           const Contact_formation& target) {
+  const Edge& ea = s.pa.edge(pc.a);
+  const Edge& eb = s.pb.edge(pc.b);
+  const Vec3 pB = s.pb.edge_source(pc.b), uB = s.pb.edge_direction(pc.b);
+  const Rational uu = dot(uB, uB);
+  // Positions along B's edge (0 at its source, 1 at its target) of A's two vertices.
+  std::array<Rational, 2> qa;
+  for (std::size_t i = 0; i < 2; ++i) qa[i] = dot(pose.apply(s.pa.vertex(ea.vertices[i]).point) - pB, uB) / uu;
+  const std::size_t lo_a = qa[0] <= qa[1] ? 0 : 1, hi_a = 1 - lo_a;
+  const Element_ref ra = pc.a_ref(), rb = pc.b_ref();
+  struct End {
+    Rational q;
+    Element_ref xa, xb;  // the elements of A and B at this end
+    bool kept = false;
+  };
+  auto end_at = [&](const Rational& q) {
+    End e{q, ra, rb};
+    for (std::size_t i = 0; i < 2; ++i)
+      if (qa[i] == q) e.xa = Element_ref{Element_kind::vertex, ea.vertices[i]};
+    if (sgn(q) == 0) e.xb = Element_ref{Element_kind::vertex, eb.vertices[0]};
+    if (q == 1) e.xb = Element_ref{Element_kind::vertex, eb.vertices[1]};
+    e.kept = std::any_of(target.pcs().begin(), target.pcs().end(),
+                         [&](const Principal_contact& k) { return k.a_ref() == e.xa && k.b_ref() == e.xb; });
+    return e;
+  };
+  const std::array<End, 2> ends{end_at(std::max(Rational(0), qa[lo_a])), end_at(std::min(Rational(1), qa[hi_a]))};
+  if (!ends[0].kept && !ends[1].kept) return {pose.apply(s.pa.edge_source(pc.a))};
+  std::vector<Vec3> out;
+  for (const End& e : ends)
+    if (!e.kept) out.push_back(pB + e.q * uB);
+  return out;
+}
+
 std::vector<Witness> breaking_witnesses(const Scene& s, const Pose& pose, const Contact_formation& target,
                                         bool exact_only = false) {
   std::vector<Witness> out;
@@ -214,11 +257,12 @@ std::vector<Witness> breaking_witnesses(const Scene& s, const Pose& pose, const 
         // Degenerate: leave B's convex element along the interior of its normal cone (and
         // away from A's).
         const Vec3 g = near_unit(normal_sum(s.pb, s.units_b, rb) - pose.apply_to_vector(normal_sum(s.pa, s.units_a, ra)));
-        Vec3 p;
-        if (ra.kind == Element_kind::vertex) p = pose.apply(s.pa.vertex(ra.index).point);
-        else if (rb.kind == Element_kind::vertex) p = s.pb.vertex(rb.index).point;
-        else p = pose.apply(s.pa.edge_source(ra.index));  // e-e-touch: a point of the overlap is on both lines
-        if (!g.is_zero()) out.push_back({p, g});
+        if (g.is_zero()) break;
+        if (pc.type != Pc_type::e_e_touch) {
+          out.push_back({ra.kind == Element_kind::vertex ? pose.apply(s.pa.vertex(ra.index).point) : s.pb.vertex(rb.index).point, g});
+          break;
+        }
+        for (const Vec3& p : e_e_touch_witness_points(s, pose, pc, target)) out.push_back({p, g});
         break;
       }
     }
@@ -1267,19 +1311,24 @@ Relax_result relax(const Relax_start& start, const Contact_formation& target, co
   const Contact_path empty{pose, cf_i, {}};
   if (by_translation(pose, empty, false, options.reconfiguration_targets)) return out;
   {
+    // One budget for the translations, one for the turns: each keeping turn is followed by
+    // the transition from there and up to four translations while the turns' budget lasts,
+    // and by two at least, so that every sense and size of turn is tried — a cube edge lying
+    // on a table, to end on one table corner alone, must turn one way first, and the other
+    // way for the diagonally opposite corners.
     const int budget = options.reconfiguration_targets;
-    for (const auto& turn : start.impl().turns()) {
-      if (tried >= 2 * budget) break;  // one budget for the translations, one for the turns
-      ++tried;
-      ++out.stats.reconfigurations_tried;
-      if (!turn.keeps) continue;
-      Contact_path p = empty;
-      p.segments.push_back(turn.seg);
-      // From the turned pose: the transition, then a few translations (budget shared); the
-      // turn is certified with whatever follows it.
-      const int left = 2 * budget - tried;
-      if (by_translation(turn.there, p, true, std::min(left, 4))) return out;
-    }
+    if (budget > 0)
+      for (const auto& turn : start.impl().turns()) {
+        ++tried;
+        ++out.stats.reconfigurations_tried;
+        if (!turn.keeps) continue;
+        Contact_path p = empty;
+        p.segments.push_back(turn.seg);
+        // From the turned pose: the transition, then its translations; the turn is certified
+        // with whatever follows it.
+        const int left = 2 * budget - tried;
+        if (by_translation(turn.there, p, true, std::max(std::min(left, 4), std::min(2, budget)))) return out;
+      }
   }
   out.status = Relax_status::not_found;
   out.reason = "no certified transition to '" + to_string(target) + "' from the pose (" +

@@ -103,6 +103,71 @@ TEST(Relax, VertexFaceToVertexEdgeNeedsASlide) {
   EXPECT_EQ(r.path.segments[0].final_cf(), ve);
 }
 
+// A cube edge lying along a table edge, the cube hanging off the table's side: q = (2, 1, −1,
+// −2) (|q|² = 10) maps the cube's edge (0,1,0)–(1,1,0) onto x = −5, z = 0, y from −2/3 to
+// −5/3, inside the table's edge (−5, ±5, 0): e-e-touch. In the cross-section (x, z) about
+// that line the table fills the directions from (0, −1) to (1, 0) (its side and top faces),
+// and the cube, whose faces there have the world normals (3/5, 0, 4/5) and (4/5, 0, −3/5),
+// the directions from (−4, 3) through (−1, 0) to (−3, −4). A turn about a line through one
+// end of the cube's edge, across the edge, that swings the other end towards (−1, 0)
+// moves the cube's wedge into the gap between the two: each end alone stays on the table
+// edge (v-e), found from the pose itself. The table edge's ends (−5, ±5, 0) are not on the
+// cube's edge: e-v with either needs a slide along the edge first (reconfigured), then
+// the same turn about the table's vertex. (The search's witnesses for e-e-touch are the
+// overlap's ends that must leave; a witness at the kept end had rate zero on every motion
+// and made every one of these four not found.)
+TEST(Relax, AnEdgeAlongATableEdgeTiltsOffAboutEitherEnd) {
+  const Polyhedron cube = make(box(0, 0, 0, 1, 1, 1), "cube"), table = make(box(-5, -5, -1, 5, 5, 0), "table");
+  const Contact_body A(cube), B(table);
+  const Pose hanging(Quaternion(2, 1, -1, -2), Vec3(Rational(-28, 5), Rational(-2, 3), Rational(-4, 5)));
+  const int ec = edge_between(cube, Vec3(0, 1, 0), Vec3(1, 1, 0));
+  const int et = edge_between(table, Vec3(-5, -5, 0), Vec3(-5, 5, 0));
+  ASSERT_EQ(hanging.apply(Vec3(0, 1, 0)), Vec3(-5, Rational(-2, 3), 0));
+  ASSERT_EQ(hanging.apply(Vec3(1, 1, 0)), Vec3(-5, Rational(-5, 3), 0));
+  const Contact_formation touch({{Pc_type::e_e_touch, ec, et}});
+  ASSERT_EQ(detect(A, B, hanging).cf, touch);
+  for (const Vec3& v : {Vec3(0, 1, 0), Vec3(1, 1, 0)}) {
+    const Contact_formation target({{Pc_type::v_e, vertex_at(cube, v), et}});
+    ASSERT_TRUE(is_lcn_cf(cube, table, target, touch));
+    const auto r = relax(A, B, hanging, target);
+    expect_found(A, B, hanging, target, r);
+    EXPECT_FALSE(r.reconfigured) << to_string(target);
+  }
+  for (const Vec3& v : {Vec3(-5, -5, 0), Vec3(-5, 5, 0)}) {
+    const Contact_formation target({{Pc_type::e_v, ec, vertex_at(table, v)}});
+    ASSERT_TRUE(is_lcn_cf(cube, table, target, touch));
+    const auto r = relax(A, B, hanging, target);
+    expect_found(A, B, hanging, target, r);
+    EXPECT_TRUE(r.reconfigured) << to_string(target);
+  }
+}
+
+// The cube on its edge x = 0, z = 0 (y from 0 to 1) on the table top, tilted by q = (2, 0,
+// −1, 0): e-f. Its LCN e-v with a table corner c starts, by continuity, at a pose where the
+// edge lies on the top through c with part of it over the top's interior (e-f just before).
+// A line in the top's plane through a corner that runs along y runs along a table edge, so
+// the edge must first turn about the table's normal; the four corners are all reached
+// (reconfigured), whatever the sense each needs. (The turns' budget once ran out before
+// the last sense was tried: two of the four were not found.)
+TEST(Relax, AnEdgeOnATableReachesEachCornerAfterATurn) {
+  const Polyhedron cube = make(box(0, 0, 0, 1, 1, 1), "cube"), table = make(box(-5, -5, -1, 5, 5, 0), "table");
+  const Contact_body A(cube), B(table);
+  const Pose tilted(Quaternion(2, 0, -1, 0), Vec3());
+  const int ec = edge_between(cube, Vec3(0, 0, 0), Vec3(0, 1, 0));
+  const Contact_formation ef({{Pc_type::e_f, ec, face_with(table, Vec3(0, 0, 1), 0)}});
+  ASSERT_EQ(detect(A, B, tilted).cf, ef);
+  for (const Vec3& c : {Vec3(-5, -5, 0), Vec3(-5, 5, 0), Vec3(5, -5, 0), Vec3(5, 5, 0)}) {
+    const Contact_formation target({{Pc_type::e_v, ec, vertex_at(table, c)}});
+    ASSERT_TRUE(is_lcn_cf(cube, table, target, ef));
+    const auto r = relax(A, B, tilted, target);
+    expect_found(A, B, tilted, target, r);
+    EXPECT_TRUE(r.reconfigured) << to_string(target);
+    ASSERT_FALSE(r.path.segments.empty());
+    const Vec3& axis = r.path.segments[0].axis;  // the turn about the table's normal comes first
+    EXPECT_TRUE(sgn(axis.x) == 0 && sgn(axis.y) == 0 && sgn(axis.z) != 0) << to_string(target);
+  }
+}
+
 // The unit box A = [0,1]³ in the concave corner of ct::corner_block(): three f-f (DOF 0, the
 // region is one pose). Dropping any one, two or all three contacts is a translation away
 // from those walls (7 targets, found). Keeping two f-f fixes the orientation and, with any

@@ -131,6 +131,18 @@ TEST(Gcr, CubeOnATableFromItsFaceSeed) {
   EXPECT_EQ(st.hypotheses, st.pruned_convexity + st.pruned_isolated + st.pruned_unreachable + st.pruned_orientation + st.found +
                                st.proved_infeasible + st.not_found + st.budget_stops);
   EXPECT_GE(st.found, boost::num_edges(g)) << "every edge is a found relaxation (two may give one edge)";
+  // And every hypothesis is found: each contact state has an edge to each of its topological
+  // LCN CFs and to free space. By hand: a PC of convex elements relaxes to each PC of its
+  // elements' boundaries (slide to that boundary, then tilt the rest off: the table top is
+  // far larger than the cube, and the elements are convex), and to free space (lift). So the
+  // edges are 17 + 4·15 + 4·15 + 4·9 + 4·9 + 20·5 + 20·5 + 16·3 + 16·3 + 16·1 = 521 by the
+  // states' PC types (tests/graph/analytics/test_analytics.py, OUT_DEGREE_BY_TYPE).
+  EXPECT_EQ(st.not_found, 0u);
+  EXPECT_EQ(st.found, st.hypotheses);
+  EXPECT_EQ(boost::num_edges(g), 521u);
+  for (auto v : boost::make_iterator_range(boost::vertices(g)))
+    if (!g[v].cf.empty())
+      EXPECT_EQ(boost::out_degree(v, g), lcn_cfs(s.cube, s.table, g[v].cf).size() + 1) << "state " << v << " " << to_string(g[v].cf);
   // Identity: the cube and the table are convex, so every CF of one PC here is one region,
   // except the two with a sense. e-e-cross: two convex edges cross with one of two senses
   // (the sign of (R u_A × u_B)·g_B, g_B in the interior of B's edge normal cone, never

@@ -36,6 +36,14 @@ ARGS = None  # the command line's paths (main)
 # plane on a plane 3). Free space has all 6.
 DOF_BY_TYPE = {"none": 6, "f-f": 3, "f-e": 4, "e-f": 4, "f-v": 5, "v-f": 5, "e-e-cross": 5,
                "e-v": 4, "v-e": 4, "v-v": 3, "e-e-touch": 2}
+# A one-PC state of the cube on the table (convex bodies, the bottom's and the top's
+# elements, contact/lcn rules) and its topological LCN CFs, free space included: f-f(F, G)
+# has its 4 + 4 edges and 4 + 4 vertices against the other face (16) and none; f-e(F, e):
+# f-v with e's 2 ends, F's 4 edges crossing e or along it (8), F's 4 vertices on e, none;
+# f-v(F, v): F's 4 edges and 4 vertices on v, none; e-e (crossing or along): each edge's 2
+# ends on the other edge, none; e-v: e's 2 ends on v, none; v-v: none. e-f, v-f and v-e mirror.
+OUT_DEGREE_BY_TYPE = {"f-f": 17, "f-e": 15, "e-f": 15, "f-v": 9, "v-f": 9, "e-e-cross": 5, "e-e-touch": 5,
+                      "e-v": 3, "v-e": 3, "v-v": 1, "none": 0}
 
 # (id, cf, dof, seed, depth, not_joined); edges below. Derived by hand in the tests.
 TOY = [(0, "f-f(f0,f1)", 3, True, 0, []),
@@ -158,9 +166,16 @@ class Degrees(Case):
         r = self.json("degrees.py", ARGS.cube_table)
         nodes, edges = read_graphml(ARGS.cube_table)
         # graph/README.md: the whole graph, 106 states (98 CFs; 4 e-e-cross and 4 e-e-touch CFs
-        # reached in both of their senses, contact/regions.hpp) and 473 edges.
+        # reached in both of their senses, contact/regions.hpp) and 521 edges: every state has
+        # an edge to each of its topological LCN CFs (every hypothesis is found), so the edges
+        # are, by the states' PC types (the LCN CFs listed by hand in OUT_DEGREE_BY_TYPE):
+        # f-f 1·17 + f-e, e-f 4·15 each + f-v, v-f 4·9 each + e-e-cross, e-e-touch 20·5 each
+        # + e-v, v-e 16·3 each + v-v 16·1 = 17 + 120 + 72 + 200 + 96 + 16 = 521.
         self.assertEqual(r["states"], 106)
-        self.assertEqual(r["edges"], 473)
+        self.assertEqual(r["edges"], 521)
+        out_degree = collections.Counter(e[0] for e in edges)
+        for v, d in nodes.items():
+            self.assertEqual(out_degree[v], OUT_DEGREE_BY_TYPE[pc_type(d["cf"])], d["cf"])
         self.assertEqual(r["seeds"], [0])  # one seed, state 0 (ids in order of discovery)
         # The seed relaxes to its 16 LCN contacts (the bottom face's 4 edges and 4 corners on
         # the table top, the top's 4 edges and 4 corners on the bottom face) and free space.
@@ -181,9 +196,9 @@ class Degrees(Case):
         # The seed at depth 0, the 17 states it relaxes to at 1, the other 88 at 2.
         self.assertEqual(self.hist(r["depth"]), {0: 1, 1: 17, 2: 88})
         # Degree sums: every edge counts once in and once out.
-        self.assertEqual(sum(k * n for k, n in self.hist(r["in_degree"]).items()), 473)
-        self.assertEqual(sum(k * n for k, n in self.hist(r["degree"]).items()), 2 * 473)
-        self.assertAlmostEqual(r["mean_out_degree"], 473 / 106, places=3)
+        self.assertEqual(sum(k * n for k, n in self.hist(r["in_degree"]).items()), 521)
+        self.assertEqual(sum(k * n for k, n in self.hist(r["degree"]).items()), 2 * 521)
+        self.assertAlmostEqual(r["mean_out_degree"], 521 / 106, places=3)
 
     def test_corner(self):
         r = self.json("degrees.py", ARGS.corner)
@@ -212,7 +227,7 @@ class Degrees(Case):
 
     def test_text(self):
         out = self.ok("degrees.py", ARGS.cube_table)
-        self.assertTrue(out.startswith("states 106, edges 473, seeds 0"), out[:200])
+        self.assertTrue(out.startswith("states 106, edges 521, seeds 0"), out[:200])
         for header in ("in-degree", "out-degree", "degree", "DOF", "PCs", "depth"):
             self.assertRegex(out, rf"(?m)^{header} +states +%$")
 
@@ -386,7 +401,7 @@ class Compare(Case):
         c = self.counts(r)
         self.assertEqual(c["states"], (106, 82, -24))  # the two graphs' states (README, --max-depth 1)
         self.assertEqual(c["cfs"], (98, 82, -16))
-        self.assertEqual(c["edges"], (473, 81, -392))
+        self.assertEqual(c["edges"], (521, 81, -440))
         self.assertEqual((c["seeds"], c["free_space"]), ((1, 1, 0), (1, 1, 0)))  # one seed, one free space each
         # Free space ("none") is the one CF text certainly in both; the other texts name
         # elements of different models.
