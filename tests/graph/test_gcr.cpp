@@ -140,9 +140,10 @@ TEST(Gcr, CubeOnATableFromItsFaceSeed) {
   EXPECT_EQ(st.not_found, 0u);
   EXPECT_EQ(st.found, st.hypotheses);
   EXPECT_EQ(boost::num_edges(g), 521u);
-  for (auto v : boost::make_iterator_range(boost::vertices(g)))
-    if (!g[v].cf.empty())
-      EXPECT_EQ(boost::out_degree(v, g), lcn_cfs(s.cube, s.table, g[v].cf).size() + 1) << "state " << v << " " << to_string(g[v].cf);
+  for (auto v : boost::make_iterator_range(boost::vertices(g))) {
+    if (g[v].cf.empty()) continue;
+    EXPECT_EQ(boost::out_degree(v, g), lcn_cfs(s.cube, s.table, g[v].cf).size() + 1) << "state " << v << " " << to_string(g[v].cf);
+  }
   // Identity: the cube and the table are convex, so every CF of one PC here is one region,
   // except the two with a sense. e-e-cross: two convex edges cross with one of two senses
   // (the sign of (R u_A × u_B)·g_B, g_B in the interior of B's edge normal cone, never
