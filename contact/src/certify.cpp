@@ -60,22 +60,43 @@ struct Sigma_frame {
   Sigma D;
 };
 
-// Q(σ) = (La, σA) ⊗ q_base with a = A / La; R(σ) = M(Q)/|Q|², |Q|² = (La² + σ²|A|²)|q_base|²;
-// t(σ) = N(σ)/(1 + σ²|a|²) = La² Nint(σ) / (Ln (La² + σ²|A|²)). With W = L_A Ln |Q|²:
-//   A: s = L_B, Mi = Ln M(Q), Ti = L_A |q_base|² La² Nint, Mn = M(Q);
-//   B: s = W,   Mi = I,       Ti = 0,                      Mn = I;     D = W L_B.
+// Q(σ) = (La, σA) ⊗ (Lb, σB) ⊗ q_base with a = A / La, b = B / Lb (b = 0: Lb = 1, B = 0);
+// R(σ) = M(Q)/|Q|², |Q|² = (La² + σ²|A|²)(Lb² + σ²|B|²)|q_base|²; t(σ) = N(σ)/D(σ) =
+// La² Lb² Nint(σ) / (Ln (La² + σ²|A|²)(Lb² + σ²|B|²)). With W = L_A Ln |Q|²:
+//   A: s = L_B, Mi = Ln M(Q), Ti = L_A |q_base|² La² Lb² Nint, Mn = M(Q);
+//   B: s = W,   Mi = I,       Ti = 0,                          Mn = I;     D = W L_B.
 Sigma_frame frame_of(const Segment_curve& c, const internal::Body_integers& ia, const internal::Body_integers& ib) {
   const Quaternion& q = c.base;
   const Integer La = lcm_of_denominators(c.axis);
   const auto A = scaled_to_integer(c.axis, La);
-  // Q = (La, σA)(w, v) = (La w − σ A·v, La v + σ (w A + A × v)).
   const Integer w = q.w();
   const std::array<Integer, 3> v{q.x(), q.y(), q.z()};
-  const Integer Adotv = A[0] * v[0] + A[1] * v[1] + A[2] * v[2];
-  const std::array<Integer, 3> Axv{A[1] * v[2] - A[2] * v[1], A[2] * v[0] - A[0] * v[2], A[0] * v[1] - A[1] * v[0]};
-  const Sigma Qw = poly({La * w, -Adotv});
+  Sigma Qw;
   std::array<Sigma, 3> Qv;
-  for (std::size_t i = 0; i < 3; ++i) Qv[i] = poly({La * v[i], w * A[i] + Axv[i]});
+  Integer Lb = 1;
+  if (c.inner_axis.is_zero()) {
+    // Q = (La, σA)(w, v) = (La w − σ A·v, La v + σ (w A + A × v)).
+    const Integer Adotv = A[0] * v[0] + A[1] * v[1] + A[2] * v[2];
+    const std::array<Integer, 3> Axv{A[1] * v[2] - A[2] * v[1], A[2] * v[0] - A[0] * v[2], A[0] * v[1] - A[1] * v[0]};
+    Qw = poly({La * w, -Adotv});
+    for (std::size_t i = 0; i < 3; ++i) Qv[i] = poly({La * v[i], w * A[i] + Axv[i]});
+  } else {
+    // P = (La, σA)(Lb, σB) = (La Lb − σ² A·B, σ (La B + Lb A) + σ² A × B), then Q = P (w, v)
+    // = (P_w w − P_v·v, P_w v + w P_v + P_v × v), all polynomials in σ.
+    Lb = lcm_of_denominators(c.inner_axis);
+    const auto B = scaled_to_integer(c.inner_axis, Lb);
+    const std::array<Integer, 3> AxB{A[1] * B[2] - A[2] * B[1], A[2] * B[0] - A[0] * B[2], A[0] * B[1] - A[1] * B[0]};
+    const Sigma Pw = poly({La * Lb, Integer(0), -(A[0] * B[0] + A[1] * B[1] + A[2] * B[2])});
+    std::array<Sigma, 3> Pv;
+    for (std::size_t i = 0; i < 3; ++i) Pv[i] = poly({Integer(0), La * B[i] + Lb * A[i], AxB[i]});
+    const Sigma sw = konst(w);
+    std::array<Sigma, 3> sv{konst(v[0]), konst(v[1]), konst(v[2])};
+    Qw = Pw * sw - (Pv[0] * sv[0] + Pv[1] * sv[1] + Pv[2] * sv[2]);
+    for (std::size_t i = 0; i < 3; ++i) {
+      const std::size_t j = (i + 1) % 3, k = (i + 2) % 3;
+      Qv[i] = Pw * sv[i] + sw * Pv[i] + (Pv[j] * sv[k] - Pv[k] * sv[j]);
+    }
+  }
   const Sigma &W0 = Qw, &X = Qv[0], &Y = Qv[1], &Z = Qv[2];
   std::array<std::array<Sigma, 3>, 3> M;
   const Sigma two(2);
@@ -93,7 +114,7 @@ Sigma_frame frame_of(const Segment_curve& c, const internal::Body_integers& ia, 
   Integer Ln = 1;
   for (const auto& n : c.t)
     for (const auto& x : n) lcm_into(Ln, x);
-  const Integer scaleT = ia.L * q.norm2() * La * La;
+  const Integer scaleT = ia.L * q.norm2() * La * La * Lb * Lb;
   Sigma_frame f;
   for (std::size_t r = 0; r < 3; ++r) {
     std::vector<Integer> nr;
@@ -489,7 +510,7 @@ class Segment_analysis {
     rb_.emplace(b.polyhedron(), Access::integers(b), to_ranges(frame_.b));
     whole_ = enclosure(Real_root(Rational(0)), Real_root(c.length));
     whole_mid_ = Rational(c.length / 2).get_d();
-    pieces_ = sigma_pieces(c.length, c.axis.is_zero() ? kSweptPiecesTranslation : kSweptPiecesTurn);
+    pieces_ = sigma_pieces(c.length, c.turns() ? kSweptPiecesTurn : kSweptPiecesTranslation);
     boxes_.emplace(a.polyhedron(), *ra_, *wa_, frame_.D, c.length, pieces_);
     Swept_boxes& boxes = *boxes_;
     const auto ea = internal::element_list(a.polyhedron());

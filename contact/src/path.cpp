@@ -68,8 +68,11 @@ std::array<std::array<Coeffs, 3>, 3> rotation_numerator(const Vec3& a) {
 }  // namespace
 
 Pose Segment_curve::at(const Rational& sigma) const {
-  const Quaternion q = axis.is_zero() ? base : unit_step(axis, sigma) * base;
-  const Rational den = 1 + sigma * sigma * dot(axis, axis);
+  Quaternion q = base;
+  if (!inner_axis.is_zero()) q = unit_step(inner_axis, sigma) * q;
+  if (!axis.is_zero()) q = unit_step(axis, sigma) * q;
+  const Rational s2 = sigma * sigma;
+  const Rational den = (1 + s2 * dot(axis, axis)) * (1 + s2 * dot(inner_axis, inner_axis));
   return Pose(q, Vec3(eval(t[0], sigma) / den, eval(t[1], sigma) / den, eval(t[2], sigma) / den));
 }
 
@@ -77,10 +80,15 @@ Segment_curve curve_from(const Pose& from, const Path_segment& seg) {
   check_segment(seg);
   Segment_curve c;
   c.axis = seg.axis;
+  c.inner_axis = seg.inner_axis;
   c.t = seg.t;
   c.length = seg.length;
   c.reversed = seg.reversed;
-  c.base = (seg.reversed && !seg.axis.is_zero()) ? unit_step(seg.axis, -seg.length) * from.rotation() : from.rotation();
+  c.base = from.rotation();
+  if (seg.reversed) {  // ((1, Sa) ⊗ (1, Sb))⁻¹ ∝ (1, −Sb) ⊗ (1, −Sa)
+    if (!seg.axis.is_zero()) c.base = unit_step(seg.axis, -seg.length) * c.base;
+    if (!seg.inner_axis.is_zero()) c.base = unit_step(seg.inner_axis, -seg.length) * c.base;
+  }
   return c;
 }
 
@@ -119,9 +127,10 @@ Contact_path moved(const Contact_path& path, const Pose& g) {
   Contact_path out = path;
   out.start = g.compose(path.start);
   for (auto& seg : out.segments) {
-    const Vec3 a = seg.axis;
+    const Vec3 a = seg.axis, b = seg.inner_axis;
     seg.axis = g.apply_to_vector(a);
-    const Coeffs den{1, 0, dot(a, a)};
+    seg.inner_axis = g.apply_to_vector(b);
+    const Coeffs den = trimmed(Coeffs{1, 0, dot(a, a) + dot(b, b), 0, dot(a, a) * dot(b, b)});
     std::array<Coeffs, 3> n;
     for (int i = 0; i < 3; ++i) {
       Coeffs c{0};

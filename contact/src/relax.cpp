@@ -216,12 +216,31 @@ std::vector<Vec3> e_e_touch_witness_points(const Scene& s, const Pose& pose, con
   return out;
 }
 
+// `per_face`: every vertex of A that touches B gets one witness per face of B around its
+// contact (the faces whose closures hold the B element it touches) that no PC of the target
+// keeps it on — a PC keeps it on face F when its A element's closure holds the vertex and
+// its B element lies in F's closure and holds the touched element in its own. So a vertex
+// at a concave edge or corner of B separates from each wall it must leave (the sum of the
+// normals of the degenerate pairs below lets it go into one wall while it leaves another),
+// and a vertex that a target PC keeps on one wall only still leaves the other (a box edge
+// along the corner's floor edge, kept on the floor, leaving the wall). Family D's witnesses.
 std::vector<Witness> breaking_witnesses(const Scene& s, const Pose& pose, const Contact_formation& target,
-                                        bool exact_only = false) {
+                                        bool exact_only = false, bool per_face = false) {
   std::vector<Witness> out;
   const auto touching = s.touching(pose);
   for (const auto& pc : touching) {
     const Element_ref ra = pc.a_ref(), rb = pc.b_ref();
+    if (per_face && ra.kind == Element_kind::vertex) {
+      const Vec3 p = pose.apply(s.pa.vertex(ra.index).point);
+      for (int f : s.pb.incident_faces(rb)) {
+        const Element_ref F{Element_kind::face, f};
+        const bool on_f = std::any_of(target.pcs().begin(), target.pcs().end(), [&](const Principal_contact& k) {
+          return in_closure(s.pa, ra, k.a_ref()) && in_closure(s.pb, k.b_ref(), F) && in_closure(s.pb, rb, k.b_ref());
+        });
+        if (!on_f) out.push_back({p, s.normal_b(f)});
+      }
+      continue;
+    }
     const bool kept = std::any_of(target.pcs().begin(), target.pcs().end(), [&](const Principal_contact& k) {
       return in_closure(s.pa, ra, k.a_ref()) && in_closure(s.pb, rb, k.b_ref());
     });
@@ -581,6 +600,61 @@ Path_segment family_a_segment(const Pose& pose, const Vec3& k, const Solved_fami
   return seg;
 }
 
+// The polynomial of degree < n through (i, y_i), i = 0, ..., n − 1 (Newton's divided
+// differences on the nodes 0, 1, ..., expanded to coefficients). Exact.
+Coeffs through_integers(const std::vector<Rational>& y) {
+  const std::size_t n = y.size();
+  std::vector<Rational> d = y;
+  for (std::size_t k = 1; k < n; ++k)
+    for (std::size_t i = n - 1; i >= k; --i) d[i] = (d[i] - d[i - 1]) / Rational(static_cast<long>(k));
+  // p = d0 + d1 σ + d2 σ(σ − 1) + ...: Horner from the top, multiplying by (σ − j).
+  Coeffs c{d[n - 1]};
+  for (std::size_t j = n - 1; j-- > 0;) {
+    Coeffs next(c.size() + 1, Rational(0));
+    for (std::size_t i = 0; i < c.size(); ++i) {
+      next[i + 1] += c[i];
+      next[i] -= Rational(static_cast<long>(j)) * c[i];
+    }
+    next[0] += d[j];
+    c = std::move(next);
+  }
+  while (c.size() > 1 && sgn(c.back()) == 0) c.pop_back();
+  return c;
+}
+
+Rational eval_at(const Coeffs& c, const Rational& x) {
+  Rational v = 0;
+  for (std::size_t i = c.size(); i-- > 0;) v = v * x + c[i];
+  return v;
+}
+
+// Family D: a compound turn q(σ) = (1, σa) ⊗ (1, σb) ⊗ q₀ (path.hpp) with the translation
+// solved from the target's equalities at every σ, plus a free velocity w. For an edge of A
+// on a face of B (e-f), the rotations keeping the edge parallel to the face are R = R(n_B, φ)
+// R(u_A, ψ) R₀ (a turn about the edge's own direction keeps it; one about the face's normal
+// keeps it parallel): a surface through R₀ that holds no turn about a fixed axis but these
+// two, and compound turns with a ∥ n_B, b ∥ u_A sweep it. For a face of A on an edge of B
+// (f-e) likewise with a ∥ u_B, b ∥ n_A. When the constraint rows do not turn (B's normals),
+// D(σ) t(σ) is a polynomial of degree at most 4 (D = (1 + σ²|a|²)(1 + σ²|b|²)): interpolated
+// at σ = 0, ..., 4 and checked at σ = 5 and 6.
+struct Compound_family {
+  std::array<Coeffs, 3> Np;
+  Vec3 rate() const {
+    return Vec3(Np[0].size() > 1 ? Np[0][1] : 0, Np[1].size() > 1 ? Np[1][1] : 0, Np[2].size() > 1 ? Np[2][1] : 0);
+  }
+};
+
+Quaternion compound_step(const Vec3& a, const Vec3& b, const Rational& s, const Quaternion& q0) {
+  Quaternion q = q0;
+  if (!b.is_zero()) q = unit_step(b, s) * q;
+  if (!a.is_zero()) q = unit_step(a, s) * q;
+  return q;
+}
+
+Rational compound_den(const Vec3& a, const Vec3& b, const Rational& s) {
+  return (1 + s * s * dot(a, a)) * (1 + s * s * dot(b, b));
+}
+
 // A rational in (w − S/2^k, w] ∩ (0, S] for the first bad σ = w of a segment of length S:
 // w itself when rational (S when w ≤ 0), else the largest multiple of S/2^k below it (k = 10, 20, ... 60,
 // the first that gives one). A function of w's value, not of its isolating interval (which
@@ -601,12 +675,77 @@ std::optional<Rational> dyadic_below(Real_root w, const Rational& S) {
   return std::nullopt;
 }
 
+// Whether the material point of A at world point p (at `pose`) moves along g, off the
+// contact, on the forward segment `seg` from `pose`: the first nonzero Taylor coefficient at
+// σ = 0 of f(σ) = g·(D(σ) x(σ)) − D(σ) g·p is positive (D > 0, so f has the sign of
+// g·(x(σ) − p)). D(σ) x(σ) = M(Q(σ)) X / |q₀|² + N(σ), Q = (1, σa) ⊗ (1, σb) ⊗ q₀ and X
+// the point in A's frame. Exact: a decision on the candidate's own curve (the certifier
+// decides the path; this only picks the senses of a compound turn's two turns).
+bool compound_leaves(const Pose& pose, const Path_segment& seg, const Witness& wv) {
+  using Q4 = std::array<Coeffs, 4>;
+  auto padd = [](Coeffs x, const Coeffs& y) {
+    if (x.size() < y.size()) x.resize(y.size(), Rational(0));
+    for (std::size_t i = 0; i < y.size(); ++i) x[i] += y[i];
+    return x;
+  };
+  auto pscale = [](Coeffs x, const Rational& c) {
+    for (auto& v : x) v *= c;
+    return x;
+  };
+  auto pmul = [](const Coeffs& x, const Coeffs& y) {
+    Coeffs r(x.size() + y.size() - 1, Rational(0));
+    for (std::size_t i = 0; i < x.size(); ++i)
+      for (std::size_t j = 0; j < y.size(); ++j) r[i + j] += x[i] * y[j];
+    return r;
+  };
+  auto qmul = [&](const Q4& p, const Q4& q) {  // Hamilton product of polynomial quaternions
+    Q4 r;
+    r[0] = padd(padd(pmul(p[0], q[0]), pscale(pmul(p[1], q[1]), -1)), padd(pscale(pmul(p[2], q[2]), -1), pscale(pmul(p[3], q[3]), -1)));
+    r[1] = padd(padd(pmul(p[0], q[1]), pmul(p[1], q[0])), padd(pmul(p[2], q[3]), pscale(pmul(p[3], q[2]), -1)));
+    r[2] = padd(padd(pmul(p[0], q[2]), pscale(pmul(p[1], q[3]), -1)), padd(pmul(p[2], q[0]), pmul(p[3], q[1])));
+    r[3] = padd(padd(pmul(p[0], q[3]), pmul(p[1], q[2])), padd(pscale(pmul(p[2], q[1]), -1), pmul(p[3], q[0])));
+    return r;
+  };
+  auto turn = [](const Vec3& k) { return Q4{Coeffs{1}, Coeffs{0, k.x}, Coeffs{0, k.y}, Coeffs{0, k.z}}; };
+  const Quaternion& q0 = pose.rotation();
+  const Q4 base{Coeffs{Rational(q0.w())}, Coeffs{Rational(q0.x())}, Coeffs{Rational(q0.y())}, Coeffs{Rational(q0.z())}};
+  const Q4 Q = qmul(qmul(turn(seg.axis), turn(seg.inner_axis)), base);
+  const Coeffs &w = Q[0], &x = Q[1], &y = Q[2], &z = Q[3];
+  // M(Q) rows dotted with g: Σ_i g_i M_ij, then with X.
+  const Vec3 X = pose.inverse().apply(wv.point);
+  const Rational n2 = Rational(q0.norm2());
+  std::array<std::array<Coeffs, 3>, 3> M;
+  M[0][0] = padd(padd(pmul(w, w), pmul(x, x)), pscale(padd(pmul(y, y), pmul(z, z)), -1));
+  M[0][1] = pscale(padd(pmul(x, y), pscale(pmul(w, z), -1)), 2);
+  M[0][2] = pscale(padd(pmul(x, z), pmul(w, y)), 2);
+  M[1][0] = pscale(padd(pmul(x, y), pmul(w, z)), 2);
+  M[1][1] = padd(padd(pmul(w, w), pmul(y, y)), pscale(padd(pmul(x, x), pmul(z, z)), -1));
+  M[1][2] = pscale(padd(pmul(y, z), pscale(pmul(w, x), -1)), 2);
+  M[2][0] = pscale(padd(pmul(x, z), pscale(pmul(w, y), -1)), 2);
+  M[2][1] = pscale(padd(pmul(y, z), pmul(w, x)), 2);
+  M[2][2] = padd(padd(pmul(w, w), pmul(z, z)), pscale(padd(pmul(x, x), pmul(y, y)), -1));
+  Coeffs f{0};
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) f = padd(std::move(f), pscale(M[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)], wv.normal[i] * X[j] / n2));
+    f = padd(std::move(f), pscale(seg.t[static_cast<std::size_t>(i)], wv.normal[i]));
+  }
+  const Rational a2 = dot(seg.axis, seg.axis), b2 = dot(seg.inner_axis, seg.inner_axis);
+  f = padd(std::move(f), pscale(Coeffs{1, 0, a2 + b2, 0, a2 * b2}, -dot(wv.normal, wv.point)));
+  for (const auto& c : f)
+    if (sgn(c) != 0) return sgn(c) > 0;
+  return false;  // g·x(σ) stays g·p: the point stays in the plane of its contact
+}
+
 // ---- the search ----------------------------------------------------------------------------
 
 struct Search {
   const Scene& s;
   const Relax_options& opt;
   Relax_stats& st;
+  /// Only compound turns (family D): no turn about a fixed axis from the rotations the
+  /// transitions start at holds the target (fixed_turn_conflict), so families A–C and the
+  /// slide to the boundary would fail wherever they are tried.
+  bool only_compound = false;
 
   // Certifies the one-segment path from pose with claim `target`, shortening S at the
   // first violation. Returns the certified segment.
@@ -892,19 +1031,163 @@ struct Search {
     return shorten_until_certified(pose, cf_i, family_a_segment(pose, k, *fam, Rational(1), rate - fam->rate(), Rational(1), target));
   }
 
+  // Family D (see Compound_family): for each e-f and f-e PC of the target, the LP picks the
+  // rates λ, μ of the two turns (angular velocity 2(λa + μb) at σ = 0) and the free
+  // velocity, as in families A and C; the compound turn about (λa, μb) gets its exact family
+  // and is certified.
+  std::optional<Path_segment> family_d(const Pose& pose, const Contact_formation& cf_i, const Contact_formation& target,
+                                       const std::vector<Witness>& breaking) {
+    if (breaking.empty() || target.empty()) return std::nullopt;
+    std::vector<std::pair<Vec3, Vec3>> pairs;  // (a, b), near unit
+    for (const auto& pc : target.pcs()) {
+      Vec3 a, b;
+      if (pc.type == Pc_type::e_f) {
+        a = s.normal_b(pc.b);
+        b = pose.apply_to_vector(s.pa.edge_direction(pc.a));
+      } else if (pc.type == Pc_type::f_e) {
+        a = s.pb.edge_direction(pc.b);
+        b = s.normal_a(pc.a, pose);
+      } else {
+        continue;
+      }
+      if (parallel(a, b)) continue;
+      pairs.emplace_back(near_unit(a), near_unit(b));
+    }
+    if (pairs.empty()) return std::nullopt;
+    const auto at_pose = translations_at(s, target, pose.rotation());
+    if (!at_pose) return std::nullopt;
+    const std::vector<Vec3> cands = basis_vectors(s, {&target, &cf_i});
+    const std::vector<Vec3> free = covariant_basis(at_pose->directions, cands);
+    std::vector<std::array<Vec3, 2>> J;
+    for (const auto& pc : target.pcs())
+      for (const auto& row : jacobian_rows(s.pa, s.pb, pc, pose)) J.push_back(row);
+    const Vec3 t0 = pose.translation();
+    for (const auto& [a, b] : pairs) {
+      const auto ta = keeping_rate(J, Rational(2) * a, t0, free), tb = keeping_rate(J, Rational(2) * b, t0, free);
+      if (!ta || !tb) continue;
+      const std::size_t n = 2 + free.size();
+      // A witness whose row is zero has no first-order rate on any motion of the family (a
+      // face's edge that both turns keep level with a wall, one vertex of it kept on the
+      // wall: the other stays level at first order). It leaves, or not, at second order:
+      // such ties are checked on each candidate's exact curve (compound_leaves), and the
+      // LP takes the other witnesses.
+      std::vector<std::vector<Rational>> rows;
+      std::vector<const Witness*> ties;
+      for (const auto& wv : breaking) {
+        std::vector<Rational> r{dot(wv.normal, Rational(2) * cross(a, wv.point - t0) + *ta),
+                                dot(wv.normal, Rational(2) * cross(b, wv.point - t0) + *tb)};
+        for (const auto& fd : free) r.push_back(dot(wv.normal, fd));
+        if (std::any_of(r.begin(), r.end(), [](const Rational& x) { return sgn(x) != 0; })) rows.push_back(std::move(r));
+        else ties.push_back(&wv);
+      }
+      if (rows.empty()) continue;
+      // The LP over all senses first; when a tie does not leave on its optimum, the LP again
+      // in each quadrant of (λ, μ) (rows ±λ ≥ δ, ±μ ≥ δ): the second order of a tie depends
+      // on the senses of the two turns (4λμ g·(a × (b × d)) and the like).
+      std::vector<std::array<int, 2>> quadrants{{0, 0}};
+      if (!ties.empty()) quadrants.insert(quadrants.end(), {{1, 1}, {1, -1}, {-1, 1}, {-1, -1}});
+      std::array<int, 2> tried_signs{0, 0};
+      for (const auto& [sl, sm] : quadrants) {
+        if (sl != 0 && sl == tried_signs[0] && sm == tried_signs[1]) continue;  // the first LP's quadrant
+        std::vector<std::vector<Rational>> lp_rows = rows;
+        if (sl != 0) {
+          std::vector<Rational> rl(n, Rational(0)), rm(n, Rational(0));
+          rl[0] = sl;
+          rm[1] = sm;
+          lp_rows.push_back(std::move(rl));
+          lp_rows.push_back(std::move(rm));
+        }
+        ++st.lps;
+        const auto [x, delta] = max_min_rate(lp_rows, n);
+        if (sgn(delta) <= 0) continue;
+        const Vec3 A = x[0] * a, B = x[1] * b;
+        if (A.is_zero() || B.is_zero()) continue;  // a turn about one fixed axis: family A's
+        if (sl == 0) tried_signs = {sgn(x[0]), sgn(x[1])};
+        auto seg = compound_segment(pose, target, at_pose, free, A, B, x[0] * *ta + x[1] * *tb, x, 2);
+        if (!seg) break;  // no exact family (the constraint rows turn): none in any quadrant
+        bool leave = true;
+        for (const Witness* wv : ties) leave = leave && compound_leaves(pose, *seg, *wv);
+        if (!leave) continue;
+        ++st.candidates;
+        if (auto out = shorten_until_certified(pose, cf_i, std::move(*seg))) return out;
+        if (sl == 0) break;  // the LP's own candidate failed certification: no retry
+      }
+    }
+    return std::nullopt;
+  }
+
+  // The compound turn about (A, B) from `pose` with the translation solved from the target's
+  // equalities (across the freedom `free`) and the first-order translation rate `rate0` +
+  // Σ x[off + j] free_j. None when D(σ) t(σ) is not a polynomial of degree at most 4.
+  std::optional<Path_segment> compound_segment(const Pose& pose, const Contact_formation& target,
+                                               const std::optional<Translation_set>& at_pose, const std::vector<Vec3>& free,
+                                               const Vec3& A, const Vec3& B, const Vec3& rate0,
+                                               const std::vector<Rational>& x, std::size_t off) {
+    const Vec3 t0 = pose.translation();
+    // The exact family: the translation set at σ = 0, ..., 6, across the freedom.
+    Compound_family fam;
+    std::array<std::vector<Rational>, 3> ys;
+    for (int i = 0; i <= 6; ++i) {
+      const Rational si(i);
+      const auto set = i == 0 ? at_pose : translations_at(s, target, compound_step(A, B, si, pose.rotation()));
+      if (!set) return std::nullopt;
+      const auto xi = point_across(*set, free, t0);
+      if (!xi) return std::nullopt;
+      const Vec3 y = *xi * compound_den(A, B, si);
+      for (int c = 0; c < 3; ++c) ys[static_cast<std::size_t>(c)].push_back(y[c]);
+    }
+    for (std::size_t c = 0; c < 3; ++c) {
+      const std::vector<Rational> first(ys[c].begin(), ys[c].begin() + 5);
+      fam.Np[c] = through_integers(first);
+      if (eval_at(fam.Np[c], Rational(5)) != ys[c][5] || eval_at(fam.Np[c], Rational(6)) != ys[c][6]) return std::nullopt;
+    }
+    Vec3 rate = rate0;
+    for (std::size_t j = 0; j < free.size(); ++j) rate += x[off + j] * free[j];
+    const Vec3 w = rate - fam.rate();
+    // N(σ) = N_p(σ) + D(σ)(cc + σ w), cc = t₀ − N_p(0) (zero when the pose keeps the
+    // target's equalities).
+    const Rational a2 = dot(A, A), b2 = dot(B, B);
+    const Coeffs D{1, 0, a2 + b2, 0, a2 * b2};
+    Path_segment seg;
+    seg.axis = A;
+    seg.inner_axis = B;
+    seg.length = 1;
+    seg.cf = target;
+    for (int c = 0; c < 3; ++c) {
+      const Coeffs& np = fam.Np[static_cast<std::size_t>(c)];
+      const Rational cc = t0[c] - np[0];
+      Coeffs nn(6, Rational(0));
+      for (std::size_t i = 0; i < np.size(); ++i) nn[i] += np[i];
+      for (std::size_t i = 0; i < D.size(); ++i) {
+        nn[i] += D[i] * cc;
+        nn[i + 1] += D[i] * w[c];
+      }
+      while (nn.size() > 1 && sgn(nn.back()) == 0) nn.pop_back();
+      seg.t[static_cast<std::size_t>(c)] = std::move(nn);
+    }
+    return seg;
+  }
+
   std::optional<Path_segment> transition(const Pose& pose, const Contact_formation& cf_i, const Contact_formation& target) {
     // A transition with CF_j on all of (0, S] needs CF_j's element pairs to meet (closed) at
     // its start, by continuity; when one does not, only reaching the boundary can work here.
     const bool adjacent = std::all_of(target.pcs().begin(), target.pcs().end(),
                                       [&](const Principal_contact& pc) { return is_valid(s.A, s.B, pc, pose); });
+    std::vector<Witness> breaking;
+    if (only_compound) {
+      if (!adjacent) return std::nullopt;
+      return family_d(pose, cf_i, target, breaking_witnesses(s, pose, target, false, true));
+    }
     if (adjacent) {
-      const auto breaking = breaking_witnesses(s, pose, target);
+      breaking = breaking_witnesses(s, pose, target);
       const std::vector<Vec3> axes = candidate_directions(pose, target);
       if (auto seg = family_a(pose, cf_i, target, breaking, axes)) return seg;
       if (auto seg = family_b(pose, cf_i, target, breaking, axes)) return seg;
       if (auto seg = family_c(pose, cf_i, target, breaking)) return seg;
     }
-    return reach(pose, cf_i, target);
+    if (auto seg = reach(pose, cf_i, target)) return seg;
+    if (adjacent && opt.compound_turns) return family_d(pose, cf_i, target, breaking_witnesses(s, pose, target, false, true));
+    return std::nullopt;
   }
 
   // Reaching the boundary of CF_i's region where CF_j holds (v-f to v-e: the vertex slides
@@ -1208,6 +1491,13 @@ Relax_result relax(const Relax_start& start, const Contact_formation& target, co
   // turns that keep CF_i. When no such motion can hold CF_j at any of those rotations
   // (fixed_turn_conflict), the search would not find it: not found without a search (the
   // same answer), and nothing proved about CF_j.
+  // Compound turns (family D) hold an e-f or f-e PC of CF_j about a moving axis: beyond
+  // fixed_turn_conflict's reach, so such targets are searched.
+  const bool compound = options.compound_turns && std::any_of(target.pcs().begin(), target.pcs().end(), [](const Principal_contact& pc) {
+                          return pc.type == Pc_type::e_f || pc.type == Pc_type::f_e;
+                        });
+  bool only_compound = false;
+  std::string fixed_turns_why;  // only_compound: why no turn about a fixed axis holds the target
   if (options.skip_out_of_reach && !target.empty()) {
     std::string why;
     bool out_of_reach = true;
@@ -1221,16 +1511,20 @@ Relax_result relax(const Relax_start& start, const Contact_formation& target, co
           if (turn.keeps && std::find(rotations.begin(), rotations.end(), turn.there.rotation()) == rotations.end())
             rotations.push_back(turn.there.rotation());
     }
-    if (out_of_reach) {
+    const std::string fixed = "no turn about a fixed axis from the pose's rotation" +
+                              std::string(rotations.size() > 1 ? " or a reconfiguration turn's" : "") + " holds '" +
+                              to_string(target) + "'";
+    if (out_of_reach && compound) {
+      only_compound = true;  // the search below tries compound turns only
+      fixed_turns_why = fixed + " (" + why + ")";
+    } else if (out_of_reach) {
       out.status = Relax_status::not_found;
       out.out_of_reach = true;
-      out.reason = "no turn about a fixed axis from the pose's rotation" +
-                   std::string(rotations.size() > 1 ? " or a reconfiguration turn's" : "") + " holds '" +
-                   to_string(target) + "' (the search's motions; a turn about a moving axis may): " + why;
+      out.reason = fixed + " (the search's motions; a turn about a moving axis may): " + why;
       return out;
     }
   }
-  Search search{s, options, out.stats};
+  Search search{s, options, out.stats, only_compound};
   auto finish = [&](Contact_path path) {
     out.status = Relax_status::found;
     out.reached = segment_start_poses(path).back();
@@ -1331,10 +1625,12 @@ Relax_result relax(const Relax_start& start, const Contact_formation& target, co
       }
   }
   out.status = Relax_status::not_found;
-  out.reason = "no certified transition to '" + to_string(target) + "' from the pose (" +
-               std::to_string(out.stats.candidates) + " candidate motions, " + std::to_string(out.stats.lps) +
-               " LPs) nor after " + std::to_string(out.stats.reconfigurations_tried) +
-               " reconfiguration targets within '" + to_string(cf_i) + "'";
+  const std::string counts = " from the pose (" + std::to_string(out.stats.candidates) + " candidate motions, " +
+                             std::to_string(out.stats.lps) + " LPs) nor after " +
+                             std::to_string(out.stats.reconfigurations_tried) + " reconfiguration targets within '" +
+                             to_string(cf_i) + "'";
+  if (only_compound) out.reason = fixed_turns_why + ", and no certified compound turn reaches it" + counts;
+  else out.reason = "no certified transition to '" + to_string(target) + "'" + counts;
   return out;
 }
 

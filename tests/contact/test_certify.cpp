@@ -521,6 +521,68 @@ TEST(Certify, ElementsInTheFacePlaneOutsideANonConvexFaceNeedNoExactTest) {
                              Rational(19, 100), edge_landed);
 }
 
+// A compound turn (path.hpp): q(σ) = (1, σ e_z) ⊗ (1, −σ e_y), t = 0. The inner turn about
+// −y through the origin lifts the flat cube about its bottom edge x = 0 (from (0,0,0) to
+// (0,1,0), fixed by it): R_y(−ψ)(1,0,0) = (cos ψ, 0, sin ψ), tan(ψ/2) = σ; the outer turn
+// about +z keeps every height, so the edge stays on the table top (it turns about the
+// vertical through the origin, tan(φ/2) = σ, well inside [−5, 5]²) and the rest of the cube
+// stays above it while ψ < 90°: e-f on (0, 1). At σ = 1 (ψ = 90°) the face x = 0 lands:
+// R_y(−90°)(−1, 0, 0) = (0, 0, −1), f-f. q(1/2) = (1, 0, 0, 1/2) ⊗ (1, 0, −1/2, 0) =
+// (1, 1/4, −1/2, 1/2) ∝ (4, 1, −2, 2); q(1) = (1, 0, 0, 1) ⊗ (1, 0, −1, 0) = (1, 1, −1, 1).
+// Past σ = 1 the face turns below the table top.
+TEST(Certify, ACompoundTurnKeepsAnEdgeOnTheTableWhileTheCubeTurnsAboutTheNormal) {
+  const Table_scene s;
+  const int edge_x0 = edge_between(s.cube, Vec3(0, 0, 0), Vec3(0, 1, 0));
+  const int side_x0 = face_with(s.cube, Vec3(-1, 0, 0), 0);
+  const Contact_formation on_edge = s.cf({{Pc_type::e_f, edge_x0, s.top}});
+  const Contact_formation landed = s.cf({{Pc_type::f_f, side_x0, s.top}});
+  auto compound = [&](const Rational& S, const Contact_formation& claim, std::optional<Contact_formation> end) {
+    Contact_path p;
+    p.start = Pose();
+    p.start_cf = s.flat();
+    Path_segment seg;
+    seg.axis = Vec3(0, 0, 1);
+    seg.inner_axis = Vec3(0, -1, 0);
+    seg.length = S;
+    seg.t = {std::vector<Rational>{0}, std::vector<Rational>{0}, std::vector<Rational>{0}};
+    seg.cf = claim;
+    seg.end_cf = std::move(end);
+    p.segments.push_back(std::move(seg));
+    return p;
+  };
+  const Contact_path half = compound(Rational(1, 2), on_edge, std::nullopt);
+  EXPECT_EQ(traversal_end(half.start, half.segments[0]), Pose(Quaternion(4, 1, -2, 2), Vec3()));
+  const auto r = run(s.cube, s.table, half);
+  EXPECT_TRUE(r.certified) << (r.violation ? r.violation->message : "");
+  const Contact_path land = compound(Rational(1), on_edge, landed);
+  EXPECT_EQ(traversal_end(land.start, land.segments[0]), Pose(Quaternion(1, 1, -1, 1), Vec3()));
+  const auto l = run(s.cube, s.table, land);
+  EXPECT_TRUE(l.certified) << (l.violation ? l.violation->message : "");
+  // Reversed: the making-contact motion back to the flat cube, exact.
+  const Contact_path back = reversed(land);
+  EXPECT_EQ(traversal_end(back.start, back.segments[0]), Pose());
+  EXPECT_TRUE(run(s.cube, s.table, back).certified);
+  // Past the landing: the first violation is at σ = 1 exactly.
+  const auto past = run(s.cube, s.table, compound(Rational(3, 2), on_edge, std::nullopt));
+  ASSERT_FALSE(past.certified);
+  ASSERT_TRUE(past.violation->where.is_rational());
+  EXPECT_EQ(past.violation->where.rational(), Rational(1)) << past.violation->message;
+  // Under rational rigid motions of the whole scene: the same answers (moved() turns both axes).
+  std::mt19937 rng(11);
+  const Contact_body A(s.cube);
+  for (int trial = 0; trial < 2; ++trial) {
+    const Pose g = ct::random_motion(rng);
+    const Contact_body Bg(make(ct::moved(box(-5, -5, -1, 5, 5, 0), g), "table"));
+    EXPECT_TRUE(certify(A, Bg, moved(half, g)).certified) << to_string(g);
+    EXPECT_TRUE(certify(A, Bg, moved(land, g)).certified) << to_string(g);
+    const auto mp = certify(A, Bg, moved(compound(Rational(3, 2), on_edge, std::nullopt), g));
+    ASSERT_FALSE(mp.certified);
+    Real_root w = mp.violation->where;
+    EXPECT_EQ(compare(w, Rational(1)), 0);
+    EXPECT_EQ(segment_start_poses(moved(land, g)).back(), g.compose(segment_start_poses(land).back()));
+  }
+}
+
 TEST(Certify, ScenesUnderRandomRigidMotionsGiveTheSameAnswers) {
   // Moving the whole scene by a rational rigid motion g (B's points by g, every pose p by
   // g ∘ p) changes no incidence: the verdict, the violation kind and σ are the same.

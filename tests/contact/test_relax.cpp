@@ -272,15 +272,19 @@ TEST(Relax, EveryRelaxationOfABoxInACorner) {
 }
 
 // Targets out of the search's reach (Relax_options::skip_out_of_reach, fixed_turn_conflict).
-// From the box's one-pose region in the corner every transition the search proposes turns
-// about one fixed axis from the identity. For e-f(edge (1,0,0)–(1,1,0), floor) + v-f((0,1,0),
+// From the box's one-pose region in the corner every transition of families A–C turns about
+// one fixed axis from the identity. For e-f(edge (1,0,0)–(1,1,0), floor) + v-f((0,1,0),
 // wall x) the keeping axes are +y and +z, and along each (and at the identity) a PC keeps a
-// larger contact (test_constraints.cpp, FixedTurnConflict, case 1): not found, no search run
-// — though the CF is next to the seed (test_gcr.cpp derives it), through a turn about a
-// moving axis. Over all 5,830 LCN CFs (501 are answered so; 1,893 before the kept-contact
-// heights proved most of the others infeasible first): every target answered so is
-// not found by the search either (the same answer with the option off), and the others'
-// answers do not depend on the option (a sample of 133).
+// larger contact (test_constraints.cpp, FixedTurnConflict, case 1): without compound turns,
+// not found and no search run. It is next to the seed through a turn about a moving axis:
+// q = (1, −yz, y, z) with y, z > 0 (test_gcr.cpp derives it) is exactly the compound turn
+// (1, σλ e_z) ⊗ (1, σμ e_y) = (1, −σ²λμ, σμ, σλ) — about the edge's own direction, then
+// about the floor's normal, which keeps the edge flush — and relax finds it so (family D),
+// one certified segment with both axes. Over all 5,830 LCN CFs: every target answered
+// out of reach is not found by the search either (the same answer with the option off);
+// the targets with an e-f or f-e PC are searched with compound turns only (the reason says
+// why) and get the same status and path as the whole search; and the others' answers do not
+// depend on the option (a sample).
 TEST(Relax, TargetsOutOfTheSearchsReachAreNotFoundByItEither) {
   const Polyhedron box1 = make(box(0, 0, 0, 1, 1, 1), "box"), corner = make(ct::corner_block(), "corner");
   const Contact_body A(box1), B(corner);
@@ -289,34 +293,65 @@ TEST(Relax, TargetsOutOfTheSearchsReachAreNotFoundByItEither) {
   const Contact_formation moving({{Pc_type::e_f, edge_between(box1, Vec3(1, 0, 0), Vec3(1, 1, 0)), floor},
                                   {Pc_type::v_f, vertex_at(box1, Vec3(0, 1, 0)), wall_x}});
   ASSERT_TRUE(is_lcn_cf(box1, corner, moving, start.cf()));
-  const Relax_result r = relax(start, moving);
+  {
+    const Relax_result r = relax(start, moving);
+    expect_found(A, B, start.pose(), moving, r);
+    ASSERT_EQ(r.path.segments.size(), 1u);
+    const Path_segment& seg = r.path.segments[0];
+    // The turn about the floor's normal outside, about the edge's direction (y) inside.
+    EXPECT_TRUE(sgn(seg.axis.x) == 0 && sgn(seg.axis.y) == 0 && sgn(seg.axis.z) != 0) << to_string(seg.axis);
+    EXPECT_TRUE(sgn(seg.inner_axis.x) == 0 && sgn(seg.inner_axis.y) != 0 && sgn(seg.inner_axis.z) == 0)
+        << to_string(seg.inner_axis);
+    const Quaternion q = r.reached.rotation();  // (1, −yz, y, z) up to scale: w·x = −y·z, y·z > 0
+    EXPECT_EQ(q.w() * q.x(), -q.y() * q.z());
+    EXPECT_GT(sgn(q.y() * q.z() * q.w() * q.w()), 0);
+  }
+  Relax_options fixed_only;
+  fixed_only.compound_turns = false;
+  const Relax_result r = relax(start, moving, fixed_only);
   EXPECT_EQ(r.status, Relax_status::not_found);
   EXPECT_TRUE(r.out_of_reach);
   EXPECT_NE(r.reason.find("turn about a fixed axis"), std::string::npos) << r.reason;
-  Relax_options searching;
+  Relax_options searching = fixed_only;
   searching.skip_out_of_reach = false;
-  const Relax_result s = relax(start, moving, searching);
-  EXPECT_EQ(s.status, Relax_status::not_found) << s.reason;
-  EXPECT_FALSE(s.out_of_reach);
-  EXPECT_GT(s.stats.candidates + s.stats.reconfigurations_tried, 0u);
-  int out = 0, compared = 0;
+  const Relax_result sr = relax(start, moving, searching);
+  EXPECT_EQ(sr.status, Relax_status::not_found) << sr.reason;
+  EXPECT_FALSE(sr.out_of_reach);
+  EXPECT_GT(sr.stats.candidates + sr.stats.reconfigurations_tried, 0u);
+  Relax_options whole;
+  whole.skip_out_of_reach = false;
+  int out = 0, compound_only = 0, compared = 0;
   const auto all = lcn_cfs(box1, corner, start.cf());
   for (std::size_t i = 0; i < all.size(); ++i) {
-    const Relax_result a = relax(start, all[i]);
-    if (a.out_of_reach) {
+    // Without compound turns: out of reach means not found by the whole search too.
+    const Relax_result c = relax(start, all[i], fixed_only);
+    if (c.out_of_reach) {
       ++out;
-      ASSERT_EQ(a.status, Relax_status::not_found);
+      ASSERT_EQ(c.status, Relax_status::not_found);
       const Relax_result b = relax(start, all[i], searching);
-      EXPECT_EQ(b.status, Relax_status::not_found) << to_string(all[i]) << ": " << a.reason;
-    } else if (i % 29 == 0) {
+      EXPECT_EQ(b.status, Relax_status::not_found) << to_string(all[i]) << ": " << c.reason;
+    }
+    // With them: a search by compound turns only answers as the whole search does.
+    const Relax_result a = relax(start, all[i]);
+    const bool only_compound = a.reason.find("no certified compound turn") != std::string::npos ||
+                               (c.out_of_reach && a.status == Relax_status::found);
+    EXPECT_FALSE(a.out_of_reach && c.status == Relax_status::found) << to_string(all[i]);
+    if (!only_compound && !a.out_of_reach && i % 29 != 0) continue;
+    const Relax_result b = relax(start, all[i], whole);
+    EXPECT_EQ(a.status, b.status) << to_string(all[i]) << ": " << a.reason << " / " << b.reason;
+    if (a.status == Relax_status::found && b.status == Relax_status::found) {
+      EXPECT_EQ(a.path.segments.size(), b.path.segments.size()) << to_string(all[i]);
+    }
+    if (only_compound) {
+      ++compound_only;
+    } else if (!a.out_of_reach) {
       ++compared;
-      const Relax_result b = relax(start, all[i], searching);
-      EXPECT_EQ(a.status, b.status) << to_string(all[i]);
       EXPECT_EQ(a.reason, b.reason) << to_string(all[i]);
     }
   }
-  EXPECT_GT(out, 400);  // 501 when written
-  EXPECT_GT(compared, 100);
+  EXPECT_GT(out, 400);  // 501 when written (before compound turns; the same without them)
+  EXPECT_GT(compound_only, 400);
+  EXPECT_GT(compared, 50);
 }
 
 // A transition segment whose certification fails at σ_v > 0 is shortened below σ_v and

@@ -284,11 +284,15 @@ TEST(Gcr, BoxInACornerSeedExpansion) {
 // The growth must find every one of them that a single turn with every breaking contact
 // separating at first order reaches: all those with a flat face or an edge only (43), the
 // 12 single v-f, and the 8 three-vertex CFs of the turns about the diagonals (±1, ±1, ±1)
-// (family C of relax: the LP picks the axis); and nothing outside the 183. The others are
-// real contact states next to the seed that its search does not reach in one segment: an
-// edge kept flush while the rest tilts needs a turn about a moving axis (the rotations
-// with r_12 = 0 form a surface through the identity that holds no turn about a fixed axis),
-// and a turn about (1, 1, 0) separates one face's second vertex at second order only.
+// (family C of relax: the LP picks the axis); every CF with an edge kept flush while the
+// rest tilts (48 e-f + v-f, 24 e-f + v-f + v-f), which needs a turn about a moving axis —
+// the rotations with r_12 = 0 form a surface through the identity that holds no turn about
+// a fixed axis but is swept by the compound turns (1, σλ a) ⊗ (1, σμ b), e.g.
+// (1, σλ e_x) ⊗ (1, σμ e_y) = (1, σλ, σμ, σ²λμ), z = xy (family D; the vertex of a face
+// whose edge both turns keep level with its wall leaves it at second order, by the senses
+// of the two turns); and nothing outside the 183. The other 30 (v-f + v-f and v-f + v-f +
+// v-f) are real contact states next to the seed that its search does not reach in one
+// segment: a turn about (1, 1, 0) separates one face's second vertex at second order only.
 // The PC of each face F_x, F_y, F_z of A with its wall at the turn q = (1, x, y, z).
 std::array<Principal_contact, 3> corner_face_pcs(const Polyhedron& box1, const Polyhedron& corner, const Rational& x,
                                                  const Rational& y, const Rational& z) {
@@ -383,13 +387,20 @@ TEST(Gcr, BoxInACornerSeedLcnStatesByHand) {
   for (auto v : boost::make_iterator_range(boost::vertices(g)))
     if (v != 0) found.insert(g[v].cf);
   for (const auto& cf : found) EXPECT_TRUE(derived.count(cf)) << to_string(cf) << " is not next to the seed";
-  // Every CF with a flat face or edges only, and every single vertex.
+  // Every CF with a flat face or edges only, every single vertex, and every edge flush with
+  // its wall beside vertices on the others.
+  std::size_t flush = 0;
   for (const auto& cf : derived) {
     const auto k = kinds(cf);
     if (k.count(T::v_f) == 0 || k.size() == 1) {
       EXPECT_TRUE(found.count(cf)) << to_string(cf);
     }
+    if (k.count(T::e_f) == 1 && k.count(T::v_f) == k.size() - 1 && k.size() > 1) {
+      ++flush;
+      EXPECT_TRUE(found.count(cf)) << to_string(cf) << " (a compound turn)";
+    }
   }
+  EXPECT_EQ(flush, 72u);
   // The turns about the eight diagonals, q = (1, ε s) with s ∈ {±1}³: all six entries are
   // nonzero at first order (r_12 ≈ −2ε s_z, r_13 ≈ 2ε s_y, ...), each wall gets one vertex.
   std::set<Contact_formation> diagonals;
@@ -404,22 +415,23 @@ TEST(Gcr, BoxInACornerSeedLcnStatesByHand) {
     EXPECT_TRUE(found.count(cf)) << to_string(cf) << " (a turn about a diagonal)";
   }
   EXPECT_EQ(found.size(), boost::num_vertices(g) - 1);  // one state per CF
-  // A real neighbour no search segment reaches (q = (1, −yz, y, z), y, z > 0: the floor gets
-  // the edge at x = 1, wall x the vertex (0,1,0); contact/test_relax.cpp): not found without a
-  // search, and said so.
+  EXPECT_EQ(found.size(), 153u);  // 43 + 12 + 8 + 72 + the 18 v-f + v-f that first-order turns reach
+  // The neighbour only a turn about a moving axis reaches (q = (1, −yz, y, z), y, z > 0: the
+  // floor gets the edge at x = 1, wall x the vertex (0,1,0); contact/test_relax.cpp): its
+  // edge is one compound turn, about the edge's direction y inside, the floor's normal outside.
   const int floor = face_with(corner, Vec3(0, 0, 1), 0), wall_x = face_with(corner, Vec3(1, 0, 0), 0);
   const Contact_formation moving({{T::e_f, ct::edge_between(box1, Vec3(1, 0, 0), Vec3(1, 1, 0)), floor},
                                   {T::v_f, ct::vertex_at(box1, Vec3(0, 1, 0)), wall_x}});
   ASSERT_TRUE(derived.count(moving));
-  bool said = false;
-  for (const auto& r : graph.rejected)
-    if (r.cf == moving) {
-      EXPECT_EQ(r.reason, Rejection::not_found);
-      EXPECT_NE(r.why.find("turn about a fixed axis"), std::string::npos) << r.why;
-      said = true;
-    }
-  EXPECT_TRUE(said);
-  EXPECT_GT(graph.stats.out_of_reach, 0u);
+  bool reached = false;
+  for (auto e : boost::make_iterator_range(boost::edges(g))) {
+    if (g[boost::target(e, g)].cf != moving) continue;
+    reached = true;
+    const Path_segment& seg = g[e].path.segments.front();
+    EXPECT_FALSE(seg.inner_axis.is_zero());
+    EXPECT_FALSE(seg.axis.is_zero());
+  }
+  EXPECT_TRUE(reached);
   EXPECT_LE(graph.stats.out_of_reach, graph.stats.not_found);
 }
 

@@ -108,6 +108,7 @@ nlohmann::json to_json(const Contact_path& path) {
     // Member by member, moved in (a braced list copies its elements).
     nlohmann::json j = nlohmann::json::object();
     j["axis"] = to_json(seg.axis);
+    if (!seg.inner_axis.is_zero()) j["inner_axis"] = to_json(seg.inner_axis);
     j["end"] = to_string(seg.length);
     j["t"] = std::move(t);
     j["cf"] = to_json(seg.cf);
@@ -145,6 +146,7 @@ Contact_path contact_path_from_json(const nlohmann::json& j0, std::string_view w
     const nlohmann::json& js = segs[k];
     Path_segment seg;
     seg.axis = vec3_from_json(member(js, "axis", ws), ws + ".axis");
+    if (js.contains("inner_axis")) seg.inner_axis = vec3_from_json(js["inner_axis"], ws + ".inner_axis");
     seg.length = rational_from_json(member(js, "end", ws), ws + ".end");
     if (sgn(seg.length) <= 0) throw Input_error(at(ws + ".end") + "the segment's end S must be > 0, got " + to_string(seg.length));
     const nlohmann::json& t = member(js, "t", ws);

@@ -37,6 +37,40 @@ TEST(Json, PoseBothWaysExactly) {
   EXPECT_EQ(r.translation(), Vec3(Rational(1) / 10, 0, 0));
 }
 
+// A compound turn's second axis ("inner_axis", path.hpp) is written only when nonzero and
+// read back exactly; a fixed-axis segment has none, and a bad one is named.
+TEST(Json, PathWithACompoundTurnBothWays) {
+  Contact_path p;
+  p.start = parse_pose("q=1,0,0,0 t=0,0,0");
+  p.start_cf = parse_contact_formation("f-f(f4,f5)");
+  Path_segment seg;
+  seg.axis = Vec3(0, 0, 1);
+  seg.inner_axis = Vec3(0, Rational(-1, 2), 0);
+  seg.length = Rational(1, 3);
+  seg.t = {std::vector<Rational>{0, Rational(1, 7)}, std::vector<Rational>{0}, std::vector<Rational>{0}};
+  seg.cf = parse_contact_formation("e-f(e1,f5)");
+  p.segments.push_back(seg);
+  seg.inner_axis = Vec3();
+  p.segments.push_back(seg);
+  const auto j = to_json(p);
+  EXPECT_EQ(j["segments"][0]["inner_axis"], (nlohmann::json{"0", "-1/2", "0"}));
+  EXPECT_FALSE(j["segments"][1].contains("inner_axis"));
+  const Contact_path back = contact_path_from_json(j, "path");
+  ASSERT_EQ(back.segments.size(), 2u);
+  EXPECT_EQ(back.segments[0].inner_axis, Vec3(0, Rational(-1, 2), 0));
+  EXPECT_EQ(back.segments[0].axis, Vec3(0, 0, 1));
+  EXPECT_TRUE(back.segments[1].inner_axis.is_zero());
+  EXPECT_EQ(to_json(back), j);
+  auto bad = j;
+  bad["segments"][0]["inner_axis"] = nlohmann::json{"0", "x"};
+  try {
+    contact_path_from_json(bad, "path");
+    ADD_FAILURE() << "accepted a bad inner_axis";
+  } catch (const Input_error& e) {
+    EXPECT_NE(std::string(e.what()).find("path.segments[0].inner_axis"), std::string::npos) << e.what();
+  }
+}
+
 TEST(Json, PlaneIsExactStrings) {
   const Plane pl{Vec3(0, 0, -1), Rational(3) / 2};
   EXPECT_EQ(to_json(pl), nlohmann::json::parse(R"({"normal": ["0", "0", "-1"], "offset": "3/2"})"));

@@ -3,11 +3,15 @@
 //
 // A path is a start pose with its claimed CF and a list of segments. Segment k starts at
 // pose (q_k, t_k): the start pose, or where segment k − 1 ended. For σ in [0, S], S > 0:
-//   q(σ) = (1, σ·a) ⊗ q_base          (Hamilton product; a = 0 keeps the rotation),
-//   t(σ) = N(σ) / (1 + σ²|a|²),        N_i(σ) = Σ_j c_ij σ^j,
+//   q(σ) = (1, σ·a) ⊗ (1, σ·b) ⊗ q_base     (Hamilton products; a = 0 or b = 0: that factor
+//                                          is 1; both zero keep the rotation),
+//   t(σ) = N(σ) / D(σ),   D(σ) = (1 + σ²|a|²)(1 + σ²|b|²),   N_i(σ) = Σ_j c_ij σ^j,
 // with q_base = q_k and N(0) = t_k for a forward segment, traversed from σ = 0 to S; and
-// q_base = (1, −S·a) ⊗ q_k and N(S) / (1 + S²|a|²) = t_k for a reversed one, traversed from
-// σ = S down to 0. `cf` is claimed for every σ in the open interval (0, S), `end_cf` at the
+// q_base = (1, −S·b) ⊗ (1, −S·a) ⊗ q_k and N(S) / D(S) = t_k for a reversed one, traversed
+// from σ = S down to 0. With b = 0 the segment turns about the fixed axis a; with both, the
+// turn about b (a world direction at the segment's start) is followed by the turn about a,
+// both with σ: a turn about a moving axis (the compound turns of relax.hpp, which keep an
+// edge flush with a face while the body tilts both ways). `cf` is claimed for every σ in the open interval (0, S), `end_cf` at the
 // end of the traversal (σ = S forward, σ = 0 reversed). Flipping `reversed` on the same
 // data traverses the same curve backwards, so reversing a path is exact (reversed()).
 //
@@ -25,6 +29,7 @@ namespace cstate {
 
 struct Path_segment {
   Vec3 axis;                               ///< a; the zero vector keeps the rotation
+  Vec3 inner_axis;                         ///< b, turned about first; zero: none (a fixed-axis turn)
   Rational length = 1;                     ///< S > 0
   std::array<std::vector<Rational>, 3> t;  ///< N_i(σ) = Σ_j t[i][j] σ^j (each nonempty)
   Contact_formation cf;                    ///< claimed on (0, S)
@@ -41,16 +46,20 @@ struct Contact_path {
   std::vector<Path_segment> segments;
 };
 
-/// The curve of a segment as traversed from a given pose: q(σ) = (1, σa) ⊗ base and t(σ).
+/// The curve of a segment as traversed from a given pose: q(σ) = (1, σa) ⊗ (1, σb) ⊗ base
+/// and t(σ).
 struct Segment_curve {
   Quaternion base;
   Vec3 axis;
+  Vec3 inner_axis;
   std::array<std::vector<Rational>, 3> t;
   Rational length;
   bool reversed = false;
 
   /// The pose at parameter σ (any rational; the segment is σ in [0, length]).
   Pose at(const Rational& sigma) const;
+  /// Whether the rotation changes along the curve (a or b nonzero).
+  bool turns() const { return !axis.is_zero() || !inner_axis.is_zero(); }
   /// σ where the traversal starts / ends (0 and S, or S and 0 when reversed).
   Rational start_parameter() const { return reversed ? length : Rational(0); }
   Rational end_parameter() const { return reversed ? Rational(0) : length; }
@@ -76,7 +85,7 @@ std::vector<Pose> segment_start_poses(const Contact_path& path);
 Contact_path reversed(const Contact_path& path);
 
 /// The path of the whole scene moved by the rigid motion g (B moved by g as well): every
-/// pose p becomes g ∘ p; segment axes become R_g a and numerators R_g N(σ) + (1 + σ²|a|²) t_g.
+/// pose p becomes g ∘ p; segment axes become R_g a, R_g b and numerators R_g N(σ) + D(σ) t_g.
 /// Element ids and CFs are unchanged. Exact.
 Contact_path moved(const Contact_path& path, const Pose& g);
 

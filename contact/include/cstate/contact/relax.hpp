@@ -60,6 +60,11 @@ struct Relax_options {
   /// shorten_until_certified), and it is accepted without another certify() call. On: the
   /// certifier runs again (tests compare the two).
   bool recertify_shortenings = false;
+  /// Propose compound turns (family D, contact/README "The search"): a turn about an edge's
+  /// own direction and one about the face's normal together, which keep an edge flush with a
+  /// face (e-f, f-e) while the body tilts both ways — a turn about a moving axis. Off: only
+  /// turns about one fixed axis (tests compare the two).
+  bool compound_turns = true;
 };
 
 struct Relax_stats {
