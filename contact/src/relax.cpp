@@ -1116,6 +1116,66 @@ struct Search {
     return std::nullopt;
   }
 
+  // Family E: turns about the bisectors of two of B's faces at the target's contacts (the
+  // sum and the difference of their unit normals: (1, ±1, 0) for two walls of a corner), with
+  // the translation solved as in family A. A turn about (1, 1, 0) off three walls puts one
+  // vertex on each wall, but on the walls x and y it keeps a face's edge level at first order
+  // (its two vertices tie): the one that must leave does so at second order only, so the
+  // first-order LP of families A and C, which asks every witness to leave at a positive
+  // rate, cannot propose it. Here a witness whose row is zero is checked on the candidate's
+  // own curve instead (compound_leaves), as in family D.
+  std::optional<Path_segment> family_e(const Pose& pose, const Contact_formation& cf_i, const Contact_formation& target,
+                                       const std::vector<Witness>& breaking) {
+    if (breaking.empty() || target.empty()) return std::nullopt;
+    std::vector<Vec3> normals;
+    for (const auto& pc : target.pcs())
+      for (int f : s.pb.incident_faces(pc.b_ref())) add_direction(normals, near_unit(s.normal_b(f)));
+    std::vector<Vec3> axes;
+    for (std::size_t i = 0; i < normals.size(); ++i)
+      for (std::size_t j = i + 1; j < normals.size(); ++j) {
+        add_direction(axes, normals[i] + normals[j]);
+        add_direction(axes, normals[i] - normals[j]);
+      }
+    if (axes.empty()) return std::nullopt;
+    const auto at_pose = translations_at(s, target, pose.rotation());
+    if (!at_pose) return std::nullopt;
+    const std::vector<Vec3> cands = basis_vectors(s, {&target, &cf_i});
+    const std::vector<Vec3> free = covariant_basis(at_pose->directions, cands);
+    std::vector<std::array<Vec3, 2>> J;
+    for (const auto& pc : target.pcs())
+      for (const auto& row : jacobian_rows(s.pa, s.pb, pc, pose)) J.push_back(row);
+    const Vec3 t0 = pose.translation();
+    for (const Vec3& k : axes) {
+      if (k.is_zero()) continue;
+      const auto tau = keeping_rate(J, Rational(2) * k, t0, free);
+      if (!tau) continue;
+      std::vector<std::vector<Rational>> rows;
+      std::vector<const Witness*> ties;
+      for (const auto& wv : breaking) {
+        std::vector<Rational> r{dot(wv.normal, Rational(2) * cross(k, wv.point - t0) + *tau)};
+        for (const auto& fd : free) r.push_back(dot(wv.normal, fd));
+        if (std::any_of(r.begin(), r.end(), [](const Rational& x) { return sgn(x) != 0; })) rows.push_back(std::move(r));
+        else ties.push_back(&wv);
+      }
+      if (ties.empty() || rows.empty()) continue;  // no tie: families A and C had this LP
+      ++st.lps;
+      const auto [x, delta] = max_min_rate(rows, 1 + free.size());
+      if (sgn(delta) <= 0 || sgn(x[0]) == 0) continue;
+      const auto fam = solved_family(s, target, pose, k, cands, at_pose);
+      if (!fam) continue;
+      Vec3 w;
+      for (std::size_t j = 0; j < free.size(); ++j) w += x[1 + j] * free[j];
+      w += x[0] * (*tau - fam->rate());
+      Path_segment seg = family_a_segment(pose, k, *fam, x[0], w, Rational(1), target);
+      bool leave = true;
+      for (const Witness* wv : ties) leave = leave && compound_leaves(pose, seg, *wv);
+      if (!leave) continue;
+      ++st.candidates;
+      if (auto out = shorten_until_certified(pose, cf_i, std::move(seg))) return out;
+    }
+    return std::nullopt;
+  }
+
   // The compound turn about (A, B) from `pose` with the translation solved from the target's
   // equalities (across the freedom `free`) and the first-order translation rate `rate0` +
   // Σ x[off + j] free_j. None when D(σ) t(σ) is not a polynomial of degree at most 4.
@@ -1186,7 +1246,12 @@ struct Search {
       if (auto seg = family_c(pose, cf_i, target, breaking)) return seg;
     }
     if (auto seg = reach(pose, cf_i, target)) return seg;
-    if (adjacent && opt.compound_turns) return family_d(pose, cf_i, target, breaking_witnesses(s, pose, target, false, true));
+    if (!adjacent) return std::nullopt;
+    std::vector<Witness> per_face;
+    if (opt.compound_turns || opt.second_order_turns) per_face = breaking_witnesses(s, pose, target, false, true);
+    if (opt.compound_turns)
+      if (auto seg = family_d(pose, cf_i, target, per_face)) return seg;
+    if (opt.second_order_turns) return family_e(pose, cf_i, target, per_face);
     return std::nullopt;
   }
 

@@ -290,9 +290,11 @@ TEST(Gcr, BoxInACornerSeedExpansion) {
 // a fixed axis but is swept by the compound turns (1, σλ a) ⊗ (1, σμ b), e.g.
 // (1, σλ e_x) ⊗ (1, σμ e_y) = (1, σλ, σμ, σ²λμ), z = xy (family D; the vertex of a face
 // whose edge both turns keep level with its wall leaves it at second order, by the senses
-// of the two turns); and nothing outside the 183. The other 30 (v-f + v-f and v-f + v-f +
-// v-f) are real contact states next to the seed that its search does not reach in one
-// segment: a turn about (1, 1, 0) separates one face's second vertex at second order only.
+// of the two turns); the turns about the bisectors (1, ±1, 0) and the like, which put a
+// vertex on each wall although they keep a face's edge level at first order on two walls —
+// the vertex that must leave does so at second order (family E); and nothing outside the
+// 183. The 6 others (v-f + v-f) are real contact states next to the seed that its search
+// does not reach in one segment.
 // The PC of each face F_x, F_y, F_z of A with its wall at the turn q = (1, x, y, z).
 std::array<Principal_contact, 3> corner_face_pcs(const Polyhedron& box1, const Polyhedron& corner, const Rational& x,
                                                  const Rational& y, const Rational& z) {
@@ -415,7 +417,18 @@ TEST(Gcr, BoxInACornerSeedLcnStatesByHand) {
     EXPECT_TRUE(found.count(cf)) << to_string(cf) << " (a turn about a diagonal)";
   }
   EXPECT_EQ(found.size(), boost::num_vertices(g) - 1);  // one state per CF
-  EXPECT_EQ(found.size(), 153u);  // 43 + 12 + 8 + 72 + the 18 v-f + v-f that first-order turns reach
+  // The turns about the 12 bisectors (±1, ±1, 0), (±1, 0, ±1), (0, ±1, ±1) (family E), a
+  // vertex on each wall: with the 8 diagonals, all 20 three-vertex CFs.
+  std::size_t three_vertices = 0;
+  for (const auto& cf : derived)
+    if (kinds(cf) == std::multiset<Pc_type>{T::v_f, T::v_f, T::v_f}) {
+      ++three_vertices;
+      EXPECT_TRUE(found.count(cf)) << to_string(cf) << " (a turn about a bisector)";
+    }
+  EXPECT_EQ(three_vertices, 20u);
+  // 43 + 12 + 72 + 20, and 30 of the 36 v-f + v-f: the 6 others keep the box's corner vertex
+  // (0,0,0), at the corner's own vertex, on one wall while it leaves the other two.
+  EXPECT_EQ(found.size(), 177u);
   // The neighbour only a turn about a moving axis reaches (q = (1, −yz, y, z), y, z > 0: the
   // floor gets the edge at x = 1, wall x the vertex (0,1,0); contact/test_relax.cpp): its
   // edge is one compound turn, about the edge's direction y inside, the floor's normal outside.
@@ -433,6 +446,33 @@ TEST(Gcr, BoxInACornerSeedLcnStatesByHand) {
   }
   EXPECT_TRUE(reached);
   EXPECT_LE(graph.stats.out_of_reach, graph.stats.not_found);
+}
+
+// A turn about the bisector (1, 1, 0) of the walls x and y: q = (1, ε, ε, 0) gives each wall
+// one vertex (corner_face_pcs), but at first order the turn keeps the edge (0,0,0)–(0,1,0)
+// level with wall x and (0,0,1)–(1,0,1) level with wall y ((ω × p)_x = ω_y p_z and
+// (ω × p)_y = −ω_x p_z for ω ∥ (1, 1, 0)): which vertex of each stays is a second-order
+// matter. relax finds it (family E), with a turn about a fixed axis parallel to (1, 1, 0);
+// without the second-order check it does not.
+TEST(Gcr, ATurnAboutABisectorWhoseTiesBreakAtSecondOrder) {
+  const Polyhedron box1 = make(box(0, 0, 0, 1, 1, 1), "box"), corner = make(ct::corner_block(), "corner");
+  const Contact_body A(box1), B(corner);
+  const Relax_start start(A, B, Pose());
+  const Rational e(1, 1000);
+  const auto pc = corner_face_pcs(box1, corner, e, e, 0);
+  const Contact_formation target(std::vector<Principal_contact>(pc.begin(), pc.end()));
+  for (const auto& p : pc) ASSERT_EQ(p.type, Pc_type::v_f) << to_string(target);
+  const Relax_result r = relax(start, target);
+  ASSERT_EQ(r.status, Relax_status::found) << to_string(target) << ": " << r.reason;
+  ASSERT_EQ(r.path.segments.size(), 1u);
+  const Vec3& k = r.path.segments[0].axis;
+  EXPECT_TRUE(r.path.segments[0].inner_axis.is_zero());
+  EXPECT_TRUE(k.x == k.y && sgn(k.x) != 0 && sgn(k.z) == 0) << to_string(k);
+  EXPECT_TRUE(certify(A, B, r.path).certified);
+  EXPECT_EQ(detect(A, B, r.reached).cf, target);
+  Relax_options first_order;
+  first_order.second_order_turns = false;
+  EXPECT_EQ(relax(start, target, first_order).status, Relax_status::not_found);
 }
 
 // The unreachable filter. The cube at t = (0, 1/2, 0) touches the corner's floor z = 0 and

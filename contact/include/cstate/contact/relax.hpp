@@ -65,6 +65,10 @@ struct Relax_options {
   /// face (e-f, f-e) while the body tilts both ways — a turn about a moving axis. Off: only
   /// turns about one fixed axis (tests compare the two).
   bool compound_turns = true;
+  /// Propose turns about the bisectors of two of B's faces whose ties (two vertices of a
+  /// face's edge level at first order) break at second order (family E): a box in a corner
+  /// turning about (1, 1, 0). Off: tests compare.
+  bool second_order_turns = true;
 };
 
 struct Relax_stats {
