@@ -22,6 +22,7 @@
 #include <climits>
 #include <cmath>
 #include <map>
+#include <functional>
 #include <mutex>
 #include <optional>
 #include <random>
@@ -1036,8 +1037,8 @@ struct Search {
   // velocity, as in families A and C; the compound turn about (λa, μb) gets its exact family
   // and is certified.
   std::optional<Path_segment> family_d(const Pose& pose, const Contact_formation& cf_i, const Contact_formation& target,
-                                       const std::vector<Witness>& breaking) {
-    if (breaking.empty() || target.empty()) return std::nullopt;
+                                       const std::function<const std::vector<Witness>&()>& witnesses) {
+    if (target.empty()) return std::nullopt;
     std::vector<std::pair<Vec3, Vec3>> pairs;  // (a, b), near unit
     for (const auto& pc : target.pcs()) {
       Vec3 a, b;
@@ -1063,8 +1064,16 @@ struct Search {
       for (const auto& row : jacobian_rows(s.pa, s.pb, pc, pose)) J.push_back(row);
     const Vec3 t0 = pose.translation();
     for (const auto& [a, b] : pairs) {
+      // A row with no translation part is an orientation equality: both turns must keep it
+      // at first order (j_ω·a = j_ω·b = 0), or no translation rate helps.
+      if (std::any_of(J.begin(), J.end(), [&](const std::array<Vec3, 2>& row) {
+            return row[1].is_zero() && (sgn(dot(row[0], a)) != 0 || sgn(dot(row[0], b)) != 0);
+          }))
+        continue;
       const auto ta = keeping_rate(J, Rational(2) * a, t0, free), tb = keeping_rate(J, Rational(2) * b, t0, free);
       if (!ta || !tb) continue;
+      const std::vector<Witness>& breaking = witnesses();
+      if (breaking.empty()) return std::nullopt;
       const std::size_t n = 2 + free.size();
       // A witness whose row is zero has no first-order rate on any motion of the family (a
       // face's edge that both turns keep level with a wall, one vertex of it kept on the
@@ -1125,8 +1134,8 @@ struct Search {
   // rate, cannot propose it. Here a witness whose row is zero is checked on the candidate's
   // own curve instead (compound_leaves), as in family D.
   std::optional<Path_segment> family_e(const Pose& pose, const Contact_formation& cf_i, const Contact_formation& target,
-                                       const std::vector<Witness>& breaking) {
-    if (breaking.empty() || target.empty()) return std::nullopt;
+                                       const std::function<const std::vector<Witness>&()>& witnesses) {
+    if (target.empty()) return std::nullopt;
     std::vector<Vec3> normals;
     for (const auto& pc : target.pcs())
       for (int f : s.pb.incident_faces(pc.b_ref())) add_direction(normals, near_unit(s.normal_b(f)));
@@ -1147,8 +1156,14 @@ struct Search {
     const Vec3 t0 = pose.translation();
     for (const Vec3& k : axes) {
       if (k.is_zero()) continue;
+      if (std::any_of(J.begin(), J.end(), [&](const std::array<Vec3, 2>& row) {
+            return row[1].is_zero() && sgn(dot(row[0], k)) != 0;
+          }))
+        continue;  // the turn breaks an orientation equality at first order
       const auto tau = keeping_rate(J, Rational(2) * k, t0, free);
       if (!tau) continue;
+      const std::vector<Witness>& breaking = witnesses();
+      if (breaking.empty()) return std::nullopt;
       std::vector<std::vector<Rational>> rows;
       std::vector<const Witness*> ties;
       for (const auto& wv : breaking) {
@@ -1234,9 +1249,15 @@ struct Search {
     const bool adjacent = std::all_of(target.pcs().begin(), target.pcs().end(),
                                       [&](const Principal_contact& pc) { return is_valid(s.A, s.B, pc, pose); });
     std::vector<Witness> breaking;
+    // Families D and E's witnesses, made when one of them gets to its LP.
+    std::optional<std::vector<Witness>> per_face;
+    const std::function<const std::vector<Witness>&()> witnesses = [&]() -> const std::vector<Witness>& {
+      if (!per_face) per_face = breaking_witnesses(s, pose, target, false, true);
+      return *per_face;
+    };
     if (only_compound) {
       if (!adjacent) return std::nullopt;
-      return family_d(pose, cf_i, target, breaking_witnesses(s, pose, target, false, true));
+      return family_d(pose, cf_i, target, witnesses);
     }
     if (adjacent) {
       breaking = breaking_witnesses(s, pose, target);
@@ -1247,11 +1268,9 @@ struct Search {
     }
     if (auto seg = reach(pose, cf_i, target)) return seg;
     if (!adjacent) return std::nullopt;
-    std::vector<Witness> per_face;
-    if (opt.compound_turns || opt.second_order_turns) per_face = breaking_witnesses(s, pose, target, false, true);
     if (opt.compound_turns)
-      if (auto seg = family_d(pose, cf_i, target, per_face)) return seg;
-    if (opt.second_order_turns) return family_e(pose, cf_i, target, per_face);
+      if (auto seg = family_d(pose, cf_i, target, witnesses)) return seg;
+    if (opt.second_order_turns) return family_e(pose, cf_i, target, witnesses);
     return std::nullopt;
   }
 
