@@ -50,10 +50,11 @@ struct Relax_options {
   int max_shortenings = 12;          ///< per candidate transition: shorter S until it certifies
   int reconfiguration_targets = 12;  ///< reconfiguration poses tried (exact constructions first)
   int max_candidates = 24;           ///< transition directions tried per pose
-  /// Answer not_found at once (`out_of_reach`) when no motion the search proposes can hold
-  /// the target (fixed_turn_conflict, constraints.hpp, at every rotation a transition of the
-  /// search starts from): the search would not find it either. Off: the search runs (tests
-  /// compare the two).
+  /// Answer not_found at once (`out_of_reach`) when no turn about a fixed axis the search
+  /// proposes can hold the target (fixed_turn_conflict, constraints.hpp, at every rotation a
+  /// transition of the search starts from): the search would not find it either. A target
+  /// with an e-f or f-e PC is then searched with compound turns only (which turn about a
+  /// moving axis). Off: the whole search runs (tests compare the two).
   bool skip_out_of_reach = true;
   /// Certify a transition segment again after shortening it. Off (the default): the failed
   /// certification of the longer segment proves the shorter one (relax.cpp,
