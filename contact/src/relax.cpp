@@ -1032,6 +1032,31 @@ struct Search {
     return shorten_until_certified(pose, cf_i, family_a_segment(pose, k, *fam, Rational(1), rate - fam->rate(), Rational(1), target));
   }
 
+  // What families D and E share about a target at a pose: its translation set at the pose's
+  // rotation, the covariant candidate vectors and basis of its freedom, its Jacobian rows.
+  struct Target_setup {
+    std::optional<Translation_set> at_pose;
+    std::vector<Vec3> cands, free;
+    std::vector<std::array<Vec3, 2>> J;
+  };
+  std::optional<Target_setup> target_setup(const Pose& pose, const Contact_formation& cf_i,
+                                           const Contact_formation& target) const {
+    Target_setup t;
+    t.at_pose = translations_at(s, target, pose.rotation());
+    if (!t.at_pose) return std::nullopt;
+    t.cands = basis_vectors(s, {&target, &cf_i});
+    t.free = covariant_basis(t.at_pose->directions, t.cands);
+    for (const auto& pc : target.pcs())
+      for (const auto& row : jacobian_rows(s.pa, s.pb, pc, pose)) t.J.push_back(row);
+    return t;
+  }
+  // Whether a turn with angular velocity ∥ k breaks one of the orientation equalities (the
+  // rows with no translation part) at first order: no translation rate keeps it then.
+  static bool breaks_orientation(const std::vector<std::array<Vec3, 2>>& J, const Vec3& k) {
+    return std::any_of(J.begin(), J.end(),
+                       [&](const std::array<Vec3, 2>& row) { return row[1].is_zero() && sgn(dot(row[0], k)) != 0; });
+  }
+
   // Family D (see Compound_family): for each e-f and f-e PC of the target, the LP picks the
   // rates λ, μ of the two turns (angular velocity 2(λa + μb) at σ = 0) and the free
   // velocity, as in families A and C; the compound turn about (λa, μb) gets its exact family
@@ -1055,21 +1080,12 @@ struct Search {
       pairs.emplace_back(near_unit(a), near_unit(b));
     }
     if (pairs.empty()) return std::nullopt;
-    const auto at_pose = translations_at(s, target, pose.rotation());
-    if (!at_pose) return std::nullopt;
-    const std::vector<Vec3> cands = basis_vectors(s, {&target, &cf_i});
-    const std::vector<Vec3> free = covariant_basis(at_pose->directions, cands);
-    std::vector<std::array<Vec3, 2>> J;
-    for (const auto& pc : target.pcs())
-      for (const auto& row : jacobian_rows(s.pa, s.pb, pc, pose)) J.push_back(row);
+    const auto setup = target_setup(pose, cf_i, target);
+    if (!setup) return std::nullopt;
+    const auto& [at_pose, cands, free, J] = *setup;
     const Vec3 t0 = pose.translation();
     for (const auto& [a, b] : pairs) {
-      // A row with no translation part is an orientation equality: both turns must keep it
-      // at first order (j_ω·a = j_ω·b = 0), or no translation rate helps.
-      if (std::any_of(J.begin(), J.end(), [&](const std::array<Vec3, 2>& row) {
-            return row[1].is_zero() && (sgn(dot(row[0], a)) != 0 || sgn(dot(row[0], b)) != 0);
-          }))
-        continue;
+      if (breaks_orientation(J, a) || breaks_orientation(J, b)) continue;
       const auto ta = keeping_rate(J, Rational(2) * a, t0, free), tb = keeping_rate(J, Rational(2) * b, t0, free);
       if (!ta || !tb) continue;
       const std::vector<Witness>& breaking = witnesses();
@@ -1146,20 +1162,13 @@ struct Search {
         add_direction(axes, normals[i] - normals[j]);
       }
     if (axes.empty()) return std::nullopt;
-    const auto at_pose = translations_at(s, target, pose.rotation());
-    if (!at_pose) return std::nullopt;
-    const std::vector<Vec3> cands = basis_vectors(s, {&target, &cf_i});
-    const std::vector<Vec3> free = covariant_basis(at_pose->directions, cands);
-    std::vector<std::array<Vec3, 2>> J;
-    for (const auto& pc : target.pcs())
-      for (const auto& row : jacobian_rows(s.pa, s.pb, pc, pose)) J.push_back(row);
+    const auto setup = target_setup(pose, cf_i, target);
+    if (!setup) return std::nullopt;
+    const auto& [at_pose, cands, free, J] = *setup;
     const Vec3 t0 = pose.translation();
     for (const Vec3& k : axes) {
       if (k.is_zero()) continue;
-      if (std::any_of(J.begin(), J.end(), [&](const std::array<Vec3, 2>& row) {
-            return row[1].is_zero() && sgn(dot(row[0], k)) != 0;
-          }))
-        continue;  // the turn breaks an orientation equality at first order
+      if (breaks_orientation(J, k)) continue;
       const auto tau = keeping_rate(J, Rational(2) * k, t0, free);
       if (!tau) continue;
       const std::vector<Witness>& breaking = witnesses();
