@@ -1279,7 +1279,12 @@ struct Search {
     if (!adjacent) return std::nullopt;
     if (opt.compound_turns)
       if (auto seg = family_d(pose, cf_i, target, witnesses)) return seg;
-    if (opt.second_order_turns) return family_e(pose, cf_i, target, witnesses);
+    if (opt.second_order_turns) {
+      if (auto seg = family_e(pose, cf_i, target, witnesses)) return seg;
+      // Family C again on the per-face witnesses: a vertex at a concave corner of B that a
+      // target PC keeps on one wall (its pair counts as kept) must still leave the others.
+      if (!witnesses().empty()) return family_c(pose, cf_i, target, witnesses());
+    }
     return std::nullopt;
   }
 

@@ -293,8 +293,10 @@ TEST(Gcr, BoxInACornerSeedExpansion) {
 // of the two turns); the turns about the bisectors (1, ±1, 0) and the like, which put a
 // vertex on each wall although they keep a face's edge level at first order on two walls —
 // the vertex that must leave does so at second order (family E); and nothing outside the
-// 183. The 6 others (v-f + v-f) are real contact states next to the seed that its search
-// does not reach in one segment.
+// 183. The last 6 (v-f + v-f) keep the box's corner vertex, at the corner's own vertex, on
+// one wall while it leaves the other two (the turn family C's LP picks, once each of the
+// vertex's walls is a witness of its own — a vertex kept on one wall counted as kept on
+// all). So every one of the 183 is found.
 // The PC of each face F_x, F_y, F_z of A with its wall at the turn q = (1, x, y, z).
 std::array<Principal_contact, 3> corner_face_pcs(const Polyhedron& box1, const Polyhedron& corner, const Rational& x,
                                                  const Rational& y, const Rational& z) {
@@ -426,9 +428,11 @@ TEST(Gcr, BoxInACornerSeedLcnStatesByHand) {
       EXPECT_TRUE(found.count(cf)) << to_string(cf) << " (a turn about a bisector)";
     }
   EXPECT_EQ(three_vertices, 20u);
-  // 43 + 12 + 72 + 20, and 30 of the 36 v-f + v-f: the 6 others keep the box's corner vertex
-  // (0,0,0), at the corner's own vertex, on one wall while it leaves the other two.
-  EXPECT_EQ(found.size(), 177u);
+  // And the 36 v-f + v-f, the 6 of them that keep the box's corner vertex (0,0,0), at the
+  // corner's own vertex, on one wall while it leaves the other two included: every one of
+  // the 183 (43 + 12 + 72 + 20 + 36).
+  EXPECT_EQ(found.size(), 183u);
+  EXPECT_EQ(found, derived);
   // The neighbour only a turn about a moving axis reaches (q = (1, −yz, y, z), y, z > 0: the
   // floor gets the edge at x = 1, wall x the vertex (0,1,0); contact/test_relax.cpp): its
   // edge is one compound turn, about the edge's direction y inside, the floor's normal outside.

@@ -202,12 +202,12 @@ class Degrees(Case):
 
     def test_corner(self):
         r = self.json("degrees.py", ARGS.corner)
-        # The seed's 177 LCN states that its search reaches (of the 183 that exist:
+        # All of the seed's 183 LCN states, which its search reaches (derived by hand in
         # tests/graph/test_gcr.cpp, BoxInACornerSeedLcnStatesByHand), one edge each.
-        self.assertEqual((r["states"], r["edges"]), (178, 177))
-        self.assertEqual(self.hist(r["out_degree"]), {0: 177, 177: 1})  # only the seed is expanded (depth 1)
-        self.assertEqual(self.hist(r["in_degree"]), {0: 1, 1: 177})  # each LCN state is entered from the seed
-        self.assertEqual(self.hist(r["depth"]), {0: 1, 1: 177})  # --max-depth 1
+        self.assertEqual((r["states"], r["edges"]), (184, 183))
+        self.assertEqual(self.hist(r["out_degree"]), {0: 183, 183: 1})  # only the seed is expanded (depth 1)
+        self.assertEqual(self.hist(r["in_degree"]), {0: 1, 1: 183})  # each LCN state is entered from the seed
+        self.assertEqual(self.hist(r["depth"]), {0: 1, 1: 183})  # --max-depth 1
         self.assertEqual(self.hist(r["dof"])[0], 1)  # three f-f fix the seed; each LCN state drops a constraint
         # 3 PCs: the seed; for each of its 3 f-f the cube turned either way about that face's
         # normal, two of its edges on the other two walls (f-f + e-f + e-f); the turns about
@@ -251,8 +251,8 @@ class Components(Case):
 
     def test_corner(self):
         r = self.json("components.py", ARGS.corner)
-        self.assertEqual([c["size"] for c in r["weak"]], [178])  # a star: every edge at the seed
-        self.assertEqual(self.hist(r["strong_sizes"]), {1: 178})  # a star has no cycle
+        self.assertEqual([c["size"] for c in r["weak"]], [184])  # a star: every edge at the seed
+        self.assertEqual(self.hist(r["strong_sizes"]), {1: 184})  # a star has no cycle
         # Free space: the seed lifts off; free space is never expanded.
         self.assertEqual([(f["in_degree"], f["out_degree"]) for f in r["free_space"]], [(1, 0)])
         self.assertEqual(r["isolated"], [])
@@ -308,9 +308,9 @@ class Paths(Case):
 
     def test_corner(self):
         r = self.json("paths.py", ARGS.corner, "--from", 1, "--to", 2, "--all")
-        self.assertEqual([c["diameter"] for c in r["components"]], [2])  # a star of 177 leaves
+        self.assertEqual([c["diameter"] for c in r["components"]], [2])  # a star of 183 leaves
         self.assertEqual((r["seeds"][0]["eccentricity"], self.hist(r["seeds"][0]["distances"])),
-                         (1, {0: 1, 1: 177}))  # the centre of the star
+                         (1, {0: 1, 1: 183}))  # the centre of the star
         # Two leaves: the one path through the seed, making contact back to it, relaxing again.
         self.assertEqual([[(x["id"], x["step"]) for x in path] for path in r["path"]["paths"]],
                          [[(1, None), (0, "contact"), (2, "relax")]])
@@ -359,8 +359,8 @@ class Regions(Case):
 
     def test_corner(self):
         r = self.json("regions.py", ARGS.corner)
-        # The seed's LCN CFs are distinct, one state each (178 CFs, 178 states).
-        self.assertEqual((r["cfs"], r["cfs_with_several_states"], r["by_type"]), (178, 0, []))
+        # The seed's LCN CFs are distinct, one state each (184 CFs, 184 states).
+        self.assertEqual((r["cfs"], r["cfs_with_several_states"], r["by_type"]), (184, 0, []))
 
     def test_toy(self):
         r = self.json("regions.py", self.toy)
@@ -402,9 +402,9 @@ class Compare(Case):
     def test_cube_table_and_corner(self):
         r = self.json("compare.py", ARGS.cube_table, ARGS.corner)
         c = self.counts(r)
-        self.assertEqual(c["states"], (106, 178, 72))  # the two graphs' states (README, --max-depth 1)
-        self.assertEqual(c["cfs"], (98, 178, 80))
-        self.assertEqual(c["edges"], (521, 177, -344))
+        self.assertEqual(c["states"], (106, 184, 78))  # the two graphs' states (README, --max-depth 1)
+        self.assertEqual(c["cfs"], (98, 184, 86))
+        self.assertEqual(c["edges"], (521, 183, -338))
         self.assertEqual((c["seeds"], c["free_space"]), ((1, 1, 0), (1, 1, 0)))  # one seed, one free space each
         # Free space ("none") is the one CF text certainly in both; the other texts name
         # elements of different models.

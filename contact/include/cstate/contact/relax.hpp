@@ -67,8 +67,9 @@ struct Relax_options {
   /// turns about one fixed axis (tests compare the two).
   bool compound_turns = true;
   /// Propose turns about the bisectors of two of B's faces whose ties (two vertices of a
-  /// face's edge level at first order) break at second order (family E): a box in a corner
-  /// turning about (1, 1, 0). Off: tests compare.
+  /// face's edge level at first order) break at second order (family E: a box in a corner
+  /// turning about (1, 1, 0)), and family C's turn again on per-face witnesses (a vertex at
+  /// a concave corner of B kept on one wall must leave the others). Off: tests compare.
   bool second_order_turns = true;
 };
 
