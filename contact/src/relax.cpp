@@ -224,7 +224,8 @@ std::vector<Vec3> e_e_touch_witness_points(const Scene& s, const Pose& pose, con
 // at a concave edge or corner of B separates from each wall it must leave (the sum of the
 // normals of the degenerate pairs below lets it go into one wall while it leaves another),
 // and a vertex that a target PC keeps on one wall only still leaves the other (a box edge
-// along the corner's floor edge, kept on the floor, leaving the wall). Family D's witnesses.
+// along the corner's floor edge, kept on the floor, leaving the wall). The witnesses of
+// families D and E and of family C's second pass.
 std::vector<Witness> breaking_witnesses(const Scene& s, const Pose& pose, const Contact_formation& target,
                                         bool exact_only = false, bool per_face = false) {
   std::vector<Witness> out;
