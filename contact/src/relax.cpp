@@ -508,7 +508,7 @@ std::optional<Vec3> point_across(const Translation_set& set, const std::vector<V
 // quadratic when the equalities' coefficients do not change under the rotation; it is
 // interpolated at σ = 0, 1, 2 and checked at σ = 3.
 struct Solved_family {
-  std::array<Coeffs, 3> Np;     // quadratic coefficients per coordinate (axis k)
+  std::array<Coeffs, 3> Np;     // coefficients per coordinate: quadratic (axis k); degree 4 for family D
   std::vector<Vec3> free;       // covariant null-space basis of the equalities (at σ = 0)
   // The translation's rate at σ = 0 (the σ coefficients of the numerators).
   Vec3 rate() const {
@@ -638,13 +638,8 @@ Rational eval_at(const Coeffs& c, const Rational& x) {
 // two, and compound turns with a ∥ n_B, b ∥ u_A sweep it. For a face of A on an edge of B
 // (f-e) likewise with a ∥ u_B, b ∥ n_A. When the constraint rows do not turn (B's normals),
 // D(σ) t(σ) is a polynomial of degree at most 4 (D = (1 + σ²|a|²)(1 + σ²|b|²)): interpolated
-// at σ = 0, ..., 4 and checked at σ = 5 and 6.
-struct Compound_family {
-  std::array<Coeffs, 3> Np;
-  Vec3 rate() const {
-    return Vec3(Np[0].size() > 1 ? Np[0][1] : 0, Np[1].size() > 1 ? Np[1][1] : 0, Np[2].size() > 1 ? Np[2][1] : 0);
-  }
-};
+// at σ = 0, ..., 4 and checked at σ = 5 and 6 (a Solved_family of degree 4; its `free` is
+// the caller's).
 
 Quaternion compound_step(const Vec3& a, const Vec3& b, const Rational& s, const Quaternion& q0) {
   Quaternion q = q0;
@@ -1058,7 +1053,7 @@ struct Search {
                        [&](const std::array<Vec3, 2>& row) { return row[1].is_zero() && sgn(dot(row[0], k)) != 0; });
   }
 
-  // Family D (see Compound_family): for each e-f and f-e PC of the target, the LP picks the
+  // Family D (see compound_step): for each e-f and f-e PC of the target, the LP picks the
   // rates λ, μ of the two turns (angular velocity 2(λa + μb) at σ = 0) and the free
   // velocity, as in families A and C; the compound turn about (λa, μb) gets its exact family
   // and is certified.
@@ -1210,7 +1205,7 @@ struct Search {
                                                const std::vector<Rational>& x, std::size_t off) {
     const Vec3 t0 = pose.translation();
     // The exact family: the translation set at σ = 0, ..., 6, across the freedom.
-    Compound_family fam;
+    Solved_family fam;
     std::array<std::vector<Rational>, 3> ys;
     for (int i = 0; i <= 6; ++i) {
       const Rational si(i);
