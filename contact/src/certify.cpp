@@ -111,23 +111,34 @@ Sigma_frame frame_of(const Segment_curve& c, const internal::Body_integers& ia, 
   M[2][2] = W0 * W0 - X * X - Y * Y + Z * Z;
   const Sigma Q2 = W0 * W0 + X * X + Y * Y + Z * Z;
 
+  // A translation denominator E (path.hpp; positive on [0, S], checked by curve_from):
+  // t = N / (D E) = L_E N / (D E_int), E_int = L_E E over Z. Every world point is then
+  // multiplied by E_int as well: A's Mi by E_int, B's s by E_int (and the common D).
+  Integer Le = 1;
+  for (const auto& x : c.t_den) lcm_into(Le, x);
   Integer Ln = 1;
   for (const auto& n : c.t)
-    for (const auto& x : n) lcm_into(Ln, x);
+    for (const auto& x : n) lcm_into(Ln, Rational(x * Le));
   const Integer scaleT = ia.L * q.norm2() * La * La * Lb * Lb;
+  std::optional<Sigma> E;
+  if (!c.t_den.empty()) {
+    std::vector<Integer> e;
+    for (const auto& x : c.t_den) e.push_back(Integer(Rational(x * Le)));
+    E = poly(std::move(e));
+  }
   Sigma_frame f;
   for (std::size_t r = 0; r < 3; ++r) {
     std::vector<Integer> nr;
-    for (const auto& x : c.t[r]) nr.push_back(Integer(Rational(x * Ln)) * scaleT);
+    for (const auto& x : c.t[r]) nr.push_back(Integer(Rational(x * Le * Ln)) * scaleT);
     f.a.Ti[r] = poly(std::move(nr));
     for (std::size_t k = 0; k < 3; ++k) {
       f.a.Mn[r][k] = M[r][k];
-      f.a.Mi[r][k] = konst(Ln) * M[r][k];
+      f.a.Mi[r][k] = E ? konst(Ln) * M[r][k] * *E : konst(Ln) * M[r][k];
       f.b.Mn[r][k] = f.b.Mi[r][k] = Sigma(r == k ? 1 : 0);
     }
     f.b.Ti[r] = Sigma(0);
   }
-  const Sigma Wp = konst(ia.L * Ln) * Q2;
+  const Sigma Wp = E ? konst(ia.L * Ln) * Q2 * *E : konst(ia.L * Ln) * Q2;
   f.a.s = konst(ib.L);
   f.b.s = Wp;
   f.D = Wp * konst(ib.L);

@@ -1,7 +1,9 @@
 // Motion paths (see path.hpp): exact evaluation of segments, reversal, builders.
 #include "cstate/contact/path.hpp"
 
+#include "cstate/contact/internal/coeffs.hpp"
 #include "cstate/kernel/error.hpp"
+#include "cstate/kernel/polynomial.hpp"
 
 #include <algorithm>
 #include <utility>
@@ -9,34 +11,29 @@
 namespace cstate {
 namespace {
 
-using Coeffs = std::vector<Rational>;
+using internal::add;
+using internal::Coeffs;
+using internal::eval;
+using internal::mul;
+using internal::rotation_numerator;
+using internal::scaled;
+using internal::trimmed;
 
-Rational eval(const Coeffs& c, const Rational& s) {
-  Rational v = 0;
-  for (auto it = c.rbegin(); it != c.rend(); ++it) v = v * s + *it;
-  return v;
+}  // namespace
+
+bool positive_on(const std::vector<Rational>& e, const Rational& S) {
+  // E scaled to integers (a positive factor keeps every sign): positive at 0 and at S, and
+  // no root in (0, S) — kernel/polynomial.hpp's exact isolation.
+  Integer L = 1;
+  for (const auto& x : e) mpz_lcm(L.get_mpz_t(), L.get_mpz_t(), x.get_den_mpz_t());
+  std::vector<Integer> c;
+  for (const auto& x : e) c.push_back(Integer(Rational(x * L)));
+  const Polynomial p(std::move(c));
+  if (p.is_zero() || p.sign_at(Rational(0)) <= 0 || p.sign_at(S) <= 0) return false;
+  return p.degree() <= 0 || !has_root(p, Rational(0), S);
 }
 
-Coeffs add(Coeffs a, const Coeffs& b) {
-  if (a.size() < b.size()) a.resize(b.size(), Rational(0));
-  for (std::size_t i = 0; i < b.size(); ++i) a[i] += b[i];
-  return a;
-}
-Coeffs mul(const Coeffs& a, const Coeffs& b) {
-  Coeffs c(a.size() + b.size() - 1, Rational(0));
-  for (std::size_t i = 0; i < a.size(); ++i)
-    for (std::size_t j = 0; j < b.size(); ++j) c[i + j] += a[i] * b[j];
-  return c;
-}
-Coeffs scaled(Coeffs a, const Rational& s) {
-  for (auto& x : a) x *= s;
-  return a;
-}
-// Drops trailing zero coefficients, keeping at least one.
-Coeffs trimmed(Coeffs a) {
-  while (a.size() > 1 && sgn(a.back()) == 0) a.pop_back();
-  return a;
-}
+namespace {
 
 // (1, s a) as a quaternion.
 Quaternion unit_step(const Vec3& a, const Rational& s) {
@@ -47,22 +44,8 @@ void check_segment(const Path_segment& seg) {
   if (sgn(seg.length) <= 0) throw Input_error("segment length S must be > 0, got " + to_string(seg.length));
   for (const auto& c : seg.t)
     if (c.empty()) throw Input_error("segment translation numerator has no coefficients");
-}
-
-// Numerator matrix M(σ) of R(1, σa), entries as coefficient vectors in σ.
-std::array<std::array<Coeffs, 3>, 3> rotation_numerator(const Vec3& a) {
-  const Rational &x = a.x, &y = a.y, &z = a.z;
-  std::array<std::array<Coeffs, 3>, 3> m;
-  m[0][0] = {1, 0, x * x - y * y - z * z};
-  m[0][1] = {0, -2 * z, 2 * x * y};
-  m[0][2] = {0, 2 * y, 2 * x * z};
-  m[1][0] = {0, 2 * z, 2 * x * y};
-  m[1][1] = {1, 0, -x * x + y * y - z * z};
-  m[1][2] = {0, -2 * x, 2 * y * z};
-  m[2][0] = {0, -2 * y, 2 * x * z};
-  m[2][1] = {0, 2 * x, 2 * y * z};
-  m[2][2] = {1, 0, -x * x - y * y + z * z};
-  return m;
+  if (!seg.t_den.empty() && !positive_on(seg.t_den, seg.length))
+    throw Input_error("segment translation denominator E(σ) must be positive on [0, " + to_string(seg.length) + "]");
 }
 
 }  // namespace
@@ -72,7 +55,8 @@ Pose Segment_curve::at(const Rational& sigma) const {
   if (!inner_axis.is_zero()) q = unit_step(inner_axis, sigma) * q;
   if (!axis.is_zero()) q = unit_step(axis, sigma) * q;
   const Rational s2 = sigma * sigma;
-  const Rational den = (1 + s2 * dot(axis, axis)) * (1 + s2 * dot(inner_axis, inner_axis));
+  Rational den = (1 + s2 * dot(axis, axis)) * (1 + s2 * dot(inner_axis, inner_axis));
+  if (!t_den.empty()) den *= eval(t_den, sigma);
   return Pose(q, Vec3(eval(t[0], sigma) / den, eval(t[1], sigma) / den, eval(t[2], sigma) / den));
 }
 
@@ -82,6 +66,7 @@ Segment_curve curve_from(const Pose& from, const Path_segment& seg) {
   c.axis = seg.axis;
   c.inner_axis = seg.inner_axis;
   c.t = seg.t;
+  c.t_den = seg.t_den;
   c.length = seg.length;
   c.reversed = seg.reversed;
   c.base = from.rotation();
@@ -130,7 +115,8 @@ Contact_path moved(const Contact_path& path, const Pose& g) {
     const Vec3 a = seg.axis, b = seg.inner_axis;
     seg.axis = g.apply_to_vector(a);
     seg.inner_axis = g.apply_to_vector(b);
-    const Coeffs den = trimmed(Coeffs{1, 0, dot(a, a) + dot(b, b), 0, dot(a, a) * dot(b, b)});
+    Coeffs den = trimmed(Coeffs{1, 0, dot(a, a) + dot(b, b), 0, dot(a, a) * dot(b, b)});
+    if (!seg.t_den.empty()) den = trimmed(mul(den, seg.t_den));
     std::array<Coeffs, 3> n;
     for (int i = 0; i < 3; ++i) {
       Coeffs c{0};

@@ -3,6 +3,7 @@
 #include "cstate/contact/relax.hpp"
 
 #include "cstate/contact/constraints.hpp"
+#include "cstate/contact/internal/coeffs.hpp"
 #include "cstate/contact/internal/detect_internal.hpp"
 #include "cstate/contact/internal/linear.hpp"
 #include "cstate/contact/neighbours.hpp"
@@ -31,7 +32,7 @@
 namespace cstate {
 namespace {
 
-using Coeffs = std::vector<Rational>;
+using internal::Coeffs;
 
 // ---- small exact helpers -------------------------------------------------------------------
 
@@ -679,28 +680,18 @@ std::optional<Rational> dyadic_below(Real_root w, const Rational& S) {
 // the point in A's frame. Exact: a decision on the candidate's own curve (the certifier
 // decides the path; this only picks the senses of a compound turn's two turns).
 bool compound_leaves(const Pose& pose, const Path_segment& seg, const Witness& wv) {
+  if (!seg.t_den.empty()) throw Internal_error("compound_leaves: a segment with a translation denominator");
   using Q4 = std::array<Coeffs, 4>;
-  auto padd = [](Coeffs x, const Coeffs& y) {
-    if (x.size() < y.size()) x.resize(y.size(), Rational(0));
-    for (std::size_t i = 0; i < y.size(); ++i) x[i] += y[i];
-    return x;
-  };
-  auto pscale = [](Coeffs x, const Rational& c) {
-    for (auto& v : x) v *= c;
-    return x;
-  };
-  auto pmul = [](const Coeffs& x, const Coeffs& y) {
-    Coeffs r(x.size() + y.size() - 1, Rational(0));
-    for (std::size_t i = 0; i < x.size(); ++i)
-      for (std::size_t j = 0; j < y.size(); ++j) r[i + j] += x[i] * y[j];
-    return r;
-  };
+  using internal::add;
+  using internal::mul;
+  using internal::scaled;
+  using internal::sub;
   auto qmul = [&](const Q4& p, const Q4& q) {  // Hamilton product of polynomial quaternions
     Q4 r;
-    r[0] = padd(padd(pmul(p[0], q[0]), pscale(pmul(p[1], q[1]), -1)), padd(pscale(pmul(p[2], q[2]), -1), pscale(pmul(p[3], q[3]), -1)));
-    r[1] = padd(padd(pmul(p[0], q[1]), pmul(p[1], q[0])), padd(pmul(p[2], q[3]), pscale(pmul(p[3], q[2]), -1)));
-    r[2] = padd(padd(pmul(p[0], q[2]), pscale(pmul(p[1], q[3]), -1)), padd(pmul(p[2], q[0]), pmul(p[3], q[1])));
-    r[3] = padd(padd(pmul(p[0], q[3]), pmul(p[1], q[2])), padd(pscale(pmul(p[2], q[1]), -1), pmul(p[3], q[0])));
+    r[0] = sub(sub(sub(mul(p[0], q[0]), mul(p[1], q[1])), mul(p[2], q[2])), mul(p[3], q[3]));
+    r[1] = sub(add(add(mul(p[0], q[1]), mul(p[1], q[0])), mul(p[2], q[3])), mul(p[3], q[2]));
+    r[2] = add(add(sub(mul(p[0], q[2]), mul(p[1], q[3])), mul(p[2], q[0])), mul(p[3], q[1]));
+    r[3] = add(sub(add(mul(p[0], q[3]), mul(p[1], q[2])), mul(p[2], q[1])), mul(p[3], q[0]));
     return r;
   };
   auto turn = [](const Vec3& k) { return Q4{Coeffs{1}, Coeffs{0, k.x}, Coeffs{0, k.y}, Coeffs{0, k.z}}; };
@@ -712,22 +703,22 @@ bool compound_leaves(const Pose& pose, const Path_segment& seg, const Witness& w
   const Vec3 X = pose.inverse().apply(wv.point);
   const Rational n2 = Rational(q0.norm2());
   std::array<std::array<Coeffs, 3>, 3> M;
-  M[0][0] = padd(padd(pmul(w, w), pmul(x, x)), pscale(padd(pmul(y, y), pmul(z, z)), -1));
-  M[0][1] = pscale(padd(pmul(x, y), pscale(pmul(w, z), -1)), 2);
-  M[0][2] = pscale(padd(pmul(x, z), pmul(w, y)), 2);
-  M[1][0] = pscale(padd(pmul(x, y), pmul(w, z)), 2);
-  M[1][1] = padd(padd(pmul(w, w), pmul(y, y)), pscale(padd(pmul(x, x), pmul(z, z)), -1));
-  M[1][2] = pscale(padd(pmul(y, z), pscale(pmul(w, x), -1)), 2);
-  M[2][0] = pscale(padd(pmul(x, z), pscale(pmul(w, y), -1)), 2);
-  M[2][1] = pscale(padd(pmul(y, z), pmul(w, x)), 2);
-  M[2][2] = padd(padd(pmul(w, w), pmul(z, z)), pscale(padd(pmul(x, x), pmul(y, y)), -1));
+  M[0][0] = sub(add(mul(w, w), mul(x, x)), add(mul(y, y), mul(z, z)));
+  M[0][1] = scaled(sub(mul(x, y), mul(w, z)), 2);
+  M[0][2] = scaled(add(mul(x, z), mul(w, y)), 2);
+  M[1][0] = scaled(add(mul(x, y), mul(w, z)), 2);
+  M[1][1] = sub(add(mul(w, w), mul(y, y)), add(mul(x, x), mul(z, z)));
+  M[1][2] = scaled(sub(mul(y, z), mul(w, x)), 2);
+  M[2][0] = scaled(sub(mul(x, z), mul(w, y)), 2);
+  M[2][1] = scaled(add(mul(y, z), mul(w, x)), 2);
+  M[2][2] = sub(add(mul(w, w), mul(z, z)), add(mul(x, x), mul(y, y)));
   Coeffs f{0};
   for (int i = 0; i < 3; ++i) {
-    for (int j = 0; j < 3; ++j) f = padd(std::move(f), pscale(M[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)], wv.normal[i] * X[j] / n2));
-    f = padd(std::move(f), pscale(seg.t[static_cast<std::size_t>(i)], wv.normal[i]));
+    for (int j = 0; j < 3; ++j) f = add(std::move(f), scaled(M[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)], wv.normal[i] * X[j] / n2));
+    f = add(std::move(f), scaled(seg.t[static_cast<std::size_t>(i)], wv.normal[i]));
   }
   const Rational a2 = dot(seg.axis, seg.axis), b2 = dot(seg.inner_axis, seg.inner_axis);
-  f = padd(std::move(f), pscale(Coeffs{1, 0, a2 + b2, 0, a2 * b2}, -dot(wv.normal, wv.point)));
+  f = add(std::move(f), scaled(Coeffs{1, 0, a2 + b2, 0, a2 * b2}, -dot(wv.normal, wv.point)));
   for (const auto& c : f)
     if (sgn(c) != 0) return sgn(c) > 0;
   return false;  // g·x(σ) stays g·p: the point stays in the plane of its contact
@@ -2167,6 +2158,224 @@ std::optional<std::string> midpoint_violation(const Scene& s, const Contact_path
 }
 }  // namespace
 
+namespace {
+// ---- coupled motions: the translation solved along a turn ---------------------------------
+//
+// Along a turn R(σ) = R(1, σk) R_from, σ ∈ [0, 1], the CF's equalities are linear in the
+// translation t, with coefficients that turn with the body (a crossing of edges: the normal
+// of the two lines' plane). Written over Q(σ) = 1 + σ²|k|² and R̃(σ) = M(σ) R_from (M the
+// numerator of R(1, σk), so R(σ) = R̃(σ)/Q(σ)), each position equality is a row
+// a(σ)·t = b(σ)/Q(σ) with a and b polynomials, and each orientation equality a polynomial
+// that must vanish identically along the turn.
+struct Coupled_rows {
+  std::vector<std::pair<internal::Coeffs3, Coeffs>> rows;
+  std::vector<Coeffs> orientation;
+};
+
+Coupled_rows coupled_rows(const Scene& s, const Contact_formation& cf, const Pose& from, const Vec3& k) {
+  using internal::Coeffs3;
+  using internal::constant;
+  namespace ci = internal;
+  const internal::Coeffs33 M = internal::rotation_numerator(k);
+  const Coeffs Q = internal::trimmed({1, 0, dot(k, k)});
+  // R̃X for a vector X of A's frame.
+  auto turned = [&](const Vec3& X) { return internal::apply(M, from.apply_to_vector(X)); };
+  Coupled_rows out;
+  auto row = [&](Coeffs3 a, Coeffs b) { out.rows.emplace_back(std::move(a), std::move(b)); };
+  // "p(σ)/Q + t on the line through the origin with direction u": two rows v·t = −v·p/Q
+  // for v = n and v = u × n, n ⊥ u nonzero (a normal of a face through the edge, turned
+  // with its body: covariant, and never dependent along the turn).
+  auto line_rows = [&](const Coeffs3& p, const Coeffs3& u, const Coeffs3& n) {
+    for (const Coeffs3& v : {n, ci::cross(u, n)}) row(v, ci::scaled(ci::dot(v, p), Rational(-1)));
+  };
+  auto zero3 = [&](const Coeffs3& v) {
+    for (const auto& c : v) out.orientation.push_back(c);
+  };
+  for (const auto& pc : cf.pcs()) {
+    const Polyhedron &pa = s.pa, &pb = s.pb;
+    switch (pc.type) {
+      case Pc_type::v_f:
+      case Pc_type::e_f:
+      case Pc_type::f_f: {
+        // n·(R̃X/Q + t) = c for a point X of A's element; e-f: n·R̃u = 0; f-f: R̃n_A × n = 0.
+        const Face& f = pb.face(pc.b);
+        const Vec3 X = pc.type == Pc_type::v_f   ? pa.vertex(pc.a).point
+                       : pc.type == Pc_type::e_f ? pa.edge_source(pc.a)
+                                                 : pa.vertex(pa.face(pc.a).vertices[0]).point;
+        row(constant(f.normal), ci::sub(ci::scaled(Q, f.offset), ci::dot(constant(f.normal), turned(X))));
+        if (pc.type == Pc_type::e_f) out.orientation.push_back(ci::dot(constant(f.normal), turned(pa.edge_direction(pc.a))));
+        if (pc.type == Pc_type::f_f) zero3(ci::cross(turned(pa.face(pc.a).normal), constant(f.normal)));
+        break;
+      }
+      case Pc_type::f_v:
+      case Pc_type::f_e: {
+        // A point w of B's element on A's face plane: (R̃n_A)·t = (R̃n_A)·w − c_A Q; f-e:
+        // (R̃n_A)·u_B = 0.
+        const Face& f = pa.face(pc.a);
+        const Coeffs3 n = turned(f.normal);
+        const Vec3 w = pc.type == Pc_type::f_v ? pb.vertex(pc.b).point : pb.edge_source(pc.b);
+        row(n, ci::mul(Q, ci::sub(ci::dot(n, constant(w)), ci::scaled(Q, f.offset))));
+        if (pc.type == Pc_type::f_e) out.orientation.push_back(ci::dot(n, constant(pb.edge_direction(pc.b))));
+        break;
+      }
+      case Pc_type::e_e_cross: {
+        // m·(R̃a0/Q + t − b0) = 0, m = R̃u_A × u_B: m·t = (Q m·b0 − m·R̃a0)/Q.
+        const Coeffs3 m = ci::cross(turned(pa.edge_direction(pc.a)), constant(pb.edge_direction(pc.b)));
+        row(m, ci::sub(ci::mul(Q, ci::dot(m, constant(pb.edge_source(pc.b)))), ci::dot(m, turned(pa.edge_source(pc.a)))));
+        break;
+      }
+      case Pc_type::v_e:
+      case Pc_type::e_e_touch: {
+        // R̃X/Q + t − b0 ∥ u_B (line_rows, p = R̃X − Q b0); e-e-touch: R̃u_A × u_B = 0.
+        const Vec3 X = pc.type == Pc_type::v_e ? pa.vertex(pc.a).point : pa.edge_source(pc.a);
+        const Coeffs3 u = constant(pb.edge_direction(pc.b));
+        line_rows(ci::sub(turned(X), ci::scaled(constant(pb.edge_source(pc.b)), Q)), u,
+                  constant(pb.face(pb.incident_faces(pc.b_ref()).front()).normal));
+        if (pc.type == Pc_type::e_e_touch) zero3(ci::cross(turned(pa.edge_direction(pc.a)), u));
+        break;
+      }
+      case Pc_type::e_v: {
+        // R̃a0/Q + t − w ∥ m = R̃u_A (line_rows, p = R̃a0 − Q w).
+        const Coeffs3 m = turned(pa.edge_direction(pc.a));
+        line_rows(ci::sub(turned(pa.edge_source(pc.a)), ci::scaled(constant(pb.vertex(pc.b).point), Q)), m,
+                  turned(pa.face(pa.incident_faces(pc.a_ref()).front()).normal));
+        break;
+      }
+      case Pc_type::v_v: {
+        const Coeffs3 c = ci::sub(ci::scaled(constant(pb.vertex(pc.b).point), Q), turned(pa.vertex(pc.a).point));
+        for (int i = 0; i < 3; ++i) {
+          Vec3 e;
+          e[i] = 1;
+          row(constant(e), c[static_cast<std::size_t>(i)]);
+        }
+        break;
+      }
+    }
+  }
+  return out;
+}
+
+Vec3 value_at_zero(const internal::Coeffs3& a) { return Vec3(a[0][0], a[1][0], a[2][0]); }
+
+// Coefficients over Q times the lcm of their denominators: a polynomial over Z.
+Polynomial integer_poly(const Coeffs& c) {
+  Integer L = 1;
+  for (const auto& x : c) mpz_lcm(L.get_mpz_t(), L.get_mpz_t(), x.get_den_mpz_t());
+  std::vector<Integer> z;
+  for (const auto& x : c) z.push_back(Integer(Rational(x * L)));
+  return Polynomial(std::move(z));
+}
+Coeffs rational_coeffs(const Polynomial& p) {
+  Coeffs c;
+  for (const auto& x : p.coefficients()) c.push_back(Rational(x));
+  return internal::trimmed(std::move(c));
+}
+}  // namespace
+
+std::optional<Path_segment> coupled_segment(const Scene& s, const Contact_formation& cf, const Pose& from,
+                                            const Pose& to) {
+  namespace ci = internal;
+  using ci::Coeffs3;
+  const Quaternion rel = to.rotation() * from.rotation().conjugate();
+  if (sgn(rel.w()) == 0) return std::nullopt;  // a half turn: not one step of this family
+  const Vec3 k = rel.is_identity() ? Vec3() : Vec3(Rational(rel.x()), Rational(rel.y()), Rational(rel.z())) / Rational(rel.w());
+  const Coupled_rows cr = coupled_rows(s, cf, from, k);
+  for (const auto& o : cr.orientation)
+    if (!ci::is_zero(o)) return std::nullopt;  // the turn breaks an orientation equality
+  // Rows independent at σ = 0, in the CF's order (a choice that does not depend on the frame).
+  std::vector<std::size_t> chosen;
+  std::vector<Vec3> basis;
+  for (std::size_t i = 0; i < cr.rows.size() && chosen.size() < 3; ++i) {
+    const Vec3 a0 = value_at_zero(cr.rows[i].first);
+    if (a0.is_zero() || !(basis.size() < 3 && extends(basis, a0))) continue;
+    basis.push_back(a0);
+    chosen.push_back(i);
+  }
+  if (chosen.empty()) return std::nullopt;
+  const Coeffs Q = ci::trimmed({1, 0, dot(k, k)});
+  std::array<Coeffs, 3> N;
+  Coeffs E;
+  const auto& R = cr.rows;
+  if (chosen.size() == 3) {
+    // Cramer: t = Σ_i (b_i/Q) c_i / det, c_0 = a_1 × a_2, c_1 = a_2 × a_0, c_2 = a_0 × a_1.
+    const Coeffs3 &a0 = R[chosen[0]].first, &a1 = R[chosen[1]].first, &a2 = R[chosen[2]].first;
+    const std::array<Coeffs3, 3> c{ci::cross(a1, a2), ci::cross(a2, a0), ci::cross(a0, a1)};
+    E = ci::dot(a0, c[0]);
+    Coeffs3 n{Coeffs{0}, Coeffs{0}, Coeffs{0}};
+    for (std::size_t i = 0; i < 3; ++i) n = ci::add(n, ci::scaled(c[i], R[chosen[i]].second));
+    N = n;
+  } else {
+    // t = t_g + Σ_ij a_i adj_ij (b_j/Q − a_j·t_g)/G (the least correction of the straight
+    // guess t_g = t_from + σ (t_to − t_from)), G the Gram determinant of the chosen rows.
+    const Vec3 t0 = from.translation(), d = to.translation() - from.translation();
+    const Coeffs3 tg{ci::trimmed({t0.x, d.x}), ci::trimmed({t0.y, d.y}), ci::trimmed({t0.z, d.z})};
+    const std::size_t r = chosen.size();
+    std::vector<Coeffs> rho(r);
+    for (std::size_t j = 0; j < r; ++j)
+      rho[j] = ci::sub(R[chosen[j]].second, ci::mul(Q, ci::dot(R[chosen[j]].first, tg)));
+    std::vector<std::vector<Coeffs>> adj(r, std::vector<Coeffs>(r));
+    if (r == 1) {
+      E = ci::dot(R[chosen[0]].first, R[chosen[0]].first);
+      adj[0][0] = Coeffs{1};
+    } else {
+      const Coeffs g00 = ci::dot(R[chosen[0]].first, R[chosen[0]].first);
+      const Coeffs g01 = ci::dot(R[chosen[0]].first, R[chosen[1]].first);
+      const Coeffs g11 = ci::dot(R[chosen[1]].first, R[chosen[1]].first);
+      E = ci::sub(ci::mul(g00, g11), ci::mul(g01, g01));
+      adj[0][0] = g11;
+      adj[1][1] = g00;
+      adj[0][1] = adj[1][0] = ci::scaled(g01, Rational(-1));
+    }
+    Coeffs3 n = ci::scaled(tg, ci::mul(Q, E));
+    for (std::size_t i = 0; i < r; ++i) {
+      Coeffs w{0};
+      for (std::size_t j = 0; j < r; ++j) w = ci::add(w, ci::mul(adj[i][j], rho[j]));
+      n = ci::add(n, ci::scaled(R[chosen[i]].first, w));
+    }
+    N = n;
+  }
+  if (ci::is_zero(E)) return std::nullopt;
+  // Every row (the dependent ones too) holds identically: a·N = b E.
+  for (const auto& [a, b] : R)
+    if (!ci::is_zero(ci::sub(ci::dot(a, N), ci::mul(b, E)))) return std::nullopt;
+  // A common factor of E and N divided out (the lowest degrees).
+  Polynomial g = integer_poly(E);
+  for (const auto& n : N) g = gcd(g, integer_poly(n));
+  if (g.degree() > 0) {
+    // integer_poly(x) = L x over Z, and g (primitive) divides it over Z (Gauss): x/g =
+    // (L x / g)/L.
+    auto divided = [&](const Coeffs& x) {
+      Integer L = 1;
+      for (const auto& c : x) mpz_lcm(L.get_mpz_t(), L.get_mpz_t(), c.get_den_mpz_t());
+      const Polynomial px = integer_poly(x);
+      return px.is_zero() ? Coeffs{0} : ci::scaled(rational_coeffs(exact_quotient(px, g)), Rational(1) / Rational(L));
+    };
+    E = divided(E);
+    for (auto& n : N) n = divided(n);
+  }
+  // E(0) = 1: the scale of the rows (B's normals are scaled to coprime integers in every
+  // frame) drops out, so the moved scene writes the moved curve with the same coefficients.
+  if (sgn(E[0]) == 0) return std::nullopt;  // E must be positive on [0, 1]
+  {
+    const Rational e0 = E[0];
+    E = ci::scaled(E, 1 / e0);
+    for (auto& n : N) n = ci::scaled(n, 1 / e0);
+  }
+  Path_segment seg;
+  seg.axis = k;
+  seg.length = 1;
+  if (E.size() == 1) {
+    seg.t = N;  // E = 1
+  } else {
+    if (!positive_on(E, Rational(1))) return std::nullopt;  // the chosen rows turn dependent on the way
+    seg.t = N;
+    seg.t_den = E;
+  }
+  seg.cf = cf;
+  if (traversal_end(from, seg) != to || traversal_start(from, seg) != from) return std::nullopt;
+  return seg;
+}
+
 Connect_result connect(const Contact_body& a, const Contact_body& b, const Pose& from, const Pose& to,
                        const Connect_options& options) {
   const Scene s(a, b);
@@ -2317,6 +2526,46 @@ Connect_result connect(const Contact_body& a, const Contact_body& b, const Pose&
     const Certify_result r = certify(a, b, p, &out.stats);
     if (!r.certified) {
       out.reason = "the straight-line path in the CF's parameterization leaves the CF: " + r.violation->message;
+      continue;
+    }
+    out.found = true;
+    out.reason.clear();
+    out.path = std::move(p);
+    return out;
+  }
+  // Coupled turns: the same rotation steps, the translation solved from all of the CF's
+  // equalities along each (coupled_segment) — for the CFs whose equalities turn with the
+  // body (a crossing of edges with a vertex on a face, ...), where the straight line above
+  // cannot be solved. A step's end translation is the point of the CF's translation set at
+  // its rotation across the freedom from the current one (point_across, covariant).
+  for (const auto& targets : candidates) {
+    Contact_path p{from, cf, {}};
+    Pose cur = from;
+    for (std::size_t i = 0; i < targets.size(); ++i) {
+      std::optional<Pose> next;
+      if (i + 1 == targets.size()) {
+        next = to;
+      } else if (const auto set = translations_at(s, cf, targets[i])) {
+        if (const auto x = point_across(*set, covariant_basis(set->directions, basis_vectors(s, {&cf})), cur.translation()))
+          next = Pose(targets[i], *x);
+      }
+      std::optional<Path_segment> seg;
+      if (next) seg = coupled_segment(s, cf, cur, *next);
+      if (!seg) {
+        p.segments.clear();
+        break;
+      }
+      p.segments.push_back(std::move(*seg));
+      cur = *next;
+    }
+    if (p.segments.empty()) continue;
+    if (auto why = midpoint_violation(s, p, options.midpoint_probe)) {
+      out.reason = "the coupled turns (the translation solved along them) leave the CF: " + *why;
+      continue;
+    }
+    const Certify_result r = certify(a, b, p, &out.stats);
+    if (!r.certified) {
+      out.reason = "the coupled turns (the translation solved along them) leave the CF: " + r.violation->message;
       continue;
     }
     out.found = true;

@@ -583,6 +583,76 @@ TEST(Certify, ACompoundTurnKeepsAnEdgeOnTheTableWhileTheCubeTurnsAboutTheNormal)
   }
 }
 
+// A translation denominator (path.hpp): t(σ) = N(σ)/E(σ). The cube lowered onto the table
+// along z(σ) = (1 − σ)/(1 + σ) — N_z = 1 − σ, E = 1 + σ — is above the table (z > 0) on
+// [0, 1), lands flat at σ = 1 (z = 0: f-f) and would sink below it after: on [0, 2] the
+// first violation is the new contact at σ = 1 exactly; on [0, 1] with the landing claimed
+// at the end it certifies, and so does its reverse (the lift). The same tilt as
+// TiltAboutABottomEdgeCertifiesBelowAQuarterTurn written with its numerators and a
+// denominator both multiplied by E = 1 + σ + σ² (positive everywhere) is the same curve:
+// the same verdicts, past the quarter turn the violation at the same σ. Under rational rigid
+// motions of the scene (moved() multiplies the shift by D·E), the same answers.
+TEST(Certify, ATranslationDenominatorIsTheSameCurveExactly) {
+  const Table_scene s;
+  auto lowered = [&](const Rational& S, std::optional<Contact_formation> end) {
+    Contact_path p = vertical({1, -1}, S, {});
+    p.segments[0].t_den = {1, 1};
+    p.segments[0].end_cf = std::move(end);
+    return p;
+  };
+  EXPECT_EQ(curve_from(Pose(Quaternion(), Vec3(0, 0, 1)), lowered(2, std::nullopt).segments[0]).at(Rational(1, 2)),
+            Pose(Quaternion(), Vec3(0, 0, Rational(1, 3))));
+  const auto past = run(s.cube, s.table, lowered(2, std::nullopt));
+  ASSERT_FALSE(past.certified);
+  EXPECT_EQ(past.violation->kind, Violation_kind::new_contact) << past.violation->message;
+  ASSERT_TRUE(past.violation->where.is_rational());
+  EXPECT_EQ(past.violation->where.rational(), Rational(1));
+  const Contact_path land = lowered(1, s.flat());
+  EXPECT_TRUE(run(s.cube, s.table, land).certified);
+  EXPECT_TRUE(run(s.cube, s.table, reversed(land)).certified);
+  // The tilt with a redundant factor E.
+  auto with_factor = [](Contact_path p) {
+    const std::vector<Rational> E{1, 1, 1};
+    for (auto& seg : p.segments) {
+      for (auto& n : seg.t) {
+        std::vector<Rational> m(n.size() + 2, Rational(0));
+        for (std::size_t i = 0; i < n.size(); ++i)
+          for (std::size_t j = 0; j < 3; ++j) m[i + j] += n[i] * E[j];
+        n = m;
+      }
+      seg.t_den = E;
+    }
+    return p;
+  };
+  for (const Rational& S : {Rational(1, 2), Rational(2)}) {
+    const Contact_path plain = tilt(s, S, s.on_edge()), factored = with_factor(plain);
+    EXPECT_EQ(segment_start_poses(plain), segment_start_poses(factored));
+    const auto a = run(s.cube, s.table, plain), b = run(s.cube, s.table, factored);
+    EXPECT_EQ(a.certified, b.certified) << S;
+    if (!a.certified && !b.certified) {
+      Real_root wa = a.violation->where, wb = b.violation->where;
+      EXPECT_EQ(compare(wa, wb), 0);
+      EXPECT_EQ(a.violation->kind, b.violation->kind);
+    }
+  }
+  std::mt19937 rng(3);
+  const Contact_body A(s.cube);
+  for (int trial = 0; trial < 2; ++trial) {
+    const Pose g = ct::random_motion(rng);
+    const Contact_body Bg(make(ct::moved(box(-5, -5, -1, 5, 5, 0), g), "table"));
+    EXPECT_TRUE(certify(A, Bg, moved(land, g)).certified) << to_string(g);
+    const auto mp = certify(A, Bg, moved(lowered(2, std::nullopt), g));
+    ASSERT_FALSE(mp.certified);
+    Real_root w = mp.violation->where;
+    EXPECT_EQ(compare(w, Rational(1)), 0);
+    EXPECT_EQ(segment_start_poses(moved(land, g)).back(), g.compose(segment_start_poses(land).back()));
+  }
+  // A denominator with a root in [0, S] is refused: E = 1 − σ on [0, 2].
+  Contact_path bad = lowered(2, std::nullopt);
+  bad.segments[0].t_den = {1, -1};
+  EXPECT_THROW(certify(A, Contact_body(s.table), bad), Input_error);
+}
+
 TEST(Certify, ScenesUnderRandomRigidMotionsGiveTheSameAnswers) {
   // Moving the whole scene by a rational rigid motion g (B's points by g, every pose p by
   // g ∘ p) changes no incidence: the verdict, the violation kind and σ are the same.

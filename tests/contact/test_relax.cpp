@@ -429,7 +429,9 @@ void expect_same_path(const Contact_path& p, const Contact_path& q) {
     const Path_segment &a = p.segments[i], &b = q.segments[i];
     EXPECT_EQ(a.axis, b.axis) << "segment " << i;
     EXPECT_EQ(a.length, b.length) << "segment " << i;
+    EXPECT_EQ(a.inner_axis, b.inner_axis) << "segment " << i;
     EXPECT_EQ(a.t, b.t) << "segment " << i;
+    EXPECT_EQ(a.t_den, b.t_den) << "segment " << i;
     EXPECT_EQ(a.cf, b.cf) << "segment " << i;
     EXPECT_EQ(a.end_cf, b.end_cf) << "segment " << i;
     EXPECT_EQ(a.reversed, b.reversed) << "segment " << i;
@@ -551,6 +553,54 @@ TEST(Connect, OneVertexOnATurningFace) {
   EXPECT_EQ(r.path.segments.size(), 1u);  // one turn about (−1, 1, 0), the anchor moving
   EXPECT_EQ(segment_start_poses(r.path).back(), p1);
   EXPECT_TRUE(certify(A, B, r.path).certified);
+}
+
+// connect for a CF whose equality turns with the body: the cube leaning over the outer rim
+// of the corner block [−1,2]³ ∖ (0,2]³. At both poses (found by the corner graph's growth)
+// the cube's vertex (0,1,0) lies on the floor's far edge {y = 2, z = 0} — at x = 8909372/21615925
+// and x = 815104/2540343 (v-e) — and its edge from (0,0,1) to (0,1,1), whose ends lie at
+// x ≈ 0.05 and x ≈ −0.22 (−0.42), crosses the wall's outer vertical edge {x = 0, y = 2}
+// at a height z ≈ 1.2 inside (0, 2) (e-e-cross); every other vertex is at y > 2 or x, z > 0
+// away from the block. The e-e-cross equality is m·(t + R a0 − b0) = 0 with m = R u_A × u_B,
+// which turns with R: along a turn (1, σk) the translation solved from it and the v-e rows
+// is a rational function N(σ)/((1 + σ²|k|²) E(σ)), E of positive degree, which the former
+// straight line in the CF's parameterization could not write ("their coefficients change
+// with it"). The coupled turn writes it with a translation denominator: one segment from p0
+// to p1, certified. Moving the scene by g gives the moved path exactly (every choice in it
+// is covariant: the rows in the CF's order, the least correction of the straight guess).
+TEST(Connect, ACoupledTurnOverTheRimOfTheCorner) {
+  const Mesh corner_mesh = ct::corner_block();
+  const Polyhedron cube = make(box(0, 0, 0, 1, 1, 1), "cube"), corner = make(corner_mesh, "corner");
+  const Contact_body A(cube), B(corner);
+  const Pose p0(Quaternion(8910, -3737, -2660, 2766), Vec3(Rational(14791228, 21615925), Rational(7, 5), Rational(16261692, 21615925)));
+  const Pose p1(Quaternion(7993, -3698, -2844, 4494), Vec3(Rational(50861716, 63508575), Rational(41, 25), Rational(4, 5)));
+  const Contact_formation cf({{Pc_type::v_e, vertex_at(cube, Vec3(0, 1, 0)), edge_between(corner, Vec3(0, 2, 0), Vec3(2, 2, 0))},
+                              {Pc_type::e_e_cross, edge_between(cube, Vec3(0, 0, 1), Vec3(0, 1, 1)),
+                               edge_between(corner, Vec3(0, 2, 0), Vec3(0, 2, 2))}});
+  ASSERT_EQ(detect(A, B, p0).cf, cf) << to_string(detect(A, B, p0).cf);
+  ASSERT_EQ(detect(A, B, p1).cf, cf);
+  const auto r = connect(A, B, p0, p1);
+  ASSERT_TRUE(r.found) << r.reason;
+  ASSERT_EQ(r.path.segments.size(), 1u);
+  const Path_segment& seg = r.path.segments[0];
+  EXPECT_GT(seg.t_den.size(), 1u) << "a translation denominator of positive degree";
+  EXPECT_TRUE(positive_on(seg.t_den, seg.length));
+  EXPECT_EQ(segment_start_poses(r.path).back(), p1);
+  EXPECT_EQ(detect(A, B, curve_from(p0, seg).at(Rational(1, 2))).cf, cf);
+  EXPECT_TRUE(certify(A, B, r.path).certified);
+  // The other way: the same curve backwards (the turn's axis negated, the same line).
+  const auto back = connect(A, B, p1, p0);
+  ASSERT_TRUE(back.found) << back.reason;
+  EXPECT_TRUE(certify(A, B, back.path).certified);
+  std::mt19937 rng(5);
+  for (int trial = 0; trial < 3; ++trial) {
+    const Pose g = ct::random_motion(rng);
+    SCOPED_TRACE("g = " + to_string(g));
+    const Contact_body Bg(make(ct::moved(corner_mesh, g), "corner"));
+    const auto m = connect(A, Bg, g.compose(p0), g.compose(p1));
+    ASSERT_TRUE(m.found) << m.reason;
+    expect_same_path(m.path, moved(r.path, g));
+  }
 }
 
 // connect()'s midpoint probe changes no answer, only the certifications spent. The cube

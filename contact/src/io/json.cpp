@@ -111,6 +111,11 @@ nlohmann::json to_json(const Contact_path& path) {
     if (!seg.inner_axis.is_zero()) j["inner_axis"] = to_json(seg.inner_axis);
     j["end"] = to_string(seg.length);
     j["t"] = std::move(t);
+    if (!seg.t_den.empty()) {
+      nlohmann::json e = nlohmann::json::array();
+      for (const auto& x : seg.t_den) e.push_back(to_string(x));
+      j["t_denominator"] = std::move(e);
+    }
     j["cf"] = to_json(seg.cf);
     if (seg.end_cf && *seg.end_cf != seg.cf) j["end_cf"] = to_json(*seg.end_cf);
     if (seg.reversed) j["reversed"] = true;
@@ -158,6 +163,15 @@ Contact_path contact_path_from_json(const nlohmann::json& j0, std::string_view w
         throw Input_error(at(wt) + "expected a nonempty array of coefficients, got " + shown(t[i]));
       for (std::size_t c = 0; c < t[i].size(); ++c)
         seg.t[i].push_back(rational_from_json(t[i][c], wt + "[" + std::to_string(c) + "]"));
+    }
+    if (js.contains("t_denominator")) {
+      const nlohmann::json& e = js["t_denominator"];
+      const std::string we = ws + ".t_denominator";
+      if (!e.is_array() || e.empty()) throw Input_error(at(we) + "expected a nonempty array of coefficients, got " + shown(e));
+      for (std::size_t c = 0; c < e.size(); ++c) seg.t_den.push_back(rational_from_json(e[c], we + "[" + std::to_string(c) + "]"));
+      if (!positive_on(seg.t_den, seg.length))
+        throw Input_error(at(we) + "the translation denominator E(σ) must be positive on [0, " + to_string(seg.length) +
+                          "] (the segment's end)");
     }
     seg.cf = contact_formation_from_json(member(js, "cf", ws), ws + ".cf", a, b);
     if (js.contains("end_cf")) seg.end_cf = contact_formation_from_json(js["end_cf"], ws + ".end_cf", a, b);

@@ -71,6 +71,44 @@ TEST(Json, PathWithACompoundTurnBothWays) {
   }
 }
 
+// A translation denominator ("t_denominator", path.hpp) is written only when the segment has
+// one and read back exactly. E = 1 − σ + σ² = (σ − 1/2)² + 3/4 is positive everywhere;
+// E = 1 − 2σ vanishes at σ = 1/2 inside [0, 1] (refused, naming the member), while on a
+// segment of end 1/4 it stays ≥ 1/2 (accepted).
+TEST(Json, PathWithATranslationDenominatorBothWays) {
+  Contact_path p;
+  p.start = parse_pose("q=1,0,0,0 t=0,0,0");
+  p.start_cf = parse_contact_formation("f-f(f4,f5)");
+  Path_segment seg;
+  seg.axis = Vec3(0, 0, Rational(1, 2));
+  seg.t = {std::vector<Rational>{0, 1}, std::vector<Rational>{0}, std::vector<Rational>{0}};
+  seg.t_den = {1, -1, 1};
+  seg.cf = parse_contact_formation("f-f(f4,f5)");
+  p.segments.push_back(seg);
+  seg.t_den.clear();
+  p.segments.push_back(seg);
+  const auto j = to_json(p);
+  EXPECT_EQ(j["segments"][0]["t_denominator"], (nlohmann::json{"1", "-1", "1"}));
+  EXPECT_FALSE(j["segments"][1].contains("t_denominator"));
+  const Contact_path back = contact_path_from_json(j, "path");
+  EXPECT_EQ(back.segments[0].t_den, (std::vector<Rational>{1, -1, 1}));
+  EXPECT_TRUE(back.segments[1].t_den.empty());
+  EXPECT_EQ(to_json(back), j);
+  auto bad = j;
+  bad["segments"][0]["t_denominator"] = nlohmann::json{"1", "-2"};
+  try {
+    contact_path_from_json(bad, "path");
+    ADD_FAILURE() << "accepted a denominator with a root in [0, 1]";
+  } catch (const Input_error& e) {
+    EXPECT_NE(std::string(e.what()).find("path.segments[0].t_denominator"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("must be positive on [0, 1]"), std::string::npos) << e.what();
+  }
+  bad["segments"][0]["end"] = "1/4";
+  EXPECT_EQ(contact_path_from_json(bad, "path").segments[0].t_den, (std::vector<Rational>{1, -2}));
+  bad["segments"][0]["t_denominator"] = nlohmann::json::array();
+  EXPECT_THROW(contact_path_from_json(bad, "path"), Input_error);
+}
+
 TEST(Json, PlaneIsExactStrings) {
   const Plane pl{Vec3(0, 0, -1), Rational(3) / 2};
   EXPECT_EQ(to_json(pl), nlohmann::json::parse(R"({"normal": ["0", "0", "-1"], "offset": "3/2"})"));

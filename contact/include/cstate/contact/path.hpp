@@ -5,13 +5,16 @@
 // pose (q_k, t_k): the start pose, or where segment k − 1 ended. For σ in [0, S], S > 0:
 //   q(σ) = (1, σ·a) ⊗ (1, σ·b) ⊗ q_base     (Hamilton products; a = 0 or b = 0: that factor
 //                                          is 1; both zero keep the rotation),
-//   t(σ) = N(σ) / D(σ),   D(σ) = (1 + σ²|a|²)(1 + σ²|b|²),   N_i(σ) = Σ_j c_ij σ^j,
+//   t(σ) = N(σ) / (D(σ) E(σ)),   D(σ) = (1 + σ²|a|²)(1 + σ²|b|²),   N_i(σ) = Σ_j c_ij σ^j,
+//   E(σ) = Σ_j e_j σ^j (1 when no coefficient is given; positive on all of [0, S]),
 // with q_base = q_k and N(0) = t_k for a forward segment, traversed from σ = 0 to S; and
 // q_base = (1, −S·b) ⊗ (1, −S·a) ⊗ q_k and N(S) / D(S) = t_k for a reversed one, traversed
 // from σ = S down to 0. With b = 0 the segment turns about the fixed axis a; with both, the
 // turn about b (a world direction at the segment's start) is followed by the turn about a,
 // both with σ: a turn about a moving axis (the compound turns of relax.hpp, which keep an
-// edge flush with a face while the body tilts both ways). `cf` is claimed for every σ in the open interval (0, S), `end_cf` at the
+// edge flush with a face while the body tilts both ways). A translation denominator E lets
+// the translation be solved from a CF's equalities whose coefficients turn with the body (a
+// crossing of edges: the coupled motions of connect(), relax.hpp). `cf` is claimed for every σ in the open interval (0, S), `end_cf` at the
 // end of the traversal (σ = S forward, σ = 0 reversed). Flipping `reversed` on the same
 // data traverses the same curve backwards, so reversing a path is exact (reversed()).
 //
@@ -32,6 +35,7 @@ struct Path_segment {
   Vec3 inner_axis;                         ///< b, turned about first; zero: none (a fixed-axis turn)
   Rational length = 1;                     ///< S > 0
   std::array<std::vector<Rational>, 3> t;  ///< N_i(σ) = Σ_j t[i][j] σ^j (each nonempty)
+  std::vector<Rational> t_den;             ///< E(σ) = Σ_j t_den[j] σ^j, > 0 on [0, S]; empty: 1
   Contact_formation cf;                    ///< claimed on (0, S)
   std::optional<Contact_formation> end_cf; ///< at the end of the traversal; none: `cf`
   bool reversed = false;
@@ -53,6 +57,7 @@ struct Segment_curve {
   Vec3 axis;
   Vec3 inner_axis;
   std::array<std::vector<Rational>, 3> t;
+  std::vector<Rational> t_den;  ///< E(σ); empty: 1
   Rational length;
   bool reversed = false;
 
@@ -65,9 +70,14 @@ struct Segment_curve {
   Rational end_parameter() const { return reversed ? Rational(0) : length; }
 };
 
-/// The curve of `seg` traversed from `from`. Throws Input_error when S ≤ 0 or a numerator
-/// is empty.
+/// The curve of `seg` traversed from `from`. Throws Input_error when S ≤ 0, a numerator
+/// is empty, or the translation denominator E is not positive on all of [0, S] (decided
+/// exactly).
 Segment_curve curve_from(const Pose& from, const Path_segment& seg);
+
+/// Whether Σ_j e[j] σ^j is positive at every σ in [0, S] (exact; a segment's translation
+/// denominator must be).
+bool positive_on(const std::vector<Rational>& e, const Rational& S);
 
 /// The pose where the curve of `seg`, traversed from `from`, starts: `from` itself when the
 /// segment is continuous; compare with `from` to find a discontinuity.
@@ -85,7 +95,7 @@ std::vector<Pose> segment_start_poses(const Contact_path& path);
 Contact_path reversed(const Contact_path& path);
 
 /// The path of the whole scene moved by the rigid motion g (B moved by g as well): every
-/// pose p becomes g ∘ p; segment axes become R_g a, R_g b and numerators R_g N(σ) + D(σ) t_g.
+/// pose p becomes g ∘ p; segment axes become R_g a, R_g b and numerators R_g N(σ) + D(σ) E(σ) t_g.
 /// Element ids and CFs are unchanged. Exact.
 Contact_path moved(const Contact_path& path, const Pose& g);
 

@@ -127,7 +127,10 @@ Relax_result relax(const Relax_start& start, const Contact_formation& target, co
 /// through a turned waypoint, or through slid waypoints (each end slid within the CF towards
 /// a point inside B's element, turned there, slid back). Several PCs: the anchored path of
 /// each PC, then the paper's straight line in the CF's parameterization (a rotation with the
-/// translation solved from the CF's equalities plus a straight move in their freedom).
+/// translation solved from the CF's equalities plus a straight move in their freedom), then
+/// coupled turns: the same rotations with the translation solved from every equality along
+/// them, a rational function written with a translation denominator (path.hpp) — for CFs
+/// whose equalities turn with the body (an edge crossing an edge).
 /// Throws Input_error when the two poses do not have the same CF.
 struct Connect_options {
   /// Detours through waypoints for one-PC CFs. A roadmap's local planner turns them off
