@@ -422,10 +422,20 @@ class Swept_boxes {
   }
 
  private:
-  Interval positive_range(const Interval& s) const {
+  // An enclosure of D over s with a positive lower end. D > 0 on [0, S] (a product of norms,
+  // times a translation denominator that curve_from proved positive there), but Horner over
+  // a long interval can enclose 0 when D has coefficients of both signs (a translation
+  // denominator): the halves of s then, a few levels deep, their hull. When even they
+  // cannot show it, the whole line (the boxes become unbounded: every pair a candidate,
+  // which only costs).
+  Interval positive_range(const Interval& s, int depth = 0) const {
     const Interval d = range(D_, s);
-    if (!(d.inf() > 0)) throw Internal_error("certify: the segment's denominator is not positive on [0, S]");
-    return d;
+    if (d.inf() > 0) return d;
+    if (depth == 8) return Interval::largest();
+    const double m = 0.5 * (s.inf() + s.sup());
+    const Interval lo = positive_range(Interval(s.inf(), m), depth + 1), hi = positive_range(Interval(m, s.sup()), depth + 1);
+    if (!(lo.inf() > 0) || !(hi.inf() > 0)) return Interval::largest();
+    return Interval(std::min(lo.inf(), hi.inf()), std::max(lo.sup(), hi.sup()));
   }
   // The vertex's box over σ ∈ s (d: the denominator's range there). The interval placement
   // (Range_world) encloses the exact coefficients, so Horner over s encloses every position;

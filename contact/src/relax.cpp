@@ -724,6 +724,242 @@ bool compound_leaves(const Pose& pose, const Path_segment& seg, const Witness& w
   return false;  // g·x(σ) stays g·p: the point stays in the plane of its contact
 }
 
+// ---- coupled motions: the translation solved along a turn ---------------------------------
+//
+// Along a turn R(σ) = R(1, σk) R_from, σ ∈ [0, 1], the CF's equalities are linear in the
+// translation t, with coefficients that turn with the body (a crossing of edges: the normal
+// of the two lines' plane). Written over Q(σ) = 1 + σ²|k|² and R̃(σ) = M(σ) R_from (M the
+// numerator of R(1, σk), so R(σ) = R̃(σ)/Q(σ)), each position equality is a row
+// a(σ)·t = b(σ)/Q(σ) with a and b polynomials, and each orientation equality a polynomial
+// that must vanish identically along the turn.
+struct Coupled_rows {
+  std::vector<std::pair<internal::Coeffs3, Coeffs>> rows;
+  std::vector<Coeffs> orientation;
+};
+
+Coupled_rows coupled_rows(const Scene& s, const Contact_formation& cf, const Pose& from, const Vec3& k) {
+  using internal::Coeffs3;
+  using internal::constant;
+  namespace ci = internal;
+  const internal::Coeffs33 M = internal::rotation_numerator(k);
+  const Coeffs Q = internal::trimmed({1, 0, dot(k, k)});
+  // R̃X for a vector X of A's frame.
+  auto turned = [&](const Vec3& X) { return internal::apply(M, from.apply_to_vector(X)); };
+  Coupled_rows out;
+  auto row = [&](Coeffs3 a, Coeffs b) { out.rows.emplace_back(std::move(a), std::move(b)); };
+  // "p(σ)/Q + t on the line through the origin with direction u": two rows v·t = −v·p/Q
+  // for v = n and v = u × n, n ⊥ u nonzero (a normal of a face through the edge, turned
+  // with its body: covariant, and never dependent along the turn).
+  auto line_rows = [&](const Coeffs3& p, const Coeffs3& u, const Coeffs3& n) {
+    for (const Coeffs3& v : {n, ci::cross(u, n)}) row(v, ci::scaled(ci::dot(v, p), Rational(-1)));
+  };
+  auto zero3 = [&](const Coeffs3& v) {
+    for (const auto& c : v) out.orientation.push_back(c);
+  };
+  for (const auto& pc : cf.pcs()) {
+    const Polyhedron &pa = s.pa, &pb = s.pb;
+    switch (pc.type) {
+      case Pc_type::v_f:
+      case Pc_type::e_f:
+      case Pc_type::f_f: {
+        // n·(R̃X/Q + t) = c for a point X of A's element; e-f: n·R̃u = 0; f-f: R̃n_A × n = 0.
+        const Face& f = pb.face(pc.b);
+        const Vec3 X = pc.type == Pc_type::v_f   ? pa.vertex(pc.a).point
+                       : pc.type == Pc_type::e_f ? pa.edge_source(pc.a)
+                                                 : pa.vertex(pa.face(pc.a).vertices[0]).point;
+        row(constant(f.normal), ci::sub(ci::scaled(Q, f.offset), ci::dot(constant(f.normal), turned(X))));
+        if (pc.type == Pc_type::e_f) out.orientation.push_back(ci::dot(constant(f.normal), turned(pa.edge_direction(pc.a))));
+        if (pc.type == Pc_type::f_f) zero3(ci::cross(turned(pa.face(pc.a).normal), constant(f.normal)));
+        break;
+      }
+      case Pc_type::f_v:
+      case Pc_type::f_e: {
+        // A point w of B's element on A's face plane: (R̃n_A)·t = (R̃n_A)·w − c_A Q; f-e:
+        // (R̃n_A)·u_B = 0.
+        const Face& f = pa.face(pc.a);
+        const Coeffs3 n = turned(f.normal);
+        const Vec3 w = pc.type == Pc_type::f_v ? pb.vertex(pc.b).point : pb.edge_source(pc.b);
+        row(n, ci::mul(Q, ci::sub(ci::dot(n, constant(w)), ci::scaled(Q, f.offset))));
+        if (pc.type == Pc_type::f_e) out.orientation.push_back(ci::dot(n, constant(pb.edge_direction(pc.b))));
+        break;
+      }
+      case Pc_type::e_e_cross: {
+        // m·(R̃a0/Q + t − b0) = 0, m = R̃u_A × u_B: m·t = (Q m·b0 − m·R̃a0)/Q.
+        const Coeffs3 m = ci::cross(turned(pa.edge_direction(pc.a)), constant(pb.edge_direction(pc.b)));
+        row(m, ci::sub(ci::mul(Q, ci::dot(m, constant(pb.edge_source(pc.b)))), ci::dot(m, turned(pa.edge_source(pc.a)))));
+        break;
+      }
+      case Pc_type::v_e:
+      case Pc_type::e_e_touch: {
+        // R̃X/Q + t − b0 ∥ u_B (line_rows, p = R̃X − Q b0); e-e-touch: R̃u_A × u_B = 0.
+        const Vec3 X = pc.type == Pc_type::v_e ? pa.vertex(pc.a).point : pa.edge_source(pc.a);
+        const Coeffs3 u = constant(pb.edge_direction(pc.b));
+        line_rows(ci::sub(turned(X), ci::scaled(constant(pb.edge_source(pc.b)), Q)), u,
+                  constant(pb.face(pb.incident_faces(pc.b_ref()).front()).normal));
+        if (pc.type == Pc_type::e_e_touch) zero3(ci::cross(turned(pa.edge_direction(pc.a)), u));
+        break;
+      }
+      case Pc_type::e_v: {
+        // R̃a0/Q + t − w ∥ m = R̃u_A (line_rows, p = R̃a0 − Q w).
+        const Coeffs3 m = turned(pa.edge_direction(pc.a));
+        line_rows(ci::sub(turned(pa.edge_source(pc.a)), ci::scaled(constant(pb.vertex(pc.b).point), Q)), m,
+                  turned(pa.face(pa.incident_faces(pc.a_ref()).front()).normal));
+        break;
+      }
+      case Pc_type::v_v: {
+        const Coeffs3 c = ci::sub(ci::scaled(constant(pb.vertex(pc.b).point), Q), turned(pa.vertex(pc.a).point));
+        for (int i = 0; i < 3; ++i) {
+          Vec3 e;
+          e[i] = 1;
+          row(constant(e), c[static_cast<std::size_t>(i)]);
+        }
+        break;
+      }
+    }
+  }
+  return out;
+}
+
+Vec3 value_at_zero(const internal::Coeffs3& a) { return Vec3(a[0][0], a[1][0], a[2][0]); }
+
+// Coefficients over Q times the lcm of their denominators: a polynomial over Z.
+Polynomial integer_poly(const Coeffs& c) {
+  Integer L = 1;
+  for (const auto& x : c) mpz_lcm(L.get_mpz_t(), L.get_mpz_t(), x.get_den_mpz_t());
+  std::vector<Integer> z;
+  for (const auto& x : c) z.push_back(Integer(Rational(x * L)));
+  return Polynomial(std::move(z));
+}
+Coeffs rational_coeffs(const Polynomial& p) {
+  Coeffs c;
+  for (const auto& x : p.coefficients()) c.push_back(Rational(x));
+  return internal::trimmed(std::move(c));
+}
+
+// The translation along the turn (1, σk) ⊗ q_from that keeps every equality of cf: the least
+// correction of the guess t_g (a polynomial, t_g(0) = t_from), t = N/(Q E) with E(0) = 1 and
+// E positive on [0, 1] — or none (an orientation equality broken, the rows inconsistent or
+// turning dependent).
+struct Coupled_translation {
+  internal::Coeffs3 N;
+  Coeffs E;  // {1}: no denominator beyond Q
+};
+std::optional<Coupled_translation> coupled_translation(const Scene& s, const Contact_formation& cf, const Pose& from,
+                                                       const Vec3& k, const internal::Coeffs3& tg) {
+  namespace ci = internal;
+  using ci::Coeffs3;
+  const Coupled_rows cr = coupled_rows(s, cf, from, k);
+  for (const auto& o : cr.orientation)
+    if (!ci::is_zero(o)) return std::nullopt;  // the turn breaks an orientation equality
+  // Rows independent at σ = 0, in the CF's order (a choice that does not depend on the frame).
+  std::vector<std::size_t> chosen;
+  std::vector<Vec3> basis;
+  for (std::size_t i = 0; i < cr.rows.size() && chosen.size() < 3; ++i) {
+    const Vec3 a0 = value_at_zero(cr.rows[i].first);
+    if (a0.is_zero() || !(basis.size() < 3 && extends(basis, a0))) continue;
+    basis.push_back(a0);
+    chosen.push_back(i);
+  }
+  if (chosen.empty()) return std::nullopt;
+  const Coeffs Q = ci::trimmed({1, 0, dot(k, k)});
+  std::array<Coeffs, 3> N;
+  Coeffs E;
+  const auto& R = cr.rows;
+  if (chosen.size() == 3) {
+    // Cramer: t = Σ_i (b_i/Q) c_i / det, c_0 = a_1 × a_2, c_1 = a_2 × a_0, c_2 = a_0 × a_1.
+    const Coeffs3 &a0 = R[chosen[0]].first, &a1 = R[chosen[1]].first, &a2 = R[chosen[2]].first;
+    const std::array<Coeffs3, 3> c{ci::cross(a1, a2), ci::cross(a2, a0), ci::cross(a0, a1)};
+    E = ci::dot(a0, c[0]);
+    Coeffs3 n{Coeffs{0}, Coeffs{0}, Coeffs{0}};
+    for (std::size_t i = 0; i < 3; ++i) n = ci::add(n, ci::scaled(c[i], R[chosen[i]].second));
+    N = n;
+  } else {
+    // t = t_g + Σ_ij a_i adj_ij (b_j/Q − a_j·t_g)/G (the least correction of the straight
+    // guess t_g = t_from + σ (t_to − t_from)), G the Gram determinant of the chosen rows.
+    const std::size_t r = chosen.size();
+    std::vector<Coeffs> rho(r);
+    for (std::size_t j = 0; j < r; ++j)
+      rho[j] = ci::sub(R[chosen[j]].second, ci::mul(Q, ci::dot(R[chosen[j]].first, tg)));
+    std::vector<std::vector<Coeffs>> adj(r, std::vector<Coeffs>(r));
+    if (r == 1) {
+      E = ci::dot(R[chosen[0]].first, R[chosen[0]].first);
+      adj[0][0] = Coeffs{1};
+    } else {
+      const Coeffs g00 = ci::dot(R[chosen[0]].first, R[chosen[0]].first);
+      const Coeffs g01 = ci::dot(R[chosen[0]].first, R[chosen[1]].first);
+      const Coeffs g11 = ci::dot(R[chosen[1]].first, R[chosen[1]].first);
+      E = ci::sub(ci::mul(g00, g11), ci::mul(g01, g01));
+      adj[0][0] = g11;
+      adj[1][1] = g00;
+      adj[0][1] = adj[1][0] = ci::scaled(g01, Rational(-1));
+    }
+    Coeffs3 n = ci::scaled(tg, ci::mul(Q, E));
+    for (std::size_t i = 0; i < r; ++i) {
+      Coeffs w{0};
+      for (std::size_t j = 0; j < r; ++j) w = ci::add(w, ci::mul(adj[i][j], rho[j]));
+      n = ci::add(n, ci::scaled(R[chosen[i]].first, w));
+    }
+    N = n;
+  }
+  if (ci::is_zero(E)) return std::nullopt;
+  // Every row (the dependent ones too) holds identically: a·N = b E.
+  for (const auto& [a, b] : R)
+    if (!ci::is_zero(ci::sub(ci::dot(a, N), ci::mul(b, E)))) return std::nullopt;
+  // A common factor of E and N divided out (the lowest degrees).
+  Polynomial g = integer_poly(E);
+  for (const auto& n : N) g = gcd(g, integer_poly(n));
+  if (g.degree() > 0) {
+    // integer_poly(x) = L x over Z, and g (primitive) divides it over Z (Gauss): x/g =
+    // (L x / g)/L.
+    auto divided = [&](const Coeffs& x) {
+      Integer L = 1;
+      for (const auto& c : x) mpz_lcm(L.get_mpz_t(), L.get_mpz_t(), c.get_den_mpz_t());
+      const Polynomial px = integer_poly(x);
+      return px.is_zero() ? Coeffs{0} : ci::scaled(rational_coeffs(exact_quotient(px, g)), Rational(1) / Rational(L));
+    };
+    E = divided(E);
+    for (auto& n : N) n = divided(n);
+  }
+  // E(0) = 1: the scale of the rows (B's normals are scaled to coprime integers in every
+  // frame) drops out, so the moved scene writes the moved curve with the same coefficients.
+  if (sgn(E[0]) == 0) return std::nullopt;  // E must be positive on [0, 1]
+  {
+    const Rational e0 = E[0];
+    E = ci::scaled(E, 1 / e0);
+    for (auto& n : N) n = ci::scaled(n, 1 / e0);
+  }
+  if (E.size() > 1 && !positive_on(E, Rational(1))) return std::nullopt;  // the chosen rows turn dependent on the way
+  return Coupled_translation{N, E};
+}
+
+Path_segment coupled_path_segment(const Vec3& k, Coupled_translation ct, const Contact_formation& cf) {
+  Path_segment seg;
+  seg.axis = k;
+  seg.length = 1;
+  seg.t = std::move(ct.N);
+  if (ct.E.size() > 1) seg.t_den = std::move(ct.E);
+  seg.cf = cf;
+  return seg;
+}
+
+// One turn from `from`'s rotation to `to`'s (axis v/w of q_to ⊗ q_from⁻¹ = (w, v)) with the
+// translation of coupled_translation from the straight guess t_from + σ(t_to − t_from): it
+// ends at `to` when both poses are in cf (checked).
+std::optional<Path_segment> coupled_segment(const Scene& s, const Contact_formation& cf, const Pose& from,
+                                            const Pose& to) {
+  const Quaternion rel = to.rotation() * from.rotation().conjugate();
+  if (sgn(rel.w()) == 0) return std::nullopt;  // a half turn: not one step of this family
+  const Vec3 k = rel.is_identity() ? Vec3() : Vec3(Rational(rel.x()), Rational(rel.y()), Rational(rel.z())) / Rational(rel.w());
+  const Vec3 t0 = from.translation(), d = to.translation() - from.translation();
+  const internal::Coeffs3 tg{internal::trimmed({t0.x, d.x}), internal::trimmed({t0.y, d.y}), internal::trimmed({t0.z, d.z})};
+  auto ct = coupled_translation(s, cf, from, k, tg);
+  if (!ct) return std::nullopt;
+  Path_segment seg = coupled_path_segment(k, std::move(*ct), cf);
+  if (traversal_end(from, seg) != to || traversal_start(from, seg) != from) return std::nullopt;
+  return seg;
+}
+
+
 // ---- the search ----------------------------------------------------------------------------
 
 struct Search {
@@ -804,8 +1040,11 @@ struct Search {
   }
 
   // Family A: for the translation (k = 0) and each keeping direction, the LP picks λ and w.
+  // `coupled`: only the turns whose solved family is no quadratic, with the coupled
+  // translation (the last family tried); otherwise only the others.
   std::optional<Path_segment> family_a(const Pose& pose, const Contact_formation& cf_i, const Contact_formation& target,
-                                       const std::vector<Witness>& breaking, const std::vector<Vec3>& axes) {
+                                       const std::vector<Witness>& breaking, const std::vector<Vec3>& axes,
+                                       bool coupled = false) {
     if (breaking.empty()) return std::nullopt;  // every candidate's LP has no row to separate
     std::vector<Vec3> dirs{Vec3()};
     for (const auto& k : axes) dirs.push_back(k);
@@ -825,6 +1064,9 @@ struct Search {
     for (const Vec3& k : dirs) {
       if (tried++ >= opt.max_candidates) break;
       const bool rot = !k.is_zero();
+      // The coupled pass takes the turns whose solved family is no quadratic (the others
+      // had their try in the first pass).
+      if (coupled && (!rot || solved_family(s, target, pose, k, cands, at_pose))) continue;
       Vec3 tau;
       if (rot) {
         const auto t = keeping_rate(J, Rational(2) * k, pose.translation(), free);
@@ -845,11 +1087,27 @@ struct Search {
       ++st.lps;
       const auto [x, delta] = max_min_rate(rows, n);
       if (sgn(delta) <= 0) continue;
-      const auto fam = solved_family(s, target, pose, k, cands, at_pose);
-      if (!fam) continue;
+      const auto fam = coupled ? std::nullopt : solved_family(s, target, pose, k, cands, at_pose);
+      if (!coupled && !fam) continue;  // the coupled pass's candidate
       const Rational lambda = rot ? x[0] : Rational(0);
       Vec3 w;
       for (std::size_t j = 0; j < free.size(); ++j) w += x[(rot ? 1 : 0) + j] * free[j];
+      if (!fam) {
+        // The target's equalities turn with the body (their solution along the turn is no
+        // quadratic): the coupled translation instead, the least correction of the straight
+        // guess t0 + σ(λτ + w), whose rate keeps the equalities at first order — so the
+        // corrected curve has that rate at σ = 0, and the LP's witnesses leave.
+        if (!rot) continue;
+        const Vec3 t0 = pose.translation(), u = lambda * tau + w;
+        const internal::Coeffs3 tg{internal::trimmed({t0.x, u.x}), internal::trimmed({t0.y, u.y}),
+                                   internal::trimmed({t0.z, u.z})};
+        auto ct = coupled_translation(s, target, pose, lambda * k, tg);
+        if (!ct) continue;
+        ++st.candidates;
+        if (auto seg = shorten_until_certified(pose, cf_i, coupled_path_segment(lambda * k, std::move(*ct), target)))
+          return seg;
+        continue;
+      }
       if (rot) {
         w += lambda * (tau - fam->rate());
       }
@@ -1255,9 +1513,10 @@ struct Search {
       if (!adjacent) return std::nullopt;
       return family_d(pose, cf_i, target, witnesses);
     }
+    std::vector<Vec3> axes;
     if (adjacent) {
       breaking = breaking_witnesses(s, pose, target);
-      const std::vector<Vec3> axes = candidate_directions(pose, target);
+      axes = candidate_directions(pose, target);
       if (auto seg = family_a(pose, cf_i, target, breaking, axes)) return seg;
       if (auto seg = family_b(pose, cf_i, target, breaking, axes)) return seg;
       if (auto seg = family_c(pose, cf_i, target, breaking)) return seg;
@@ -1270,8 +1529,13 @@ struct Search {
       if (auto seg = family_e(pose, cf_i, target, witnesses)) return seg;
       // Family C again on the per-face witnesses: a vertex at a concave corner of B that a
       // target PC keeps on one wall (its pair counts as kept) must still leave the others.
-      if (!witnesses().empty()) return family_c(pose, cf_i, target, witnesses());
+      if (!witnesses().empty())
+        if (auto seg = family_c(pose, cf_i, target, witnesses())) return seg;
     }
+    // Last, family A's coupled turns (the target's equalities turning with the body): after
+    // every other family, so that a transition the others find keeps its simpler motion
+    // (and its end pose, which later searches start from).
+    if (opt.coupled_turns) return family_a(pose, cf_i, target, breaking, axes, true);
     return std::nullopt;
   }
 
@@ -2157,224 +2421,6 @@ std::optional<std::string> midpoint_violation(const Scene& s, const Contact_path
   return std::nullopt;
 }
 }  // namespace
-
-namespace {
-// ---- coupled motions: the translation solved along a turn ---------------------------------
-//
-// Along a turn R(σ) = R(1, σk) R_from, σ ∈ [0, 1], the CF's equalities are linear in the
-// translation t, with coefficients that turn with the body (a crossing of edges: the normal
-// of the two lines' plane). Written over Q(σ) = 1 + σ²|k|² and R̃(σ) = M(σ) R_from (M the
-// numerator of R(1, σk), so R(σ) = R̃(σ)/Q(σ)), each position equality is a row
-// a(σ)·t = b(σ)/Q(σ) with a and b polynomials, and each orientation equality a polynomial
-// that must vanish identically along the turn.
-struct Coupled_rows {
-  std::vector<std::pair<internal::Coeffs3, Coeffs>> rows;
-  std::vector<Coeffs> orientation;
-};
-
-Coupled_rows coupled_rows(const Scene& s, const Contact_formation& cf, const Pose& from, const Vec3& k) {
-  using internal::Coeffs3;
-  using internal::constant;
-  namespace ci = internal;
-  const internal::Coeffs33 M = internal::rotation_numerator(k);
-  const Coeffs Q = internal::trimmed({1, 0, dot(k, k)});
-  // R̃X for a vector X of A's frame.
-  auto turned = [&](const Vec3& X) { return internal::apply(M, from.apply_to_vector(X)); };
-  Coupled_rows out;
-  auto row = [&](Coeffs3 a, Coeffs b) { out.rows.emplace_back(std::move(a), std::move(b)); };
-  // "p(σ)/Q + t on the line through the origin with direction u": two rows v·t = −v·p/Q
-  // for v = n and v = u × n, n ⊥ u nonzero (a normal of a face through the edge, turned
-  // with its body: covariant, and never dependent along the turn).
-  auto line_rows = [&](const Coeffs3& p, const Coeffs3& u, const Coeffs3& n) {
-    for (const Coeffs3& v : {n, ci::cross(u, n)}) row(v, ci::scaled(ci::dot(v, p), Rational(-1)));
-  };
-  auto zero3 = [&](const Coeffs3& v) {
-    for (const auto& c : v) out.orientation.push_back(c);
-  };
-  for (const auto& pc : cf.pcs()) {
-    const Polyhedron &pa = s.pa, &pb = s.pb;
-    switch (pc.type) {
-      case Pc_type::v_f:
-      case Pc_type::e_f:
-      case Pc_type::f_f: {
-        // n·(R̃X/Q + t) = c for a point X of A's element; e-f: n·R̃u = 0; f-f: R̃n_A × n = 0.
-        const Face& f = pb.face(pc.b);
-        const Vec3 X = pc.type == Pc_type::v_f   ? pa.vertex(pc.a).point
-                       : pc.type == Pc_type::e_f ? pa.edge_source(pc.a)
-                                                 : pa.vertex(pa.face(pc.a).vertices[0]).point;
-        row(constant(f.normal), ci::sub(ci::scaled(Q, f.offset), ci::dot(constant(f.normal), turned(X))));
-        if (pc.type == Pc_type::e_f) out.orientation.push_back(ci::dot(constant(f.normal), turned(pa.edge_direction(pc.a))));
-        if (pc.type == Pc_type::f_f) zero3(ci::cross(turned(pa.face(pc.a).normal), constant(f.normal)));
-        break;
-      }
-      case Pc_type::f_v:
-      case Pc_type::f_e: {
-        // A point w of B's element on A's face plane: (R̃n_A)·t = (R̃n_A)·w − c_A Q; f-e:
-        // (R̃n_A)·u_B = 0.
-        const Face& f = pa.face(pc.a);
-        const Coeffs3 n = turned(f.normal);
-        const Vec3 w = pc.type == Pc_type::f_v ? pb.vertex(pc.b).point : pb.edge_source(pc.b);
-        row(n, ci::mul(Q, ci::sub(ci::dot(n, constant(w)), ci::scaled(Q, f.offset))));
-        if (pc.type == Pc_type::f_e) out.orientation.push_back(ci::dot(n, constant(pb.edge_direction(pc.b))));
-        break;
-      }
-      case Pc_type::e_e_cross: {
-        // m·(R̃a0/Q + t − b0) = 0, m = R̃u_A × u_B: m·t = (Q m·b0 − m·R̃a0)/Q.
-        const Coeffs3 m = ci::cross(turned(pa.edge_direction(pc.a)), constant(pb.edge_direction(pc.b)));
-        row(m, ci::sub(ci::mul(Q, ci::dot(m, constant(pb.edge_source(pc.b)))), ci::dot(m, turned(pa.edge_source(pc.a)))));
-        break;
-      }
-      case Pc_type::v_e:
-      case Pc_type::e_e_touch: {
-        // R̃X/Q + t − b0 ∥ u_B (line_rows, p = R̃X − Q b0); e-e-touch: R̃u_A × u_B = 0.
-        const Vec3 X = pc.type == Pc_type::v_e ? pa.vertex(pc.a).point : pa.edge_source(pc.a);
-        const Coeffs3 u = constant(pb.edge_direction(pc.b));
-        line_rows(ci::sub(turned(X), ci::scaled(constant(pb.edge_source(pc.b)), Q)), u,
-                  constant(pb.face(pb.incident_faces(pc.b_ref()).front()).normal));
-        if (pc.type == Pc_type::e_e_touch) zero3(ci::cross(turned(pa.edge_direction(pc.a)), u));
-        break;
-      }
-      case Pc_type::e_v: {
-        // R̃a0/Q + t − w ∥ m = R̃u_A (line_rows, p = R̃a0 − Q w).
-        const Coeffs3 m = turned(pa.edge_direction(pc.a));
-        line_rows(ci::sub(turned(pa.edge_source(pc.a)), ci::scaled(constant(pb.vertex(pc.b).point), Q)), m,
-                  turned(pa.face(pa.incident_faces(pc.a_ref()).front()).normal));
-        break;
-      }
-      case Pc_type::v_v: {
-        const Coeffs3 c = ci::sub(ci::scaled(constant(pb.vertex(pc.b).point), Q), turned(pa.vertex(pc.a).point));
-        for (int i = 0; i < 3; ++i) {
-          Vec3 e;
-          e[i] = 1;
-          row(constant(e), c[static_cast<std::size_t>(i)]);
-        }
-        break;
-      }
-    }
-  }
-  return out;
-}
-
-Vec3 value_at_zero(const internal::Coeffs3& a) { return Vec3(a[0][0], a[1][0], a[2][0]); }
-
-// Coefficients over Q times the lcm of their denominators: a polynomial over Z.
-Polynomial integer_poly(const Coeffs& c) {
-  Integer L = 1;
-  for (const auto& x : c) mpz_lcm(L.get_mpz_t(), L.get_mpz_t(), x.get_den_mpz_t());
-  std::vector<Integer> z;
-  for (const auto& x : c) z.push_back(Integer(Rational(x * L)));
-  return Polynomial(std::move(z));
-}
-Coeffs rational_coeffs(const Polynomial& p) {
-  Coeffs c;
-  for (const auto& x : p.coefficients()) c.push_back(Rational(x));
-  return internal::trimmed(std::move(c));
-}
-}  // namespace
-
-std::optional<Path_segment> coupled_segment(const Scene& s, const Contact_formation& cf, const Pose& from,
-                                            const Pose& to) {
-  namespace ci = internal;
-  using ci::Coeffs3;
-  const Quaternion rel = to.rotation() * from.rotation().conjugate();
-  if (sgn(rel.w()) == 0) return std::nullopt;  // a half turn: not one step of this family
-  const Vec3 k = rel.is_identity() ? Vec3() : Vec3(Rational(rel.x()), Rational(rel.y()), Rational(rel.z())) / Rational(rel.w());
-  const Coupled_rows cr = coupled_rows(s, cf, from, k);
-  for (const auto& o : cr.orientation)
-    if (!ci::is_zero(o)) return std::nullopt;  // the turn breaks an orientation equality
-  // Rows independent at σ = 0, in the CF's order (a choice that does not depend on the frame).
-  std::vector<std::size_t> chosen;
-  std::vector<Vec3> basis;
-  for (std::size_t i = 0; i < cr.rows.size() && chosen.size() < 3; ++i) {
-    const Vec3 a0 = value_at_zero(cr.rows[i].first);
-    if (a0.is_zero() || !(basis.size() < 3 && extends(basis, a0))) continue;
-    basis.push_back(a0);
-    chosen.push_back(i);
-  }
-  if (chosen.empty()) return std::nullopt;
-  const Coeffs Q = ci::trimmed({1, 0, dot(k, k)});
-  std::array<Coeffs, 3> N;
-  Coeffs E;
-  const auto& R = cr.rows;
-  if (chosen.size() == 3) {
-    // Cramer: t = Σ_i (b_i/Q) c_i / det, c_0 = a_1 × a_2, c_1 = a_2 × a_0, c_2 = a_0 × a_1.
-    const Coeffs3 &a0 = R[chosen[0]].first, &a1 = R[chosen[1]].first, &a2 = R[chosen[2]].first;
-    const std::array<Coeffs3, 3> c{ci::cross(a1, a2), ci::cross(a2, a0), ci::cross(a0, a1)};
-    E = ci::dot(a0, c[0]);
-    Coeffs3 n{Coeffs{0}, Coeffs{0}, Coeffs{0}};
-    for (std::size_t i = 0; i < 3; ++i) n = ci::add(n, ci::scaled(c[i], R[chosen[i]].second));
-    N = n;
-  } else {
-    // t = t_g + Σ_ij a_i adj_ij (b_j/Q − a_j·t_g)/G (the least correction of the straight
-    // guess t_g = t_from + σ (t_to − t_from)), G the Gram determinant of the chosen rows.
-    const Vec3 t0 = from.translation(), d = to.translation() - from.translation();
-    const Coeffs3 tg{ci::trimmed({t0.x, d.x}), ci::trimmed({t0.y, d.y}), ci::trimmed({t0.z, d.z})};
-    const std::size_t r = chosen.size();
-    std::vector<Coeffs> rho(r);
-    for (std::size_t j = 0; j < r; ++j)
-      rho[j] = ci::sub(R[chosen[j]].second, ci::mul(Q, ci::dot(R[chosen[j]].first, tg)));
-    std::vector<std::vector<Coeffs>> adj(r, std::vector<Coeffs>(r));
-    if (r == 1) {
-      E = ci::dot(R[chosen[0]].first, R[chosen[0]].first);
-      adj[0][0] = Coeffs{1};
-    } else {
-      const Coeffs g00 = ci::dot(R[chosen[0]].first, R[chosen[0]].first);
-      const Coeffs g01 = ci::dot(R[chosen[0]].first, R[chosen[1]].first);
-      const Coeffs g11 = ci::dot(R[chosen[1]].first, R[chosen[1]].first);
-      E = ci::sub(ci::mul(g00, g11), ci::mul(g01, g01));
-      adj[0][0] = g11;
-      adj[1][1] = g00;
-      adj[0][1] = adj[1][0] = ci::scaled(g01, Rational(-1));
-    }
-    Coeffs3 n = ci::scaled(tg, ci::mul(Q, E));
-    for (std::size_t i = 0; i < r; ++i) {
-      Coeffs w{0};
-      for (std::size_t j = 0; j < r; ++j) w = ci::add(w, ci::mul(adj[i][j], rho[j]));
-      n = ci::add(n, ci::scaled(R[chosen[i]].first, w));
-    }
-    N = n;
-  }
-  if (ci::is_zero(E)) return std::nullopt;
-  // Every row (the dependent ones too) holds identically: a·N = b E.
-  for (const auto& [a, b] : R)
-    if (!ci::is_zero(ci::sub(ci::dot(a, N), ci::mul(b, E)))) return std::nullopt;
-  // A common factor of E and N divided out (the lowest degrees).
-  Polynomial g = integer_poly(E);
-  for (const auto& n : N) g = gcd(g, integer_poly(n));
-  if (g.degree() > 0) {
-    // integer_poly(x) = L x over Z, and g (primitive) divides it over Z (Gauss): x/g =
-    // (L x / g)/L.
-    auto divided = [&](const Coeffs& x) {
-      Integer L = 1;
-      for (const auto& c : x) mpz_lcm(L.get_mpz_t(), L.get_mpz_t(), c.get_den_mpz_t());
-      const Polynomial px = integer_poly(x);
-      return px.is_zero() ? Coeffs{0} : ci::scaled(rational_coeffs(exact_quotient(px, g)), Rational(1) / Rational(L));
-    };
-    E = divided(E);
-    for (auto& n : N) n = divided(n);
-  }
-  // E(0) = 1: the scale of the rows (B's normals are scaled to coprime integers in every
-  // frame) drops out, so the moved scene writes the moved curve with the same coefficients.
-  if (sgn(E[0]) == 0) return std::nullopt;  // E must be positive on [0, 1]
-  {
-    const Rational e0 = E[0];
-    E = ci::scaled(E, 1 / e0);
-    for (auto& n : N) n = ci::scaled(n, 1 / e0);
-  }
-  Path_segment seg;
-  seg.axis = k;
-  seg.length = 1;
-  if (E.size() == 1) {
-    seg.t = N;  // E = 1
-  } else {
-    if (!positive_on(E, Rational(1))) return std::nullopt;  // the chosen rows turn dependent on the way
-    seg.t = N;
-    seg.t_den = E;
-  }
-  seg.cf = cf;
-  if (traversal_end(from, seg) != to || traversal_start(from, seg) != from) return std::nullopt;
-  return seg;
-}
 
 Connect_result connect(const Contact_body& a, const Contact_body& b, const Pose& from, const Pose& to,
                        const Connect_options& options) {

@@ -555,6 +555,53 @@ TEST(Connect, OneVertexOnATurningFace) {
   EXPECT_TRUE(certify(A, B, r.path).certified);
 }
 
+// Family A's coupled turns (relax.hpp, Relax_options::coupled_turns). The cube at
+// t = (0, 0, 1), [0,1]² × [1,2], stands in the corner block's vertical dihedral: its face
+// x = 0 flat on the wall x = 0 and its face y = 0 on the wall y = 0 (f-f + f-f), its top
+// flush with both walls' convex rims at z = 2, which run along the cube faces' own
+// boundaries. The target f-e (the cube's face x = 0 on the rim {x = 0, z = 2}) needs the rim
+// across the open face, so the cube must rise over the rim while it tilts off the wall
+// about it, and leave the other wall. Keeping the f-e equality (R n_A)·(w − t) = c_A — a row
+// that turns with the body — along a turn gives a translation that is no quadratic over
+// 1 + σ²|k|², which none of the other families writes: not found without coupled turns
+// (the graphs before them had no such edge from this state). With them: found (after a
+// reconfiguration within the dihedral), one of its segments with a translation
+// denominator, certified, and the moved path under a random rigid motion. From the cube
+// flat on the wall alone at t = (0, 1, 1), flush with the rim z = 2 (and y = 2), the same
+// target is found either way: without coupled turns after a reconfiguration (a slide over
+// the rim, then the tilt about it), with them by one coupled turn from the pose itself.
+TEST(Relax, ACoupledTurnTiltsTheCubeOverTheRimItRisesOnto) {
+  const Mesh corner_mesh = ct::corner_block();
+  const Polyhedron cube = make(box(0, 0, 0, 1, 1, 1), "cube"), corner = make(corner_mesh, "corner");
+  const Contact_body A(cube), B(corner);
+  const int side_x = face_with(cube, Vec3(-1, 0, 0), 0), side_y = face_with(cube, Vec3(0, -1, 0), 0);
+  const int wall_x = face_with(corner, Vec3(1, 0, 0), 0), wall_y = face_with(corner, Vec3(0, 1, 0), 0);
+  const Contact_formation target({{Pc_type::f_e, side_x, edge_between(corner, Vec3(0, 0, 2), Vec3(0, 2, 2))}});
+  Relax_options plain;
+  plain.coupled_turns = false;
+  const Pose dihedral(Quaternion(), Vec3(0, 0, 1));
+  ASSERT_EQ(detect(A, B, dihedral).cf, Contact_formation({{Pc_type::f_f, side_x, wall_x}, {Pc_type::f_f, side_y, wall_y}}));
+  const Relax_result r = relax(A, B, dihedral, target);
+  expect_found(A, B, dihedral, target, r);
+  EXPECT_TRUE(std::any_of(r.path.segments.begin(), r.path.segments.end(),
+                          [](const Path_segment& seg) { return seg.t_den.size() > 1; }));
+  EXPECT_EQ(relax(A, B, dihedral, target, plain).status, Relax_status::not_found);
+  std::mt19937 rng(13);
+  const Pose g = ct::random_motion(rng);
+  const Contact_body Bg(make(ct::moved(corner_mesh, g), "corner"));
+  const Relax_result m = relax(A, Bg, g.compose(dihedral), target);
+  expect_found(A, Bg, g.compose(dihedral), target, m);
+  expect_same_path(m.path, moved(r.path, g));
+  const Pose flat(Quaternion(), Vec3(0, 1, 1));
+  ASSERT_EQ(detect(A, B, flat).cf, Contact_formation({{Pc_type::f_f, side_x, wall_x}}));
+  const Relax_result one = relax(A, B, flat, target), two = relax(A, B, flat, target, plain);
+  expect_found(A, B, flat, target, one);
+  expect_found(A, B, flat, target, two);
+  ASSERT_EQ(one.path.segments.size(), 1u);
+  EXPECT_GT(one.path.segments[0].t_den.size(), 1u);
+  EXPECT_EQ(two.path.segments.size(), 2u);
+}
+
 // connect for a CF whose equality turns with the body: the cube leaning over the outer rim
 // of the corner block [−1,2]³ ∖ (0,2]³. At both poses (found by the corner graph's growth)
 // the cube's vertex (0,1,0) lies on the floor's far edge {y = 2, z = 0} — at x = 8909372/21615925

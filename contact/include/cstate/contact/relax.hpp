@@ -71,6 +71,11 @@ struct Relax_options {
   /// turning about (1, 1, 0)), and family C's turn again on per-face witnesses (a vertex at
   /// a concave corner of B kept on one wall must leave the others). Off: tests compare.
   bool second_order_turns = true;
+  /// Family A where the target's equalities turn with the body (a kept crossing of edges,
+  /// a kept face of A on a vertex of B): the translation solved from them along the turn, a
+  /// rational function written with a translation denominator (path.hpp; connect's coupled
+  /// turns). Off: such turns are not proposed (tests compare the two).
+  bool coupled_turns = true;
 };
 
 struct Relax_stats {
