@@ -79,6 +79,7 @@ struct Gcr_cli {
   std::size_t max_states = 2000, max_searches = 100000;
   int max_depth = -1;
   int shortenings = 12, targets = 12;
+  int roadmap_edges = 0, roadmap_samples = 8;
   std::uint64_t rng = 1;
 };
 
@@ -90,6 +91,8 @@ Gcr_options options_of(const Gcr_cli& o) {
   opt.relax.max_shortenings = o.shortenings;
   opt.relax.reconfiguration_targets = o.targets;
   opt.relax.seed = o.rng;
+  opt.join_roadmap_edges = static_cast<std::size_t>(o.roadmap_edges);
+  opt.join_roadmap_samples = static_cast<std::size_t>(o.roadmap_samples);
   return opt;
 }
 
@@ -180,6 +183,14 @@ void add_graph_commands(CLI::App& app, Registry& out) {
         ->capture_default_str()
         ->check(CLI::Range(0, 100000));
     c->add_option("--seed-rng", o.rng, "Seed of the random reconfiguration targets")->capture_default_str();
+    c->add_option("--join-roadmap-edges", o.roadmap_edges,
+                  "Budget per failed identity check: connect() calls of a CF-compliant roadmap between the two poses "
+                  "(0: none)")
+        ->capture_default_str()
+        ->check(CLI::Range(0, 100000));
+    c->add_option("--join-roadmap-samples", o.roadmap_samples, "Budget per failed identity check: the roadmap's samples")
+        ->capture_default_str()
+        ->check(CLI::Range(1, 100000));
   };
   {
     auto o = std::make_shared<Gcr_cli>();

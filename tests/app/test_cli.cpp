@@ -368,4 +368,14 @@ TEST(Cli, GcrPlanMergeGrow) {
   expect_one_line_error(run("plan " + m + "cube.off " + m + "table.off " + g + " --from 0 --to 99999"), 1, "no state 99999");
   expect_one_line_error(run("merge " + m + "cube.off " + m + "table.off " + g + " " + path + " -o " + merged), 1,
                         "cstate-graph/1");
+  // The identity checks' roadmap budget: a negative one is bad usage, named; on the
+  // cube/table graph every check is joined without it, so the graph is the same with it.
+  expect_one_line_error(run("gcr " + m + "cube.off " + m + "table.off --seed \"q=1,0,0,0 t=0,0,0\" -o " + none +
+                            " --join-roadmap-edges -1"),
+                        2, "--join-roadmap-edges");
+  const std::string roadmap = dir + "cli_gcr_roadmap.json";
+  Result rm = run("gcr " + m + "cube.off " + m + "table.off --seed \"q=1,0,0,0 t=0,0,0\" -o " + roadmap +
+                  " --join-roadmap-edges 16 -q");
+  ASSERT_EQ(rm.status, 0) << rm.err;
+  EXPECT_EQ(nlohmann::json::parse(slurp(roadmap))["nodes"].size(), j["nodes"].size());
 }
