@@ -2535,6 +2535,22 @@ Connect_result connect(const Contact_body& a, const Contact_body& b, const Pose&
     if (std::find(candidates.begin(), candidates.end(), direct) == candidates.end()) candidates.push_back(direct);
   }
   out.reason = "the CF's equalities cannot be solved along the rotation (their coefficients change with it)";
+  // The midpoint probe, then certify(): the found path, or the violation as the reason.
+  auto accept = [&](Contact_path p, const std::string& why) {
+    if (auto v = midpoint_violation(s, p, options.midpoint_probe)) {
+      out.reason = why + *v;
+      return false;
+    }
+    const Certify_result r = certify(a, b, p, &out.stats);
+    if (!r.certified) {
+      out.reason = why + r.violation->message;
+      return false;
+    }
+    out.found = true;
+    out.reason.clear();
+    out.path = std::move(p);
+    return true;
+  };
   for (const auto& targets : candidates) {
     Contact_path p{from, cf, {}};
     Pose cur = from;
@@ -2564,20 +2580,7 @@ Connect_result connect(const Contact_body& a, const Contact_body& b, const Pose&
       p.segments.push_back(std::move(seg));
       cur = traversal_end(cur, p.segments.back());
     }
-    if (!built) continue;
-    if (auto why = midpoint_violation(s, p, options.midpoint_probe)) {
-      out.reason = "the straight-line path in the CF's parameterization leaves the CF: " + *why;
-      continue;
-    }
-    const Certify_result r = certify(a, b, p, &out.stats);
-    if (!r.certified) {
-      out.reason = "the straight-line path in the CF's parameterization leaves the CF: " + r.violation->message;
-      continue;
-    }
-    out.found = true;
-    out.reason.clear();
-    out.path = std::move(p);
-    return out;
+    if (built && accept(std::move(p), "the straight-line path in the CF's parameterization leaves the CF: ")) return out;
   }
   // Coupled turns: the same rotation steps, the translation solved from all of the CF's
   // equalities along each (coupled_segment) — for the CFs whose equalities turn with the
@@ -2604,20 +2607,8 @@ Connect_result connect(const Contact_body& a, const Contact_body& b, const Pose&
       p.segments.push_back(std::move(*seg));
       cur = *next;
     }
-    if (p.segments.empty()) continue;
-    if (auto why = midpoint_violation(s, p, options.midpoint_probe)) {
-      out.reason = "the coupled turns (the translation solved along them) leave the CF: " + *why;
-      continue;
-    }
-    const Certify_result r = certify(a, b, p, &out.stats);
-    if (!r.certified) {
-      out.reason = "the coupled turns (the translation solved along them) leave the CF: " + r.violation->message;
-      continue;
-    }
-    out.found = true;
-    out.reason.clear();
-    out.path = std::move(p);
-    return out;
+    if (!p.segments.empty() && accept(std::move(p), "the coupled turns (the translation solved along them) leave the CF: "))
+      return out;
   }
   return out;
 }
