@@ -822,6 +822,22 @@ Coupled_rows coupled_rows(const Scene& s, const Contact_formation& cf, const Pos
 
 Vec3 value_at_zero(const internal::Coeffs3& a) { return Vec3(a[0][0], a[1][0], a[2][0]); }
 
+// The bits of the motion from p to q in A's frame, p⁻¹ ∘ q (its quaternion's integers, its
+// translation's numerators and denominators): the same in every frame of the scene (moving
+// the scene by g composes both poses with g, which cancels), and what the coupled turns
+// between them are made of beyond the poses themselves.
+std::size_t relative_bits(const Pose& p, const Pose& q) {
+  const Pose r = p.inverse().compose(q);
+  std::size_t bits = 0;
+  for (const Integer& c : {r.rotation().w(), r.rotation().x(), r.rotation().y(), r.rotation().z()})
+    bits += mpz_sizeinbase(c.get_mpz_t(), 2);
+  for (int i = 0; i < 3; ++i) {
+    const Rational& x = r.translation()[i];
+    bits += mpz_sizeinbase(x.get_num_mpz_t(), 2) + mpz_sizeinbase(x.get_den_mpz_t(), 2);
+  }
+  return bits;
+}
+
 // Coefficients over Q times the lcm of their denominators: a polynomial over Z.
 Polynomial integer_poly(const Coeffs& c) {
   Integer L = 1;
@@ -2609,6 +2625,59 @@ Connect_result connect(const Contact_body& a, const Contact_body& b, const Pose&
     }
     if (!p.segments.empty() && accept(std::move(p), "the coupled turns (the translation solved along them) leave the CF: "))
       return out;
+  }
+  // Through a turned waypoint: two coupled turns through the rotation half way along the
+  // single turn, (1, k/2) ⊗ q_from, tilted by ±ε about covariant directions — the normal n
+  // of each PC's face (B's, or A's turned) and k × n — and rounded in A's frame, with its
+  // translation the point of the CF's translation set across the freedom from `from`'s. When the single turn meets
+  // another contact (a vertex sliding off its face onto an edge), another rotation path can
+  // pass (the translation of a CF of three point contacts is fixed by the rotation).
+  {
+    const Quaternion rel = to.rotation() * from.rotation().conjugate();
+    if (!rel.is_identity() && sgn(rel.w()) != 0 && !cf.empty()) {
+      const Vec3 k = Vec3(Rational(rel.x()), Rational(rel.y()), Rational(rel.z())) / Rational(rel.w());
+      std::vector<Vec3> tilts;
+      for (const auto& pc : cf.pcs()) {
+        std::vector<Vec3> normals;
+        for (int f : s.pb.incident_faces(pc.b_ref())) normals.push_back(s.normal_b(f));
+        if (normals.empty())
+          for (int f : s.pa.incident_faces(pc.a_ref())) normals.push_back(s.normal_a(f, from));
+        for (const Vec3& n : normals)
+          for (const Vec3& u : {n, cross(k, n)})
+            if (!u.is_zero() && !parallel(u, k)) add_direction(tilts, near_unit(u));
+      }
+      const Rational kk = dot(k, k);
+      int tried = 0;
+      for (const Vec3& u : tilts) {
+        for (int sense : {1, -1}) {
+          if (tried++ >= 8) break;
+          // (1, k/2 + ε u) ⊗ q_from, u near unit, ε = ±|k|²/(2(|k|² + 1)): about |k|/4 for
+          // the small turns of identity checks, never more than 1/2 (a rational function of
+          // |k|², covariant).
+          const Rational eps = Rational(sense) * kk / (2 * (kk + 1));
+          // In A's frame, rounded to multiples of 1/64: a waypoint of few bits relative to
+          // `from` (the same in every frame of the scene: R_fromᵀ of covariant vectors).
+          const Vec3 hw = from.inverse().apply_to_vector(k / Rational(2) + eps * u);
+          Vec3 h;
+          for (int c = 0; c < 3; ++c) h[c] = Rational(Integer(static_cast<long>(std::lround(hw[c].get_d() * 64))), Integer(64));
+          if (h.is_zero()) continue;
+          const Quaternion qm = from.rotation() * Quaternion::from_rationals(Rational(1), h.x, h.y, h.z);
+          const auto set = translations_at(s, cf, qm);
+          if (!set) continue;
+          const auto x = point_across(*set, covariant_basis(set->directions, basis_vectors(s, {&cf})), from.translation());
+          if (!x) continue;
+          const Pose mid(qm, *x);
+          const Detect_result dm = detect(a, b, mid);
+          if (dm.status != Detect_status::contact || dm.cf != cf) continue;
+          auto s1 = coupled_segment(s, cf, from, mid);
+          auto s2 = s1 ? coupled_segment(s, cf, mid, to) : std::nullopt;
+          if (!s2 || relative_bits(from, mid) + relative_bits(mid, to) > options.max_waypoint_bits) continue;
+          if (accept(Contact_path{from, cf, {std::move(*s1), std::move(*s2)}},
+                     "the coupled turns through a turned waypoint leave the CF: "))
+            return out;
+        }
+      }
+    }
   }
   return out;
 }

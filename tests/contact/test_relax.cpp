@@ -650,6 +650,51 @@ TEST(Connect, ACoupledTurnOverTheRimOfTheCorner) {
   }
 }
 
+// connect through a turned waypoint (several PCs). Two poses of the cube against the corner
+// block, found by the demo's growth, with two vertices in contact: (0,1,1) on the wall
+// x = 0 and (1,1,0) on the floor z = 0, both just short of the far rims at y = 2 at the
+// first pose — (0, 2 − ε, 1) and (1, 2 − ε, 0), ε ≈ 3·10⁻⁸ — and further in at the second
+// (y ≈ 1.92 and 1.31). Every other vertex is at x, z > 0. The rows of v-f + v-f are
+// constant, so along the single turn between the two rotations the translation is the
+// straight line's; half way the vertex on the wall has left it. Two coupled turns through
+// the rotation half way along the single turn, tilted off its arc about a covariant
+// direction and rounded in A's frame, keep both vertices on their faces: found, certified,
+// ending exactly at the first pose; with the waypoints' budget at zero bits, not found. The
+// moved scene gives the moved path (the waypoint's bits and rounding are taken in A's
+// frame, the same in every frame of the scene).
+TEST(Connect, TwoCoupledTurnsThroughATurnedWaypoint) {
+  const Mesh corner_mesh = ct::corner_block();
+  const Polyhedron cube = make(box(0, 0, 0, 1, 1, 1), "cube"), corner = make(corner_mesh, "corner");
+  const Contact_body A(cube), B(corner);
+  const Pose near_rim(Quaternion(1073741775, -536870912, 0, 536870912),
+                      Vec3(Rational(Integer("1729382204296921088"), Integer("1729382151683574113")), 1,
+                           Rational(Integer("1729382204296921088"), Integer("1729382151683574113"))));
+  const Pose inside(Quaternion(3619798609, -1556496222, 103578512, 299649141),
+                    Vec3(Rational(Integer("1337358508620382027"), Integer("7813070287334390095")), Rational(1319, 2560),
+                         Rational(Integer("6444501756714432116"), Integer("7813070287334390095"))));
+  const Contact_formation cf({{Pc_type::v_f, vertex_at(cube, Vec3(0, 1, 1)), face_with(corner, Vec3(1, 0, 0), 0)},
+                              {Pc_type::v_f, vertex_at(cube, Vec3(1, 1, 0)), face_with(corner, Vec3(0, 0, 1), 0)}});
+  ASSERT_EQ(detect(A, B, near_rim).cf, cf) << to_string(detect(A, B, near_rim).cf);
+  ASSERT_EQ(detect(A, B, inside).cf, cf);
+  const auto r = connect(A, B, inside, near_rim);
+  ASSERT_TRUE(r.found) << r.reason;
+  ASSERT_EQ(r.path.segments.size(), 2u);
+  EXPECT_EQ(segment_start_poses(r.path).back(), near_rim);
+  EXPECT_EQ(detect(A, B, segment_start_poses(r.path)[1]).cf, cf);
+  EXPECT_TRUE(certify(A, B, r.path).certified);
+  Connect_options none;
+  none.max_waypoint_bits = 0;
+  const auto n = connect(A, B, inside, near_rim, none);
+  EXPECT_FALSE(n.found);
+  EXPECT_NE(n.reason.find("leave"), std::string::npos) << n.reason;
+  std::mt19937 rng(17);
+  const Pose g = ct::random_motion(rng);
+  const Contact_body Bg(make(ct::moved(corner_mesh, g), "corner"));
+  const auto m = connect(A, Bg, g.compose(inside), g.compose(near_rim));
+  ASSERT_TRUE(m.found) << m.reason;
+  expect_same_path(m.path, moved(r.path, g));
+}
+
 // connect()'s midpoint probe changes no answer, only the certifications spent. The cube
 // turned about z by q = (w, 0, 0, 1) — tan(θ/2) = 1/w, so (cos θ, sin θ) = ((w²−1), 2w)/(w²+1):
 // (3/5, 4/5), (4/5, 3/5), (15/17, 8/17) for w = 2, 3, 4 — sends its corner (0, 1) to

@@ -135,7 +135,8 @@ Relax_result relax(const Relax_start& start, const Contact_formation& target, co
 /// translation solved from the CF's equalities plus a straight move in their freedom), then
 /// coupled turns: the same rotations with the translation solved from every equality along
 /// them, a rational function written with a translation denominator (path.hpp) — for CFs
-/// whose equalities turn with the body (an edge crossing an edge).
+/// whose equalities turn with the body (an edge crossing an edge) — and two coupled turns
+/// through a waypoint turned off the single turn's arc (`max_waypoint_bits`).
 /// Throws Input_error when the two poses do not have the same CF.
 struct Connect_options {
   /// Detours through waypoints for one-PC CFs. A roadmap's local planner turns them off
@@ -145,6 +146,13 @@ struct Connect_options {
   /// there proves certify() would fail (the claim covers the open segment), at the cost of
   /// one detect. Off: every candidate is certified (the tests compare both).
   bool midpoint_probe = true;
+  /// Budget of the coupled turns through a turned waypoint (several PCs): a candidate whose
+  /// two legs, as motions in A's frame (p⁻¹ ∘ q: the same in every frame of the scene), are
+  /// written with more bits than this is not certified. The waypoint is rounded in A's
+  /// frame to few bits; on the whole corner graph every leg pair has at most 4,200 bits and
+  /// certifies in 5 ms or less (waypoints taken in the world frame, unrounded, reached 15,000
+  /// bits and 10 s).
+  std::size_t max_waypoint_bits = 1 << 16;
 };
 struct Connect_result {
   bool found = false;
