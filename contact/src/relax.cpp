@@ -2651,13 +2651,14 @@ Connect_result connect(const Contact_body& a, const Contact_body& b, const Pose&
       for (const Vec3& u : tilts) {
         for (int sense : {1, -1}) {
           if (tried++ >= 8) break;
-          // (1, k/2 + ε u) ⊗ q_from, u near unit, ε = ±|k|²/(2(|k|² + 1)): about |k|/4 for
-          // the small turns of identity checks, never more than 1/2 (a rational function of
-          // |k|², covariant).
-          const Rational eps = Rational(sense) * kk / (2 * (kk + 1));
+          // A proposal (the waypoint is checked by detect() and the path certified): the
+          // rotation (1, k/2 + c u) ⊗ q_from, u near unit, with the tilt c = ±|k|²/(2(|k|² + 1))
+          // — about |k|/4 for the small turns of identity checks, never more than 1/2 (a
+          // rational function of |k|², covariant).
+          const Rational tilt = Rational(sense) * kk / (2 * (kk + 1));
           // In A's frame, rounded to multiples of 1/64: a waypoint of few bits relative to
           // `from` (the same in every frame of the scene: R_fromᵀ of covariant vectors).
-          const Vec3 hw = from.inverse().apply_to_vector(k / Rational(2) + eps * u);
+          const Vec3 hw = from.inverse().apply_to_vector(k / Rational(2) + tilt * u);
           Vec3 h;
           for (int c = 0; c < 3; ++c) h[c] = Rational(Integer(static_cast<long>(std::lround(hw[c].get_d() * 64))), Integer(64));
           if (h.is_zero()) continue;
