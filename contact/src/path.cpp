@@ -2,6 +2,7 @@
 #include "cstate/contact/path.hpp"
 
 #include "cstate/contact/internal/coeffs.hpp"
+#include "cstate/kernel/internal/integer_scaling.hpp"
 #include "cstate/kernel/error.hpp"
 #include "cstate/kernel/polynomial.hpp"
 
@@ -24,10 +25,9 @@ using internal::trimmed;
 bool positive_on(const std::vector<Rational>& e, const Rational& S) {
   // E scaled to integers (a positive factor keeps every sign): positive at 0 and at S, and
   // no root in (0, S) — kernel/polynomial.hpp's exact isolation.
-  Integer L = 1;
-  for (const auto& x : e) mpz_lcm(L.get_mpz_t(), L.get_mpz_t(), x.get_den_mpz_t());
+  const Integer L = internal::lcm_of_denominators(e);
   std::vector<Integer> c;
-  for (const auto& x : e) c.push_back(Integer(Rational(x * L)));
+  for (const auto& x : e) c.push_back(internal::scaled_to_integer(x, L));
   const Polynomial p(std::move(c));
   if (p.is_zero() || p.sign_at(Rational(0)) <= 0 || p.sign_at(S) <= 0) return false;
   return p.degree() <= 0 || !has_root(p, Rational(0), S);

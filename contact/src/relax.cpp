@@ -4,6 +4,7 @@
 
 #include "cstate/contact/constraints.hpp"
 #include "cstate/contact/internal/coeffs.hpp"
+#include "cstate/kernel/internal/integer_scaling.hpp"
 #include "cstate/contact/internal/detect_internal.hpp"
 #include "cstate/contact/internal/linear.hpp"
 #include "cstate/contact/neighbours.hpp"
@@ -840,10 +841,9 @@ std::size_t relative_bits(const Pose& p, const Pose& q) {
 
 // Coefficients over Q times the lcm of their denominators: a polynomial over Z.
 Polynomial integer_poly(const Coeffs& c) {
-  Integer L = 1;
-  for (const auto& x : c) mpz_lcm(L.get_mpz_t(), L.get_mpz_t(), x.get_den_mpz_t());
+  const Integer L = internal::lcm_of_denominators(c);
   std::vector<Integer> z;
-  for (const auto& x : c) z.push_back(Integer(Rational(x * L)));
+  for (const auto& x : c) z.push_back(internal::scaled_to_integer(x, L));
   return Polynomial(std::move(z));
 }
 Coeffs rational_coeffs(const Polynomial& p) {
@@ -928,8 +928,7 @@ std::optional<Coupled_translation> coupled_translation(const Scene& s, const Con
     // integer_poly(x) = L x over Z, and g (primitive) divides it over Z (Gauss): x/g =
     // (L x / g)/L.
     auto divided = [&](const Coeffs& x) {
-      Integer L = 1;
-      for (const auto& c : x) mpz_lcm(L.get_mpz_t(), L.get_mpz_t(), c.get_den_mpz_t());
+      const Integer L = internal::lcm_of_denominators(x);
       const Polynomial px = integer_poly(x);
       return px.is_zero() ? Coeffs{0} : ci::scaled(rational_coeffs(exact_quotient(px, g)), Rational(1) / Rational(L));
     };
