@@ -2550,6 +2550,15 @@ Connect_result connect(const Contact_body& a, const Contact_body& b, const Pose&
     if (std::find(candidates.begin(), candidates.end(), direct) == candidates.end()) candidates.push_back(direct);
   }
   out.reason = "the CF's equalities cannot be solved along the rotation (their coefficients change with it)";
+  // The pose of cf at rotation q whose translation is the point of the CF's translation set
+  // across the freedom from t (point_across, a covariant basis): a step's end or a waypoint.
+  auto pose_across = [&](const Quaternion& q, const Vec3& t) -> std::optional<Pose> {
+    const auto set = translations_at(s, cf, q);
+    if (!set) return std::nullopt;
+    const auto x = point_across(*set, covariant_basis(set->directions, basis_vectors(s, {&cf})), t);
+    if (!x) return std::nullopt;
+    return Pose(q, *x);
+  };
   // The midpoint probe, then certify(): the found path, or the violation as the reason.
   auto accept = [&](Contact_path p, const std::string& why) {
     if (auto v = midpoint_violation(s, p, options.midpoint_probe)) {
@@ -2609,9 +2618,8 @@ Connect_result connect(const Contact_body& a, const Contact_body& b, const Pose&
       std::optional<Pose> next;
       if (i + 1 == targets.size()) {
         next = to;
-      } else if (const auto set = translations_at(s, cf, targets[i])) {
-        if (const auto x = point_across(*set, covariant_basis(set->directions, basis_vectors(s, {&cf})), cur.translation()))
-          next = Pose(targets[i], *x);
+      } else {
+        next = pose_across(targets[i], cur.translation());
       }
       std::optional<Path_segment> seg;
       if (next) seg = coupled_segment(s, cf, cur, *next);
@@ -2662,11 +2670,9 @@ Connect_result connect(const Contact_body& a, const Contact_body& b, const Pose&
           for (int c = 0; c < 3; ++c) h[c] = Rational(Integer(static_cast<long>(std::lround(hw[c].get_d() * 64))), Integer(64));
           if (h.is_zero()) continue;
           const Quaternion qm = from.rotation() * Quaternion::from_rationals(Rational(1), h.x, h.y, h.z);
-          const auto set = translations_at(s, cf, qm);
-          if (!set) continue;
-          const auto x = point_across(*set, covariant_basis(set->directions, basis_vectors(s, {&cf})), from.translation());
-          if (!x) continue;
-          const Pose mid(qm, *x);
+          const auto m = pose_across(qm, from.translation());
+          if (!m) continue;
+          const Pose& mid = *m;
           const Detect_result dm = detect(a, b, mid);
           if (dm.status != Detect_status::contact || dm.cf != cf) continue;
           auto s1 = coupled_segment(s, cf, from, mid);
