@@ -520,10 +520,32 @@ Rational rational_between(Real_root& l, Real_root& h) {
 
 // ---- the analysis of one segment ---------------------------------------------------------
 
+// Adds the wall time of its scope to `*into` when `on` (Certify_stats::time_phases).
+class Phase_timer {
+ public:
+  Phase_timer(bool on, double* into) : into_(on ? into : nullptr) {
+    if (into_) t0_ = std::chrono::steady_clock::now();
+  }
+  ~Phase_timer() { stop(); }
+  Phase_timer(const Phase_timer&) = delete;
+  Phase_timer& operator=(const Phase_timer&) = delete;
+  /// Ends the scope early, adding to `into` instead (the phase became known on the way).
+  void stop(double* into = nullptr) {
+    if (!into_) return;
+    *(into ? into : into_) += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
+    into_ = nullptr;
+  }
+
+ private:
+  double* into_;
+  std::chrono::steady_clock::time_point t0_;
+};
+
 class Segment_analysis {
  public:
   Segment_analysis(const Contact_body& a, const Contact_body& b, const Segment_curve& c, Certify_stats& st)
       : A_(a), B_(b), curve_(c), st_(st), cache_(c.length) {
+    Phase_timer timer(st.time_phases, &st.seconds_setup);
     frame_ = frame_of(c, Access::integers(a), Access::integers(b));
     wa_.emplace(a.polyhedron(), Access::integers(a), frame_.a);
     wb_.emplace(b.polyhedron(), Access::integers(b), frame_.b);
@@ -598,13 +620,18 @@ class Segment_analysis {
           continue;
         }
       }
-      timelines_[k] = timeline(k);
+      Phase_timer timer(st_.time_phases, &st_.seconds_exact_pairs);
+      bool by_filter = false;
+      timelines_[k] = timeline(k, by_filter);
+      if (by_filter) timer.stop(&st_.seconds_filter_pairs);
+      ++(by_filter ? st_.pairs_by_filter : st_.pairs_exact);
       const Timeline& t = timelines_[k];
       for (std::size_t i = 0; i < t.points.size(); ++i)
         if (t.open[i] != t.at[i] || t.at[i] != t.open[i + 1]) insert_sorted(breaks, t.points[i]);
       incidence_roots(k, breaks);
       if (t.points.empty() && t.open.front()) kept.insert(std::upper_bound(kept.begin(), kept.end(), Key(ra, rb)), Key(ra, rb));
     }
+    Phase_timer timer(st_.time_phases, &st_.seconds_cells);
     // 2. The cells between consecutive breakpoints: the state at a rational sample (detect),
     // cross-checked against the pairs' statuses; the concave rule's polynomials (a face plane
     // containing an element) split a cell where they change sign.
@@ -666,7 +693,7 @@ class Segment_analysis {
     std::vector<std::optional<Pc_type>> at;    // points.size()
   };
   std::vector<Timeline> timelines_;
-  std::vector<char> never_meet_;  // per pair: separated() on all of [0, S]
+  std::vector<char> never_meet_;  // per pair: separated() on all of [0, S], or a vertex off the face's plane there
   // Per pair: its touch polynomial is the plane value of a corner of the element and every
   // other corner's is zero or a constant multiple of it (a vertex; an edge with its other end
   // in the plane all along, or parallel to the plane), so at each of its roots the whole
@@ -768,7 +795,9 @@ class Segment_analysis {
   //  * for two edges whose lines are certainly not parallel: where the lines meet (when
   //    they are coplanar) is at the parameters t = ((w × db) · n) / |n|² on A's edge and
   //    u = ((w × da) · n) / |n|² on B's (n = da × db, w = b0 − a0); one of them certainly
-  //    outside [0, 1] means the closed edges never meet.
+  //    outside [0, 1] means the closed edges never meet;
+  //  * for two edges, parallel or not: a plane containing one of them with both ends of the
+  //    other strictly on one side (edge_plane_separates).
   // Interval arithmetic over s (placed points are world points times the segment's
   // positive denominator, normals positive multiples of world normals, so every sign below
   // is the sign of the world expression): an answer holds on all of s; false proves
@@ -798,8 +827,9 @@ class Segment_analysis {
     try {
       if (e.kind == K::edge && f.kind == K::edge) {
         const auto [nn, t, u] = edge_lines(e.index, f.index);
-        if (!pos(nn)) return false;
-        out = neg(t) || pos(R(t - nn)) || neg(u) || pos(R(u - nn));
+        out = pos(nn) && (neg(t) || pos(R(t - nn)) || neg(u) || pos(R(u - nn)));
+        if (!out) out = edge_plane_separates(*ra_, pa, e.index, *rb_, pb, f.index, pos) ||
+                        edge_plane_separates(*rb_, pb, f.index, *ra_, pa, e.index, pos);
       } else {
         // The corners of an element (a face: its outer loop, whose hull holds the face).
         auto corners = [&](const Polyhedron& p, const Range_world& w, const Elem& x, std::vector<const P3<R>*>& c) {
@@ -853,6 +883,27 @@ class Segment_analysis {
     }
     if (out) ++st_.filtered_pair_tests;
     return out;
+  }
+  // Whether a plane containing edge p0p1 (world w, polyhedron p) certainly has both ends of
+  // edge q0q1 (world wo, polyhedron po) strictly on one side: the plane through p0 with
+  // normal m = x|d|² − d(d·x), d = p1 − p0, x = q0 − p0 (the part of x perpendicular to d).
+  // m·d = 0 identically, so the closed edge p0p1 lies in the plane whatever the signs; then
+  // m·x > 0 and m·(q1 − p0) > 0 put the closed edge q0q1 in the open half-space beyond it:
+  // the edges never meet. Unlike the parameters of where the lines meet, this also decides
+  // parallel edges apart, where |d_a × d_b|² is exactly zero (a body's edges along the axis
+  // of a tilt about an edge stay parallel to that edge and to the edges parallel to it).
+  template <class Pos>
+  bool edge_plane_separates(const Range_world& w, const Polyhedron& p, int edge, const Range_world& wo,
+                            const Polyhedron& po, int other, const Pos& pos) const {
+    using R = internal::Sigma_range;
+    const auto& p0 = w.vertex(p.edge(edge).vertices[0]);
+    const auto& p1 = w.vertex(p.edge(edge).vertices[1]);
+    const auto& q0 = wo.vertex(po.edge(other).vertices[0]);
+    const auto& q1 = wo.vertex(po.edge(other).vertices[1]);
+    const P3<R> d = p1 - p0, x = q0 - p0;
+    const R dd = internal::dot(d, d), dx = internal::dot(d, x);
+    const P3<R> m{R(x.x * dd - d.x * dx), R(x.y * dd - d.y * dx), R(x.z * dd - d.z * dx)};
+    return pos(R(internal::dot(m, x))) && pos(R(internal::dot(m, q1 - p0)));
   }
   // Whether pair k certainly does not touch anywhere on s because an element that must lie
   // in a face's plane to touch (v-f, e-f, f-f and the mirrored kinds: every corner of the
@@ -1109,14 +1160,27 @@ class Segment_analysis {
     out.open.push_back(status);
     return out;
   }
-  Timeline timeline(std::size_t k) {
+  // `by_filter`: set when the filters decided the pair on all of [0, S] at once.
+  Timeline timeline(std::size_t k, bool& by_filter) {
     // Most pairs are decided by the filter on the whole segment at once (apart, or the same
     // contact all along): tried first, before any rational or algebraic end is built.
+    by_filter = true;
     if (auto t = filtered(k, whole_, whole_mid_)) return constant(*t);
     if (separated(k, whole_, whole_mid_)) {
       never_meet_[k] = 1;
       return constant(std::nullopt);
     }
+    // A pair with a face whose other element has a corner certainly off the face's plane on
+    // all of [0, S] never touches there (touching needs every corner in the plane). The
+    // filter's own test cannot say so when another corner stays exactly in the plane (a
+    // side face of a body that slides or turns on the face: its bottom edge lies in it).
+    // A vertex off the plane never meets the closed face either: no incidence roots.
+    if (off_plane(k, whole_, whole_mid_)) {
+      if (pairs_[k].first.kind == Element_kind::vertex || pairs_[k].second.kind == Element_kind::vertex)
+        never_meet_[k] = 1;
+      return constant(std::nullopt);
+    }
+    by_filter = false;
     if (auto p = touch_polynomial(k)) {
       // The pair touches only where p vanishes: at most at its roots in (0, S).
       Timeline out;

@@ -5,7 +5,7 @@
 //  * bm_gcr_2pc: cube.off against the floor and one wall of corner.off (2 f-f), the seed and
 //    the states it discovers, expanded up to a budget of 40 states;
 //  * bm_gcr_3pc: cube.off in the corner of corner.off (3 f-f), the seed's expansion.
-// Counters: ms_per_node (total CPU per state of the graph), nodes, hypotheses,
+// Counters: ms_per_node (total CPU per state of the graph), nodes, certifications_per_node, hypotheses,
 // motion_searches (and their answers: found, proved_infeasible, not_found), joins (identity
 // checks tried), certifications, and the shares of pruning, motion search, joining and
 // (inside the last two) certification.
@@ -61,6 +61,9 @@ void run(benchmark::State& state, const char* b_name, const Pose& seed, std::siz
   state.counters["proved_infeasible"] = static_cast<double>(total.proved_infeasible) / static_cast<double>(runs);
   state.counters["not_found"] = static_cast<double>(total.not_found) / static_cast<double>(runs);
   state.counters["joins"] = static_cast<double>(total.joins_tried) / static_cast<double>(runs);
+  // certify() calls per state: with us_per_segment of bm_certify_graph_segments, the part of
+  // ms_per_node no search can remove (items 2 and 3 of issue 8 require each of them).
+  state.counters["certifications_per_node"] = static_cast<double>(total.certifications) / static_cast<double>(nodes);
 }
 
 void bm_gcr_1pc(benchmark::State& s) { run(s, "table", Pose(), 1000000); }
@@ -89,6 +92,7 @@ void bm_certify_graph_segments(benchmark::State& state) {
     }
   }
   Certify_stats st;
+  st.time_phases = true;
   for (auto _ : state)
     for (const auto& p : one)
       if (!certify(A, B, p, &st).certified) throw std::logic_error("a segment of the graph does not certify");
@@ -100,6 +104,16 @@ void bm_certify_graph_segments(benchmark::State& state) {
   state.counters["polynomials"] = static_cast<double>(st.polynomials) / (n * runs);
   state.counters["with_roots"] = static_cast<double>(st.polynomials_with_roots) / (n * runs);
   state.counters["filtered_pair_tests"] = static_cast<double>(st.filtered_pair_tests) / (n * runs);
+  // Per segment: the candidate pairs the filters decided at once and those that needed exact
+  // polynomials (in contact or incident at an end or all along: a quantity exactly zero),
+  // and the split of the time (Certify_stats::time_phases): set-up, the two kinds of pairs,
+  // the cells (detect at each cell's sample, the instants).
+  state.counters["pairs_by_filter"] = static_cast<double>(st.pairs_by_filter) / (n * runs);
+  state.counters["pairs_exact"] = static_cast<double>(st.pairs_exact) / (n * runs);
+  state.counters["us_setup"] = 1e6 * st.seconds_setup / (n * runs);
+  state.counters["us_filter_pairs"] = 1e6 * st.seconds_filter_pairs / (n * runs);
+  state.counters["us_exact_pairs"] = 1e6 * st.seconds_exact_pairs / (n * runs);
+  state.counters["us_cells"] = 1e6 * st.seconds_cells / (n * runs);
 }
 // The cube at y ∈ [1/2, 3/2] touches corner.off's floor z = 0 and wall x = 0 only.
 void bm_gcr_2pc(benchmark::State& s) { run(s, "corner", Pose(Quaternion(), Vec3(0, Rational(1, 2), 0)), 40); }

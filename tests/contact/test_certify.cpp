@@ -359,6 +359,8 @@ TEST(Certify, PairsDominatedByAKeptContactAreSkippedAndKeptContactsNeedNoExactTe
   EXPECT_EQ(st.candidate_pairs, 17u);
   EXPECT_EQ(st.dominated_pairs, 8u);
   EXPECT_EQ(st.exact_pair_tests, 0u);
+  EXPECT_EQ(st.pairs_by_filter, 9u);
+  EXPECT_EQ(st.pairs_exact, 0u);
   // Tilted up on its edge x = 1 instead, no contact is kept on (0, S) by a face: the f-f pair
   // breaks at σ = 0, so nothing it dominates is skipped — but the kept e-f(edge x = 1, top)
   // dominates the pairs of that edge's two vertices with the top face. That e-f is proved
@@ -370,6 +372,9 @@ TEST(Certify, PairsDominatedByAKeptContactAreSkippedAndKeptContactsNeedNoExactTe
   EXPECT_TRUE(certify(A, B, tilt(s, Rational(1, 2), s.on_edge()), &st2).certified);
   EXPECT_EQ(st2.dominated_pairs, 2u);
   EXPECT_EQ(st2.exact_pair_tests, 0u);
+  EXPECT_EQ(st2.candidate_pairs, 17u);
+  EXPECT_EQ(st2.pairs_by_filter, 9u);
+  EXPECT_EQ(st2.pairs_exact, 6u);
 }
 
 TEST(Certify, PairsThroughAKeptPointContactAreDecidedByTheirIdentities) {
@@ -444,6 +449,58 @@ TEST(Certify, PairsThroughAKeptPointContactAreDecidedByTheirIdentities) {
   tip.segments.push_back(rotation_segment(stand, c, Vec3(2, -1, 0), Rational(1, 4), vv, vv));
   expect_new_contact_at_root(A, B, Bg, g, tip, Polynomial({Integer(-1), Integer(5), Integer(5)}), Rational(17, 100),
                              Rational(18, 100), e_on_top);
+}
+
+TEST(Certify, ATiltOverTheRimLandsAgainstTheSide) {
+  // The cube flat on the table with t = (13/3, −2/3, 0): x ∈ [13/3, 16/3], over the rim
+  // x = 5 by 1/3 (f-f(bottom, top); the rim edge crosses the bottom face, dominated). It
+  // turns about the rim line (x = 5, z = 0, along +y), tan(θ/2) = σ, σ ∈ [0, 1] (θ up to
+  // 90°). Relative to the rim a cube point (dx, dz) goes to (dx cos θ + dz sin θ,
+  // −dx sin θ + dz cos θ): the bottom face (dz = 0, dx ∈ [−2/3, 1/3]) keeps its points with
+  // dx = 0 on the rim and turns about it — f-e(bottom, rim) on (0, 1) — and at θ = 90° lies
+  // in the side's plane x = 5 with z ∈ [−1/3, 2/3]: f-f(bottom, side x = 5), the rim on it
+  // dominated. Two pairs are decided only because a corner of one element stays certainly off
+  // the other's face plane on all of [0, 1] while another corner is exactly in it at an end
+  // (every other test of the filter meets that zero):
+  //  * the cube's face x = 1 (dx = 1/3) against the side: the corners dz = 1 are at
+  //    x − 5 = (1/3) cos θ + sin θ >= 1/3, the corners dz = 0 at (1/3) cos θ, zero at θ = 90°;
+  //  * the cube's face x = 0 (dx = −2/3) against the top: the corners dz = 1 are at
+  //    z = (2/3) sin θ + cos θ >= 2/3, the corners dz = 0 at (2/3) sin θ, zero at θ = 0.
+  // Turned on to σ = 2 (θ up to 126.87°), the cube goes on into the table: the claim f-e on
+  // (0, 2) fails at the instant σ = 1 where the face lands. The same answers under rigid
+  // motions of the scene, where no such zero is exact in the intervals.
+  const Table_scene s;
+  const Contact_body A(s.cube), B(s.table);
+  const int side_x5 = face_with(s.table, Vec3(1, 0, 0), 5);
+  const Contact_formation over({{Pc_type::f_e, s.bottom, s.table_edge_x5}});
+  const Contact_formation against({{Pc_type::f_f, s.bottom, side_x5}});
+  auto turn = [&](const Rational& S) {
+    Contact_path p{Pose(Quaternion(), Vec3(Rational(13, 3), Rational(-2, 3), 0)), s.flat(), {}};
+    p.segments.push_back(rotation_segment(p.start, Vec3(5, 0, 0), Vec3(0, 1, 0), S, over, against));
+    return p;
+  };
+  Certify_stats st;
+  const Certify_result r = certify(A, B, turn(Rational(1)), &st);
+  EXPECT_TRUE(r.certified) << (r.violation ? r.violation->message : "");
+  EXPECT_EQ(st.pairs_by_filter + st.pairs_exact + st.dominated_pairs, st.candidate_pairs);
+  const Certify_result past = certify(A, B, turn(Rational(2)));
+  ASSERT_FALSE(past.certified);
+  EXPECT_EQ(past.violation->kind, Violation_kind::new_contact);
+  EXPECT_TRUE(past.violation->instant);
+  Real_root w = past.violation->where;
+  EXPECT_EQ(compare(w, Rational(1)), 0);
+  EXPECT_EQ(past.violation->found.cf, against);
+  std::mt19937 rng(11);
+  for (int trial = 0; trial < 3; ++trial) {
+    const Pose g = ct::random_motion(rng);
+    const Contact_body Bg(make(ct::moved(box(-5, -5, -1, 5, 5, 0), g), "table"));
+    EXPECT_TRUE(certify(A, Bg, moved(turn(Rational(1)), g)).certified) << to_string(g);
+    const Certify_result pg = certify(A, Bg, moved(turn(Rational(2)), g));
+    ASSERT_FALSE(pg.certified) << to_string(g);
+    Real_root wg = pg.violation->where;
+    EXPECT_EQ(compare(wg, Rational(1)), 0) << to_string(g);
+    EXPECT_EQ(pg.violation->found.cf, against) << to_string(g);
+  }
 }
 
 TEST(Certify, ElementsInTheFacePlaneOutsideANonConvexFaceNeedNoExactTest) {

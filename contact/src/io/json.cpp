@@ -230,7 +230,8 @@ nlohmann::json to_json(const Certify_stats& s) {
           {"candidate_pairs", s.candidate_pairs}, {"dominated_pairs", s.dominated_pairs}, {"polynomials", s.polynomials},
           {"polynomials_with_roots", s.polynomials_with_roots}, {"roots", s.roots},
           {"algebraic_instants", s.algebraic_instants}, {"filtered_pair_tests", s.filtered_pair_tests},
-          {"exact_pair_tests", s.exact_pair_tests}, {"separating_sign_tests", s.separating_sign_tests}};
+          {"exact_pair_tests", s.exact_pair_tests}, {"separating_sign_tests", s.separating_sign_tests},
+          {"pairs_by_filter", s.pairs_by_filter}, {"pairs_exact", s.pairs_exact}};
 }
 
 }  // namespace cstate

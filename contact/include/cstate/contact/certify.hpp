@@ -84,8 +84,22 @@ struct Certify_stats {
   /// quantities that separate the open elements (a corner on a face's edge plane, where two
   /// edges' lines meet), where the filter could not tell.
   std::uint64_t separating_sign_tests = 0;
+  /// Candidate pairs whose status on all of [0, S] the interval filters decided at once
+  /// (one status all along, or the closed elements certainly apart), and those that needed
+  /// exact polynomials in σ (a touch polynomial and its roots, or the pieces between the
+  /// roots of the test's polynomials): pairs in contact or incident at an end of the segment
+  /// or all along it, where a quantity is exactly zero and no filter answers.
+  std::uint64_t pairs_by_filter = 0;
+  std::uint64_t pairs_exact = 0;
   std::uint64_t calls = 0;               ///< certify() calls
   double seconds = 0;                    ///< wall time in certify() (not in the JSON: not deterministic)
+  /// When set (by the caller, before the calls), the wall time of each segment's analysis
+  /// is split into: setting up (the segment's polynomials, swept boxes, candidate pairs);
+  /// the pairs the filters decided; the pairs that needed exact polynomials (with their
+  /// incidence roots); the cells (detect at each cell's sample, the instants). Off by
+  /// default: it costs two clock reads per pair. Not in the JSON (not deterministic).
+  bool time_phases = false;
+  double seconds_setup = 0, seconds_filter_pairs = 0, seconds_exact_pairs = 0, seconds_cells = 0;
 
   Certify_stats& operator+=(const Certify_stats& o) {
     calls += o.calls;
@@ -101,6 +115,12 @@ struct Certify_stats {
     filtered_pair_tests += o.filtered_pair_tests;
     exact_pair_tests += o.exact_pair_tests;
     separating_sign_tests += o.separating_sign_tests;
+    pairs_by_filter += o.pairs_by_filter;
+    pairs_exact += o.pairs_exact;
+    seconds_setup += o.seconds_setup;
+    seconds_filter_pairs += o.seconds_filter_pairs;
+    seconds_exact_pairs += o.seconds_exact_pairs;
+    seconds_cells += o.seconds_cells;
     return *this;
   }
 };
